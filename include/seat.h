@@ -58,7 +58,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 2
+#define SEAT_VERSION_MINOR 3
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -114,7 +114,9 @@ enum {
   SEAT_ERR_BODY_SCALE = 21,       /* body size outside 0.5-2.6 m after units */
   SEAT_ERR_MIRRORED = 22,         /* left-role joints lie on the body's right */
   SEAT_ERR_INVERTED_MESH = 23,    /* triangles enclose a non-positive volume */
-  SEAT_ERR_OUT_OF_RANGE = 24      /* a parameter outside its documented range */
+  SEAT_ERR_OUT_OF_RANGE = 24,     /* a parameter outside its documented range */
+  SEAT_ERR_UNSUPPORTABLE = 25     /* no support of the allowed kind can hold
+                                     the body in equilibrium */
 };
 
 /* The name of a status code ("SEAT_ERR_NOT_FINITE"); "SEAT_ERR_UNKNOWN" for a
@@ -454,6 +456,129 @@ SEAT_API void seat_manikin_params_init(seat_manikin_params_t* params);
 SEAT_API seat_status_t seat_manikin_create(seat_context_t* ctx,
                                            const seat_manikin_params_t* params,
                                            seat_body_t** out);
+
+/* ---- the importance map: where the body wants support ---------------------
+ *
+ * docs/importance.md. The body is rigid; its weight M g acts at the centre of
+ * mass. Support pressure p_i >= 0 acts at candidate vertices along the support
+ * direction (into the body: minus the outward normal), with Coulomb friction
+ * as a pyramid of K edges. The map minimises the integral of p^2 / k over the
+ * surface subject to force and torque balance: the pressure of a perfectly
+ * conforming support under the whole lower side of the body. It is solved
+ * exactly through its 6-dimensional dual (semismooth Newton, line search).
+ *
+ * Physical quantities are SI whatever the body's units: pressure in Pa, force
+ * in N, torque in N m, area in m^2. Force vectors are in the caller's axes.
+ */
+typedef struct seat_importance seat_importance_t;
+
+/* params.flags */
+enum {
+  SEAT_IMPORTANCE_FRICTIONLESS = 1, /* normal forces only (mu and K unused) */
+  SEAT_IMPORTANCE_FLOOR = 2         /* the feet stand on a floor: see floor_band */
+};
+
+/* params.supported_roles: bit r set = role r may be supported. */
+#define SEAT_ROLE_BIT(role) (1u << (role))
+/* The thesis's supported parts (3.5): pelvis, spine, clavicles, upper arms,
+   forearms, thighs, shins, feet and toes; not the head, neck, hands or OTHER. */
+#define SEAT_IMPORTANCE_DEFAULT_ROLES 0x007F9F9Eu
+/* A mask that supports no role (0 means the default set). */
+#define SEAT_ROLES_NONE 0x80000000u
+
+/*
+ * Params (zero fields take the defaults):
+ *   flags            SEAT_IMPORTANCE_* bits.
+ *   supported_roles  role mask; 0 = SEAT_IMPORTANCE_DEFAULT_ROLES, SEAT_ROLES_NONE
+ *                    = none. A vertex's share of each role is its skinning weight.
+ *   friction_edges   K, the edges of the friction pyramid: 3 .. 64 (default 8).
+ *   friction_mu      the friction coefficient: (0, 2] (default 0.5).
+ *   support_cone_deg a vertex is a candidate when its support direction lies
+ *                    within this angle of up: (0, 180] (default 100, so
+ *                    vertical surfaces such as the back take horizontal loads).
+ *   floor_band       with SEAT_IMPORTANCE_FLOOR: the feet and toes are carried
+ *                    straight up by a floor at their lowest vertex, and only
+ *                    their vertices within floor_band above it touch it; in the
+ *                    body's units, 0 = 0.02 m.
+ *   max_iterations   Newton iteration cap: 1 .. 10000 (default 100); reaching
+ *                    it gives SEAT_ERR_NO_CONVERGENCE.
+ *   role_stiffness   per role, N/m^3 (1e-6 .. 1e12, default 2.5e5): the stiffness of the
+ *                    support under that part (the thesis's softness); pressure
+ *                    goes preferentially to stiffer parts. Only ratios matter
+ *                    here. Entries >= SEAT_ROLE_COUNT must be 0.
+ *   importance       optional, V x 1, f32|f64, finite, >= 0, not all 0: the
+ *                    host's own per-vertex importance, which then replaces the
+ *                    pressure as the weight the fitting uses. The pressure and
+ *                    forces are still computed, for the metrics.
+ */
+typedef struct seat_importance_params_s {
+  uint32_t struct_size; /* sizeof(seat_importance_params_t) */
+  uint32_t flags;
+  uint32_t supported_roles;
+  uint32_t friction_edges;
+  double friction_mu;
+  double support_cone_deg;
+  double floor_band;
+  uint32_t max_iterations;
+  uint32_t reserved0;   /* must be zero */
+  double role_stiffness[SEAT_ROLE_CAPACITY];
+  seat_array_t importance;
+  uint8_t reserved[32]; /* must be zero */
+} seat_importance_params_t;
+
+SEAT_API void seat_importance_params_init(seat_importance_params_t* params);
+
+/* Computes the map of `body` (params NULL for the defaults). Fails with
+   SEAT_ERR_UNSUPPORTABLE when no vertex may be supported or the candidates
+   cannot balance the body, SEAT_ERR_NO_CONVERGENCE at the iteration cap.
+   The map does not refer to the body: either may be destroyed first. */
+SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx,
+                                               const seat_body_t* body,
+                                               const seat_importance_params_t* params,
+                                               seat_importance_t** out);
+SEAT_API void seat_importance_destroy(seat_importance_t* map);
+
+typedef struct seat_importance_summary_s {
+  uint32_t struct_size;        /* set by the caller */
+  uint32_t iterations;         /* Newton iterations of the dual solve */
+  uint64_t vertex_count;
+  uint64_t candidate_vertices; /* vertices that may carry load */
+  uint64_t loaded_vertices;    /* vertices with pressure > 0 */
+  uint64_t peak_vertex;        /* index of the highest pressure */
+  int32_t peak_role;           /* the role with most weight at peak_vertex */
+  uint32_t reserved0;
+  double body_weight_n;        /* M g */
+  double force_residual_n;     /* |sum of forces - M g up| */
+  double torque_residual_nm;   /* |sum of torques about the centre of mass| */
+  double total_normal_force_n; /* sum of pressure x vertex area */
+  double loaded_area_m2;       /* surface where the pressure is > 0 */
+  double mean_pressure_pa;     /* total_normal_force_n / loaded_area_m2 */
+  double peak_pressure_pa;
+  double friction_share;       /* |sum of tangential forces| / sum of |forces| */
+  /* normal force (N) carried by each role, split by the vertices' stiffness
+     shares; and the upward (against gravity) part of the force, which sums to
+     body_weight_n. Indexed by SEAT_ROLE_*. */
+  double load_per_role_n[SEAT_ROLE_CAPACITY];
+  double vertical_load_per_role_n[SEAT_ROLE_CAPACITY];
+} seat_importance_summary_t;
+
+/* Fills *summary up to summary->struct_size (at least up to peak_pressure_pa);
+   bytes past the library's own struct are zeroed. */
+SEAT_API seat_status_t seat_importance_summary(const seat_importance_t* map,
+                                               seat_importance_summary_t* summary);
+
+/* Per-vertex copy-outs, as for the body: pressure (Pa, 1 a vertex), force (N,
+   3 a vertex, caller's axes) and the importance the fitting uses (the
+   pressure, or the host's importance; 1 a vertex). dst NULL asks for the size. */
+SEAT_API seat_status_t seat_importance_copy_pressure(const seat_importance_t* map,
+                                                     double* dst, uint64_t capacity,
+                                                     uint64_t* written);
+SEAT_API seat_status_t seat_importance_copy_forces(const seat_importance_t* map,
+                                                   double* dst, uint64_t capacity,
+                                                   uint64_t* written);
+SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map,
+                                                       double* dst, uint64_t capacity,
+                                                       uint64_t* written);
 
 #ifdef __cplusplus
 }

@@ -32,6 +32,19 @@ PIN(SEAT_ERR_BODY_SCALE == 21);
 PIN(SEAT_ERR_MIRRORED == 22);
 PIN(SEAT_ERR_INVERTED_MESH == 23);
 PIN(SEAT_ERR_OUT_OF_RANGE == 24);
+PIN(SEAT_ERR_UNSUPPORTABLE == 25);
+PIN(SEAT_IMPORTANCE_FRICTIONLESS == 1 && SEAT_IMPORTANCE_FLOOR == 2);
+PIN(SEAT_IMPORTANCE_DEFAULT_ROLES ==
+    (SEAT_ROLE_BIT(SEAT_ROLE_PELVIS) | SEAT_ROLE_BIT(SEAT_ROLE_SPINE_LOWER) |
+     SEAT_ROLE_BIT(SEAT_ROLE_SPINE_MIDDLE) | SEAT_ROLE_BIT(SEAT_ROLE_SPINE_UPPER) |
+     SEAT_ROLE_BIT(SEAT_ROLE_CLAVICLE_L) | SEAT_ROLE_BIT(SEAT_ROLE_CLAVICLE_R) |
+     SEAT_ROLE_BIT(SEAT_ROLE_UPPER_ARM_L) | SEAT_ROLE_BIT(SEAT_ROLE_UPPER_ARM_R) |
+     SEAT_ROLE_BIT(SEAT_ROLE_FOREARM_L) | SEAT_ROLE_BIT(SEAT_ROLE_FOREARM_R) |
+     SEAT_ROLE_BIT(SEAT_ROLE_THIGH_L) | SEAT_ROLE_BIT(SEAT_ROLE_THIGH_R) |
+     SEAT_ROLE_BIT(SEAT_ROLE_SHIN_L) | SEAT_ROLE_BIT(SEAT_ROLE_SHIN_R) |
+     SEAT_ROLE_BIT(SEAT_ROLE_FOOT_L) | SEAT_ROLE_BIT(SEAT_ROLE_FOOT_R) |
+     SEAT_ROLE_BIT(SEAT_ROLE_TOES_L) | SEAT_ROLE_BIT(SEAT_ROLE_TOES_R)));
+PIN(SEAT_ROLES_NONE == 0x80000000u);
 
 PIN(SEAT_SCALAR_F32 == 1 && SEAT_SCALAR_F64 == 2);
 PIN(SEAT_SCALAR_I32 == 3 && SEAT_SCALAR_U32 == 4);
@@ -130,6 +143,37 @@ PIN(offsetof(seat_manikin_params_t, units_per_metre) == 104);
 PIN(offsetof(seat_manikin_params_t, up_axis) == 112);
 PIN(offsetof(seat_manikin_params_t, forward_axis) == 116);
 PIN(offsetof(seat_manikin_params_t, reserved) == 120);
+
+PIN(sizeof(seat_importance_params_t) == 368);
+PIN(offsetof(seat_importance_params_t, flags) == 4);
+PIN(offsetof(seat_importance_params_t, supported_roles) == 8);
+PIN(offsetof(seat_importance_params_t, friction_edges) == 12);
+PIN(offsetof(seat_importance_params_t, friction_mu) == 16);
+PIN(offsetof(seat_importance_params_t, support_cone_deg) == 24);
+PIN(offsetof(seat_importance_params_t, floor_band) == 32);
+PIN(offsetof(seat_importance_params_t, max_iterations) == 40);
+PIN(offsetof(seat_importance_params_t, reserved0) == 44);
+PIN(offsetof(seat_importance_params_t, role_stiffness) == 48);
+PIN(offsetof(seat_importance_params_t, importance) == 304);
+PIN(offsetof(seat_importance_params_t, reserved) == 336);
+
+PIN(sizeof(seat_importance_summary_t) == 624);
+PIN(offsetof(seat_importance_summary_t, iterations) == 4);
+PIN(offsetof(seat_importance_summary_t, vertex_count) == 8);
+PIN(offsetof(seat_importance_summary_t, candidate_vertices) == 16);
+PIN(offsetof(seat_importance_summary_t, loaded_vertices) == 24);
+PIN(offsetof(seat_importance_summary_t, peak_vertex) == 32);
+PIN(offsetof(seat_importance_summary_t, peak_role) == 40);
+PIN(offsetof(seat_importance_summary_t, body_weight_n) == 48);
+PIN(offsetof(seat_importance_summary_t, force_residual_n) == 56);
+PIN(offsetof(seat_importance_summary_t, torque_residual_nm) == 64);
+PIN(offsetof(seat_importance_summary_t, total_normal_force_n) == 72);
+PIN(offsetof(seat_importance_summary_t, loaded_area_m2) == 80);
+PIN(offsetof(seat_importance_summary_t, mean_pressure_pa) == 88);
+PIN(offsetof(seat_importance_summary_t, peak_pressure_pa) == 96);
+PIN(offsetof(seat_importance_summary_t, friction_share) == 104);
+PIN(offsetof(seat_importance_summary_t, load_per_role_n) == 112);
+PIN(offsetof(seat_importance_summary_t, vertical_load_per_role_n) == 368);
 #endif
 
 /* The run-time half: the library a host loads agrees with the header. */
@@ -142,6 +186,10 @@ static void runtime_matches_header(void** state) {
   seat_context_desc_t c;
   seat_context_desc_init(&c);
   assert_int_equal(c.struct_size, sizeof c);
+  seat_importance_params_t ip;
+  seat_importance_params_init(&ip);
+  assert_int_equal(ip.struct_size, sizeof ip);
+  assert_int_equal(ip.supported_roles, SEAT_IMPORTANCE_DEFAULT_ROLES);
 }
 
 int main(void) {

@@ -3,10 +3,7 @@
 #include "body/mesh_geometry.h"
 
 namespace seat {
-namespace {
 
-// The role whose joints carry the largest summed weight of vertex v; ties go
-// to the lower role number so the count is deterministic.
 int32_t dominant_role(const PosedBody& body, size_t v) {
   std::array<double, SEAT_ROLE_COUNT> per_role{};
   for (uint64_t k = body.influence_begin[v]; k < body.influence_begin[v + 1]; ++k) {
@@ -19,8 +16,6 @@ int32_t dominant_role(const PosedBody& body, size_t v) {
   }
   return best;
 }
-
-}  // namespace
 
 BodyStats compute_body_stats(const PosedBody& body, double given_mass_kg) {
   BodyStats stats;

@@ -11,6 +11,10 @@ namespace seat {
 // Density of the human body used when the caller gives no mass (kg/m^3).
 constexpr double kBodyDensity = 1010.0;
 
+// The role whose joints carry the largest summed weight of vertex v; ties go
+// to the lower role number so the result is deterministic.
+int32_t dominant_role(const PosedBody& body, size_t v);
+
 // given_mass_kg 0 means "volume x kBodyDensity".
 BodyStats compute_body_stats(const PosedBody& body, double given_mass_kg);
 

@@ -107,6 +107,49 @@ void tb_make_box(tb_body* b, double sx, double sy, double sz) {
   finish(b);
 }
 
+/* One face of the tiled box: the grid spans corner + u * s + v * t for s, t in
+   [0, 1], wound so that u x v points outward. */
+static void tile_face(tb_body* b, const double corner[3], const double u[3],
+                      const double v[3], int n, uint32_t* next_vertex, uint32_t** tri) {
+  const uint32_t base = *next_vertex;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      double* p = b->positions + 3 * (*next_vertex)++;
+      for (int c = 0; c < 3; ++c) p[c] = corner[c] + u[c] * i / n + v[c] * j / n;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      uint32_t a = base + (uint32_t)(i * (n + 1) + j), c = a + (uint32_t)(n + 1);
+      uint32_t* t = *tri;
+      t[0] = a; t[1] = c; t[2] = c + 1;
+      t[3] = a; t[4] = c + 1; t[5] = a + 1;
+      *tri += 6;
+    }
+  }
+}
+
+void tb_make_tiled_box(tb_body* b, double sx, double sy, double sz, int n) {
+  memset(b, 0, sizeof *b);
+  b->vertex_count = (uint32_t)(6 * (n + 1) * (n + 1));
+  b->triangle_count = (uint32_t)(12 * n * n);
+  b->positions = tb_alloc(sizeof(double) * 3 * b->vertex_count);
+  b->triangles = tb_alloc(sizeof(uint32_t) * 3 * b->triangle_count);
+  const double x0 = -0.5 * sx, y0 = -0.5 * sy;
+  /* corner, u, v with u x v outward: bottom, top, -X, +X, -Y, +Y */
+  const double faces[6][3][3] = {
+      {{x0, y0, 0}, {0, sy, 0}, {sx, 0, 0}},
+      {{x0, y0, sz}, {sx, 0, 0}, {0, sy, 0}},
+      {{x0, y0, 0}, {0, 0, sz}, {0, sy, 0}},
+      {{-x0, y0, 0}, {0, sy, 0}, {0, 0, sz}},
+      {{x0, y0, 0}, {sx, 0, 0}, {0, 0, sz}},
+      {{x0, -y0, 0}, {0, 0, sz}, {sx, 0, 0}}};
+  uint32_t next = 0;
+  uint32_t* tri = b->triangles;
+  for (int f = 0; f < 6; ++f) tile_face(b, faces[f][0], faces[f][1], faces[f][2], n, &next, &tri);
+  finish(b);
+}
+
 void tb_make_sphere(tb_body* b, double r, int stacks, int slices) {
   memset(b, 0, sizeof *b);
   const double pi = 3.14159265358979323846;

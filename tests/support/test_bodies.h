@@ -31,6 +31,10 @@ typedef struct tb_body {
 
 /* Axis-aligned box centred at (0, 0, sz / 2): sx along X, sy along Y, sz up. */
 void tb_make_box(tb_body* b, double sx, double sy, double sz);
+/* The same box with each face tiled by an n x n grid of its own vertices (no
+   vertex shared between faces), so every vertex has its face's exact normal
+   and area: the body for uniform-pressure checks. */
+void tb_make_tiled_box(tb_body* b, double sx, double sy, double sz, int n);
 /* UV sphere of radius r centred at (0, 0, r). */
 void tb_make_sphere(tb_body* b, double r, int stacks, int slices);
 /* Re-points desc at the arrays (after arrays were replaced or resized). */

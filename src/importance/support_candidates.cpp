@@ -1,0 +1,111 @@
+#include "importance/support_candidates.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace seat {
+namespace {
+
+bool is_foot_role(int32_t role) {
+  return role == SEAT_ROLE_FOOT_L || role == SEAT_ROLE_FOOT_R || role == SEAT_ROLE_TOES_L ||
+         role == SEAT_ROLE_TOES_R;
+}
+
+// Skinning-weighted stiffness of the supported roles (0 where every role of
+// the vertex is switched off), and the weight share that belongs to the feet.
+void vertex_stiffness_and_foot_share(const PosedBody& body, const ImportanceSettings& s,
+                                     size_t v, double& stiffness, double& foot_share) {
+  stiffness = 0;
+  foot_share = 0;
+  for (uint64_t k = body.influence_begin[v]; k < body.influence_begin[v + 1]; ++k) {
+    const Influence& influence = body.influences[k];
+    const int32_t role = body.joints[influence.joint].role;
+    stiffness += influence.weight * s.stiffness[role];
+    if (is_foot_role(role)) foot_share += influence.weight;
+  }
+}
+
+// The tangent basis comes from a fixed world axis projected onto the tangent
+// plane, so neighbouring vertices get nearly the same friction pyramid (a
+// per-vertex random basis would make the K-edge approximation noisy).
+void tangent_basis(const Eigen::Vector3d& m, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
+  const Eigen::Vector3d reference =
+      std::abs(m.z()) < 0.7 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  t1 = (reference - reference.dot(m) * m).normalized();
+  t2 = m.cross(t1);
+}
+
+}  // namespace
+
+std::vector<double> vertex_areas(const PosedBody& body) {
+  std::vector<double> area(body.positions.size(), 0.0);
+  for (const auto& t : body.triangles) {
+    const Eigen::Vector3d& a = body.positions[t[0]];
+    const double third =
+        (body.positions[t[1]] - a).cross(body.positions[t[2]] - a).norm() / 6.0;
+    for (uint32_t v : t) area[v] += third;
+  }
+  return area;
+}
+
+SupportCandidates select_support_candidates(const PosedBody& body,
+                                            const ImportanceSettings& s) {
+  SupportCandidates out;
+  out.vertex_area = vertex_areas(body);
+  const size_t n = body.positions.size();
+  out.vertex_stiffness.assign(n, 0.0);
+
+  // The floor carries the feet at their lowest vertex (issue 4, point 2).
+  double floor_z = std::numeric_limits<double>::infinity();
+  std::vector<double> foot_share(n, 0.0);
+  for (size_t v = 0; v < n; ++v) {
+    vertex_stiffness_and_foot_share(body, s, v, out.vertex_stiffness[v], foot_share[v]);
+    if (foot_share[v] > 0.5) floor_z = std::min(floor_z, body.positions[v].z());
+  }
+
+  const Eigen::Vector3d& centre = body.stats.centre_of_mass;
+  size_t supportable = 0;
+  for (size_t v = 0; v < n; ++v) supportable += out.vertex_stiffness[v] > 0;
+  out.points.reserve(supportable);
+  for (size_t v = 0; v < n; ++v) {
+    const double k = out.vertex_stiffness[v];
+    if (!(k > 0) || !(out.vertex_area[v] > 0)) continue;
+    ++out.supportable_vertices;
+    SupportPoint p;
+    p.vertex = static_cast<uint32_t>(v);
+    p.lever = body.positions[v] - centre;
+    p.stiffness = k;
+    const Eigen::Vector3d& normal = body.normals[v];
+    if (s.floor && foot_share[v] > 0.5) {
+      // On the floor only the sole's projected area touches, pushed straight up.
+      if (body.positions[v].z() > floor_z + s.floor_band || !(normal.z() < 0)) continue;
+      p.direction = Eigen::Vector3d::UnitZ();
+      p.area = out.vertex_area[v] * -normal.z();
+    } else {
+      p.direction = -normal;
+      if (p.direction.z() < s.support_cone_cos) continue;
+      p.area = out.vertex_area[v];
+    }
+    tangent_basis(p.direction, p.tangent1, p.tangent2);
+    out.points.push_back(p);
+  }
+
+  if (out.supportable_vertices == 0) {
+    fail(SEAT_ERR_UNSUPPORTABLE,
+         "no vertex may be supported: supported_roles switches off every role this "
+         "body's skinning weights use");
+  }
+  if (out.points.empty()) {
+    fail(SEAT_ERR_UNSUPPORTABLE,
+         "none of the %llu vertices of the supported roles faces the support: no "
+         "support direction lies within support_cone_deg of up",
+         static_cast<unsigned long long>(out.supportable_vertices));
+  }
+  return out;
+}
+
+}  // namespace seat
