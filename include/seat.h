@@ -475,7 +475,8 @@ typedef struct seat_importance seat_importance_t;
 /* params.flags */
 enum {
   SEAT_IMPORTANCE_FRICTIONLESS = 1, /* normal forces only (mu and K unused) */
-  SEAT_IMPORTANCE_FLOOR = 2         /* the feet stand on a floor: see floor_band */
+  SEAT_IMPORTANCE_FLOOR = 2,        /* the feet stand on a floor: see floor_band */
+  SEAT_IMPORTANCE_FRONT_SUPPORT = 4 /* let the support push from the front too */
 };
 
 /* params.supported_roles: bit r set = role r may be supported. */
@@ -496,6 +497,11 @@ enum {
  *   support_cone_deg a vertex is a candidate when its support direction lies
  *                    within this angle of up: (0, 180] (default 100, so
  *                    vertical surfaces such as the back take horizontal loads).
+ *                    A seat pushes from below, behind and the sides, never from
+ *                    in front: support directions within 60 degrees of pushing
+ *                    the person backwards (the front of the chest, shins and
+ *                    knees) are not candidates unless the flags have
+ *                    SEAT_IMPORTANCE_FRONT_SUPPORT.
  *   floor_band       with SEAT_IMPORTANCE_FLOOR: the feet and toes are carried
  *                    straight up by a floor at their lowest vertex, and only
  *                    their vertices within floor_band above it touch it; in the

@@ -246,7 +246,8 @@ static void frictionless_map_satisfies_kkt(void** state) {
                              F[2] * r.normals[3 * i + 2]);
       const double norm = sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
       assert_true(fabs(along - norm) <= 1e-9 * norm);
-    } else if (-r.normals[3 * i + 2] >= cone_cos) {
+    } else if (-r.normals[3 * i + 2] >= cone_cos && -r.normals[3 * i] <= 0.5) {
+      /* a candidate: within the cone about up, not pushing from the front */
       ++unloaded_candidates;
       if (al > 1e-8 * largest) {
         fail_msg("unloaded candidate %llu has a.l = %g > 0", (unsigned long long)i, al);
@@ -608,6 +609,33 @@ static void upright_load_goes_to_buttocks_and_thighs(void** state) {
   seat_body_destroy(body);
 }
 
+/* A seat pushes from below, behind and the sides: the front of the chest and
+   shins (support direction within 60 degrees of pushing the person back, +X)
+   carries nothing unless the host allows front support. */
+static void support_never_pushes_from_the_front(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = make_manikin(ctx, SEAT_POSE_UPRIGHT, 3000);
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  for (int allowed = 0; allowed < 2; ++allowed) {
+    p.flags = allowed ? SEAT_IMPORTANCE_FRONT_SUPPORT : 0;
+    map_result r = compute(ctx, body, &p);
+    check_equilibrium(body, &r);
+    double front = 0;
+    uint64_t front_vertices = 0;
+    for (uint64_t i = 0; i < r.vertices; ++i) {
+      if (-r.normals[3 * i] <= 0.5) continue;
+      ++front_vertices;
+      front += fabs(r.force[3 * i]) + fabs(r.force[3 * i + 1]) + fabs(r.force[3 * i + 2]);
+    }
+    assert_true(front_vertices > 100);
+    if (allowed) assert_true(front > 0.01 * r.s.body_weight_n);
+    else assert_true(front == 0);
+    free_result(&r);
+  }
+  seat_body_destroy(body);
+}
+
 /* A stiffer support under the thighs takes more of the load there. */
 static void stiffer_roles_take_more_load(void** state) {
   seat_context_t* ctx = *state;
@@ -835,7 +863,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
     assign;                                \
     expect_rejected(f, &p, status, fragment); \
   } while (0)
-  REJECT(p.flags = 4, SEAT_ERR_INVALID_ARGUMENT, "flags 0x4 has bits");
+  REJECT(p.flags = 8, SEAT_ERR_INVALID_ARGUMENT, "flags 0x8 has bits");
   REJECT(p.supported_roles = SEAT_ROLE_BIT(25), SEAT_ERR_INVALID_ARGUMENT,
          "supported_roles bit 25 names no role");
   REJECT(p.supported_roles = SEAT_ROLES_NONE | 2, SEAT_ERR_INVALID_ARGUMENT,
@@ -921,6 +949,7 @@ int main(void) {
       cmocka_unit_test(millimetres_and_y_up_give_the_same_field),
       cmocka_unit_test(friction_raises_the_backrest_load_when_reclined),
       cmocka_unit_test(upright_load_goes_to_buttocks_and_thighs),
+      cmocka_unit_test(support_never_pushes_from_the_front),
       cmocka_unit_test(stiffer_roles_take_more_load),
       cmocka_unit_test(floor_pushes_the_feet_up),
       cmocka_unit_test(same_input_gives_the_same_bytes),

@@ -17,7 +17,8 @@ struct seat_importance {
 
 namespace {
 
-constexpr uint32_t kKnownFlags = SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR;
+constexpr uint32_t kKnownFlags =
+    SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR | SEAT_IMPORTANCE_FRONT_SUPPORT;
 
 seat_status_t copy_out_size(uint64_t needed, const void* dst, uint64_t capacity,
                             uint64_t* written) {

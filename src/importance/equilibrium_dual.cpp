@@ -210,6 +210,10 @@ bool converged(const Vector6d& residual) {
   return residual.head<3>().norm() <= kTolerance && residual.tail<3>().norm() <= kTolerance;
 }
 
+double residual_size(const Vector6d& residual) {
+  return residual.head<3>().norm() + residual.tail<3>().norm();
+}
+
 // When the multiplier is large (a support that barely holds the body) the
 // residual bottoms out at the rounding of sums of large terms, above
 // kTolerance; such a point is accepted once Newton steps no longer gain
@@ -304,25 +308,37 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
         (lin.hessian + ridge * Matrix6d::Identity()).ldlt().solve(lin.residual);
     const double slope = lin.residual.dot(step);
     // Near the optimum the gain a step promises falls below the rounding of
-    // the dual value itself; there the Newton step is taken as it is, since
-    // the iteration is locally quadratic and the next residual tells.
+    // the dual value itself; there the Newton step is taken as it is while it
+    // lowers the residual (the iteration is locally quadratic). When it stops
+    // doing so the residual is at its rounding floor: accepted if small enough.
     const bool measurable = slope > kRoundingGain * (1.0 + std::abs(lin.value));
-    if (!measurable && acceptable(problem, lin.residual)) {
-      out.multiplier = l;
-      out.residual = lin.residual;
-      out.iterations = it;
-      return out;
-    }
-    if (!measurable && ++stagnant > kMaxStagnant) {
-      fail(SEAT_ERR_NO_CONVERGENCE,
-           "the equilibrium solve stalled at rounding level at iteration %u with a force "
-           "residual of %g x M g",
-           it, lin.residual.head<3>().norm());
+    if (!measurable) {
+      Linearisation trial = linearise(problem, all_active, l + step);
+      if (residual_size(trial.residual) < residual_size(lin.residual)) {
+        l += step;
+        lin = trial;
+        continue;
+      }
+      if (acceptable(problem, lin.residual)) {
+        out.multiplier = l;
+        out.residual = lin.residual;
+        out.iterations = it;
+        return out;
+      }
+      if (++stagnant > kMaxStagnant) {
+        fail(SEAT_ERR_NO_CONVERGENCE,
+             "the equilibrium solve stalled at rounding level at iteration %u with a force "
+             "residual of %g x M g",
+             it, lin.residual.head<3>().norm());
+      }
+      l += step;
+      lin = trial;
+      continue;
     }
     double alpha = 1.0;
     int halvings = 0;
     Linearisation trial = linearise(problem, all_active, l + step);
-    while (measurable && trial.value < lin.value + kArmijo * alpha * slope) {
+    while (trial.value < lin.value + kArmijo * alpha * slope) {
       alpha *= 0.5;
       if (++halvings > kMaxHalvings || !(slope > 0)) {
         fail(SEAT_ERR_NO_CONVERGENCE,

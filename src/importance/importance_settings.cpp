@@ -93,6 +93,7 @@ ImportanceSettings validate_importance_params(const seat_importance_params_t& p,
   s.supported_roles = resolve_roles(p.supported_roles);
   s.frictionless = (p.flags & SEAT_IMPORTANCE_FRICTIONLESS) != 0;
   s.floor = (p.flags & SEAT_IMPORTANCE_FLOOR) != 0;
+  s.front_support = (p.flags & SEAT_IMPORTANCE_FRONT_SUPPORT) != 0;
 
   if (p.friction_edges != 0) {
     if (p.friction_edges < 3 || p.friction_edges > 64) {

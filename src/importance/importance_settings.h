@@ -28,6 +28,7 @@ struct ImportanceSettings {
   double friction_mu = kDefaultFrictionMu;
   double support_cone_cos = 0;  // cos(support_cone_deg)
   bool floor = false;
+  bool front_support = false;  // may the support push the person backwards?
   double floor_band = kDefaultFloorBandMetres;  // metres
   uint32_t max_iterations = kDefaultMaxIterations;
   std::array<double, SEAT_ROLE_COUNT> stiffness{};  // N/m^3, 0 for unsupported roles

@@ -10,6 +10,9 @@
 namespace seat {
 namespace {
 
+// cos 60 degrees: directions within 60 degrees of +X push from the front.
+constexpr double kFrontCos = 0.5;
+
 bool is_foot_role(int32_t role) {
   return role == SEAT_ROLE_FOOT_L || role == SEAT_ROLE_FOOT_R || role == SEAT_ROLE_TOES_L ||
          role == SEAT_ROLE_TOES_R;
@@ -88,6 +91,8 @@ SupportCandidates select_support_candidates(const PosedBody& body,
     } else {
       p.direction = -normal;
       if (p.direction.z() < s.support_cone_cos) continue;
+      // The person faces -X, so +X pushes them backwards: only from in front.
+      if (!s.front_support && p.direction.x() > kFrontCos) continue;
       p.area = out.vertex_area[v];
     }
     tangent_basis(p.direction, p.tangent1, p.tangent2);
