@@ -134,7 +134,7 @@ zlib_dep = dependency('zlib', required: false)
 if json_dep.found() and cli11_dep.found() and zlib_dep.found()
   seat_cli = executable('seat', 'apps/seat/main.cpp', 'apps/seat/cmd_body.cpp', 'apps/seat/cmd_poses.cpp', 'apps/seat/cmd_bench.cpp',
     'apps/seat/fixture_reader.cpp', 'apps/seat/body_io.cpp', 'apps/seat/render_png.cpp', 'apps/seat/cmd_pose_check.cpp',
-    'apps/seat/bvh.cpp', 'apps/seat/bvh_role_maps.cpp', 'apps/seat/retarget.cpp',
+    'apps/seat/bvh.cpp', 'apps/seat/bvh_role_maps.cpp', 'apps/seat/retarget.cpp', 'apps/seat/body_source.cpp', 'apps/seat/pressure_map.cpp', 'apps/seat/cmd_pressure.cpp',
     dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')

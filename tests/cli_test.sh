@@ -34,4 +34,22 @@ set +e
 set -e
 [ $code -eq 1 ] || fail "stature 0.3: exit $code, expected 1"
 grep -q 'SEAT_ERR_OUT_OF_RANGE: stature_m 0.3 is outside 1.4-2.1' "$work/err.txt" || fail "stature 0.3: message"
+
+# seat pressure: the importance map of the manikin, its files and its errors
+"$seat" pressure --vertices 3000 -o "$work/pressure.ply" --png "$work/pressure.png" > "$work/pressure.txt"
+grep -q '^force residual N ' "$work/pressure.txt" || fail "pressure: no force residual"
+test -s "$work/pressure.png" || fail "pressure: no picture"
+head -1 "$work/pressure.ply" | grep -q '^ply$' || fail "pressure.ply is not a PLY file"
+body_vertices=$("$seat" body --vertices 3000 | awk 'NR == 2 {print $2}')
+ply_vertices=$(awk '$1 == "element" && $2 == "vertex" {print $3}' "$work/pressure.ply")
+[ "$ply_vertices" = "$body_vertices" ] || fail "pressure.ply has $ply_vertices vertices, the body $body_vertices"
+"$seat" pressure --vertices 3000 --frictionless --json | grep -q '"loaded_area_cm2"' \
+  || fail "pressure --json lacks loaded_area_cm2"
+rows=$("$seat" bench-pressure --vertices 3000 --repeat 1 | tail -n +5 | wc -l)
+[ "$rows" -eq 20 ] || fail "bench-pressure prints $rows rows, not one a pose (20)"
+set +e
+"$seat" pressure --vertices 3000 --roles none > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "pressure --roles none: exit $code, expected 1"
+grep -q 'SEAT_ERR_UNSUPPORTABLE' "$work/err.txt" || fail "pressure --roles none: message"
 echo "cli_test: all checks passed"

@@ -1,5 +1,6 @@
 #include "body_io.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -117,9 +118,27 @@ const uint8_t kRoleColours[SEAT_ROLE_COUNT][3] = {
     {200, 80, 60},   {220, 120, 40},  {220, 110, 90}, {240, 160, 60},  {230, 150, 130},
     {250, 200, 90},  {240, 190, 170}, {250, 230, 120}};
 
+std::vector<uint8_t> role_colours(const BodyArrays& b) {
+  const size_t vertices = b.positions.size() / 3;
+  std::vector<uint8_t> rgb(3 * vertices);
+  for (size_t v = 0; v < vertices; ++v) {
+    const int32_t joint = b.influences ? b.influence_joints[v * b.influences] : -1;
+    const int32_t role = joint >= 0 ? b.joints[joint].role : SEAT_ROLE_OTHER;
+    const uint8_t* c = kRoleColours[role >= 0 && role < SEAT_ROLE_COUNT ? role : 0];
+    std::copy(c, c + 3, &rgb[3 * v]);
+  }
+  return rgb;
+}
+
 }  // namespace
 
 bool write_ply(const std::string& path, const BodyArrays& b, std::string* error) {
+  return write_coloured_ply(path, b, role_colours(b), "colour = role of the dominant joint", nullptr,
+                            error);
+}
+
+bool write_coloured_ply(const std::string& path, const BodyArrays& b, const std::vector<uint8_t>& rgb,
+                        const std::string& comment, const PlyScalar* scalar, std::string* error) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) {
     *error = "cannot write " + path;
@@ -127,20 +146,21 @@ bool write_ply(const std::string& path, const BodyArrays& b, std::string* error)
   }
   const size_t vertices = b.positions.size() / 3, faces = b.triangles.size() / 3;
   std::fprintf(f,
-               "ply\nformat ascii 1.0\ncomment seat %s: colour = role of the dominant joint\n"
+               "ply\nformat ascii 1.0\ncomment seat %s: %s\n"
                "element vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
                "property float nx\nproperty float ny\nproperty float nz\n"
-               "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-               "element face %zu\nproperty list uchar uint vertex_indices\nend_header\n",
-               seat_version_string(), vertices, faces);
+               "property uchar red\nproperty uchar green\nproperty uchar blue\n",
+               seat_version_string(), comment.c_str(), vertices);
+  if (scalar) std::fprintf(f, "property float %s\n", scalar->name.c_str());
+  std::fprintf(f, "element face %zu\nproperty list uchar uint vertex_indices\nend_header\n", faces);
   for (size_t v = 0; v < vertices; ++v) {
-    const int32_t joint = b.influences ? b.influence_joints[v * b.influences] : -1;
-    const int32_t role = joint >= 0 ? b.joints[joint].role : SEAT_ROLE_OTHER;
-    const uint8_t* c = kRoleColours[role >= 0 && role < SEAT_ROLE_COUNT ? role : 0];
+    const uint8_t* c = &rgb[3 * v];
     const double* p = &b.positions[3 * v];
     const double* n = &b.normals[3 * v];
-    std::fprintf(f, "%.6f %.6f %.6f %.5f %.5f %.5f %u %u %u\n", p[0], p[1], p[2], n[0], n[1], n[2],
+    std::fprintf(f, "%.6f %.6f %.6f %.5f %.5f %.5f %u %u %u", p[0], p[1], p[2], n[0], n[1], n[2],
                  c[0], c[1], c[2]);
+    if (scalar) std::fprintf(f, " %.6g", scalar->values[v]);
+    std::fputc('\n', f);
   }
   for (size_t t = 0; t < faces; ++t) {
     std::fprintf(f, "3 %u %u %u\n", b.triangles[3 * t], b.triangles[3 * t + 1], b.triangles[3 * t + 2]);

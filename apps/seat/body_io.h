@@ -31,6 +31,17 @@ bool write_fixture(const std::string& stem, const std::string& name, const BodyA
 // its dominant joint (the same palette in every file).
 bool write_ply(const std::string& path, const BodyArrays& body, std::string* error);
 
+// A float property per vertex appended to the PLY's vertex element.
+struct PlyScalar {
+  std::string name;
+  const double* values = nullptr;  // V values
+};
+
+// write_ply with the caller's colours (V x 3) and header comment, and an
+// optional scalar per vertex (nullptr for none).
+bool write_coloured_ply(const std::string& path, const BodyArrays& body, const std::vector<uint8_t>& rgb,
+                        const std::string& comment, const PlyScalar* scalar, std::string* error);
+
 // Front and side views with the skeleton in red.
 bool write_picture(const std::string& path, const std::string& title, const BodyArrays& body,
                    std::string* error);

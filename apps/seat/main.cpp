@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
   seat_app::add_body_command(app);
   seat_app::add_poses_command(app);
   seat_app::add_pose_check_command(app);
+  seat_app::add_pressure_command(app);
   seat_app::add_bench_manikin_command(app);
+  seat_app::add_bench_pressure_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

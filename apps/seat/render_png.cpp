@@ -10,6 +10,7 @@
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <utility>
 
 namespace seat_app {
 namespace {
@@ -274,13 +275,33 @@ PixelRange centres_within(double lo, double hi, int begin, int end) {
   return {static_cast<int>(first), static_cast<int>(last) + 1};
 }
 
+// The three corners' colours; a flat triangle skips the per-pixel blend, so
+// meshes without vertex colours draw exactly as before vertex colours existed.
+struct CornerColours {
+  Rgb c[3];
+  bool flat;
+};
+
+uint8_t blend_channel(double w0, double w1, double w2, uint8_t a, uint8_t b, uint8_t c) {
+  return static_cast<uint8_t>(std::clamp(std::lround(w0 * a + w1 * b + w2 * c), 0L, 255L));
+}
+
+// w0..w2 are the normalised barycentric weights of the pixel centre.
+Rgb colour_at(const CornerColours& k, double w0, double w1, double w2) {
+  if (k.flat) return k.c[0];
+  return {blend_channel(w0, w1, w2, k.c[0].r, k.c[1].r, k.c[2].r),
+          blend_channel(w0, w1, w2, k.c[0].g, k.c[1].g, k.c[2].g),
+          blend_channel(w0, w1, w2, k.c[0].b, k.c[1].b, k.c[2].b)};
+}
+
 // Edge-function fill, sampled at pixel centres, with a depth test. Works for
 // either winding: facing is decided in 3-D by the caller, not here.
 void fill_triangle(Canvas& canvas, const Rect& clip, const ScreenPoint& p0, const ScreenPoint& p1,
-                   const ScreenPoint& p2, Rgb colour) {
+                   const ScreenPoint& p2, const CornerColours& colours) {
   const double area = edge(p0, p1, p2.x, p2.y);
   if (!(std::fabs(area) > 1e-12)) return;  // seen edge-on: covers no pixel centre
   const double sign = area > 0 ? 1.0 : -1.0;
+  const double inverse_area = 1.0 / (sign * area);
   const PixelRange xs =
       centres_within(std::min({p0.x, p1.x, p2.x}), std::max({p0.x, p1.x, p2.x}), clip.x0, clip.x1);
   const PixelRange ys =
@@ -299,7 +320,7 @@ void fill_triangle(Canvas& canvas, const Rect& clip, const ScreenPoint& p0, cons
       const size_t i = canvas.index(x, y);
       if (depth < canvas.depth[i]) {
         canvas.depth[i] = depth;
-        canvas.put(x, y, colour);
+        canvas.put(x, y, colour_at(colours, w0 * inverse_area, w1 * inverse_area, w2 * inverse_area));
       }
     }
   }
@@ -322,6 +343,21 @@ void draw_line(Canvas& canvas, const Rect& clip, double x0, double y0, double x1
   }
 }
 
+CornerColours corner_colours(const RenderMesh& mesh, const uint32_t* tri, bool front,
+                             double intensity) {
+  static const uint8_t kBackFaceBase[3] = {kBackFace.r, kBackFace.g, kBackFace.b};
+  if (!front || !mesh.vertex_rgb) {
+    const Rgb flat = shade(front ? mesh.rgb : kBackFaceBase, intensity);
+    return {{flat, flat, flat}, true};
+  }
+  CornerColours k{};
+  for (int corner = 0; corner < 3; ++corner) {
+    k.c[corner] = shade(mesh.vertex_rgb + 3 * size_t{tri[corner]}, intensity);
+  }
+  k.flat = false;
+  return k;
+}
+
 void draw_mesh(Canvas& canvas, const Panel& panel, const RenderMesh& mesh) {
   for (size_t t = 0; t < mesh.triangle_count; ++t) {
     const uint32_t* tri = mesh.triangles + 3 * t;
@@ -336,9 +372,8 @@ void draw_mesh(Canvas& canvas, const Panel& panel, const RenderMesh& mesh) {
     const Vec3 lit_normal = front ? n : -n;
     const double intensity =
         kAmbient + (1 - kAmbient) * std::max(0.0, dot(lit_normal, panel.light));
-    static const uint8_t kBackFaceBase[3] = {kBackFace.r, kBackFace.g, kBackFace.b};
-    const Rgb colour = shade(front ? mesh.rgb : kBackFaceBase, intensity);
-    fill_triangle(canvas, panel.rect, panel.project(a), panel.project(b), panel.project(c), colour);
+    fill_triangle(canvas, panel.rect, panel.project(a), panel.project(b), panel.project(c),
+                  corner_colours(mesh, tri, front, intensity));
   }
 }
 
@@ -525,21 +560,20 @@ void draw_scene(Canvas& canvas, const Panel& panel, const std::vector<RenderMesh
   for (const RenderSegment& segment : segments) draw_segment(canvas, panel, segment);
 }
 
-bool render(const std::string& path, const std::vector<RenderMesh>& meshes,
-            const std::vector<RenderSegment>& segments, const RenderOptions& options,
+bool render(const std::vector<RenderMesh>& meshes, const std::vector<RenderSegment>& segments,
+            const RenderOptions& options, const char* where, RenderedImage* image,
             std::string* error) {
-  constexpr const char* kWhere = "render_png";
   Bounds bounds;
   std::string problem = check_input(meshes, segments, options, bounds);
   if (!problem.empty()) {
-    set_error(error, kWhere, problem);
+    set_error(error, where, problem);
     return false;
   }
   if (options.draw_floor) bounds.add({bounds.lo.x, bounds.lo.y, 0});  // keep the floor in view
   Panel front, side;
   problem = layout_panels(bounds, options, front, side);
   if (!problem.empty()) {
-    set_error(error, kWhere, problem);
+    set_error(error, where, problem);
     return false;
   }
 
@@ -548,7 +582,10 @@ bool render(const std::string& path, const std::vector<RenderMesh>& meshes,
   draw_scene(canvas, side, meshes, segments, options.draw_floor);
   for (int y = 0; y < canvas.height; ++y) canvas.put(options.panel_width, y, kDivider);
   if (title_band(options) > 0) draw_title(canvas, options.title);
-  return write_png_rgb(path, canvas.width, canvas.height, canvas.rgb, error);
+  image->width = canvas.width;
+  image->height = canvas.height;
+  image->rgb = std::move(canvas.rgb);
+  return true;
 }
 
 }  // namespace
@@ -557,11 +594,25 @@ bool render_png(const std::string& path, const std::vector<RenderMesh>& meshes,
                 const std::vector<RenderSegment>& segments, const RenderOptions& options,
                 std::string* error) {
   try {
-    return render(path, meshes, segments, options, error);
+    RenderedImage image;
+    if (!render(meshes, segments, options, "render_png", &image, error)) return false;
+    return write_png_rgb(path, image.width, image.height, image.rgb, error);
   } catch (const std::exception& e) {  // in practice std::bad_alloc for huge images
     set_error(error, "render_png", e.what());
   } catch (...) {
     set_error(error, "render_png", "unknown exception");
+  }
+  return false;
+}
+
+bool render_image(const std::vector<RenderMesh>& meshes, const std::vector<RenderSegment>& segments,
+                  const RenderOptions& options, RenderedImage* image, std::string* error) {
+  try {
+    return render(meshes, segments, options, "render_image", image, error);
+  } catch (const std::exception& e) {
+    set_error(error, "render_image", e.what());
+  } catch (...) {
+    set_error(error, "render_image", "unknown exception");
   }
   return false;
 }

@@ -19,6 +19,9 @@ struct RenderMesh {
   const uint32_t* triangles = nullptr;  // T x 3, 0-based, counter-clockwise seen from outside
   size_t triangle_count = 0;
   uint8_t rgb[3] = {200, 170, 140};  // base colour, Lambert-shaded
+  // Optional V x 3 colours, blended across each triangle and Lambert-shaded
+  // like rgb, which they replace; back faces stay magenta.
+  const uint8_t* vertex_rgb = nullptr;
 };
 
 // A line drawn on top of everything (no depth test), e.g. a skeleton bone.
@@ -49,6 +52,17 @@ struct RenderOptions {
 bool render_png(const std::string& path, const std::vector<RenderMesh>& meshes,
                 const std::vector<RenderSegment>& segments, const RenderOptions& options,
                 std::string* error);
+
+// An 8-bit RGB image, rows top to bottom: rgb.size() == width * height * 3.
+struct RenderedImage {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;
+};
+
+// render_png without the file: the same two panels into *image, for callers
+// that compose several renderings into one picture. Same error contract.
+bool render_image(const std::vector<RenderMesh>& meshes, const std::vector<RenderSegment>& segments,
+                  const RenderOptions& options, RenderedImage* image, std::string* error);
 
 // Minimal PNG encoder: 8-bit RGB, rows top to bottom, rgb.size() == width * height * 3,
 // deflated by zlib. Same error contract as above.

@@ -1,0 +1,151 @@
+#include "body_source.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+#include "fixture_reader.h"
+#include "retarget.h"
+
+namespace seat_app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// "male", "female" or a number from 0 (male) to 1 (female); NaN when neither.
+double female_from_text(const std::string& text) {
+  if (text == "male") return 0.0;
+  if (text == "female") return 1.0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? v : NAN;
+}
+
+// Aims the manikin's bones at one BVH frame; the directions must outlive p.
+bool aim_at_bvh_frame(const BodySourceOptions& o, std::vector<double>& directions,
+                      seat_manikin_params_t& p) {
+  try {
+    directions = bvh_bone_directions(o.bvh, o.frame, o.role_table, o.role_map);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seat: %s\n", e.what());
+    return false;
+  }
+  p.pose = SEAT_POSE_STANDING;  // every mapped bone is then aimed from the rest pose
+  p.bone_directions = {directions.data(), SEAT_ROLE_COUNT, 0, SEAT_SCALAR_F64, 3};
+  return true;
+}
+
+}  // namespace
+
+void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
+  c->add_option("fixtures", o.paths,
+                "bodies in the fixture format: NAME.obj, NAME.skel.json or NAME");
+  c->add_option("--input", o.input, "a body in the fixture format: NAME.obj");
+  c->add_option("--skel", o.skel, "its skeleton: NAME.skel.json");
+  c->add_option("--bvh", o.bvh, "the manikin in a frame of this BVH clip");
+  c->add_option("--frame", o.frame, "the BVH frame (0-based)");
+  c->add_option("--role-table", o.role_table,
+                "BVH joint names: auto, cmu, makehuman, mixamo, none");
+  c->add_option("--role-map", o.role_map, "a file of 'JointName role' lines overriding the table");
+  c->add_option("--sex", o.sex, "male, female, or 0 (male) .. 1 (female)");
+  c->add_option("--stature", o.stature, "standing height in metres (1.40-2.10)");
+  c->add_option("--mass", o.mass_kg,
+                "mass in kg (manikin: 40-150, default 75; fixtures: default volume x 1010)");
+  c->add_option("--pose", o.pose, "a pose of the library, by name or number");
+  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)");
+  c->add_flag("--no-normals", o.no_normals, "fixtures: let seat compute the normals");
+}
+
+bool check(seat_status_t status, seat_context_t* ctx, const std::string& what) {
+  if (status == SEAT_OK) return true;
+  std::fprintf(stderr, "seat: %s: %s: %s\n", what.c_str(), seat_status_string(status),
+               seat_context_last_error(ctx));
+  return false;
+}
+
+int32_t pose_from_text(const std::string& text) {
+  for (int32_t p = 0; seat_pose_name(p) != nullptr; ++p) {
+    if (text == seat_pose_name(p) || text == std::to_string(p)) return p;
+  }
+  return -1;
+}
+
+int fixture_paths(const BodySourceOptions& o, std::vector<std::string>* paths) {
+  *paths = o.paths;
+  if (o.input.empty()) return 0;
+  if (!o.skel.empty() && read_fixture_stem(o.skel) != read_fixture_stem(o.input)) {
+    std::fprintf(
+        stderr, "seat: --input and --skel must name the same fixture (NAME.obj, NAME.skel.json)\n");
+    return 2;
+  }
+  paths->push_back(o.input);
+  return 0;
+}
+
+bool make_fixture_body(seat_context_t* ctx, const BodySourceOptions& o, const std::string& path,
+                       int repeat, MadeBody* out) {
+  FixtureBody fixture;
+  try {
+    fixture = read_fixture(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seat: %s\n", e.what());
+    return false;
+  }
+  seat_body_desc_t desc = fixture.desc(!o.no_normals);
+  desc.mass_kg = o.mass_kg;
+  std::vector<double> times;
+  for (int r = 0; r < std::max(1, repeat); ++r) {
+    seat_body_t* body = nullptr;
+    const auto t0 = Clock::now();
+    const seat_status_t status = seat_body_create(ctx, &desc, &body);
+    times.push_back(milliseconds(t0, Clock::now()));
+    if (!check(status, ctx, fixture.name)) return false;
+    out->body.reset(body);
+  }
+  out->name = fixture.name;
+  out->create_ms = median(times);
+  out->fixture_volume = fixture.volume_m3;
+  return true;
+}
+
+int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* out) {
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  p.female = female_from_text(o.sex);
+  p.stature_m = o.stature;
+  if (o.mass_kg > 0) p.mass_kg = o.mass_kg;
+  p.target_vertices = o.vertices;
+  std::vector<double> directions;
+  if (!o.bvh.empty()) {
+    if (!aim_at_bvh_frame(o, directions, p)) return 1;
+    out->name = o.bvh.substr(o.bvh.find_last_of('/') + 1) + ":" + std::to_string(o.frame);
+  } else {
+    p.pose = pose_from_text(o.pose);
+    if (p.pose < 0) {
+      std::fprintf(stderr, "seat: unknown pose \"%s\" (seat body --list-poses)\n", o.pose.c_str());
+      return 2;
+    }
+    out->name = o.pose;
+  }
+  seat_body_t* body = nullptr;
+  const auto t0 = Clock::now();
+  const bool ok = check(seat_manikin_create(ctx, &p, &body), ctx, out->name);
+  out->create_ms = milliseconds(t0, Clock::now());
+  if (!ok) return 1;
+  out->body.reset(body);
+  return 0;
+}
+
+}  // namespace seat_app

@@ -1,0 +1,61 @@
+// Where a command's body comes from: the built-in manikin (--sex, --stature,
+// --mass, --pose, --vertices), the manikin in a BVH frame (--bvh, --frame), or
+// fixture bodies (--input/--skel or positional paths). `seat body` and
+// `seat pressure` share these options, so both read bodies the same way.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seat.h"
+
+namespace seat_app {
+
+struct BodySourceOptions {
+  std::vector<std::string> paths;
+  std::string input, skel;
+  std::string bvh, role_table = "auto", role_map;
+  int frame = 0;
+  std::string sex = "male", pose = "upright";
+  double stature = 1.75, mass_kg = 0;
+  int vertices = 12000;
+  bool no_normals = false;
+};
+
+// Registers the options above on a subcommand; o must outlive the app.
+void add_body_source_options(CLI::App* command, BodySourceOptions& o);
+
+struct BodyDeleter {
+  void operator()(seat_body_t* body) const { seat_body_destroy(body); }
+};
+using BodyHandle = std::unique_ptr<seat_body_t, BodyDeleter>;
+
+struct MadeBody {
+  std::string name;  // the pose, "CLIP.bvh:FRAME" or the fixture's name
+  BodyHandle body;
+  double create_ms = 0;       // median over the repeats
+  double fixture_volume = 0;  // as the fixture's JSON states it; 0 for the manikin
+};
+
+// The fixture files the options name (positional paths, then --input). Returns
+// 0, or the exit status after printing why --input and --skel disagree.
+int fixture_paths(const BodySourceOptions& o, std::vector<std::string>* paths);
+
+// Reads a fixture and makes its body `repeat` times (for timing), keeping the
+// last. False after printing the problem to stderr.
+bool make_fixture_body(seat_context_t* ctx, const BodySourceOptions& o, const std::string& path,
+                       int repeat, MadeBody* out);
+
+// The manikin the options describe. Returns 0, or the exit status after
+// printing the problem (2 for an unknown pose, 1 for a rejected body or clip).
+int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* out);
+
+// Prints "seat: WHAT: STATUS: message" for a failed library call.
+bool check(seat_status_t status, seat_context_t* ctx, const std::string& what);
+
+// The pose number for a name or number of the pose library; -1 for neither.
+int32_t pose_from_text(const std::string& text);
+
+}  // namespace seat_app

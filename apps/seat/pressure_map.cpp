@@ -1,0 +1,251 @@
+#include "pressure_map.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "body_source.h"
+#include "render_png.h"
+
+namespace seat_app {
+namespace {
+
+// Role bits from "pelvis,thigh_l,..."; 0 after printing an unknown name.
+uint32_t role_mask_from_text(const std::string& text) {
+  if (text == "none") return SEAT_ROLES_NONE;
+  if (text == "default") return SEAT_IMPORTANCE_DEFAULT_ROLES;
+  uint32_t mask = 0;
+  std::stringstream list(text);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    int32_t role = 0;
+    while (seat_role_name(role) && name != seat_role_name(role)) ++role;
+    if (!seat_role_name(role)) {
+      std::fprintf(
+          stderr,
+          "seat: unknown role \"%s\" in --roles (roles: pelvis, thigh_l, ...; none; default)\n",
+          name.c_str());
+      return 0;
+    }
+    mask |= SEAT_ROLE_BIT(role);
+  }
+  if (mask == 0) std::fprintf(stderr, "seat: --roles names no role (use none for no role)\n");
+  return mask;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Viridis (matplotlib's perceptually uniform map) sampled at 9 even stops.
+constexpr std::array<std::array<double, 3>, 9> kViridis = {{{68, 1, 84},
+                                                            {71, 44, 122},
+                                                            {59, 81, 139},
+                                                            {44, 113, 142},
+                                                            {33, 144, 141},
+                                                            {39, 173, 129},
+                                                            {92, 200, 99},
+                                                            {170, 220, 50},
+                                                            {253, 231, 37}}};
+// Mid grey: unlike any colour of the ramp, so "no load" reads as such.
+constexpr uint8_t kUnloadedGrey = 150;
+
+void viridis(double t, uint8_t* rgb) {
+  const double x = std::clamp(t, 0.0, 1.0) * (kViridis.size() - 1);
+  const size_t i = std::min(static_cast<size_t>(x), kViridis.size() - 2);
+  const double f = x - i;
+  for (int c = 0; c < 3; ++c) {
+    rgb[c] = static_cast<uint8_t>(
+        std::lround(kViridis[i][c] + f * (kViridis[i + 1][c] - kViridis[i][c])));
+  }
+}
+
+std::string ramp_description(double scale_pa) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "colour = support pressure, viridis ramp linear from 0 Pa (dark purple) to %.6g Pa "
+                "(yellow, and above); grey = unloaded; property pressure in Pa",
+                scale_pa);
+  return text;
+}
+
+// The body turned so that the camera of render_image's front panel sees the
+// surface of interest; proper rotations, so the views are not mirrored.
+std::vector<double> turned_to_show_back(const std::vector<double>& p) {
+  std::vector<double> q(p.size());
+  for (size_t i = 0; i + 2 < p.size(); i += 3) {
+    q[i] = -p[i];
+    q[i + 1] = -p[i + 1];
+    q[i + 2] = p[i + 2];
+  }
+  return q;
+}
+
+// From below, with the body's front (-X) at the top of the picture.
+std::vector<double> turned_to_show_underside(const std::vector<double>& p) {
+  std::vector<double> q(p.size());
+  for (size_t i = 0; i + 2 < p.size(); i += 3) {
+    q[i] = p[i + 2];
+    q[i + 1] = p[i + 1];
+    q[i + 2] = -p[i];
+  }
+  return q;
+}
+
+bool render_body(const std::vector<double>& positions, const BodyArrays& body,
+                 const std::vector<uint8_t>& colours, const std::string& title, bool floor,
+                 RenderedImage* image, std::string* error) {
+  RenderMesh mesh;
+  mesh.positions = positions.data();
+  mesh.vertex_count = positions.size() / 3;
+  mesh.triangles = body.triangles.data();
+  mesh.triangle_count = body.triangles.size() / 3;
+  mesh.vertex_rgb = colours.data();
+  RenderOptions options;
+  options.title = title.c_str();
+  options.draw_floor = floor;
+  options.panel_width = 360;  // larger than seat body's pictures: the load patterns are small
+  options.height = 400;
+  return render_image({mesh}, {}, options, image, error);
+}
+
+// Copies the panel_width x height block at (sx, 0) of `from` to (dx, dy) of `to`.
+void blit(const RenderedImage& from, int sx, int width, RenderedImage& to, int dx, int dy) {
+  for (int y = 0; y < from.height && dy + y < to.height; ++y) {
+    const uint8_t* src = &from.rgb[3 * (static_cast<size_t>(y) * from.width + sx)];
+    uint8_t* dst = &to.rgb[3 * (static_cast<size_t>(dy + y) * to.width + dx)];
+    std::copy(src, src + 3 * static_cast<size_t>(width), dst);
+  }
+}
+
+void draw_divider_lines(RenderedImage& image, int panel_width, int row_height) {
+  for (int x = 0; x < image.width; ++x) {
+    uint8_t* p = &image.rgb[3 * (static_cast<size_t>(row_height) * image.width + x)];
+    p[0] = p[1] = p[2] = 160;
+  }
+  for (int y = row_height; y < image.height; ++y) {
+    uint8_t* p = &image.rgb[3 * (static_cast<size_t>(y) * image.width + panel_width)];
+    p[0] = p[1] = p[2] = 160;
+  }
+}
+
+}  // namespace
+
+void add_importance_options(CLI::App* c, ImportanceOptions& o) {
+  c->add_flag("--frictionless", o.frictionless, "normal forces only (no Coulomb friction)");
+  c->add_option("--mu", o.mu, "friction coefficient (0-2], default 0.5")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--edges", o.edges, "edges of the friction pyramid (3-64), default 8")
+      ->check(CLI::PositiveNumber);
+  c->add_flag("--floor", o.floor, "the feet stand on a floor, which carries them straight up");
+  c->add_flag("--front-support", o.front_support,
+              "let the support push from in front too (chest, shins, knees)");
+  c->add_option("--cone", o.cone_deg, "support cone in degrees from up (0-180], default 100")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--roles", o.roles,
+                "roles that may be supported: comma-separated role names, none, or default");
+}
+
+bool importance_params(const ImportanceOptions& o, seat_importance_params_t* p) {
+  seat_importance_params_init(p);
+  if (o.frictionless) p->flags |= SEAT_IMPORTANCE_FRICTIONLESS;
+  if (o.floor) p->flags |= SEAT_IMPORTANCE_FLOOR;
+  if (o.front_support) p->flags |= SEAT_IMPORTANCE_FRONT_SUPPORT;
+  if (o.mu > 0) p->friction_mu = o.mu;
+  if (o.edges > 0) p->friction_edges = static_cast<uint32_t>(o.edges);
+  if (o.cone_deg > 0) p->support_cone_deg = o.cone_deg;
+  if (!o.roles.empty()) {
+    p->supported_roles = role_mask_from_text(o.roles);
+    if (p->supported_roles == 0) return false;
+  }
+  return true;
+}
+
+bool compute_pressure(seat_context_t* ctx, const seat_body_t* body,
+                      const seat_importance_params_t& params, int repeat, const std::string& name,
+                      PressureResult* out) {
+  std::vector<double> times;
+  ImportanceHandle map;
+  for (int r = 0; r < std::max(1, repeat); ++r) {
+    seat_importance_t* raw = nullptr;
+    const auto t0 = std::chrono::steady_clock::now();
+    const seat_status_t status = seat_importance_compute(ctx, body, &params, &raw);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!check(status, ctx, name)) return false;
+    map.reset(raw);
+    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  out->compute_ms = median(times);
+  out->summary.struct_size = sizeof out->summary;
+  if (!check(seat_importance_summary(map.get(), &out->summary), ctx, name)) return false;
+  uint64_t n = 0;
+  seat_importance_copy_pressure(map.get(), nullptr, 0, &n);
+  out->pressure.resize(n);
+  return check(seat_importance_copy_pressure(map.get(), out->pressure.data(), n, &n), ctx, name);
+}
+
+double vertical_load(const seat_importance_summary_t& s, const std::vector<int32_t>& roles) {
+  double sum = 0;
+  for (int32_t role : roles) sum += s.vertical_load_per_role_n[role];
+  return sum;
+}
+
+const std::vector<RoleGroup>& body_part_groups() {
+  static const std::vector<RoleGroup> groups = {
+      {"pelvis", {SEAT_ROLE_PELVIS}},
+      {"thighs", {SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R}},
+      {"shins", {SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R}},
+      {"feet", {SEAT_ROLE_FOOT_L, SEAT_ROLE_FOOT_R, SEAT_ROLE_TOES_L, SEAT_ROLE_TOES_R}},
+      {"back", {SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_SPINE_MIDDLE, SEAT_ROLE_SPINE_UPPER}},
+      {"arms",
+       {SEAT_ROLE_CLAVICLE_L, SEAT_ROLE_CLAVICLE_R, SEAT_ROLE_UPPER_ARM_L, SEAT_ROLE_UPPER_ARM_R,
+        SEAT_ROLE_FOREARM_L, SEAT_ROLE_FOREARM_R}},
+  };
+  return groups;
+}
+
+std::vector<uint8_t> pressure_colours(const std::vector<double>& pressure, double scale_pa) {
+  std::vector<uint8_t> rgb(3 * pressure.size(), kUnloadedGrey);
+  if (!(scale_pa > 0)) return rgb;
+  for (size_t v = 0; v < pressure.size(); ++v) {
+    if (pressure[v] > 0) viridis(pressure[v] / scale_pa, &rgb[3 * v]);
+  }
+  return rgb;
+}
+
+bool write_pressure_ply(const std::string& path, const BodyArrays& body,
+                        const std::vector<double>& pressure, double scale_pa, std::string* error) {
+  const PlyScalar scalar{"pressure", pressure.data()};
+  return write_coloured_ply(path, body, pressure_colours(pressure, scale_pa),
+                            ramp_description(scale_pa), &scalar, error);
+}
+
+bool write_pressure_picture(const std::string& path, const std::string& title,
+                            const BodyArrays& body, const std::vector<double>& pressure,
+                            double scale_pa, std::string* error) {
+  const std::vector<uint8_t> colours = pressure_colours(pressure, scale_pa);
+  RenderedImage front_and_left, behind, below;
+  if (!render_body(body.positions, body, colours, title, true, &front_and_left, error) ||
+      !render_body(turned_to_show_back(body.positions), body, colours, "from behind", true, &behind,
+                   error) ||
+      !render_body(turned_to_show_underside(body.positions), body, colours, "from below  front up",
+                   false, &below, error)) {
+    return false;
+  }
+  const int panel = front_and_left.width / 2, row = front_and_left.height;
+  RenderedImage picture;
+  picture.width = front_and_left.width;
+  picture.height = 2 * row;
+  picture.rgb.assign(3 * static_cast<size_t>(picture.width) * picture.height, 0);
+  blit(front_and_left, 0, picture.width, picture, 0, 0);
+  blit(behind, 0, panel, picture, 0, row);
+  blit(below, 0, panel, picture, panel, row);
+  draw_divider_lines(picture, panel, row);
+  return write_png_rgb(path, picture.width, picture.height, picture.rgb, error);
+}
+
+}  // namespace seat_app
