@@ -144,8 +144,10 @@ Eigen::Matrix<double, 6, 3> basis_generators(const SupportPoint& p) {
   return g;
 }
 
+// With `record`, each point's force and largest activation go into it, so
+// the accepted pass leaves the solution's forces behind at no extra cost.
 Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
-                        const Vector6d& l) {
+                        const Vector6d& l, std::vector<PointForce>* record) {
   const FrictionPyramid& f = problem.pyramid;
   const auto& points = *problem.points;
   const double mu2 = f.mu * f.mu;
@@ -159,9 +161,11 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
     // sum s_j^2, and the moments of v_j v_j^T.
     double sigma0 = 0, sigma1 = 0, sigma2 = 0, squares = 0;
     double m_c = 0, m_s = 0, m_cc = 0, m_cs = 0, m_ss = 0;
+    double largest = -std::numeric_limits<double>::infinity();
     int active = 0;
     for (int j = 0; j < f.edges; ++j) {
       const double sj = generator_activation(f, a, j);
+      largest = std::max(largest, sj);
       if (sj < 0) continue;
       const double c = f.mu_cos[j], sn = f.mu_sin[j];
       ++active;
@@ -187,7 +191,10 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
       if (f.edges < 3) delta << active - k, 0, 0, 0, 0, 0, 0, 0, 0;
       const Eigen::Matrix<double, 6, 3> gen = basis_generators(p);
       correction.noalias() += gen * ((g * delta) * gen.transpose());
-      if (active == 0) continue;
+      if (active == 0) {
+        if (record) (*record)[i] = {Eigen::Vector3d::Zero(), largest};
+        continue;
+      }
     }
     penalty += 0.5 * half_w * squares;
     // beta_j = (w/2) s_j and the point's force sum_j beta_j e_j in world axes.
@@ -196,6 +203,7 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
         (sigma0 * p.direction + sigma1 * p.tangent1 + sigma2 * p.tangent2);
     force += point_force;
     torque += p.lever.cross(point_force);
+    if (record) (*record)[i] = {point_force, largest};
   }
   Linearisation lin;
   lin.value = problem.wrench.dot(l) - penalty;
@@ -263,21 +271,6 @@ FrictionPyramid make_pyramid(bool frictionless, int edges, double mu) {
   return f;
 }
 
-PointForce point_force(const DualProblem& problem, size_t i, const Vector6d& l) {
-  const FrictionPyramid& f = problem.pyramid;
-  const SupportPoint& p = (*problem.points)[i];
-  const PointActivation a = activation_of(p, l);
-  Eigen::Vector3d sums = Eigen::Vector3d::Zero();
-  double largest = -std::numeric_limits<double>::infinity();
-  for (int j = 0; j < f.edges; ++j) {
-    const double s = generator_activation(f, a, j);
-    largest = std::max(largest, s);
-    if (s > 0) sums += s * Eigen::Vector3d(1.0, f.mu_cos[j], f.mu_sin[j]);
-  }
-  const Eigen::Vector3d local = 0.5 * problem.weight[i] * f.scale * sums;
-  return {local.x() * p.direction + local.y() * p.tangent1 + local.z() * p.tangent2, largest};
-}
-
 // Each trial point is linearised in full: the line search almost always
 // accepts the first (Newton) step, so its Hessian is the next iteration's and
 // an iteration costs one pass over the points.
@@ -285,15 +278,19 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
   DualSolution out;
   Vector6d l = Vector6d::Zero();
   const Matrix6d all_active = all_active_hessian(problem);
-  Linearisation lin = linearise(problem, all_active, l);
+  // accepted: the forces at l; scratch: those of the trial point.
+  std::vector<PointForce> accepted(problem.points->size()), scratch(accepted.size());
+  Linearisation lin = linearise(problem, all_active, l, &accepted);
   int stagnant = 0;
+  const auto finish = [&](uint32_t iterations) {
+    out.multiplier = l;
+    out.residual = lin.residual;
+    out.iterations = iterations;
+    out.points = std::move(accepted);
+    return out;
+  };
   for (uint32_t it = 0;; ++it) {
-    if (converged(lin.residual)) {
-      out.multiplier = l;
-      out.residual = lin.residual;
-      out.iterations = it;
-      return out;
-    }
+    if (converged(lin.residual)) return finish(it);
     if (it == max_iterations) {
       fail(SEAT_ERR_NO_CONVERGENCE,
            "the equilibrium solve reached max_iterations (%u) with a force residual of "
@@ -313,18 +310,14 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
     // doing so the residual is at its rounding floor: accepted if small enough.
     const bool measurable = slope > kRoundingGain * (1.0 + std::abs(lin.value));
     if (!measurable) {
-      Linearisation trial = linearise(problem, all_active, l + step);
+      Linearisation trial = linearise(problem, all_active, l + step, &scratch);
       if (residual_size(trial.residual) < residual_size(lin.residual)) {
         l += step;
         lin = trial;
+        accepted.swap(scratch);
         continue;
       }
-      if (acceptable(problem, lin.residual)) {
-        out.multiplier = l;
-        out.residual = lin.residual;
-        out.iterations = it;
-        return out;
-      }
+      if (acceptable(problem, lin.residual)) return finish(it);
       if (++stagnant > kMaxStagnant) {
         fail(SEAT_ERR_NO_CONVERGENCE,
              "the equilibrium solve stalled at rounding level at iteration %u with a force "
@@ -333,11 +326,12 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
       }
       l += step;
       lin = trial;
+      accepted.swap(scratch);
       continue;
     }
     double alpha = 1.0;
     int halvings = 0;
-    Linearisation trial = linearise(problem, all_active, l + step);
+    Linearisation trial = linearise(problem, all_active, l + step, &scratch);
     while (trial.value < lin.value + kArmijo * alpha * slope) {
       alpha *= 0.5;
       if (++halvings > kMaxHalvings || !(slope > 0)) {
@@ -346,10 +340,11 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
              "x M g",
              it, lin.residual.head<3>().norm());
       }
-      trial = linearise(problem, all_active, l + alpha * step);
+      trial = linearise(problem, all_active, l + alpha * step, &scratch);
     }
     l += alpha * step;
     lin = trial;
+    accepted.swap(scratch);
     if (!(l.norm() < kLargeMultiplier)) {
       if (certifies_unbounded(problem, l.normalized())) {
         fail(SEAT_ERR_UNSUPPORTABLE,

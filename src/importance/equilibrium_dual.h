@@ -46,23 +46,23 @@ struct DualProblem {
   double acceptable_torque = 1e-9;
 };
 
+// The force a point receives at the solution (normalised units), and its
+// largest generator activation max_j a_j.l (> 0 exactly when loaded).
+struct PointForce {
+  Eigen::Vector3d force;
+  double activation;
+};
+
 struct DualSolution {
   Vector6d multiplier = Vector6d::Zero();  // l
   Vector6d residual = Vector6d::Zero();    // b - sum beta a at l
   uint32_t iterations = 0;
+  std::vector<PointForce> points;  // per candidate point, at the multiplier
 };
 
 // Throws SEAT_ERR_UNSUPPORTABLE when the dual is unbounded (no equilibrium
 // exists: Farkas), SEAT_ERR_NO_CONVERGENCE at the iteration cap or a stalled
 // line search.
 DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_iterations);
-
-// The force a point receives at multiplier l (normalised units), and its
-// largest generator activation max_j a_j.l (> 0 exactly when loaded).
-struct PointForce {
-  Eigen::Vector3d force;
-  double activation;
-};
-PointForce point_force(const DualProblem& problem, size_t point, const Vector6d& l);
 
 }  // namespace seat

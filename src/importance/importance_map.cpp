@@ -103,7 +103,7 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
   double tangential = 0, magnitude = 0;
   for (size_t i = 0; i < candidates.points.size(); ++i) {
     const SupportPoint& p = candidates.points[i];
-    const PointForce pf = point_force(problem, i, solution.multiplier);
+    const PointForce& pf = solution.points[i];
     const Eigen::Vector3d f = sum.body_weight * pf.force;
     const double normal = p.direction.dot(f);
     map.force[p.vertex] = f;
