@@ -260,6 +260,130 @@ static void frictionless_map_satisfies_kkt(void** state) {
   seat_body_destroy(body);
 }
 
+/* The friction pyramid of a vertex as docs/importance.md defines it: tangent
+   t1 from world Z projected on the tangent plane (world X where |m_z| >= 0.7),
+   t2 = m x t1, edges e_j = (m + mu (cos phi_j t1 + sin phi_j t2)) / sqrt(1 + mu^2). */
+static void pyramid_edges(const double m[3], double mu, int k, double e[][3]) {
+  double ref[3] = {0, 0, 0};
+  ref[fabs(m[2]) < 0.7 ? 2 : 0] = 1;
+  const double d = ref[0] * m[0] + ref[1] * m[1] + ref[2] * m[2];
+  double t1[3] = {ref[0] - d * m[0], ref[1] - d * m[1], ref[2] - d * m[2]};
+  const double n1 = sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+  for (int c = 0; c < 3; ++c) t1[c] /= n1;
+  const double t2[3] = {m[1] * t1[2] - m[2] * t1[1], m[2] * t1[0] - m[0] * t1[2],
+                        m[0] * t1[1] - m[1] * t1[0]};
+  const double scale = 1 / sqrt(1 + mu * mu);
+  for (int j = 0; j < k; ++j) {
+    const double phi = 2 * 3.14159265358979323846 * j / k;
+    for (int c = 0; c < 3; ++c) {
+      e[j][c] = scale * (m[c] + mu * (cos(phi) * t1[c] + sin(phi) * t2[c]));
+    }
+  }
+}
+
+/* KKT with friction: beta_ij = (w_ij / 2) max(0, a_ij . l), w_ij = k A_i / K.
+   Per vertex F_i = (k A_i / 2K) sum_j max(0, e_ij . u_i) e_ij with
+   u_i = l_f + l_t x x_i. Fit l on the most loaded vertices (every edge active
+   there, so F_i is linear in l), then check the formula at every candidate. */
+static void friction_map_satisfies_kkt(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = make_manikin(ctx, SEAT_POSE_RECLINED_110, 3000);
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  p.supported_roles = ALL_ROLES;
+  const double k = p.role_stiffness[0], mu = p.friction_mu;
+  enum { K = 8 };
+  map_result r = compute(ctx, body, &p);
+  check_equilibrium(body, &r);
+  seat_body_stats_t st;
+  st.struct_size = sizeof st;
+  assert_int_equal(seat_body_stats(body, &st), SEAT_OK);
+  uint32_t* tri = malloc(sizeof(uint32_t) * 3 * st.triangle_count);
+  double* area = calloc(r.vertices, sizeof(double));
+  uint64_t n = 0;
+  assert_int_equal(seat_body_copy_triangles(body, tri, 3 * st.triangle_count, &n), SEAT_OK);
+  for (uint64_t t = 0; t < st.triangle_count; ++t) {
+    const double* a = r.positions + 3 * tri[3 * t];
+    const double* b = r.positions + 3 * tri[3 * t + 1];
+    const double* c = r.positions + 3 * tri[3 * t + 2];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double x[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+    const double third = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) / 6;
+    for (int c2 = 0; c2 < 3; ++c2) area[tri[3 * t + c2]] += third;
+  }
+  /* F_i = G_i l in the fully active regime: G_i = M_i [I | -[x_i]x],
+     M_i = (k A_i / 2) c^2 ((1 - mu^2 / 2) m m^T + (mu^2 / 2) I) */
+  double largest = 0;
+  for (uint64_t i = 0; i < r.vertices; ++i) {
+    if (r.pressure[i] > largest) largest = r.pressure[i];
+  }
+  double ata[6][6] = {{0}}, atb[6] = {0}, l[6];
+  int fitted = 0;
+  for (uint64_t i = 0; i < r.vertices; ++i) {
+    if (r.pressure[i] < 0.5 * largest) continue;
+    ++fitted;
+    const double* x = r.positions + 3 * i;
+    const double m[3] = {-r.normals[3 * i], -r.normals[3 * i + 1], -r.normals[3 * i + 2]};
+    const double c2 = 1 / (1 + mu * mu), g = 0.5 * k * area[i] * c2;
+    double M[3][3], B[3][6] = {{1, 0, 0, 0, x[2], -x[1]},
+                               {0, 1, 0, -x[2], 0, x[0]},
+                               {0, 0, 1, x[1], -x[0], 0}};
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) {
+        M[a][b] = g * ((1 - 0.5 * mu * mu) * m[a] * m[b] + (a == b ? 0.5 * mu * mu : 0));
+      }
+    }
+    double Gm[3][6];
+    for (int a = 0; a < 3; ++a) {
+      for (int q = 0; q < 6; ++q) {
+        Gm[a][q] = 0;
+        for (int b = 0; b < 3; ++b) Gm[a][q] += M[a][b] * B[b][q];
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      for (int u = 0; u < 6; ++u) {
+        atb[u] += Gm[a][u] * r.force[3 * i + a];
+        for (int v = 0; v < 6; ++v) ata[u][v] += Gm[a][u] * Gm[a][v];
+      }
+    }
+  }
+  assert_true(fitted > 20);
+  solve6(ata, atb, l);
+  double worst = 0, peak_force = 0;
+  uint64_t checked = 0;
+  for (uint64_t i = 0; i < r.vertices; ++i) {
+    const double* x = r.positions + 3 * i;
+    const double m[3] = {-r.normals[3 * i], -r.normals[3 * i + 1], -r.normals[3 * i + 2]};
+    const int candidate = m[2] >= cos(100.0 * 3.14159265358979323846 / 180.0) && m[0] <= 0.5;
+    double want[3] = {0, 0, 0};
+    if (candidate) {
+      ++checked;
+      const double u[3] = {l[0] + l[4] * x[2] - l[5] * x[1], l[1] + l[5] * x[0] - l[3] * x[2],
+                           l[2] + l[3] * x[1] - l[4] * x[0]};
+      double e[K][3];
+      pyramid_edges(m, mu, K, e);
+      for (int j = 0; j < K; ++j) {
+        const double s = e[j][0] * u[0] + e[j][1] * u[1] + e[j][2] * u[2];
+        if (s <= 0) continue;
+        for (int c = 0; c < 3; ++c) want[c] += k * area[i] / (2.0 * K) * s * e[j][c];
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      const double f = r.force[3 * i + c];
+      if (fabs(f) > peak_force) peak_force = fabs(f);
+      if (fabs(f - want[c]) > worst) worst = fabs(f - want[c]);
+    }
+  }
+  assert_true(checked > 1000);
+  if (worst > 1e-6 * peak_force) fail_msg("KKT force mismatch %g N (largest force %g N)", worst, peak_force);
+  free(tri);
+  free(area);
+  free_result(&r);
+  seat_body_destroy(body);
+}
+
 /* With friction: balance, and every force inside the friction cone. */
 static void friction_forces_lie_in_the_cone(void** state) {
   seat_context_t* ctx = *state;
@@ -943,6 +1067,7 @@ int main(void) {
       cmocka_unit_test(box_frictionless_pressure_is_weight_over_area),
       cmocka_unit_test(box_with_friction_pressure_is_weight_over_area),
       cmocka_unit_test(frictionless_map_satisfies_kkt),
+      cmocka_unit_test(friction_map_satisfies_kkt),
       cmocka_unit_test(friction_forces_lie_in_the_cone),
       cmocka_unit_test(map_is_mesh_independent_across_manikin_resolutions),
       cmocka_unit_test(map_is_mesh_independent_on_one_surface),
