@@ -306,7 +306,7 @@ int bench_fixtures(seat_context_t* ctx, const std::vector<std::string>& paths,
 
 void print_bench_header(const BenchPressureOptions& o, const seat_importance_params_t& params) {
   std::printf(
-      "seat %s pressure benchmark: %s; median of %d runs of seat_importance_compute, one thread\n",
+      "seat %s pressure benchmark: %s; median of %d runs of seat_importance_compute after one untimed, one thread\n",
       seat_version_string(), params_text(params).c_str(), o.repeat);
   std::printf("machine: %s; build: %s\n", cpu_model().c_str(), build_type().c_str());
   std::printf("%-28s %6s %4s %8s %9s %9s %8s %6s %6s %-12s", "body", "verts", "iter", "time_ms",

@@ -170,14 +170,17 @@ bool compute_pressure(seat_context_t* ctx, const seat_body_t* body,
                       PressureResult* out) {
   std::vector<double> times;
   ImportanceHandle map;
-  for (int r = 0; r < std::max(1, repeat); ++r) {
+  // With repeats, one untimed run first: a host calling on every slider move
+  // runs warm, and the first call of a process pays its first-touch faults.
+  const int runs = repeat > 1 ? repeat + 1 : 1;
+  for (int r = 0; r < runs; ++r) {
     seat_importance_t* raw = nullptr;
     const auto t0 = std::chrono::steady_clock::now();
     const seat_status_t status = seat_importance_compute(ctx, body, &params, &raw);
     const auto t1 = std::chrono::steady_clock::now();
     if (!check(status, ctx, name)) return false;
     map.reset(raw);
-    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (runs == 1 || r > 0) times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   out->compute_ms = median(times);
   out->summary.struct_size = sizeof out->summary;
