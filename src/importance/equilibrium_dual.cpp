@@ -65,11 +65,10 @@ struct Linearisation {
   Matrix6d hessian;   // minus the generalised Hessian: sum over active (w/2) a a^T
 };
 
-// The Hessian terms of one point, accumulated in two forms. A point whose K
-// generators are all active (most of the loaded region) has the moment
+// The Hessian of fully active points. Such a point (K generators all active,
+// most of the loaded region) has the moment
 // sum_j e_j e_j^T = K c^2 ((1 - mu^2/2) m m^T + (mu^2/2) I), so its 6x6 block
-// needs only m, q = r x m and r: those go into a few running sums. Points on
-// the edge of the loaded region take the general 3x3 path.
+// needs only m, q = r x m and r: those go into a few running sums.
 struct HessianSums {
   Eigen::Matrix3d mm = Eigen::Matrix3d::Zero(), qm = Eigen::Matrix3d::Zero(),
                   qq = Eigen::Matrix3d::Zero();  // sum alpha m m^T, q m^T, q q^T
@@ -77,8 +76,6 @@ struct HessianSums {
   Eigen::Vector3d iso_r = Eigen::Vector3d::Zero();      // sum beta r
   Eigen::Matrix3d iso_rr = Eigen::Matrix3d::Zero();     // sum beta r r^T
   double iso_r2 = 0;                                    // sum beta |r|^2
-  Eigen::Matrix3d hff = Eigen::Matrix3d::Zero(), htf = Eigen::Matrix3d::Zero(),
-                  htt = Eigen::Matrix3d::Zero();  // the general path's blocks
 
   void add_full(const SupportPoint& p, double alpha, double beta) {
     const Eigen::Vector3d q = p.lever.cross(p.direction);
@@ -91,19 +88,11 @@ struct HessianSums {
     iso_r2 += beta * p.lever.squaredNorm();
   }
 
-  void add_general(const SupportPoint& p, const Eigen::Matrix3d& s) {
-    const Eigen::Matrix3d rx = cross_matrix(p.lever);
-    const Eigen::Matrix3d rs = rx * s;
-    hff += s;
-    htf += rs;
-    htt.noalias() += rs * rx.transpose();
-  }
-
   Matrix6d assemble() const {
     // [r]x I = [r]x and [r]x [r]x^T = |r|^2 I - r r^T, summed with beta.
-    const Eigen::Matrix3d ff = hff + mm + iso * Eigen::Matrix3d::Identity();
-    const Eigen::Matrix3d tf = htf + qm + cross_matrix(iso_r);
-    const Eigen::Matrix3d tt = htt + qq + iso_r2 * Eigen::Matrix3d::Identity() - iso_rr;
+    const Eigen::Matrix3d ff = mm + iso * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d tf = qm + cross_matrix(iso_r);
+    const Eigen::Matrix3d tt = qq + iso_r2 * Eigen::Matrix3d::Identity() - iso_rr;
     Matrix6d h;
     h << ff, tf.transpose(), tf, tt;
     return h;
