@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "bindings/c/body_handle.h"
+#include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
 #include "bindings/c/struct_gate.h"
 #include "body/validate_body.h"
@@ -35,27 +36,6 @@ void put3(double* dst, const Eigen::Vector3d& v) {
   dst[0] = v.x();
   dst[1] = v.y();
   dst[2] = v.z();
-}
-
-// The shared prologue of the copy-out functions: size query or capacity check.
-seat_status_t copy_out_size(uint64_t needed, const void* dst, uint64_t capacity,
-                            uint64_t* written) {
-  if (written != nullptr) *written = needed;
-  if (dst == nullptr) return written != nullptr ? SEAT_OK : SEAT_ERR_INVALID_ARGUMENT;
-  return capacity < needed ? SEAT_ERR_BUFFER_TOO_SMALL : SEAT_OK;
-}
-
-template <typename Convert>
-seat_status_t copy_vectors(const seat_body_t* body,
-                           const std::vector<Eigen::Vector3d> PosedBody::*field,
-                           Convert convert, double* dst, uint64_t capacity,
-                           uint64_t* written) {
-  if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const std::vector<Eigen::Vector3d>& vectors = body->body.*field;
-  const seat_status_t status = copy_out_size(3 * vectors.size(), dst, capacity, written);
-  if (status != SEAT_OK || dst == nullptr) return status;
-  for (size_t i = 0; i < vectors.size(); ++i) put3(dst + 3 * i, convert(vectors[i]));
-  return SEAT_OK;
 }
 
 }  // namespace
@@ -124,12 +104,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body,
     out.max_influences = std::max(out.max_influences, static_cast<uint32_t>(n));
   }
 
-  const uint32_t known = size < sizeof out ? size : static_cast<uint32_t>(sizeof out);
-  std::memcpy(stats, &out, known);
-  if (size > sizeof out) {
-    std::memset(reinterpret_cast<unsigned char*>(stats) + sizeof out, 0,
-                size - sizeof out);
-  }
+  capi::copy_struct_out(out, size, stats);
   return SEAT_OK;
 }
 
@@ -138,18 +113,18 @@ SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body,
                                                 uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const Frame& f = body->body.frame;
-  return copy_vectors(body, &PosedBody::positions,
-                      [&](const Eigen::Vector3d& p) { return f.point_out(p); }, dst,
-                      capacity, written);
+  return capi::copy_vectors(body->body.positions,
+                            [&](const Eigen::Vector3d& p) { return f.point_out(p); }, dst,
+                            capacity, written);
 }
 
 SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* dst,
                                               uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const Frame& f = body->body.frame;
-  return copy_vectors(body, &PosedBody::normals,
-                      [&](const Eigen::Vector3d& n) { return f.direction_out(n); },
-                      dst, capacity, written);
+  return capi::copy_vectors(body->body.normals,
+                            [&](const Eigen::Vector3d& n) { return f.direction_out(n); },
+                            dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body,
@@ -158,7 +133,7 @@ SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body,
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const auto& triangles = body->body.triangles;
   const seat_status_t status =
-      copy_out_size(3 * triangles.size(), dst, capacity, written);
+      capi::copy_out_size(3 * triangles.size(), dst, capacity, written);
   if (status != SEAT_OK || dst == nullptr) return status;
   std::memcpy(dst, triangles.data(), triangles.size() * sizeof triangles[0]);
   return SEAT_OK;
@@ -172,7 +147,7 @@ SEAT_API seat_status_t seat_body_copy_joints(const seat_body_t* body, seat_joint
                                              uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const PosedBody& b = body->body;
-  const seat_status_t status = copy_out_size(b.joints.size(), dst, capacity, written);
+  const seat_status_t status = capi::copy_out_size(b.joints.size(), dst, capacity, written);
   if (status != SEAT_OK || dst == nullptr) return status;
   for (size_t j = 0; j < b.joints.size(); ++j) {
     dst[j].parent = b.joints[j].parent;
@@ -192,7 +167,7 @@ SEAT_API seat_status_t seat_body_copy_influences(const seat_body_t* body,
   }
   const PosedBody& b = body->body;
   const size_t vertices = b.positions.size();
-  const seat_status_t status = copy_out_size(vertices, joints, capacity, written);
+  const seat_status_t status = capi::copy_out_size(vertices, joints, capacity, written);
   if (status != SEAT_OK || joints == nullptr) return status;
   for (size_t v = 0; v < vertices; ++v) {
     if (b.influence_begin[v + 1] - b.influence_begin[v] > influences) return SEAT_ERR_BUFFER_TOO_SMALL;

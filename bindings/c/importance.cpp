@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "bindings/c/body_handle.h"
+#include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
 #include "bindings/c/struct_gate.h"
 #include "importance/importance_map.h"
@@ -19,21 +20,6 @@ namespace {
 
 constexpr uint32_t kKnownFlags =
     SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR | SEAT_IMPORTANCE_FRONT_SUPPORT;
-
-seat_status_t copy_out_size(uint64_t needed, const void* dst, uint64_t capacity,
-                            uint64_t* written) {
-  if (written != nullptr) *written = needed;
-  if (dst == nullptr) return written != nullptr ? SEAT_OK : SEAT_ERR_INVALID_ARGUMENT;
-  return capacity < needed ? SEAT_ERR_BUFFER_TOO_SMALL : SEAT_OK;
-}
-
-seat_status_t copy_scalars(const std::vector<double>& values, double* dst, uint64_t capacity,
-                           uint64_t* written) {
-  const seat_status_t status = copy_out_size(values.size(), dst, capacity, written);
-  if (status != SEAT_OK || dst == nullptr) return status;
-  std::memcpy(dst, values.data(), values.size() * sizeof(double));
-  return SEAT_OK;
-}
 
 void fill_summary(const ImportanceSummary& s, uint64_t vertices,
                   seat_importance_summary_t& out) {
@@ -114,11 +100,7 @@ SEAT_API seat_status_t seat_importance_summary(const seat_importance_t* map,
   std::memset(&out, 0, sizeof out);
   out.struct_size = size;
   fill_summary(map->map.summary, map->map.pressure.size(), out);
-  const uint32_t known = size < sizeof out ? size : static_cast<uint32_t>(sizeof out);
-  std::memcpy(summary, &out, known);
-  if (size > sizeof out) {
-    std::memset(reinterpret_cast<unsigned char*>(summary) + sizeof out, 0, size - sizeof out);
-  }
+  capi::copy_struct_out(out, size, summary);
   return SEAT_OK;
 }
 
@@ -126,29 +108,23 @@ SEAT_API seat_status_t seat_importance_copy_pressure(const seat_importance_t* ma
                                                      double* dst, uint64_t capacity,
                                                      uint64_t* written) {
   if (map == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  return copy_scalars(map->map.pressure, dst, capacity, written);
+  return capi::copy_scalars(map->map.pressure, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map,
                                                        double* dst, uint64_t capacity,
                                                        uint64_t* written) {
   if (map == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  return copy_scalars(map->map.importance, dst, capacity, written);
+  return capi::copy_scalars(map->map.importance, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_importance_copy_forces(const seat_importance_t* map, double* dst,
                                                    uint64_t capacity, uint64_t* written) {
   if (map == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const auto& forces = map->map.force;
-  const seat_status_t status = copy_out_size(3 * forces.size(), dst, capacity, written);
-  if (status != SEAT_OK || dst == nullptr) return status;
-  for (size_t i = 0; i < forces.size(); ++i) {
-    const Eigen::Vector3d f = map->frame.direction_out(forces[i]);
-    dst[3 * i] = f.x();
-    dst[3 * i + 1] = f.y();
-    dst[3 * i + 2] = f.z();
-  }
-  return SEAT_OK;
+  const Frame& f = map->frame;
+  return capi::copy_vectors(map->map.force,
+                            [&](const Eigen::Vector3d& v) { return f.direction_out(v); }, dst,
+                            capacity, written);
 }
 
 }  // extern "C"
