@@ -68,16 +68,14 @@ SupportCandidates select_support_candidates(const PosedBody& body,
   for (size_t v = 0; v < n; ++v) {
     vertex_stiffness_and_foot_share(body, s, v, out.vertex_stiffness[v], foot_share[v]);
     if (foot_share[v] > 0.5) floor_z = std::min(floor_z, body.positions[v].z());
+    out.supportable_vertices += out.vertex_stiffness[v] > 0 && out.vertex_area[v] > 0;
   }
 
   const Eigen::Vector3d& centre = body.stats.centre_of_mass;
-  size_t supportable = 0;
-  for (size_t v = 0; v < n; ++v) supportable += out.vertex_stiffness[v] > 0;
-  out.points.reserve(supportable);
+  out.points.reserve(out.supportable_vertices);
   for (size_t v = 0; v < n; ++v) {
     const double k = out.vertex_stiffness[v];
     if (!(k > 0) || !(out.vertex_area[v] > 0)) continue;
-    ++out.supportable_vertices;
     SupportPoint p;
     p.vertex = static_cast<uint32_t>(v);
     p.lever = body.positions[v] - centre;
