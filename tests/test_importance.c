@@ -456,6 +456,55 @@ static void map_is_mesh_independent_across_manikin_resolutions(void** state) {
   }
 }
 
+/* A body's skeleton copied out into the four joint arrays of a desc, each
+   joint position passed through `move` (NULL: kept as it is). */
+typedef struct {
+  uint32_t count;
+  int32_t* parents;
+  int32_t* roles;
+  double* heads;
+  double* tails;
+} skeleton_arrays;
+
+static skeleton_arrays copy_skeleton(const seat_body_t* body, uint32_t count,
+                                     void (*move)(double out[3], const double in[3])) {
+  skeleton_arrays k = {count, malloc(sizeof(int32_t) * count), malloc(sizeof(int32_t) * count),
+                       malloc(sizeof(double) * 3 * count), malloc(sizeof(double) * 3 * count)};
+  seat_joint_t* joints = malloc(sizeof(seat_joint_t) * count);
+  uint64_t n = 0;
+  assert_int_equal(seat_body_copy_joints(body, joints, count, &n), SEAT_OK);
+  for (uint32_t j = 0; j < count; ++j) {
+    k.parents[j] = joints[j].parent;
+    k.roles[j] = joints[j].role;
+    memcpy(k.heads + 3 * j, joints[j].head, sizeof joints[j].head);
+    memcpy(k.tails + 3 * j, joints[j].tail, sizeof joints[j].tail);
+    if (move) {
+      move(k.heads + 3 * j, joints[j].head);
+      move(k.tails + 3 * j, joints[j].tail);
+    }
+  }
+  free(joints);
+  return k;
+}
+
+static void skeleton_into_desc(const skeleton_arrays* k, seat_body_desc_t* d) {
+  const seat_array_t parents = {k->parents, k->count, 0, SEAT_SCALAR_I32, 1};
+  const seat_array_t roles = {k->roles, k->count, 0, SEAT_SCALAR_I32, 1};
+  const seat_array_t heads = {k->heads, k->count, 0, SEAT_SCALAR_F64, 3};
+  const seat_array_t tails = {k->tails, k->count, 0, SEAT_SCALAR_F64, 3};
+  d->joint_parents = parents;
+  d->joint_roles = roles;
+  d->joint_heads = heads;
+  d->joint_tails = tails;
+}
+
+static void free_skeleton(skeleton_arrays* k) {
+  free(k->parents);
+  free(k->roles);
+  free(k->heads);
+  free(k->tails);
+}
+
 /* The same surface with four times the triangles (each split at its edge
    midpoints, weights interpolated): the model's own discretisation error. */
 static seat_body_t* refine_by_midpoints(seat_context_t* ctx, const seat_body_t* body) {
@@ -471,11 +520,9 @@ static seat_body_t* refine_by_midpoints(seat_context_t* ctx, const seat_body_t* 
   double* dense = calloc((V + 3 * T) * J, sizeof(double));
   int32_t* ij = malloc(sizeof(int32_t) * 8 * V);
   double* iw = malloc(sizeof(double) * 8 * V);
-  seat_joint_t* joints = malloc(sizeof(seat_joint_t) * J);
   assert_int_equal(seat_body_copy_positions(body, pos, 3 * V, &n), SEAT_OK);
   assert_int_equal(seat_body_copy_triangles(body, tri, 3 * T, &n), SEAT_OK);
   assert_int_equal(seat_body_copy_influences(body, 8, ij, iw, V, &n), SEAT_OK);
-  assert_int_equal(seat_body_copy_joints(body, joints, J, &n), SEAT_OK);
   for (uint64_t v = 0; v < V; ++v) {
     for (int k = 0; k < 8; ++k) {
       if (ij[8 * v + k] >= 0) dense[v * J + (uint32_t)ij[8 * v + k]] += iw[8 * v + k];
@@ -504,39 +551,23 @@ static seat_body_t* refine_by_midpoints(seat_context_t* ctx, const seat_body_t* 
                                   {m[0], m[1], m[2]}};
     memcpy(out_tri + 12 * t, quads, sizeof quads);
   }
-  int32_t* parents = malloc(sizeof(int32_t) * J);
-  int32_t* roles = malloc(sizeof(int32_t) * J);
-  double* heads = malloc(sizeof(double) * 3 * J);
-  double* tails = malloc(sizeof(double) * 3 * J);
-  for (uint32_t j = 0; j < J; ++j) {
-    parents[j] = joints[j].parent;
-    roles[j] = joints[j].role;
-    memcpy(heads + 3 * j, joints[j].head, sizeof joints[j].head);
-    memcpy(tails + 3 * j, joints[j].tail, sizeof joints[j].tail);
-  }
+  skeleton_arrays skeleton = copy_skeleton(body, J, NULL);
   seat_body_desc_t d;
   seat_body_desc_init(&d);
   const seat_array_t a_pos = {pos, next, 0, SEAT_SCALAR_F64, 3};
   const seat_array_t a_nrm = {nrm, next, 0, SEAT_SCALAR_F64, 3};
   const seat_array_t a_tri = {out_tri, 4 * T, 0, SEAT_SCALAR_U32, 3};
   const seat_array_t a_w = {dense, next, 0, SEAT_SCALAR_F64, (int32_t)J};
-  const seat_array_t a_par = {parents, J, 0, SEAT_SCALAR_I32, 1};
-  const seat_array_t a_rol = {roles, J, 0, SEAT_SCALAR_I32, 1};
-  const seat_array_t a_hd = {heads, J, 0, SEAT_SCALAR_F64, 3};
-  const seat_array_t a_tl = {tails, J, 0, SEAT_SCALAR_F64, 3};
   d.positions = a_pos;
   d.normals = a_nrm;
   d.triangles = a_tri;
   d.skin_weights = a_w;
-  d.joint_parents = a_par;
-  d.joint_roles = a_rol;
-  d.joint_heads = a_hd;
-  d.joint_tails = a_tl;
+  skeleton_into_desc(&skeleton, &d);
   d.mass_kg = st.mass_kg;
   seat_body_t* fine = NULL;
   expect_status(ctx, seat_body_create(ctx, &d, &fine), SEAT_OK, NULL);
   free(pos); free(nrm); free(tri); free(out_tri); free(dense); free(ij); free(iw);
-  free(joints); free(parents); free(roles); free(heads); free(tails);
+  free_skeleton(&skeleton);
   return fine;
 }
 
@@ -573,6 +604,15 @@ static void map_is_mesh_independent_on_one_surface(void** state) {
   seat_body_destroy(coarse);
 }
 
+/* internal (x, y, z) metres -> caller (-y, z, -x) millimetres: Y up, +Z
+   forward, left = up x forward = +X */
+static void to_millimetres_y_up(double out[3], const double in[3]) {
+  const double x = in[0], y = in[1], z = in[2];
+  out[0] = -1000 * y;
+  out[1] = 1000 * z;
+  out[2] = -1000 * x;
+}
+
 /* The default manikin re-entered in millimetres with Y up and +Z forward
    (left = up x forward = +X): the same field, forces rotated. */
 static void millimetres_and_y_up_give_the_same_field(void** state) {
@@ -590,46 +630,22 @@ static void millimetres_and_y_up_give_the_same_field(void** state) {
   uint32_t* tri = malloc(sizeof(uint32_t) * 3 * T);
   int32_t* ij = malloc(sizeof(int32_t) * 4 * V);
   double* iw = malloc(sizeof(double) * 4 * V);
-  seat_joint_t* joints = malloc(sizeof(seat_joint_t) * J);
-  int32_t *parents = malloc(4 * J), *roles = malloc(4 * J);
-  double *heads = malloc(24 * J), *tails = malloc(24 * J);
   assert_int_equal(seat_body_copy_positions(body, pos, 3 * V, &n), SEAT_OK);
   assert_int_equal(seat_body_copy_triangles(body, tri, 3 * T, &n), SEAT_OK);
   assert_int_equal(seat_body_copy_influences(body, 4, ij, iw, V, &n), SEAT_OK);
-  assert_int_equal(seat_body_copy_joints(body, joints, J, &n), SEAT_OK);
-  /* internal (x, y, z) metres -> caller (-y, z, -x) millimetres */
-#define TO_CALLER(d, s)          \
-  do {                           \
-    const double x_ = (s)[0], y_ = (s)[1], z_ = (s)[2]; \
-    (d)[0] = -1000 * y_;         \
-    (d)[1] = 1000 * z_;          \
-    (d)[2] = -1000 * x_;         \
-  } while (0)
-  for (uint64_t v = 0; v < V; ++v) TO_CALLER(pos + 3 * v, pos + 3 * v);
-  for (uint32_t j = 0; j < J; ++j) {
-    parents[j] = joints[j].parent;
-    roles[j] = joints[j].role;
-    TO_CALLER(heads + 3 * j, joints[j].head);
-    TO_CALLER(tails + 3 * j, joints[j].tail);
-  }
+  for (uint64_t v = 0; v < V; ++v) to_millimetres_y_up(pos + 3 * v, pos + 3 * v);
+  skeleton_arrays skeleton = copy_skeleton(body, J, to_millimetres_y_up);
   seat_body_desc_t d;
   seat_body_desc_init(&d);
   const seat_array_t a_pos = {pos, V, 0, SEAT_SCALAR_F64, 3};
   const seat_array_t a_tri = {tri, T, 0, SEAT_SCALAR_U32, 3};
   const seat_array_t a_w = {iw, V, 0, SEAT_SCALAR_F64, 4};
   const seat_array_t a_j = {ij, V, 0, SEAT_SCALAR_I32, 4};
-  const seat_array_t a_par = {parents, J, 0, SEAT_SCALAR_I32, 1};
-  const seat_array_t a_rol = {roles, J, 0, SEAT_SCALAR_I32, 1};
-  const seat_array_t a_hd = {heads, J, 0, SEAT_SCALAR_F64, 3};
-  const seat_array_t a_tl = {tails, J, 0, SEAT_SCALAR_F64, 3};
   d.positions = a_pos;
   d.triangles = a_tri;
   d.skin_weights = a_w;
   d.skin_joints = a_j;
-  d.joint_parents = a_par;
-  d.joint_roles = a_rol;
-  d.joint_heads = a_hd;
-  d.joint_tails = a_tl;
+  skeleton_into_desc(&skeleton, &d);
   d.units_per_metre = 1000;
   d.up_axis = SEAT_AXIS_POS_Y;
   d.forward_axis = SEAT_AXIS_POS_Z;
@@ -653,12 +669,11 @@ static void millimetres_and_y_up_give_the_same_field(void** state) {
                pressure[v], ref.pressure[v]);
     }
     double expected[3];
-    TO_CALLER(expected, ref.force + 3 * v);
+    to_millimetres_y_up(expected, ref.force + 3 * v);
     for (int c = 0; c < 3; ++c) {
       assert_true(fabs(force[3 * v + c] - expected[c] / 1000) <= 1e-6 * weight / 100);
     }
   }
-#undef TO_CALLER
   assert_true(fabs(s.loaded_area_m2 / ref.s.loaded_area_m2 - 1) < 1e-6);
   assert_true(fabs(s.mean_pressure_pa / ref.s.mean_pressure_pa - 1) < 1e-6);
   for (int role = 0; role < SEAT_ROLE_COUNT; ++role) {
@@ -667,8 +682,8 @@ static void millimetres_and_y_up_give_the_same_field(void** state) {
   }
   seat_importance_destroy(map);
   seat_body_destroy(moved);
-  free(pressure); free(force); free(pos); free(tri); free(ij); free(iw); free(joints);
-  free(parents); free(roles); free(heads); free(tails);
+  free(pressure); free(force); free(pos); free(tri); free(ij); free(iw);
+  free_skeleton(&skeleton);
   free_result(&ref);
   seat_body_destroy(body);
 }
@@ -717,7 +732,7 @@ static void upright_load_goes_to_buttocks_and_thighs(void** state) {
   assert_true(seat_share > 0.5);
   assert_true(s->peak_role == SEAT_ROLE_PELVIS || s->peak_role == SEAT_ROLE_THIGH_L ||
               s->peak_role == SEAT_ROLE_THIGH_R);
-  /* the peak vertex is low: within 15 cm of the lowest point of the buttocks */
+  /* the peak vertex lies below the centre of mass */
   seat_body_stats_t st;
   st.struct_size = sizeof st;
   assert_int_equal(seat_body_stats(body, &st), SEAT_OK);
@@ -789,25 +804,21 @@ static void check_floor(seat_context_t* ctx, seat_body_t* body, uint32_t flags) 
   double feet_load = 0, lowest = 1e300;
   for (int k = 0; k < 4; ++k) feet_load += r.s.vertical_load_per_role_n[feet[k]];
   assert_true(feet_load > 0.03 * r.s.body_weight_n);
-  int32_t* ij = malloc(sizeof(int32_t) * r.vertices);
-  double* iw = malloc(sizeof(double) * r.vertices);
   seat_joint_t joints[32];
   uint64_t n;
   assert_int_equal(seat_body_copy_joints(body, joints, 32, &n), SEAT_OK);
-  /* one influence a vertex is not enough for the manikin: read 4, keep the first */
-  int32_t* ij4 = malloc(sizeof(int32_t) * 4 * r.vertices);
-  double* iw4 = malloc(sizeof(double) * 4 * r.vertices);
-  assert_int_equal(seat_body_copy_influences(body, 4, ij4, iw4, r.vertices, &n), SEAT_OK);
+  /* the manikin has up to 4 influences a vertex, largest first */
+  int32_t* ij = malloc(sizeof(int32_t) * 4 * r.vertices);
+  double* iw = malloc(sizeof(double) * 4 * r.vertices);
+  assert_int_equal(seat_body_copy_influences(body, 4, ij, iw, r.vertices, &n), SEAT_OK);
   for (uint64_t v = 0; v < r.vertices; ++v) {
-    ij[v] = ij4[4 * v];
-    iw[v] = iw4[4 * v];
     if (r.positions[3 * v + 2] < lowest) lowest = r.positions[3 * v + 2];
   }
   for (uint64_t v = 0; v < r.vertices; ++v) {
-    const int32_t role = joints[ij[v]].role;
+    const int32_t role = joints[ij[4 * v]].role;
     const int foot = role == SEAT_ROLE_FOOT_L || role == SEAT_ROLE_FOOT_R ||
                      role == SEAT_ROLE_TOES_L || role == SEAT_ROLE_TOES_R;
-    if (!foot || iw[v] <= 0.5) continue;
+    if (!foot || iw[4 * v] <= 0.5) continue;
     const double* F = r.force + 3 * v;
     const double sideways = sqrt(F[0] * F[0] + F[1] * F[1]);
     assert_true(F[2] >= 0);
@@ -815,7 +826,7 @@ static void check_floor(seat_context_t* ctx, seat_body_t* body, uint32_t flags) 
     else assert_true(sideways <= 0.5 * F[2] * (1 + 1e-9));
     if (F[2] > 0) assert_true(r.positions[3 * v + 2] <= lowest + 0.02 + 1e-9);
   }
-  free(ij); free(iw); free(ij4); free(iw4);
+  free(ij); free(iw);
   free_result(&r);
 }
 
