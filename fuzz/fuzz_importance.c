@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_contract.h"
 #include "fuzz_producer.h"
 #include "seat.h"
 
@@ -220,9 +221,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   outcome first, second;
   run_once(body, &ip, &first);
   run_once(body, &ip, &second);
-  if (strcmp(seat_status_string(first.status), "SEAT_ERR_UNKNOWN") == 0) abort();
-  if (first.status == SEAT_ERR_INTERNAL) abort(); /* a library bug */
-  if ((first.status == SEAT_OK) != (first.message[0] == '\0')) abort();
+  fuzz_check_status(first.status, first.message);
   if (memcmp(&first, &second, sizeof first) != 0) abort();
 #ifdef SEAT_FUZZ_TRACE /* coverage of outcomes: build the replay driver with it */
   printf("%s %s\n", seat_status_string(first.status), first.message);
