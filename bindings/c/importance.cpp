@@ -6,15 +6,12 @@
 #include "bindings/c/body_handle.h"
 #include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
+#include "bindings/c/importance_handle.h"
 #include "bindings/c/struct_gate.h"
+#include "body/body_stats.h"
 #include "importance/importance_map.h"
 
 using namespace seat;
-
-struct seat_importance {
-  ImportanceMap map;
-  Frame frame;
-};
 
 namespace {
 
@@ -84,6 +81,7 @@ SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx, const seat_b
     auto made = std::make_unique<seat_importance_t>();
     made->map = compute_importance_map(body->body, settings);
     made->frame = body->body.frame;
+    made->body_fingerprint = body_fingerprint(body->body);
     *out = made.release();
   });
 }

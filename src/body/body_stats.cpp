@@ -1,5 +1,7 @@
 #include "body/body_stats.h"
 
+#include <cstring>
+
 #include "body/mesh_geometry.h"
 
 namespace seat {
@@ -39,6 +41,21 @@ BodyStats compute_body_stats(const PosedBody& body, double given_mass_kg) {
     ++stats.role_vertices[dominant_role(body, v)];
   }
   return stats;
+}
+
+uint64_t body_fingerprint(const PosedBody& body) {
+  // FNV-1a's step over 64-bit words rather than bytes: 8 times fewer steps.
+  uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&h](uint64_t word) { h = (h ^ word) * 0x100000001b3ull; };
+  for (const Eigen::Vector3d& x : body.positions) {
+    for (int i = 0; i < 3; ++i) {
+      uint64_t bits;
+      std::memcpy(&bits, &x[i], sizeof bits);
+      mix(bits);
+    }
+  }
+  for (const auto& t : body.triangles) mix((uint64_t{t[0]} << 32 | t[1]) ^ (uint64_t{t[2]} << 16));
+  return h;
 }
 
 }  // namespace seat

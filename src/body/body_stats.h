@@ -15,6 +15,10 @@ constexpr double kBodyDensity = 1010.0;
 // to the lower role number so the result is deterministic.
 int32_t dominant_role(const PosedBody& body, size_t v);
 
+// FNV-1a over the positions and triangles: tells apart the bodies a map or
+// result was made from (not a cryptographic hash).
+uint64_t body_fingerprint(const PosedBody& body);
+
 // given_mass_kg 0 means "volume x kBodyDensity".
 BodyStats compute_body_stats(const PosedBody& body, double given_mass_kg);
 

@@ -135,6 +135,8 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
   sum.loaded_area = loaded_area(body, activation, candidate);
   sum.mean_pressure = sum.loaded_area > 0 ? sum.total_normal_force / sum.loaded_area : 0.0;
   map.importance = s.host_importance.empty() ? map.pressure : s.host_importance;
+  map.vertex_area = candidates.vertex_area;
+  map.vertex_stiffness = candidates.vertex_stiffness;
   return map;
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/array_view.h"
 #include "core/error.h"
+#include "core/param_checks.h"
 
 namespace seat {
 namespace {
@@ -15,19 +16,6 @@ constexpr double kPi = 3.14159265358979323846;
 // weights' ratios and sums inside double range.
 constexpr double kMinStiffness = 1e-6;
 constexpr double kMaxStiffness = 1e12;
-
-void check_finite_value(const char* field, double value) {
-  if (!std::isfinite(value)) fail(SEAT_ERR_NOT_FINITE, "%s is not finite", field);
-}
-
-void check_range(const char* field, double value, double lo, double hi, bool lo_open) {
-  check_finite_value(field, value);
-  const bool above = lo_open ? value > lo : value >= lo;
-  if (!above || value > hi) {
-    fail(SEAT_ERR_OUT_OF_RANGE, "%s %g is outside %s%g, %g]", field, value,
-         lo_open ? "(" : "[", lo, hi);
-  }
-}
 
 uint32_t resolve_roles(uint32_t mask) {
   if (mask == 0) return SEAT_IMPORTANCE_DEFAULT_ROLES;
