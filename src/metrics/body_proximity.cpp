@@ -1,0 +1,181 @@
+// Body-to-seat proximity (docs/metrics.md, "Cost").
+#include "metrics/body_proximity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "metrics/box_tree.h"
+
+namespace seat {
+namespace {
+
+// Cells of 10 cm (measured best of 5-15 cm): a seated body fills ~250, and a
+// near cell lists about twenty triangles. Bigger bodies get bigger cells, so
+// the dense cell array stays below kMaxCells.
+constexpr double kCellSize = 0.10;
+constexpr double kMaxCells = 1 << 18;
+// Distances carry rounding of about 1e-16 m per metre; this margin, far
+// above it, keeps the Lipschitz shortcuts exact.
+constexpr double kSafety = 1e-9;
+
+}  // namespace
+
+BodyProximity::BodyProximity(const SeatSurface& surface,
+                             const std::vector<Eigen::Vector3d>& positions, double radius,
+                             double margin)
+    : surface_(&surface), radius_(radius), margin_(margin) {
+  const size_t n = positions.size();
+  triangle_.assign(n, kNoTriangle);
+  distance_.assign(n, std::numeric_limits<double>::infinity());
+  inside_.assign(n, 0);
+  if (n == 0 || surface.empty()) return;
+
+  Box3 box;
+  for (const Eigen::Vector3d& x : positions) box.extend(x);
+  const Eigen::Vector3d extent = box.hi - box.lo;
+  cell_size_ = std::max(kCellSize, std::cbrt(extent.prod() / kMaxCells));
+  // Guard against a degenerate extent: the cell count is bounded either way.
+  for (int k = 0; k < 3; ++k)
+    cell_size_ = std::max(cell_size_, extent[k] / std::cbrt(kMaxCells) / 4);
+  half_diagonal_ = 0.5 * std::sqrt(3.0) * cell_size_;
+  origin_ = box.lo;
+  nx_ = static_cast<int>(extent.x() / cell_size_) + 1;
+  ny_ = static_cast<int>(extent.y() / cell_size_) + 1;
+  nz_ = static_cast<int>(extent.z() / cell_size_) + 1;
+  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+
+  // Counting sort: each cell's vertices, in ascending vertex order.
+  cell_of_.resize(n);
+  std::vector<uint32_t> start(cells + 1, 0);
+  for (size_t v = 0; v < n; ++v) {
+    const Eigen::Vector3d q = (positions[v] - origin_) / cell_size_;
+    const int ix = std::min(nx_ - 1, static_cast<int>(q.x()));
+    const int iy = std::min(ny_ - 1, static_cast<int>(q.y()));
+    const int iz = std::min(nz_ - 1, static_cast<int>(q.z()));
+    cell_of_[v] = static_cast<uint32_t>((static_cast<size_t>(ix) * ny_ + iy) * nz_ + iz);
+    ++start[cell_of_[v] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  std::vector<uint32_t> members(n);
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t v = 0; v < n; ++v) members[fill[cell_of_[v]]++] = v;
+  }
+  cell_bound_.assign(cells, std::numeric_limits<double>::infinity());
+  list_begin_.assign(cells, 0);
+  list_end_.assign(cells, 0);
+  uint32_t hint = kNoTriangle;  // the last cell's nearest: the next is beside it
+  for (uint32_t c = 0; c < cells; ++c)
+    if (start[c + 1] > start[c])
+      settle_cell(c, positions, members.data() + start[c], members.data() + start[c + 1], hint);
+
+  if (surface.closed()) return;
+  double deepest = 0;
+  for (size_t v = 0; v < n; ++v)
+    if (inside_[v]) deepest = std::max(deepest, distance_[v]);
+  if (deepest <= 0.5 * radius_) return;
+  // A deep cut: decide every far vertex by its true closest point.
+  const double unbounded = std::numeric_limits<double>::infinity();
+  for (size_t v = 0; v < n; ++v) {
+    if (found(v)) continue;
+    const SurfaceHit h = surface.closest(positions[v], unbounded, hint);
+    if (!h.found()) continue;
+    hint = h.triangle;
+    distance_[v] = std::sqrt(h.squared_distance);
+    inside_[v] = surface.inside(positions[v], h);
+    if (inside_[v]) triangle_[v] = h.triangle;  // its depth, for the penetration
+  }
+}
+
+Eigen::Vector3d BodyProximity::centre_of(uint32_t cell) const {
+  const int iz = static_cast<int>(cell % nz_);
+  const int iy = static_cast<int>((cell / nz_) % ny_);
+  const int ix = static_cast<int>(cell / nz_ / ny_);
+  return origin_ + cell_size_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
+}
+
+void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d>& positions,
+                                const uint32_t* first, const uint32_t* last, uint32_t& hint) {
+  const SeatSurface& s = *surface_;
+  const Eigen::Vector3d c = centre_of(cell);
+  const double reach = half_diagonal_ + margin_;
+  // Every point x within reach of c has its closest triangle within
+  // d_c + 2 |x - c| of c, and any triangle within radius of x lies within
+  // radius + |x - c| of c.
+  const double limit = radius_ + reach;
+  const uint32_t begin = static_cast<uint32_t>(list_.size());
+  uint32_t nearest = kNoTriangle;
+  const double d_c = s.triangles_near(c, limit, 2 * reach, hint, list_, &nearest);
+  if (nearest != kNoTriangle) hint = nearest;
+  cell_bound_[cell] = d_c;
+
+  if (d_c > limit) {
+    // Far: no vertex here is within radius. With the cell inside the empty
+    // ball around c and clear of the floor plane, none crosses the solid's
+    // boundary on its way from c: one ray decides the cell.
+    const double floor_z = s.floor_z();
+    const bool clear_of_floor = std::abs(c.z() - floor_z) > 0.5 * cell_size_ + kSafety;
+    const bool shared = s.closed() && clear_of_floor && d_c > half_diagonal_ + kSafety;
+    const bool centre_inside = shared && s.inside_by_ray(c);
+    for (const uint32_t* v = first; v != last; ++v) {
+      distance_[*v] = d_c - (positions[*v] - c).norm() - kSafety;
+      inside_[*v] = shared ? centre_inside : (s.closed() && s.inside_by_ray(positions[*v]));
+    }
+    return;
+  }
+  list_begin_[cell] = begin;
+  list_end_[cell] = static_cast<uint32_t>(list_.size());
+  const double listed = std::min(limit, d_c + 2 * reach);
+  const SeatSurface::Nearby* lf = list_.data() + list_begin_[cell];
+  const SeatSurface::Nearby* ll = list_.data() + list_end_[cell];
+  // A closed seat: the centre's own inside state, which a vertex inside the
+  // empty ball of radius d_c around it (and on its side of the floor plane)
+  // shares. (An open seat's inside region also ends beside its rim, away
+  // from the surface, so there nothing is shared.)
+  const bool centre_inside = s.closed() && s.inside(c, s.closest_on(c, nearest));
+  const double floor_z = s.floor_z();
+  const double radius_sq = radius_ * radius_;
+  uint32_t neighbour = kNoTriangle;  // the last vertex's closest: on this list
+  for (const uint32_t* v = first; v != last; ++v) {
+    const Eigen::Vector3d& x = positions[*v];
+    const double offset = (x - c).norm();
+    double nearest_sq;
+    const SurfaceHit best =
+        s.closest_among(x, lf, ll, offset + kSafety, radius_sq, &nearest_sq, neighbour);
+    if (best.found()) neighbour = best.triangle;
+    if (best.found()) {
+      triangle_[*v] = best.triangle;
+      distance_[*v] = std::sqrt(best.squared_distance);
+    } else {
+      // Triangles left off the list are at least listed - offset away.
+      distance_[*v] = std::min(std::sqrt(nearest_sq), listed - offset - kSafety);
+    }
+    const bool shares =
+        s.closed() && offset < d_c - kSafety && (x.z() < floor_z) == (c.z() < floor_z);
+    if (shares)
+      inside_[*v] = centre_inside;
+    else if (s.closed())
+      inside_[*v] = best.found() ? s.inside(x, best) : s.inside_by_ray(x);
+    else
+      inside_[*v] = best.found() && s.inside(x, best);
+  }
+}
+
+bool BodyProximity::closest_moved(uint32_t v, const Eigen::Vector3d& x, double bound_sq,
+                                  SurfaceHit& hit) const {
+  hit = SurfaceHit{};
+  if (cell_of_.empty() || bound_sq > radius_ * radius_) return surface_->empty();
+  const uint32_t cell = cell_of_[v];
+  const double from_centre = (x - centre_of(cell)).norm();
+  if (from_centre > half_diagonal_ + margin_) return false;
+  if (list_end_[cell] == list_begin_[cell]) {
+    // A far cell: nothing came within radius + reach of its centre.
+    return cell_bound_[cell] - from_centre - kSafety >= std::sqrt(bound_sq);
+  }
+  hit = surface_->closest_among(x, list_.data() + list_begin_[cell], list_.data() + list_end_[cell],
+                                from_centre + kSafety, bound_sq, nullptr, triangle_[v]);
+  return true;
+}
+
+}  // namespace seat

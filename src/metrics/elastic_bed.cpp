@@ -1,0 +1,395 @@
+// The Winkler elastic bed (algorithms.md 6.3; docs/metrics.md, "Elastic
+// bed"): damped Newton on the 6-D potential, re-linearised between passes.
+#include "metrics/elastic_bed.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace seat {
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// Balance to 1e-9 of M g (and of M g x 1 m): far below anything the metrics
+// report, far above the rounding of a sum over ~10^4 springs.
+constexpr double kTolerance = 1e-9;
+// What a pass that stopped at the rounding floor of U must still reach to
+// count as balanced.
+constexpr double kAcceptable = 1e-6;
+constexpr double kArmijo = 1e-4;
+constexpr int kMaxHalvings = 40;
+// A Newton step that promises less than this share of U's size is below
+// U's rounding, so Armijo cannot judge it: the step is taken when it lowers
+// the force imbalance instead.
+constexpr double kRoundingGain = 1e-13;
+// A step moves the body at most this far: the linearised distances are
+// trusted over a few centimetres, and a body with nothing under it falls in
+// steps until it meets the seat or runs away.
+constexpr double kStepTranslation = 0.05;
+constexpr double kStepRotation = 0.1;
+// Levenberg regularisation: kRegularisation times the all-springs-active
+// diagonal, floored at kFreeFloor of its largest entry (rotations measured
+// over 1 m, so both kinds of entry are N/m). Negligible where active springs
+// fix a direction; where none do (sliding on a flat seat, spinning about the
+// vertical) it keeps rounding noise in the gradient from moving the body,
+// while a real unbalanced force there still gives a step far past the cap.
+constexpr double kRegularisation = 1e-6;
+constexpr double kFreeFloor = 1e-3;
+// Motion below this (metres, radians) in a pass: the distances already fit
+// the pose, no further pass can change the answer.
+constexpr double kStill = 1e-7;
+
+struct Spring {
+  double d;           // signed distance, positive on the body side
+  Eigen::Vector3d m;  // support direction (unit), the distance's gradient
+  Eigen::Vector3d q;  // r x m
+  double k, a, w;     // stiffness, area, w = k a
+};
+
+struct Pose {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // of the centre of mass
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // about it
+};
+
+Eigen::Matrix3d rotation_of(const Eigen::Vector3d& theta) {
+  const double angle = theta.norm();
+  if (angle == 0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
+}
+
+double angle_of(const Eigen::Matrix3d& r) { return Eigen::AngleAxisd(r).angle(); }
+
+struct BedInput {
+  const std::vector<Eigen::Vector3d>& positions;
+  const std::vector<double>& stiffness;
+  const std::vector<double>& area;
+  const Eigen::Vector3d& centre;
+  const SeatSurface& surface;
+  const BodyProximity& proximity;
+  const ElasticBedSettings& settings;
+};
+
+// m is the closest face's normal where the closest point is inside a face,
+// as algorithms.md 6.3 has it. Where it is on an edge or a corner (the seat's
+// open rim, a crease) the face normal is not how the distance changes, and
+// the linearised bed would press on vertices that merely pass beside the
+// seat; there m is the distance's gradient, along x - q.
+Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
+                   const Eigen::Vector3d& centre, const SurfaceHit& hit, bool inside) {
+  const uint32_t triangle = hit.triangle;
+  const double distance = std::sqrt(hit.squared_distance);
+  Spring sp;
+  sp.d = inside ? -distance : distance;
+  sp.m = in.surface.normal(triangle);
+  if (hit.feature != TriangleFeature::kFace && distance > 1e-9)
+    sp.m = (inside ? hit.point - x : x - hit.point) / distance;
+  sp.q = (x - centre).cross(sp.m);
+  sp.k = in.stiffness[v] > 0 ? in.stiffness[v] : in.settings.default_stiffness;
+  sp.a = in.area[v];
+  sp.w = sp.k * sp.a;
+  return sp;
+}
+
+// The first pass, at the body's own pose: the proximity has every distance
+// (a vertex inside the seat deeper than the band is left out: the seat then
+// cuts through the body, which the penetration reports). band_vertices gets
+// the vertices it measured.
+std::vector<Spring> first_springs(const BedInput& in, std::vector<uint32_t>& band_vertices) {
+  const double band = in.settings.band;
+  for (uint32_t v = 0; v < in.positions.size(); ++v)
+    if (in.proximity.found(v) && in.proximity.distance(v) <= band && in.area[v] > 0)
+      band_vertices.push_back(v);
+  std::vector<Spring> springs;
+  springs.reserve(band_vertices.size());
+  for (uint32_t v : band_vertices) {
+    const SurfaceHit hit = in.surface.closest_on(in.positions[v], in.proximity.triangle(v));
+    springs.push_back(make_spring(in, v, in.positions[v], in.centre, hit, in.proximity.inside(v)));
+  }
+  return springs;
+}
+
+// A later pass, at a moved pose. The signed distance is 1-Lipschitz: a
+// vertex that started at d0 and moved by u is now at d >= d0 - u. So one with
+// d0 - u > later_band cannot be that close now and is not measured, and the
+// others are searched out to max(later_band, u - d0), which holds any depth
+// they can have reached. One that moved less than its first |d0| cannot have
+// crossed the surface and keeps its inside state without a ray. Vertices
+// still within their cell's reach use its list; the rest (a body that moved
+// far) get a proximity of their own. Only the first pass's band vertices
+// can come within later_band unless the body moved by band - later_band:
+// they are all that is looked at while it has not.
+std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, size_t expected,
+                                  const std::vector<uint32_t>& band_vertices) {
+  std::vector<Spring> springs;
+  springs.reserve(expected);
+  const Eigen::Vector3d moved_centre = in.centre + pose.translation;
+  const double floor_z = in.surface.floor_z();
+  const double band = in.settings.band, later = in.settings.later_band;
+  // How far any vertex has moved, at most: |t| + angle * the farthest lever.
+  double lever = 0;
+  for (const Eigen::Vector3d& x : in.positions) lever = std::max(lever, (x - in.centre).norm());
+  const double most = pose.translation.norm() + angle_of(pose.rotation) * lever;
+  std::vector<uint32_t> all;
+  if (most > band - later) {
+    all.reserve(in.positions.size());
+    for (uint32_t v = 0; v < in.positions.size(); ++v) all.push_back(v);
+  }
+  const std::vector<uint32_t>& candidates = all.empty() ? band_vertices : all;
+  std::vector<uint32_t> far_vertices;
+  std::vector<Eigen::Vector3d> far_positions;
+  for (uint32_t v : candidates) {
+    if (!(in.area[v] > 0)) continue;
+    const Eigen::Vector3d& x0 = in.positions[v];
+    const Eigen::Vector3d x = moved_centre + pose.rotation * (x0 - in.centre);
+    const double moved = (x - x0).norm();
+    const double first = in.proximity.distance(v);
+    const double d0 = in.proximity.inside(v) ? -first : first;
+    if (d0 - moved > later) continue;
+    // Deeper than the first pass's band: left out as in the first pass.
+    if (d0 < -band) continue;
+    const double reach = std::max(later, moved - d0);
+    SurfaceHit hit;
+    if (reach > band || !in.proximity.closest_moved(v, x, reach * reach, hit)) {
+      far_vertices.push_back(v);
+      far_positions.push_back(x);
+      continue;
+    }
+    if (!hit.found()) continue;
+    const bool kept = in.surface.closed() && moved < first * (1 - 1e-9) &&
+                      (x.z() < floor_z) == (x0.z() < floor_z);
+    const bool inside = kept ? in.proximity.inside(v) : in.surface.inside(x, hit);
+    if (!inside && hit.squared_distance > later * later) continue;
+    springs.push_back(make_spring(in, v, x, moved_centre, hit, inside));
+  }
+  if (far_vertices.empty()) return springs;
+  const BodyProximity local(in.surface, far_positions, band, 0.0);
+  for (size_t k = 0; k < far_vertices.size(); ++k) {
+    if (!local.found(k) || (!local.inside(k) && local.distance(k) > later)) continue;
+    const SurfaceHit hit = in.surface.closest_on(far_positions[k], local.triangle(k));
+    springs.push_back(
+        make_spring(in, far_vertices[k], far_positions[k], moved_centre, hit, local.inside(k)));
+  }
+  return springs;
+}
+
+double penetration(const Spring& sp, const Vector6d& xi) {
+  return -sp.d - sp.m.dot(xi.head<3>()) - sp.q.dot(xi.tail<3>());
+}
+
+struct Linearisation {
+  double u = 0;       // U(xi)
+  double scale = 0;   // the size of U's terms, for its rounding
+  Vector6d g = Vector6d::Zero();
+  Matrix6d h = Matrix6d::Zero();
+};
+
+// U(xi), its gradient and its (semismooth) Hessian. The Hessian's blocks
+// sum w m m^T, w q m^T and w q q^T: 21 products a spring instead of 36.
+Linearisation potential(const std::vector<Spring>& springs, double weight, const Vector6d& xi) {
+  Linearisation l;
+  l.u = weight * xi.z();  // -M g . t with g = (0, 0, -9.81)
+  l.scale = std::abs(l.u);
+  l.g.z() = weight;
+  const Eigen::Vector3d t = xi.head<3>(), theta = xi.tail<3>();
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  double mm[6] = {0, 0, 0, 0, 0, 0}, qq[6] = {0, 0, 0, 0, 0, 0};
+  Eigen::Matrix3d qm = Eigen::Matrix3d::Zero();
+  for (const Spring& sp : springs) {
+    const double delta = -sp.d - sp.m.dot(t) - sp.q.dot(theta);
+    if (delta <= 0) continue;
+    const double wd = sp.w * delta;
+    l.u += 0.5 * wd * delta;
+    force += wd * sp.m;
+    torque += wd * sp.q;
+    const Eigen::Vector3d wm = sp.w * sp.m;
+    mm[0] += wm.x() * sp.m.x();
+    mm[1] += wm.x() * sp.m.y();
+    mm[2] += wm.x() * sp.m.z();
+    mm[3] += wm.y() * sp.m.y();
+    mm[4] += wm.y() * sp.m.z();
+    mm[5] += wm.z() * sp.m.z();
+    const Eigen::Vector3d wq = sp.w * sp.q;
+    qq[0] += wq.x() * sp.q.x();
+    qq[1] += wq.x() * sp.q.y();
+    qq[2] += wq.x() * sp.q.z();
+    qq[3] += wq.y() * sp.q.y();
+    qq[4] += wq.y() * sp.q.z();
+    qq[5] += wq.z() * sp.q.z();
+    qm.noalias() += wq * sp.m.transpose();
+  }
+  l.scale += l.u - weight * xi.z();
+  l.g.head<3>() -= force;
+  l.g.tail<3>() -= torque;
+  Eigen::Matrix3d a, c;
+  a << mm[0], mm[1], mm[2], mm[1], mm[3], mm[4], mm[2], mm[4], mm[5];
+  c << qq[0], qq[1], qq[2], qq[1], qq[3], qq[4], qq[2], qq[4], qq[5];
+  l.h << a, qm.transpose(), qm, c;
+  return l;
+}
+
+bool balanced(const Vector6d& g, double weight, double tolerance) {
+  return g.head<3>().norm() <= tolerance * weight && g.tail<3>().norm() <= tolerance * weight;
+}
+
+struct PassOutcome {
+  Vector6d xi = Vector6d::Zero();
+  uint32_t iterations = 0;
+  bool held = false;
+  bool ran_away = false;
+};
+
+bool runs_away(const Pose& pose, const Vector6d& xi, const ElasticBedSettings& s) {
+  const Eigen::Vector3d t = pose.translation + xi.head<3>();
+  if (t.norm() > s.max_translation) return true;
+  return angle_of(rotation_of(xi.tail<3>()) * pose.rotation) > s.max_rotation;
+}
+
+PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Pose& pose,
+                     const ElasticBedSettings& s) {
+  PassOutcome out;
+  // The all-active diagonal: the scale of each direction's stiffness, in its
+  // own units (N/m for translations, N m for rotations).
+  Vector6d scale = Vector6d::Zero();
+  for (const Spring& sp : springs) {
+    Vector6d a;
+    a << sp.m, sp.q;
+    scale += sp.w * a.cwiseAbs2();
+  }
+  const double largest = scale.maxCoeff();
+  if (!(largest > 0)) return out;  // no spring: nothing can hold the body
+  scale.array() += kFreeFloor * largest;
+
+  Linearisation now = potential(springs, weight, out.xi);
+  while (out.iterations < s.max_newton_iterations) {
+    if (balanced(now.g, weight, kTolerance)) {
+      out.held = true;
+      return out;
+    }
+    ++out.iterations;
+    Vector6d step = Vector6d::Zero();
+    bool solved = false;
+    for (double lambda = kRegularisation; lambda <= 1.0 && !solved; lambda *= 1e3) {
+      Matrix6d damped = now.h;
+      damped.diagonal() += lambda * scale;
+      const Eigen::LDLT<Matrix6d> ldlt(damped);
+      if (ldlt.info() != Eigen::Success) continue;
+      step = ldlt.solve(-now.g);
+      solved = step.allFinite() && now.g.dot(step) < 0;
+    }
+    if (!solved) break;
+    const double t_norm = step.head<3>().norm(), r_norm = step.tail<3>().norm();
+    double cap = 1.0;
+    if (t_norm > kStepTranslation) cap = std::min(cap, kStepTranslation / t_norm);
+    if (r_norm > kStepRotation) cap = std::min(cap, kStepRotation / r_norm);
+    step *= cap;
+
+    const double slope = now.g.dot(step);
+    bool accepted = false;
+    if (-slope < kRoundingGain * now.scale) {
+      // Below U's rounding: keep the full step only if it reduces the
+      // imbalance; otherwise this is as balanced as doubles allow.
+      const Linearisation trial = potential(springs, weight, out.xi + step);
+      if (trial.g.norm() < now.g.norm()) {
+        out.xi += step;
+        now = trial;
+        accepted = true;
+      }
+    } else {
+      // Trials carry their gradient and Hessian: the full Newton step is
+      // nearly always accepted, and then they serve the next iteration.
+      double alpha = 1.0;
+      for (int halving = 0; halving < kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
+        const Linearisation trial = potential(springs, weight, out.xi + alpha * step);
+        if (trial.u <= now.u + kArmijo * alpha * slope) {
+          out.xi += alpha * step;
+          now = trial;
+          accepted = true;
+        }
+      }
+    }
+    if (!accepted) break;
+    if (runs_away(pose, out.xi, s)) {
+      out.ran_away = true;
+      return out;
+    }
+  }
+  out.held = balanced(now.g, weight, kAcceptable);
+  return out;
+}
+
+// What the springs carry at xi: the metrics, and the imbalance left.
+void report(const std::vector<Spring>& springs, double weight, const Vector6d& xi,
+            ElasticBedResult& out, double& force_residual, double& torque_residual) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  out.load = out.area = out.peak_pressure = 0;
+  for (const Spring& sp : springs) {
+    const double delta = penetration(sp, xi);
+    if (delta <= 0) continue;
+    const double p = sp.k * delta;
+    const double f = p * sp.a;
+    out.load += f;
+    out.area += sp.a;
+    out.peak_pressure = std::max(out.peak_pressure, p);
+    force += f * sp.m;
+    torque += f * sp.q;
+  }
+  out.mean_pressure = out.area > 0 ? out.load / out.area : 0.0;
+  out.weight_share = weight > 0 ? force.z() / weight : 0.0;
+  force_residual = (force - Eigen::Vector3d(0, 0, weight)).norm();
+  torque_residual = torque.norm();
+}
+
+}  // namespace
+
+ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& positions,
+                                       const std::vector<double>& stiffness,
+                                       const std::vector<double>& area,
+                                       const Eigen::Vector3d& centre_of_mass, double weight,
+                                       const SeatSurface& surface, const BodyProximity& proximity,
+                                       const ElasticBedSettings& settings) {
+  ElasticBedResult out;
+  if (surface.empty() || positions.empty() || !(weight > 0)) return out;
+  if (proximity.size() != positions.size() || proximity.radius() < settings.band ||
+      proximity.radius() < settings.later_band)
+    fail(SEAT_ERR_INTERNAL, "elastic bed: proximity of %zu vertices within %g m for %zu within %g m",
+         proximity.size(), proximity.radius(), positions.size(), settings.band);
+  const BedInput in{positions, stiffness, area, centre_of_mass, surface, proximity, settings};
+  Pose pose;
+  size_t expected = 0;
+  std::vector<uint32_t> band_vertices;
+  for (uint32_t pass = 0; pass < std::max(1u, settings.passes); ++pass) {
+    const std::vector<Spring> springs = pass == 0 ? first_springs(in, band_vertices)
+                                                  : later_springs(in, pose, expected, band_vertices);
+    expected = springs.size();
+    const PassOutcome o = minimise(springs, weight, pose, settings);
+    ++out.passes;
+    out.iterations += o.iterations;
+    out.springs = springs.size();
+    out.held = o.held;
+    out.ran_away = o.ran_away;
+    report(springs, weight, o.xi, out, out.force_residual, out.torque_residual);
+    // Move the body by the motion found: x' = c' + t + R(theta) (x - c').
+    pose.translation += o.xi.head<3>();
+    pose.rotation = rotation_of(o.xi.tail<3>()) * pose.rotation;
+    const bool still = o.xi.head<3>().norm() < kStill && o.xi.tail<3>().norm() < kStill;
+    if (!o.held || still) break;
+  }
+  out.translation = pose.translation;
+  out.rotation = angle_of(pose.rotation);
+  out.sink = -pose.translation.z();
+  if (settings.measure_final_residual) {
+    const std::vector<Spring> springs = later_springs(in, pose, expected, band_vertices);
+    ElasticBedResult scratch;
+    report(springs, weight, Vector6d::Zero(), scratch, out.final_force_residual,
+           out.final_torque_residual);
+  }
+  return out;
+}
+
+}  // namespace seat

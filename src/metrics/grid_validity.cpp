@@ -1,0 +1,133 @@
+// The grid's validity (docs/metrics.md, "Validity").
+#include "metrics/grid_validity.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "metrics/box_tree.h"
+#include "metrics/triangle_geometry.h"
+
+namespace seat {
+namespace {
+
+void count_short_edges(const SeatGrid& grid, double limit, GridValidity& out) {
+  double shortest = std::numeric_limits<double>::infinity();
+  auto edge = [&](uint32_t a, uint32_t b) {
+    const double length = (grid.vertices[a] - grid.vertices[b]).norm();
+    shortest = std::min(shortest, length);
+    if (length < limit) ++out.short_edges;
+  };
+  // Grid lines only: the diagonals are the metrics' triangulation, not edges
+  // of the seat.
+  for (uint32_t r = 0; r <= grid.rows; ++r)
+    for (uint32_t c = 0; c < grid.cols; ++c)
+      edge(grid.vertex_index(r, c), grid.vertex_index(r, c + 1));
+  for (uint32_t r = 0; r < grid.rows; ++r)
+    for (uint32_t c = 0; c <= grid.cols; ++c)
+      edge(grid.vertex_index(r, c), grid.vertex_index(r + 1, c));
+  out.min_edge_length = std::isfinite(shortest) ? shortest : 0.0;
+}
+
+// Convex when every turn (e_i x e_i+1) . n is positive, n the best-fit
+// normal. The turns are the same whether or not the quad is first projected
+// onto the plane (the off-plane parts drop out of the triple product), so no
+// projection is needed. A turn within 1e-12 of its edges' product counts as
+// straight: rounding must not decide whether a quad with three collinear
+// corners is convex.
+bool is_convex(const std::array<Eigen::Vector3d, 4>& q) {
+  const Eigen::Vector3d n = (q[2] - q[0]).cross(q[3] - q[1]);
+  const double scale = (q[2] - q[0]).norm() * (q[3] - q[1]).norm();
+  if (!(n.norm() > 1e-12 * scale)) return false;  // zero area
+  const Eigen::Vector3d unit = n.normalized();
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d e0 = q[(i + 1) % 4] - q[i];
+    const Eigen::Vector3d e1 = q[(i + 2) % 4] - q[(i + 1) % 4];
+    if (!(e0.cross(e1).dot(unit) > 1e-12 * e0.norm() * e1.norm())) return false;
+  }
+  return true;
+}
+
+bool share_vertex(const std::array<uint32_t, 4>& a, const std::array<uint32_t, 4>& b) {
+  for (uint32_t x : a)
+    for (uint32_t y : b)
+      if (x == y) return true;
+  return false;
+}
+
+bool faces_intersect(const SeatGrid& grid, const std::array<uint32_t, 4>& a,
+                     const std::array<uint32_t, 4>& b, double tolerance) {
+  // The same two triangles per quad as the surface queries use.
+  const std::array<std::array<uint32_t, 3>, 2> ta = {{{a[0], a[1], a[2]}, {a[0], a[2], a[3]}}};
+  const std::array<std::array<uint32_t, 3>, 2> tb = {{{b[0], b[1], b[2]}, {b[0], b[2], b[3]}}};
+  const auto& v = grid.vertices;
+  for (const auto& x : ta)
+    for (const auto& y : tb)
+      if (triangles_intersect(v[x[0]], v[x[1]], v[x[2]], v[y[0]], v[y[1]], v[y[2]], tolerance))
+        return true;
+  return false;
+}
+
+void count_self_intersections(const SeatGrid& grid, GridValidity& out) {
+  const uint32_t faces = grid.rows * grid.cols;
+  std::vector<std::array<uint32_t, 4>> quads(faces);
+  std::vector<Box3> boxes(faces);
+  Box3 all;
+  for (uint32_t r = 0; r < grid.rows; ++r) {
+    for (uint32_t c = 0; c < grid.cols; ++c) {
+      const uint32_t f = r * grid.cols + c;
+      quads[f] = grid.quad(r, c);
+      for (uint32_t k : quads[f]) boxes[f].extend(grid.vertices[k]);
+      all.extend(boxes[f]);
+    }
+  }
+  if (faces == 0) return;
+  // Plane distances below 1e-9 of the seat's size are rounding: a flat
+  // seat's faces then meet only where they really overlap.
+  const double tolerance = 1e-9 * (all.hi - all.lo).norm();
+  // Sweep along x: boxes sorted by their low x (index as tie-break), each
+  // compared only with those that start before it ends. Near-linear for a
+  // grid, and the pair order is fixed.
+  std::vector<uint32_t> order(faces);
+  for (uint32_t f = 0; f < faces; ++f) order[f] = f;
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return boxes[a].lo.x() < boxes[b].lo.x() || (boxes[a].lo.x() == boxes[b].lo.x() && a < b);
+  });
+  std::vector<uint8_t> involved(faces, 0);
+  for (size_t i = 0; i < order.size(); ++i) {
+    const uint32_t a = order[i];
+    for (size_t j = i + 1; j < order.size(); ++j) {
+      const uint32_t b = order[j];
+      if (boxes[b].lo.x() > boxes[a].hi.x()) break;
+      if (!boxes[a].overlaps(boxes[b]) || share_vertex(quads[a], quads[b])) continue;
+      if (involved[a] && involved[b]) continue;  // nothing left to learn
+      if (faces_intersect(grid, quads[a], quads[b], tolerance)) involved[a] = involved[b] = 1;
+    }
+  }
+  for (uint8_t x : involved) out.self_intersecting_faces += x;
+}
+
+}  // namespace
+
+GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
+  GridValidity out;
+  count_short_edges(grid, min_edge_length, out);
+  for (uint32_t r = 0; r < grid.rows; ++r) {
+    for (uint32_t c = 0; c < grid.cols; ++c) {
+      const std::array<uint32_t, 4> qi = grid.quad(r, c);
+      const std::array<Eigen::Vector3d, 4> q = {grid.vertices[qi[0]], grid.vertices[qi[1]],
+                                                grid.vertices[qi[2]], grid.vertices[qi[3]]};
+      out.non_convex_faces += is_convex(q) ? 0 : 1;
+    }
+  }
+  count_self_intersections(grid, out);
+  if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
+  if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
+  if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;
+  return out;
+}
+
+}  // namespace seat

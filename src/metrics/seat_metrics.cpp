@@ -1,0 +1,109 @@
+// evaluate_seat (issue 5, point 7; docs/metrics.md): checks that the stages
+// handed over consistent data, then runs each metric on it.
+#include "metrics/seat_metrics.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "importance/support_candidates.h"
+#include "metrics/body_proximity.h"
+#include "metrics/elastic_bed.h"
+#include "metrics/grid_validity.h"
+#include "metrics/seat_penetration.h"
+#include "metrics/seat_surface_query.h"
+#include "metrics/total_support.h"
+
+namespace seat {
+namespace {
+
+// Body vertices farther than this from the seat neither touch the elastic
+// bed nor (for an open grid) count as inside it: algorithms.md 6.3's band.
+constexpr double kBand = 0.1;
+// The bed's later passes find distances through the proximity's cell lists
+// while the body has moved less than this from where it started.
+constexpr double kMotionMargin = 0.02;
+
+// The fit and the importance stage are ours, so a mismatch is a library bug,
+// not bad input. An empty per-vertex array is allowed and means "not known".
+void check_per_vertex(size_t size, size_t vertices, const char* name) {
+  if (size != 0 && size != vertices)
+    fail(SEAT_ERR_INTERNAL, "evaluate_seat: %s has %zu entries for %zu body vertices", name, size,
+         vertices);
+}
+
+void check_grid(const SeatGrid& grid) {
+  const uint64_t vertices = (uint64_t{grid.rows} + 1) * (uint64_t{grid.cols} + 1);
+  if (grid.vertices.size() != vertices || grid.faces.size() != uint64_t{grid.rows} * grid.cols)
+    fail(SEAT_ERR_INTERNAL, "evaluate_seat: a %u x %u grid with %zu vertices and %zu faces",
+         grid.rows, grid.cols, grid.vertices.size(), grid.faces.size());
+  for (size_t v = 0; v < grid.vertices.size(); ++v)
+    if (!grid.vertices[v].allFinite())
+      fail(SEAT_ERR_INTERNAL, "evaluate_seat: seat grid vertex %zu is not finite", v);
+}
+
+}  // namespace
+
+SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
+                          const MetricsSettings& settings) {
+  const size_t n = body.positions.size();
+  check_grid(grid);
+  check_per_vertex(settings.softness.size(), n, "softness");
+  check_per_vertex(map.importance.size(), n, "importance");
+  check_per_vertex(map.force.size(), n, "force");
+  check_per_vertex(map.vertex_area.size(), n, "vertex_area");
+  check_per_vertex(map.vertex_stiffness.size(), n, "vertex_stiffness");
+
+  const std::vector<double> softness =
+      settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
+  const std::vector<double> area = map.vertex_area.empty() ? vertex_areas(body) : map.vertex_area;
+  const std::vector<double> stiffness =
+      map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
+  // The map's M g; a map without one (built by hand) falls back to the
+  // body's mass, so the shares stay meaningful.
+  const double weight =
+      map.summary.body_weight > 0 ? map.summary.body_weight : body.stats.mass_kg * kGravity;
+
+  SeatMetrics m;
+  const GridValidity validity = check_grid_validity(grid, settings.min_edge_length);
+  m.validity = validity.validity;
+  m.self_intersecting_faces = validity.self_intersecting_faces;
+  m.non_convex_faces = validity.non_convex_faces;
+  m.short_edges = validity.short_edges;
+  m.min_edge_length = validity.min_edge_length;
+
+  const SeatSurface surface(grid);
+  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
+  // Zero-area triangles take no part in the distances, so the bounds would
+  // not cover their faces.
+  const std::vector<double>* bounds =
+      surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
+  SupportMeasure support = measure_total_support(body, map.importance, map.force, weight, grid,
+                                                 settings.supporting_distance, softness, bounds);
+  m.supported_vertices = support.supported_vertices;
+  m.supported = std::move(support.supported);
+  m.total_support = support.total_support;
+  m.total_importance = support.total_importance;
+  m.supported_weight_share = support.supported_weight_share;
+  m.supported_force_share = support.supported_force_share;
+
+  const PenetrationMeasure penetration =
+      measure_penetration(body.positions, softness, surface, proximity);
+  m.penetrating_vertices = penetration.penetrating_vertices;
+  m.penetration = penetration.penetration;
+
+  ElasticBedSettings bed_settings;
+  bed_settings.band = kBand;
+  const ElasticBedResult bed = settle_on_elastic_bed(body.positions, stiffness, area,
+                                                     body.stats.centre_of_mass, weight, surface,
+                                                     proximity, bed_settings);
+  m.contact_iterations = bed.iterations;
+  m.contact_load = bed.load;
+  m.contact_weight_share = bed.weight_share;
+  m.contact_area = bed.area;
+  m.contact_mean_pressure = bed.mean_pressure;
+  m.contact_peak_pressure = bed.peak_pressure;
+  m.contact_sink = bed.sink;
+  return m;
+}
+
+}  // namespace seat

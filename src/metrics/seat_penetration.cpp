@@ -1,0 +1,34 @@
+// Penetration (docs/metrics.md, "Penetration").
+#include "metrics/seat_penetration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace seat {
+
+PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
+                                       const std::vector<double>& softness,
+                                       const SeatSurface& surface,
+                                       const BodyProximity& proximity) {
+  PenetrationMeasure out;
+  uint32_t hint = kNoTriangle;
+  for (size_t v = 0; v < positions.size(); ++v) {
+    if (!proximity.inside(v)) continue;
+    double depth = proximity.distance(v);
+    if (!proximity.found(v)) {
+      const SurfaceHit hit =
+          surface.closest(positions[v], std::numeric_limits<double>::infinity(), hint);
+      if (!hit.found()) continue;
+      hint = hit.triangle;
+      depth = std::sqrt(hit.squared_distance);
+    }
+    const double beyond = depth - softness[v];
+    if (beyond <= 0) continue;
+    ++out.penetrating_vertices;
+    out.penetration = std::max(out.penetration, beyond);
+  }
+  return out;
+}
+
+}  // namespace seat

@@ -1,0 +1,163 @@
+// Total support TS (thesis 7.1.1; docs/metrics.md, "Total support").
+#include "metrics/total_support.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/error.h"
+#include "metrics/box_tree.h"
+
+namespace seat {
+namespace {
+
+// A face's supporting slab: its plane, an in-plane basis, and the quad's
+// corners projected into that basis.
+struct FaceSlab {
+  Eigen::Vector3d centre, normal, u, w;
+  std::array<Eigen::Vector2d, 4> corners;
+  double off_plane;  // the largest corner distance from the plane
+  Box3 box;          // where a vertex it supports can be
+};
+
+// The best-fit plane of a quad: the diagonals' cross product is twice its
+// vector area, so it points along the right-hand-rule normal, and it is the
+// least-squares normal of a planar quad. Returns false for a zero-area quad.
+bool best_fit_plane(const std::array<Eigen::Vector3d, 4>& q, Eigen::Vector3d& centre,
+                    Eigen::Vector3d& normal) {
+  centre = 0.25 * (q[0] + q[1] + q[2] + q[3]);
+  const Eigen::Vector3d n = (q[2] - q[0]).cross(q[3] - q[1]);
+  const double scale = (q[2] - q[0]).norm() * (q[3] - q[1]).norm();
+  if (!(n.norm() > 1e-12 * scale)) return false;
+  normal = n.normalized();
+  return true;
+}
+
+bool inside_polygon(const std::array<Eigen::Vector2d, 4>& c, const Eigen::Vector2d& p) {
+  // Crossing number: right for the non-convex or even folded projections an
+  // invalid grid can have, where a same-side test would not be.
+  bool inside = false;
+  for (int i = 0, j = 3; i < 4; j = i++) {
+    if ((c[i].y() > p.y()) != (c[j].y() > p.y())) {
+      const double x = c[i].x() + (c[j].x() - c[i].x()) * (p.y() - c[i].y()) /
+                                      (c[j].y() - c[i].y());
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+}  // namespace
+
+SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
+                                     const std::vector<Eigen::Vector3d>& force, double weight,
+                                     const SeatGrid& grid, double supporting_distance,
+                                     const std::vector<double>& softness,
+                                     const std::vector<double>* distance_lower_bound) {
+  const size_t n = body.positions.size();
+  SupportMeasure out;
+  out.supported.assign(n, 0);
+
+  double deepest = 0;  // the largest softness: how far below a plane still counts
+  for (double s : softness) deepest = std::max(deepest, s);
+  const double reach = std::max(supporting_distance, deepest);
+
+  std::vector<FaceSlab> slabs;
+  std::vector<Box3> boxes;
+  for (uint32_t r = 0; r < grid.rows; ++r) {
+    for (uint32_t c = 0; c < grid.cols; ++c) {
+      const std::array<uint32_t, 4> qi = grid.quad(r, c);
+      const std::array<Eigen::Vector3d, 4> q = {grid.vertices[qi[0]], grid.vertices[qi[1]],
+                                                grid.vertices[qi[2]], grid.vertices[qi[3]]};
+      const GridFace& face = grid.face(r, c);
+      FaceSlab s;
+      bool ok = false;
+      if (face.plane >= 0) {
+        if (static_cast<size_t>(face.plane) >= grid.planes.size())
+          fail(SEAT_ERR_INTERNAL, "seat grid face (%u, %u) names plane %d of %zu", r, c,
+               face.plane, grid.planes.size());
+        const FittedPlane& plane = grid.planes[face.plane];
+        const double length = plane.normal.norm();
+        if (length > 0) {
+          s.centre = plane.centre;
+          s.normal = plane.normal / length;
+          ok = true;
+        }
+      }
+      if (!ok && !best_fit_plane(q, s.centre, s.normal)) continue;  // supports nothing
+      s.u = s.normal.unitOrthogonal();
+      s.w = s.normal.cross(s.u);
+      // A supported point is its projection (inside the projected quad, so
+      // within the corners' box grown by their distances to the plane) moved
+      // at most `reach` along the normal: that bounds the face's box.
+      Box3 box;
+      double off_plane = 0;
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector3d d = q[k] - s.centre;
+        s.corners[k] = Eigen::Vector2d(d.dot(s.u), d.dot(s.w));
+        off_plane = std::max(off_plane, std::abs(d.dot(s.normal)));
+        box.extend(q[k]);
+      }
+      box.inflate(off_plane + reach);
+      s.off_plane = off_plane;
+      s.box = box;
+      slabs.push_back(s);
+      boxes.push_back(box);
+    }
+  }
+  const BoxTree tree(boxes);
+  // The faces by how far their corners leave their plane, most first.
+  std::vector<uint32_t> warped(slabs.size());
+  for (uint32_t f = 0; f < warped.size(); ++f) warped[f] = f;
+  std::sort(warped.begin(), warped.end(), [&](uint32_t a, uint32_t b) {
+    return slabs[a].off_plane > slabs[b].off_plane ||
+           (slabs[a].off_plane == slabs[b].off_plane && a < b);
+  });
+
+  double force_total = 0, force_supported = 0, vertical_supported = 0;
+  for (size_t v = 0; v < n; ++v) {
+    const Eigen::Vector3d& x = body.positions[v];
+    const double soft = softness[v];
+    auto supports = [&](uint32_t f) {
+      const FaceSlab& s = slabs[f];
+      const Eigen::Vector3d d = x - s.centre;
+      const double h = d.dot(s.normal);
+      if (h < -soft || h > supporting_distance) return false;
+      return inside_polygon(s.corners, Eigen::Vector2d(d.dot(s.u), d.dot(s.w)));
+    };
+    // A vertex supported by face f is x = p + h n with p inside the
+    // projected quad. The fan (v0, v1, v2), (v0, v2, v3) covers every point
+    // of odd winding, so some surface point s projects onto p, and
+    // |x - s| <= |h| + s's distance to the plane <= max(t^u, t^s) + f's
+    // off_plane. So a vertex farther than max(t^u, t^s) from the seat can
+    // only be supported by the faces warped by at least the excess.
+    const double excess = distance_lower_bound == nullptr
+                              ? 0.0
+                              : (*distance_lower_bound)[v] - std::max(supporting_distance, soft);
+    bool supported = false;
+    if (excess <= 0) {
+      supported = tree.any_containing(x, supports);
+    } else {
+      for (size_t k = 0; k < warped.size() && slabs[warped[k]].off_plane >= excess && !supported;
+           ++k)
+        supported = slabs[warped[k]].box.contains(x) && supports(warped[k]);
+    }
+    const double importance_v = importance.empty() ? 0.0 : importance[v];
+    const double force_v = force.empty() ? 0.0 : force[v].norm();
+    out.total_importance += importance_v;
+    force_total += force_v;
+    if (!supported) continue;
+    out.supported[v] = 1;
+    ++out.supported_vertices;
+    out.total_support += importance_v;
+    force_supported += force_v;
+    if (!force.empty()) vertical_supported += force[v].z();
+  }
+  out.supported_weight_share = weight > 0 ? vertical_supported / weight : 0.0;
+  out.supported_force_share = force_total > 0 ? force_supported / force_total : 0.0;
+  return out;
+}
+
+}  // namespace seat
