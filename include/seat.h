@@ -58,7 +58,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 3
+#define SEAT_VERSION_MINOR 4
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -115,8 +115,11 @@ enum {
   SEAT_ERR_MIRRORED = 22,         /* left-role joints lie on the body's right */
   SEAT_ERR_INVERTED_MESH = 23,    /* triangles enclose a non-positive volume */
   SEAT_ERR_OUT_OF_RANGE = 24,     /* a parameter outside its documented range */
-  SEAT_ERR_UNSUPPORTABLE = 25     /* no support of the allowed kind can hold
+  SEAT_ERR_UNSUPPORTABLE = 25,    /* no support of the allowed kind can hold
                                      the body in equilibrium */
+  SEAT_ERR_UNSUPPORTED_POSE = 26  /* the template model cannot seat this pose
+                                     (sideways, feet under the body, no seat
+                                     contact, ...): the message says why */
 };
 
 /* The name of a status code ("SEAT_ERR_NOT_FINITE"); "SEAT_ERR_UNKNOWN" for a
@@ -585,6 +588,252 @@ SEAT_API seat_status_t seat_importance_copy_forces(const seat_importance_t* map,
 SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map,
                                                        double* dst, uint64_t capacity,
                                                        uint64_t* written);
+
+
+/* ---- the seat: the template model fitted to the body ----------------------
+ *
+ * docs/template.md (thesis chapter 4). Planes are fitted to the body's parts
+ * by importance-weighted PCA and constrained RANSAC, intersected into a grid
+ * of quads (rows from the feet to the upper back, columns from the person's
+ * left to right), refined with armrests, a border ring and a ground ring, and
+ * scored. The result is one connected quad grid: (rows + 1) x (cols + 1)
+ * vertices, row-major, vertex (r, c) at index r * (cols + 1) + c; face (r, c)
+ * has the vertices (r, c), (r + 1, c), (r + 1, c + 1), (r, c + 1), ordered so
+ * its normal faces the body.
+ *
+ * Lengths in params are in the body's units (0 takes the default, given in
+ * metres); outputs are in the caller's axes and units, except the physical
+ * metrics, which are SI.
+ */
+typedef struct seat_result seat_result_t;
+
+/* params.model */
+enum {
+  SEAT_MODEL_ADVANCED = 0, /* the 3 x 7 grid (thesis 4.3) */
+  SEAT_MODEL_INITIAL = 1   /* one strip of free faces (thesis 4.2) */
+};
+
+/* params.flags */
+enum {
+  SEAT_GENERATE_NO_ARMRESTS = 1,    /* never add armrests */
+  SEAT_GENERATE_NO_BORDER = 2,      /* no border or ground rings: the fitted grid only */
+  SEAT_GENERATE_NO_SPECIAL_CASES = 4, /* neither drop back rows nor merge crossed legs */
+  SEAT_GENERATE_HEADREST = 8,       /* SEAT_MODEL_INITIAL only: add a headrest face */
+  SEAT_GENERATE_FLOOR_HEIGHT = 16,  /* floor_height is given (else the body's lowest point) */
+  SEAT_GENERATE_ALLOW_INVALID = 32  /* return a seat that cuts into the body or is
+                                       invalid (flagged in the metrics) instead of
+                                       SEAT_ERR_UNSUPPORTED_POSE */
+};
+
+/* Template rows, from the floor up (thesis 4.3.1). */
+enum {
+  SEAT_ROW_FEET = 0,
+  SEAT_ROW_SHINS = 1,
+  SEAT_ROW_THIGHS = 2,
+  SEAT_ROW_SEAT = 3,
+  SEAT_ROW_LOWER_BACK = 4,
+  SEAT_ROW_MIDDLE_BACK = 5,
+  SEAT_ROW_UPPER_BACK = 6,
+  SEAT_ROW_COUNT = 7,
+  SEAT_PART_ARMREST_LEFT = 7,  /* seat_face_t.part of armrest faces */
+  SEAT_PART_ARMREST_RIGHT = 8,
+  SEAT_PART_HEADREST = 9,
+  SEAT_PART_NONE = -1
+};
+
+/* seat_face_t.kind */
+enum {
+  SEAT_FACE_SUPPORT = 0,   /* lies on a plane fitted to a body part */
+  SEAT_FACE_CONNECTOR = 1, /* joins supporting faces (the middle of the leg rows, bridges) */
+  SEAT_FACE_ARMREST = 2,
+  SEAT_FACE_BORDER = 3,    /* the extruded border ring */
+  SEAT_FACE_GROUND = 4     /* the ring down to the floor rectangle */
+};
+
+/*
+ * Params (zero fields take the defaults; docs/template.md gives each
+ * constant's source in the thesis):
+ *   flags                 SEAT_GENERATE_* bits.
+ *   model                 SEAT_MODEL_*.
+ *   seed                  the RANSAC sampling seed (default 0 is a seed like
+ *                         any other).
+ *   ransac_iterations     vertex triples per plane: 1 .. 100000 (default 300).
+ *   supporting_distance   t^u: a body vertex counts as supported up to this far
+ *                         in front of a face: (0, body size] (default 0.02 m).
+ *   softness              t^s per role: how far a face may sink into that part:
+ *                         [0, body size] (0 = the default table: 0.03 m under
+ *                         the pelvis and thighs, 0.02 m on the back and legs,
+ *                         0.01 m elsewhere). Entries >= SEAT_ROLE_COUNT must be 0.
+ *   skin_threshold        tau^s of eq. 4.1: (0, 1] (default 0.5).
+ *   importance_threshold  tau^r of eq. 4.1, as a fraction of the largest
+ *                         importance: [0, 1) (default 0.01).
+ *   reference_penalty     lambda^r of eq. 4.9: [0, 1] (default 1).
+ *   angle_penalty         lambda^a of eq. 4.9: [0, 1] (default 1).
+ *   reference_angle_deg   the angle where p^r reaches 0 (eq. 4.7): (0, 180] (default 45).
+ *   parent_angle_deg      the angle where p^a and p^d reach 0 (eq. 4.8, 4.10,
+ *                         m^alpha): (0, 180] (default 30).
+ *   inner_width_fraction  s^w: half the inner column's width as a fraction of
+ *                         the row's width: (0, 0.5) (default 0.2).
+ *   border_width          the width of the outer columns beyond the column
+ *                         lines and of the border ring (default 0.13 m).
+ *   crossed_legs_distance legs closer than this are one plane (default 0.15 m).
+ *   back_row_share        a back row whose importance is below this share of
+ *                         the total is dropped, with every row above it, and
+ *                         the seat becomes a stool: [0, 1) (default 0.01).
+ *   min_edge_length       edges shorter than this are flagged (default 0.01 m).
+ *   floor_height          with SEAT_GENERATE_FLOOR_HEIGHT: the floor's height
+ *                         along the body's up axis, in its units, at or below
+ *                         the body's lowest point; otherwise ignored and the
+ *                         floor is at the body's lowest point (the manikin's
+ *                         floor).
+ */
+typedef struct seat_generate_params_s {
+  uint32_t struct_size; /* sizeof(seat_generate_params_t) */
+  uint32_t flags;
+  uint32_t model;
+  uint32_t ransac_iterations;
+  uint64_t seed;
+  double supporting_distance;
+  double softness[SEAT_ROLE_CAPACITY];
+  double skin_threshold;
+  double importance_threshold;
+  double reference_penalty;
+  double angle_penalty;
+  double reference_angle_deg;
+  double parent_angle_deg;
+  double inner_width_fraction;
+  double border_width;
+  double crossed_legs_distance;
+  double back_row_share;
+  double min_edge_length;
+  double floor_height;
+  uint8_t reserved[64]; /* must be zero */
+} seat_generate_params_t;
+
+SEAT_API void seat_generate_params_init(seat_generate_params_t* params);
+
+/*
+ * Fits the template model to the body. importance may be NULL for the
+ * default map (seat_importance_compute with default params); otherwise it
+ * must have been computed on this body. params may be NULL for the defaults.
+ * A pose the template cannot seat gives SEAT_ERR_UNSUPPORTED_POSE and the
+ * reason; *out is then NULL. The result owns copies of everything it reports.
+ */
+SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* body,
+                                     const seat_importance_t* importance,
+                                     const seat_generate_params_t* params,
+                                     seat_result_t** out);
+SEAT_API void seat_result_destroy(seat_result_t* result);
+
+/* The grid's size in faces; it has (rows + 1) x (cols + 1) vertices. */
+SEAT_API seat_status_t seat_result_grid_dims(const seat_result_t* result, uint32_t* rows,
+                                             uint32_t* cols);
+/* Vertices: 3 doubles each, caller's axes and units. dst NULL asks for the size. */
+SEAT_API seat_status_t seat_result_copy_vertices(const seat_result_t* result, double* dst,
+                                                 uint64_t capacity, uint64_t* written);
+/* Quads: 4 vertex indices each, in the order the comment above gives. */
+SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint32_t* dst,
+                                              uint64_t capacity, uint64_t* written);
+
+typedef struct seat_face_s {
+  int32_t kind;  /* SEAT_FACE_* */
+  int32_t part;  /* SEAT_ROW_* or SEAT_PART_* it supports; SEAT_PART_NONE */
+  int32_t plane; /* index into the planes, or -1 */
+  int32_t column; /* 0 left, 1 middle, 2 right within the fitted grid; -1 outside it */
+} seat_face_t;
+
+/* One seat_face_t per face, row-major. */
+SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_face_t* dst,
+                                              uint64_t capacity, uint64_t* written);
+
+typedef struct seat_plane_s {
+  double centre[3];  /* caller's axes and units */
+  double normal[3];  /* unit, towards the body */
+  int32_t part;      /* SEAT_ROW_* or SEAT_PART_* */
+  int32_t column;    /* 0, 1, 2, or -1 for a whole-row plane */
+  int32_t method;    /* SEAT_FIT_* */
+  int32_t reserved;
+  double supported_weight; /* w_P of eq. 4.6: the importance it supports */
+} seat_plane_t;
+
+/* seat_plane_t.method */
+enum {
+  SEAT_FIT_PCA = 0,
+  SEAT_FIT_RANSAC = 1,
+  SEAT_FIT_FIXED_RANSAC = 2,
+  SEAT_FIT_SKELETON = 3  /* too little importance to fit to: the plane faces the
+                            part's support side (from its bone) and touches it */
+};
+
+SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat_plane_t* dst,
+                                               uint64_t capacity, uint64_t* written);
+
+/* seat_metrics_t.validity bits: what makes a grid invalid. */
+enum {
+  SEAT_INVALID_SELF_INTERSECTION = 1, /* two faces that share no vertex intersect */
+  SEAT_INVALID_NON_CONVEX = 2,        /* a face is not a convex quad */
+  SEAT_INVALID_SHORT_EDGE = 4         /* an edge is shorter than min_edge_length */
+};
+
+/* seat_metrics_t.structure bits: which special cases shaped the seat. */
+enum {
+  SEAT_STRUCTURE_STOOL = 1,          /* back rows were dropped (forward leaning) */
+  SEAT_STRUCTURE_MERGED_FEET = 2,    /* crossed legs: one plane for the feet row */
+  SEAT_STRUCTURE_MERGED_SHINS = 4,
+  SEAT_STRUCTURE_MERGED_THIGHS = 8,
+  SEAT_STRUCTURE_ARMREST_LEFT = 16,
+  SEAT_STRUCTURE_ARMREST_RIGHT = 32,
+  SEAT_STRUCTURE_HEADREST = 64
+};
+
+/*
+ * Metrics of the fitted seat (docs/template.md, "Metrics"):
+ *   total_support          TS (thesis 7.1.1): the importance of the body
+ *                          vertices within the supporting distance of a face's
+ *                          plane and inside the face, each vertex counted once.
+ *   total_importance       the importance of all vertices; support_fraction =
+ *                          total_support / total_importance.
+ *   supported_weight_share the vertical components of the importance map's
+ *                          support forces at the supported vertices over M g.
+ *   supported_force_share  the support force (magnitude) at the supported
+ *                          vertices over the total.
+ *   penetration_m          the deepest a body vertex lies inside the seat
+ *                          beyond its softness (body units: see the name; it
+ *                          is in metres), and penetrating_vertices how many do.
+ *   contact_*              the elastic bed (algorithms.md 6.3): the body
+ *                          rests on the seat as on springs of the role
+ *                          stiffness; load_n is the force the seat carries.
+ *   rows                   rows of the fitted grid kept (7, or fewer for a stool).
+ */
+typedef struct seat_metrics_s {
+  uint32_t struct_size; /* sizeof(seat_metrics_t) */
+  uint32_t validity;    /* SEAT_INVALID_* bits; 0 = valid */
+  uint32_t structure;   /* SEAT_STRUCTURE_* bits */
+  uint32_t rows;
+  uint64_t supported_vertices;
+  uint64_t penetrating_vertices;
+  uint32_t self_intersecting_faces;
+  uint32_t non_convex_faces;
+  uint32_t short_edges;
+  uint32_t contact_iterations;
+  double total_support;
+  double total_importance;
+  double support_fraction;
+  double supported_weight_share;
+  double supported_force_share;
+  double penetration_m;
+  double min_edge_length_m;
+  double contact_load_n;
+  double contact_weight_share; /* contact_load_n's vertical part over M g */
+  double contact_area_m2;
+  double contact_mean_pressure_pa;
+  double contact_peak_pressure_pa;
+  double contact_sink_m;       /* how far the body settled into the springs */
+  double fit_seconds;          /* wall time of the fit, not deterministic */
+  double metrics_seconds;
+} seat_metrics_t;
+
+SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,201 @@
+// seat_generate and seat_result_*: gate the params, check the importance map
+// belongs to the body, run the pipeline, keep the result; read-outs convert
+// to the caller's axes and units.
+#include <cstring>
+#include <memory>
+
+#include "bindings/c/body_handle.h"
+#include "bindings/c/copy_out.h"
+#include "bindings/c/guard.h"
+#include "bindings/c/importance_handle.h"
+#include "bindings/c/struct_gate.h"
+#include "body/body_stats.h"
+#include "fit/fit_settings.h"
+#include "importance/importance_settings.h"
+#include "pipeline.h"
+
+using namespace seat;
+
+struct seat_result {
+  GeneratedSeat seat;
+  Frame frame;
+};
+
+namespace {
+
+// The map the caller gave, or the default one computed here.
+const ImportanceMap& importance_for(const seat_body_t* body, const seat_importance_t* given,
+                                    ImportanceMap& own) {
+  if (given != nullptr) {
+    if (given->body_fingerprint != body_fingerprint(body->body)) {
+      fail(SEAT_ERR_INVALID_ARGUMENT,
+           "importance was computed on a different body (or another pose of it)");
+    }
+    return given->map;
+  }
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  own = compute_importance_map(body->body, validate_importance_params(p, body->body));
+  return own;
+}
+
+void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
+  const SeatMetrics& m = g.metrics;
+  out.validity = m.validity;
+  out.structure = g.grid.structure;
+  out.rows = g.grid.fitted_rows;
+  out.supported_vertices = m.supported_vertices;
+  out.penetrating_vertices = m.penetrating_vertices;
+  out.self_intersecting_faces = m.self_intersecting_faces;
+  out.non_convex_faces = m.non_convex_faces;
+  out.short_edges = m.short_edges;
+  out.contact_iterations = m.contact_iterations;
+  out.total_support = m.total_support;
+  out.total_importance = m.total_importance;
+  out.support_fraction = m.total_importance > 0 ? m.total_support / m.total_importance : 0.0;
+  out.supported_weight_share = m.supported_weight_share;
+  out.supported_force_share = m.supported_force_share;
+  out.penetration_m = m.penetration;
+  out.min_edge_length_m = m.min_edge_length;
+  out.contact_load_n = m.contact_load;
+  out.contact_weight_share = m.contact_weight_share;
+  out.contact_area_m2 = m.contact_area;
+  out.contact_mean_pressure_pa = m.contact_mean_pressure;
+  out.contact_peak_pressure_pa = m.contact_peak_pressure;
+  out.contact_sink_m = m.contact_sink;
+  out.fit_seconds = g.fit_seconds;
+  out.metrics_seconds = g.metrics_seconds;
+}
+
+}  // namespace
+
+extern "C" {
+
+SEAT_API void seat_generate_params_init(seat_generate_params_t* params) {
+  if (params == nullptr) return;
+  std::memset(params, 0, sizeof *params);
+  params->struct_size = sizeof *params;
+  params->ransac_iterations = kDefaultRansacIterations;
+  params->skin_threshold = kDefaultSkinThreshold;
+  params->importance_threshold = kDefaultImportanceThreshold;
+  params->reference_penalty = 1.0;
+  params->angle_penalty = 1.0;
+  params->reference_angle_deg = kDefaultReferenceAngleDeg;
+  params->parent_angle_deg = kDefaultParentAngleDeg;
+  params->inner_width_fraction = kDefaultInnerWidthFraction;
+  params->back_row_share = kDefaultBackRowShare;
+}
+
+SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* body,
+                                     const seat_importance_t* importance,
+                                     const seat_generate_params_t* params,
+                                     seat_result_t** out) {
+  if (out != nullptr) *out = nullptr;
+  return capi::guarded(ctx, [&] {
+    if (out == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
+    if (body == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "body is NULL");
+    seat_generate_params_t p;
+    seat_generate_params_init(&p);
+    if (params != nullptr) {
+      p = capi::gate_struct(params, sizeof(uint32_t), "seat_generate_params_t");
+      capi::check_reserved_zero(p.reserved, "seat_generate_params_t");
+    }
+    const FitSettings settings = validate_generate_params(p, body->body);
+    ImportanceMap own;
+    const ImportanceMap& map = importance_for(body, importance, own);
+    auto made = std::make_unique<seat_result_t>();
+    made->seat = generate_seat(body->body, map, settings);
+    made->frame = body->body.frame;
+    *out = made.release();
+  });
+}
+
+SEAT_API void seat_result_destroy(seat_result_t* result) { delete result; }
+
+SEAT_API seat_status_t seat_result_grid_dims(const seat_result_t* result, uint32_t* rows,
+                                             uint32_t* cols) {
+  if (result == nullptr || rows == nullptr || cols == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  *rows = result->seat.grid.rows;
+  *cols = result->seat.grid.cols;
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_vertices(const seat_result_t* result, double* dst,
+                                                 uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const Frame& f = result->frame;
+  return capi::copy_vectors(
+      result->seat.grid.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
+      capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint32_t* dst,
+                                              uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const SeatGrid& g = result->seat.grid;
+  const uint64_t needed = 4ull * g.rows * g.cols;
+  const seat_status_t status = capi::copy_out_size(needed, dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    for (uint32_t c = 0; c < g.cols; ++c) {
+      const std::array<uint32_t, 4> q = g.quad(r, c);
+      std::memcpy(dst + 4ull * (r * g.cols + c), q.data(), sizeof q);
+    }
+  }
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_face_t* dst,
+                                              uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<GridFace>& faces = result->seat.grid.faces;
+  const seat_status_t status = capi::copy_out_size(faces.size(), dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    dst[i].kind = faces[i].kind;
+    dst[i].part = faces[i].part;
+    dst[i].plane = faces[i].plane;
+    dst[i].column = faces[i].column;
+  }
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat_plane_t* dst,
+                                               uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<FittedPlane>& planes = result->seat.grid.planes;
+  const seat_status_t status = capi::copy_out_size(planes.size(), dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  const Frame& f = result->frame;
+  for (size_t i = 0; i < planes.size(); ++i) {
+    const FittedPlane& p = planes[i];
+    seat_plane_t out;
+    std::memset(&out, 0, sizeof out);
+    const Eigen::Vector3d c = f.point_out(p.centre), n = f.direction_out(p.normal);
+    for (int k = 0; k < 3; ++k) {
+      out.centre[k] = c[k];
+      out.normal[k] = n[k];
+    }
+    out.part = p.part;
+    out.column = p.column;
+    out.method = p.method;
+    out.supported_weight = p.supported_weight;
+    dst[i] = out;
+  }
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics) {
+  if (result == nullptr || metrics == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const uint32_t size = metrics->struct_size;
+  constexpr uint32_t min_size = offsetof(seat_metrics_t, total_support);
+  if (size < min_size) return SEAT_ERR_INVALID_ARGUMENT;
+  seat_metrics_t out;
+  std::memset(&out, 0, sizeof out);
+  out.struct_size = size;
+  fill_metrics(result->seat, out);
+  capi::copy_struct_out(out, size, metrics);
+  return SEAT_OK;
+}
+
+}  // extern "C"

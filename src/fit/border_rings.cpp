@@ -1,0 +1,204 @@
+#include "fit/border_rings.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <limits>
+
+namespace seat {
+namespace {
+
+// An empty grid one ring larger, the old vertices and faces copied inside.
+SeatGrid grown(const SeatGrid& g) {
+  SeatGrid out;
+  out.rows = g.rows + 2;
+  out.cols = g.cols + 2;
+  out.planes = g.planes;
+  out.structure = g.structure;
+  out.fitted_rows = g.fitted_rows;
+  out.floor_z = g.floor_z;
+  out.vertices.assign(static_cast<size_t>(out.rows + 1) * (out.cols + 1), Eigen::Vector3d::Zero());
+  out.faces.assign(static_cast<size_t>(out.rows) * out.cols, GridFace{});
+  for (uint32_t k = 0; k <= g.rows; ++k) {
+    for (uint32_t j = 0; j <= g.cols; ++j) out.vertices[out.vertex_index(k + 1, j + 1)] = g.vertex(k, j);
+  }
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    for (uint32_t c = 0; c < g.cols; ++c) out.faces[(r + 1) * out.cols + c + 1] = g.face(r, c);
+  }
+  return out;
+}
+
+void mark_ring(SeatGrid& g, int32_t kind) {
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    for (uint32_t c = 0; c < g.cols; ++c) {
+      if (r == 0 || c == 0 || r + 1 == g.rows || c + 1 == g.cols) {
+        GridFace& f = g.faces[r * g.cols + c];
+        f = GridFace{};
+        f.kind = kind;
+      }
+    }
+  }
+}
+
+// The normal of the boundary face at vertex (k, j), towards the body.
+Eigen::Vector3d boundary_normal(const SeatGrid& g, uint32_t k, uint32_t j) {
+  const uint32_t r = std::min(k, g.rows - 1), c = std::min(j, g.cols - 1);
+  const std::array<uint32_t, 4> q = g.quad(r, c);
+  const Eigen::Vector3d n = (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
+  return n.norm() > 1e-12 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
+// Away from the grid along its row or column line, turned half-way away from
+// the body: the ring folds under the seat's edge, not out beside the hips
+// where the hands hang.
+Eigen::Vector3d outward(const SeatGrid& g, uint32_t k, uint32_t j, int dk, int dj) {
+  const Eigen::Vector3d d = g.vertex(k, j) - g.vertex(k - dk, j - dj);
+  if (d.norm() < 1e-12) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d folded = d.normalized() - boundary_normal(g, k, j);
+  return folded.norm() > 1e-12 ? Eigen::Vector3d(folded.normalized()) : Eigen::Vector3d::Zero();
+}
+
+// min sum (x_i - target_i)^2 subject to x_{i+1} - x_i >= gap and lo <= x <= hi
+// (the ends included): shifting by i*gap makes it isotonic regression, solved
+// by pool-adjacent-violators, and with constant bounds the clamp is exact.
+std::vector<double> spread(const std::vector<double>& target, double lo, double hi, double gap) {
+  const size_t n = target.size();
+  if (n == 0) return {};
+  gap = std::min(gap, n > 1 ? (hi - lo) / static_cast<double>(n - 1) : 0.0);
+  std::vector<double> y(n);
+  for (size_t i = 0; i < n; ++i) y[i] = target[i] - gap * static_cast<double>(i);
+  std::vector<double> value, weight;
+  std::vector<size_t> count;
+  for (size_t i = 0; i < n; ++i) {
+    value.push_back(y[i]);
+    weight.push_back(1.0);
+    count.push_back(1);
+    while (value.size() > 1 && value[value.size() - 2] > value.back()) {
+      const double w = weight[weight.size() - 2] + weight.back();
+      const double v = (value[value.size() - 2] * weight[weight.size() - 2] +
+                        value.back() * weight.back()) / w;
+      const size_t c = count[count.size() - 2] + count.back();
+      value.pop_back();
+      weight.pop_back();
+      count.pop_back();
+      value.back() = v;
+      weight.back() = w;
+      count.back() = c;
+    }
+  }
+  std::vector<double> x;
+  x.reserve(n);
+  const double ylo = lo, yhi = hi - gap * static_cast<double>(n - 1);
+  for (size_t b = 0; b < value.size(); ++b) {
+    for (size_t c = 0; c < count[b]; ++c) x.push_back(std::clamp(value[b], ylo, yhi));
+  }
+  for (size_t i = 0; i < n; ++i) x[i] += gap * static_cast<double>(i);
+  return x;
+}
+
+double lowest_z(const SeatGrid& g) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : g.vertices) z = std::min(z, v.z());
+  return z;
+}
+
+// How far from vertical the ground ring's rungs lean backwards (degrees).
+constexpr double kGroundSlopeDeg = 20.0;
+// How far the floor rectangle stands off the ring's footprint (m).
+constexpr double kGroundMargin = 0.03;
+
+}  // namespace
+
+SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
+  SeatGrid out = grown(g);
+  const uint32_t R = g.rows, C = g.cols;
+  for (uint32_t k = 0; k <= R; ++k) {
+    for (uint32_t j = 0; j <= C; ++j) {
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      const int dk = k == 0 ? -1 : k == R ? 1 : 0;
+      const int dj = j == 0 ? -1 : j == C ? 1 : 0;
+      if (dk == 0 && dj == 0) continue;
+      if (dk != 0) d += outward(g, k, j, dk, 0);
+      if (dj != 0) d += outward(g, k, j, 0, dj);
+      const uint32_t ok = static_cast<uint32_t>(static_cast<int>(k) + 1 + dk);
+      const uint32_t oj = static_cast<uint32_t>(static_cast<int>(j) + 1 + dj);
+      // Edge vertices move once; a corner moves along both lines.
+      const Eigen::Vector3d moved = g.vertex(k, j) + d * width;
+      if (dk != 0) out.vertices[out.vertex_index(ok, j + 1)] = g.vertex(k, j) + outward(g, k, j, dk, 0) * width;
+      if (dj != 0) out.vertices[out.vertex_index(k + 1, oj)] = g.vertex(k, j) + outward(g, k, j, 0, dj) * width;
+      if (dk != 0 && dj != 0) out.vertices[out.vertex_index(ok, oj)] = moved;
+    }
+  }
+  // The ring never dips below the floor (the feet's plate lies on it).
+  const double floor = std::min(g.floor_z, lowest_z(g));
+  for (Eigen::Vector3d& v : out.vertices) v.z() = std::max(v.z(), floor);
+  mark_ring(out, SEAT_FACE_BORDER);
+  return out;
+}
+
+SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
+  SeatGrid out = grown(g);
+  const uint32_t R = g.rows, C = g.cols;
+  double zmin = g.floor_z;
+  for (const Eigen::Vector3d& v : g.vertices) zmin = std::min(zmin, v.z());
+  out.floor_z = zmin;
+  // Every boundary vertex drops to the floor along one direction, sloping
+  // backwards: parallel rungs never cross, and a back that rises keeps its
+  // rungs in order however it curves (docs/template.md).
+  const double slope = std::tan(kGroundSlopeDeg * 3.14159265358979323846 / 180.0);
+  auto landing_x = [&](const Eigen::Vector3d& v) { return v.x() + (v.z() - zmin) * slope; };
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for (uint32_t k = 0; k <= R; ++k) {
+    for (uint32_t j = 0; j <= C; ++j) {
+      if (k != 0 && k != R && j != 0 && j != C) continue;
+      const Eigen::Vector3d& v = g.vertex(k, j);
+      xmin = std::min(xmin, landing_x(v));
+      xmax = std::max(xmax, landing_x(v));
+      ymin = std::min(ymin, v.y());
+      ymax = std::max(ymax, v.y());
+    }
+  }
+  // The rectangle stands off the ring's footprint so no rung has zero length
+  // (the feet's plate lies on the floor).
+  xmin -= kGroundMargin;
+  xmax += kGroundMargin;
+  ymin -= kGroundMargin;
+  ymax += kGroundMargin;
+  // Front (k = 0) and back (k = R) sides run along y; left and right along x.
+  std::vector<double> front, back, left, right;
+  for (uint32_t j = 0; j <= C; ++j) {
+    front.push_back(g.vertex(0, j).y());
+    back.push_back(g.vertex(R, j).y());
+  }
+  for (uint32_t k = 0; k <= R; ++k) {
+    left.push_back(landing_x(g.vertex(k, 0)));
+    right.push_back(landing_x(g.vertex(k, C)));
+  }
+  // The corners are the rectangle's; the side vertices keep a gap from them.
+  const double gy = std::min(min_spacing, 0.25 * (ymax - ymin) / (C + 1));
+  const double gx = std::min(min_spacing, 0.25 * (xmax - xmin) / (R + 1));
+  const std::vector<double> fy = spread(front, ymin + gy, ymax - gy, gy);
+  const std::vector<double> by = spread(back, ymin + gy, ymax - gy, gy);
+  const std::vector<double> lx = spread(left, xmin + gx, xmax - gx, gx);
+  const std::vector<double> rx = spread(right, xmin + gx, xmax - gx, gx);
+  auto put = [&](uint32_t k, uint32_t j, double x, double y) {
+    out.vertices[out.vertex_index(k, j)] = Eigen::Vector3d(x, y, zmin);
+  };
+  for (uint32_t j = 0; j <= C; ++j) {
+    put(0, j + 1, xmin, fy[j]);
+    put(R + 2, j + 1, xmax, by[j]);
+  }
+  for (uint32_t k = 0; k <= R; ++k) {
+    put(k + 1, 0, lx[k], ymin);
+    put(k + 1, C + 2, rx[k], ymax);
+  }
+  put(0, 0, xmin, ymin);
+  put(0, C + 2, xmin, ymax);
+  put(R + 2, 0, xmax, ymin);
+  put(R + 2, C + 2, xmax, ymax);
+  mark_ring(out, SEAT_FACE_GROUND);
+  return out;
+}
+
+}  // namespace seat

@@ -1,0 +1,158 @@
+#include "fit/initial_template.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/random.h"
+#include "fit/body_directions.h"
+#include "fit/fit_inputs.h"
+#include "fit/plane_fitting.h"
+#include "fit/segment_vertices.h"
+
+namespace seat {
+namespace {
+
+constexpr double kFootprintMargin = 0.03;
+
+// The strip's faces (figure 4.3) from the floor up, the roles each supports,
+// the template row whose direction it runs in, and its parent in the fitting
+// hierarchy (-1: fitted on its own).
+struct StripFace {
+  int32_t part;
+  uint32_t roles;
+  int direction_row;
+  int parent;
+};
+
+constexpr uint32_t bit(int32_t role) { return 1u << role; }
+
+std::vector<StripFace> strip_faces(bool headrest) {
+  std::vector<StripFace> f = {
+      {SEAT_ROW_FEET, row_roles(SEAT_ROW_FEET, 0), SEAT_ROW_FEET, 1},
+      {SEAT_ROW_SHINS, row_roles(SEAT_ROW_SHINS, 0), SEAT_ROW_SHINS, 2},
+      {SEAT_ROW_SEAT, row_roles(SEAT_ROW_THIGHS, 0) | bit(SEAT_ROLE_PELVIS), SEAT_ROW_THIGHS, -1},
+      {SEAT_ROW_LOWER_BACK, bit(SEAT_ROLE_SPINE_LOWER) | bit(SEAT_ROLE_SPINE_MIDDLE),
+       SEAT_ROW_LOWER_BACK, 2},
+      {SEAT_ROW_UPPER_BACK, row_roles(SEAT_ROW_UPPER_BACK, 0), SEAT_ROW_UPPER_BACK, 3},
+  };
+  if (headrest) {
+    f.push_back({SEAT_PART_HEADREST, bit(SEAT_ROLE_NECK) | bit(SEAT_ROLE_HEAD),
+                 SEAT_ROW_UPPER_BACK, -1});
+  }
+  return f;
+}
+
+// The hierarchy's order: the root (hips and thighs) first, each face after
+// its parent.
+constexpr int kFitOrder[] = {2, 1, 0, 3, 4, 5};
+
+struct Fitted {
+  PlaneFit fit;
+  RowFrame frame;
+};
+
+}  // namespace
+
+SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>& importance,
+                                const std::vector<double>& softness, const FitSettings& s) {
+  const FitInputs in = make_fit_inputs(body, importance, softness, s);
+  const BodyIndex& index = in.index;
+  const FitControls& controls = in.controls;
+  const double total = in.total_importance;
+  Random random(s.seed);
+
+  const std::vector<StripFace> faces = strip_faces(s.headrest);
+  std::vector<Fitted> fitted(faces.size());
+  for (int i : kFitOrder) {
+    if (i >= static_cast<int>(faces.size())) continue;
+    const StripFace& face = faces[i];
+    const int row = face.direction_row;
+    const Eigen::Vector3d dir = row_direction(body, row, 0);
+    const Eigen::Vector3d lat = lateral_axis(body, row);
+    const Eigen::Vector3d support = support_normal(body, row, 0);
+    const Selection sel = select_relevant(index, face.roles, support, total);
+    if (sel.ids.empty()) {
+      fail(SEAT_ERR_UNSUPPORTED_POSE, "the initial template's face for part %d has no vertices",
+           face.part);
+    }
+    SegmentPoints pts = make_segment_points(index, sel.ids, collision_vertices(index, face.roles),
+                                            dir, lat, kFootprintMargin);
+    PlaneContext ctx;  // eq. 4.8 against the parent
+    if (face.parent >= 0) {
+      ctx.has_parent = true;
+      ctx.parent = fitted[face.parent].fit.plane;
+    }
+    fitted[i].fit = sel.weak ? fit_plane_along(pts, support, controls)
+                             : fit_plane_ransac(pts, ctx, controls, random);
+    fitted[i].frame = make_frame(fitted[i].fit.plane, dir, pts.relevant);
+  }
+
+  // Two vertices on each intersection line at a fixed distance from the
+  // centre (4.2.4): half the widest part.
+  double half = 0;
+  for (const Fitted& f : fitted) half = std::max(half, 0.5 * f.frame.width);
+  const size_t main_rows = std::min<size_t>(faces.size(), 5);
+  const bool head = faces.size() > 5;
+  SeatGrid g;
+  g.cols = 1;
+  g.rows = static_cast<uint32_t>(head ? 7 : 5);
+  g.fitted_rows = g.rows;
+  g.floor_z = s.floor_z;
+  if (head) g.structure |= SEAT_STRUCTURE_HEADREST;
+  g.vertices.assign(static_cast<size_t>(g.rows + 1) * 2, Eigen::Vector3d::Zero());
+  // Vertex row k joins strip faces k - 1 and k; the headrest's connector row
+  // joins the upper back's top to the headrest's foot.
+  auto place = [&](uint32_t k, int below, int above) {
+    for (int j = 0; j < 2; ++j) {
+      const double offset = j == 0 ? -half : half;
+      std::vector<PointConstraint> cs;
+      Eigen::Vector3d guess = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (int f : {below, above}) {
+        if (f < 0) continue;
+        const RowFrame& fr = fitted[f].frame;
+        const Eigen::Vector3d p = fr.centre + fr.side * offset + fr.up * (f == below ? fr.hi : fr.lo);
+        cs.push_back({fitted[f].fit.plane.normal, fitted[f].fit.plane.centre, 1.0});
+        cs.push_back({fr.side, p, 1.0});
+        if (below < 0 || above < 0) cs.push_back({fr.up, p, 1.0});
+        guess += p;
+        ++n;
+      }
+      g.vertices[g.vertex_index(k, static_cast<uint32_t>(j))] = solve_vertex(cs, guess / n);
+    }
+  };
+  for (uint32_t k = 0; k <= main_rows; ++k) {
+    place(k, k == 0 ? -1 : static_cast<int>(k) - 1, k < main_rows ? static_cast<int>(k) : -1);
+  }
+  if (head) {
+    place(6, -1, 5);
+    place(7, 5, -1);
+  }
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    GridFace face;
+    face.column = 1;
+    const int strip = r < 5 ? static_cast<int>(r) : (r == 6 ? 5 : -1);
+    if (strip >= 0) {
+      FittedPlane p;
+      p.centre = fitted[strip].fit.plane.centre;
+      p.normal = fitted[strip].fit.plane.normal;
+      p.part = faces[strip].part;
+      p.method = fitted[strip].fit.method;
+      p.supported_weight = fitted[strip].fit.supported_weight;
+      face.kind = SEAT_FACE_SUPPORT;
+      face.part = p.part;
+      face.plane = static_cast<int32_t>(g.planes.size());
+      g.planes.push_back(p);
+    }
+    g.faces.push_back(face);
+  }
+  for (const Eigen::Vector3d& v : g.vertices) {
+    if (!v.allFinite()) fail(SEAT_ERR_INTERNAL, "the initial template produced a non-finite vertex");
+  }
+  return g;
+}
+
+}  // namespace seat

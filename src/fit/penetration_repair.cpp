@@ -1,0 +1,189 @@
+#include "fit/penetration_repair.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace seat {
+namespace {
+
+constexpr int kPasses = 12;
+// Vertices further behind a face than this belong to another part of the
+// body, seen through the face's infinite extension (m).
+constexpr double kDepthLimit = 0.12;
+// Pushes overshoot by this much so rounding does not leave a cut (m).
+constexpr double kClearance = 0.004;
+// No vertex moves further than this in all (m): a face that cannot get clear
+// within it is reported by the metrics instead of wandering off the body.
+constexpr double kMaxDisplacement = 0.06;
+// How far past its corners a face looks for body vertices behind it (m).
+constexpr double kCreaseMargin = 0.03;
+// A corner turning less than this (the sine of about 3 degrees) is pulled in,
+// so faces end clearly convex, not on the edge of it.
+constexpr double kConvexMargin = 0.05;
+constexpr int kConvexPasses = 12;
+constexpr double kBulge = 0.15;
+
+struct FaceFrame {
+  Eigen::Vector3d centre, normal, axis_u, axis_v;
+  std::array<Eigen::Vector2d, 4> corners;
+};
+
+FaceFrame face_frame(const SeatGrid& g, uint32_t r, uint32_t c) {
+  const std::array<uint32_t, 4> q = g.quad(r, c);
+  FaceFrame f;
+  f.centre = Eigen::Vector3d::Zero();
+  for (uint32_t i : q) f.centre += g.vertices[i] / 4.0;
+  f.normal = (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
+  f.normal = f.normal.norm() > 1e-12 ? Eigen::Vector3d(f.normal.normalized()) : Eigen::Vector3d::UnitZ();
+  f.axis_u = f.normal.unitOrthogonal();
+  f.axis_v = f.normal.cross(f.axis_u);
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d d = g.vertices[q[i]] - f.centre;
+    Eigen::Vector2d p(d.dot(f.axis_u), d.dot(f.axis_v));
+    // Grown a little, so a vertex in the crease between two faces that meet
+    // at an angle (the heel between the feet and the calves) is seen by both.
+    if (p.norm() > 1e-12) p += p.normalized() * kCreaseMargin;
+    f.corners[i] = p;
+  }
+  return f;
+}
+
+// Inside the projected quad (either winding).
+bool inside(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vector2d& p) {
+  int sign = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d e = q[(i + 1) % 4] - q[i], d = p - q[i];
+    const double cross = e.x() * d.y() - e.y() * d.x();
+    const int s = cross > 0 ? 1 : cross < 0 ? -1 : 0;
+    if (s == 0) continue;
+    if (sign == 0) sign = s;
+    if (s != sign) return false;
+  }
+  return true;
+}
+
+// How far the face must move back for no body vertex to lie deeper than its softness.
+double needed_push(const PosedBody& body, const std::vector<double>& softness, const FaceFrame& f,
+                   double radius) {
+  double push = 0;
+  for (size_t v = 0; v < body.positions.size(); ++v) {
+    const Eigen::Vector3d d = body.positions[v] - f.centre;
+    if (d.squaredNorm() > radius * radius) continue;
+    const double depth = -d.dot(f.normal);
+    if (depth <= softness[v] || depth > kDepthLimit) continue;
+    if (!inside(f.corners, Eigen::Vector2d(d.dot(f.axis_u), d.dot(f.axis_v)))) continue;
+    push = std::max(push, depth - softness[v] + kClearance);
+  }
+  return push;
+}
+
+}  // namespace
+
+namespace {
+
+// The turn at each corner along the diagonals' normal, as the metrics judge
+// convexity (docs/metrics.md): the corner with the smallest turn that may
+// move, or -1 when every turn is clearly positive. A zero-area face gives its
+// first movable corner.
+int worst_corner(const SeatGrid& g, const std::array<uint32_t, 4>& q,
+                 const std::vector<uint8_t>* pinned) {
+  const auto& v = g.vertices;
+  auto movable = [&](int i) { return pinned == nullptr || !(*pinned)[q[i]]; };
+  const Eigen::Vector3d n = (v[q[2]] - v[q[0]]).cross(v[q[3]] - v[q[1]]);
+  const double scale = (v[q[2]] - v[q[0]]).norm() * (v[q[3]] - v[q[1]]).norm();
+  double turns[4];
+  bool bad = false;
+  if (!(n.norm() > 1e-12 * scale)) {
+    for (int i = 0; i < 4; ++i) turns[i] = 0;
+    bad = true;
+  } else {
+    const Eigen::Vector3d unit = n.normalized();
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d e0 = v[q[i]] - v[q[(i + 3) % 4]];
+      const Eigen::Vector3d e1 = v[q[(i + 1) % 4]] - v[q[i]];
+      turns[i] = e0.cross(e1).dot(unit) / std::max(1e-300, e0.norm() * e1.norm());
+      bad |= turns[i] <= kConvexMargin;
+    }
+  }
+  if (!bad) return -1;
+  int worst = -1;
+  for (int i = 0; i < 4; ++i) {
+    if (movable(i) && (worst < 0 || turns[i] < turns[worst])) worst = i;
+  }
+  return worst;
+}
+
+}  // namespace
+
+int make_faces_convex(SeatGrid& g, const std::vector<uint8_t>* pinned) {
+  int left = 0;
+  for (int pass = 0; pass < kConvexPasses; ++pass) {
+    left = 0;
+    for (uint32_t r = 0; r < g.rows; ++r) {
+      for (uint32_t c = 0; c < g.cols; ++c) {
+        const std::array<uint32_t, 4> q = g.quad(r, c);
+        const int i = worst_corner(g, q, pinned);
+        if (i < 0) continue;
+        ++left;
+        // Just past the line through its neighbours, away from the opposite
+        // corner: a reflex corner comes out, a straight one bulges.
+        const uint32_t corner = q[i];
+        const Eigen::Vector3d mid = 0.5 * (g.vertices[q[(i + 1) % 4]] + g.vertices[q[(i + 3) % 4]]);
+        const Eigen::Vector3d target = mid + kBulge * (mid - g.vertices[q[(i + 2) % 4]]);
+        g.vertices[corner] += 0.5 * (target - g.vertices[corner]);
+      }
+    }
+    if (left == 0) return 0;
+  }
+  return left;
+}
+
+std::vector<uint8_t> outer_ring(const SeatGrid& g) {
+  std::vector<uint8_t> pinned(g.vertices.size(), 0);
+  for (uint32_t k = 0; k <= g.rows; ++k) {
+    for (uint32_t j = 0; j <= g.cols; ++j) {
+      if (k == 0 || j == 0 || k == g.rows || j == g.cols) pinned[g.vertex_index(k, j)] = 1;
+    }
+  }
+  return pinned;
+}
+
+double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& softness,
+                              SeatGrid& g, const std::vector<uint8_t>* pinned) {
+  double left = 0;
+  const std::vector<Eigen::Vector3d> original = g.vertices;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
+    left = 0;
+    for (uint32_t r = 0; r < g.rows; ++r) {
+      for (uint32_t c = 0; c < g.cols; ++c) {
+        const FaceFrame f = face_frame(g, r, c);
+        double radius = 0;
+        for (const Eigen::Vector2d& p : f.corners) radius = std::max(radius, p.norm());
+        radius = std::hypot(radius, kDepthLimit);
+        const double push = needed_push(body, softness, f, radius);
+        if (push <= 0) continue;
+        left = std::max(left, push - kClearance);
+        // Each corner moves at least as far back along this face's normal as
+        // the face needs; a corner shared by faces takes the largest push in
+        // each direction.
+        for (uint32_t i : g.quad(r, c)) {
+          const double along = -move[i].dot(f.normal);
+          if (along < push) move[i] -= f.normal * (push - along);
+        }
+      }
+    }
+    if (left <= 0) return 0;
+    for (size_t i = 0; i < g.vertices.size(); ++i) {
+      if (pinned != nullptr && (*pinned)[i]) continue;
+      Eigen::Vector3d total = g.vertices[i] + move[i] - original[i];
+      if (total.norm() > kMaxDisplacement) total *= kMaxDisplacement / total.norm();
+      g.vertices[i] = original[i] + total;
+    }
+  }
+  return left;
+}
+
+}  // namespace seat

@@ -1,0 +1,30 @@
+// Keeping the fitted grid out of the body (issue 5, point 10). The grid's
+// vertices are averages of line intersections (thesis 4.3.2), so its faces
+// leave the fitted planes and may cut into the body where the planes did
+// not. Each face that holds body vertices deeper than their softness is
+// pushed back along its normal, a few passes until none does. A deviation
+// from the thesis, which left such cuts to the optimisation (docs/template.md).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "body/posed_body.h"
+#include "fit/seat_grid.h"
+
+namespace seat {
+
+// Moves grid vertices, except those pinned (the floor rectangle's); returns
+// the deepest cut left (m, beyond softness).
+double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& softness,
+                              SeatGrid& grid, const std::vector<uint8_t>* pinned = nullptr);
+
+// Faces that are not convex quads (a corner inside the triangle of the other
+// three, or a twist) have that corner moved half-way to just past the line
+// through its neighbours, a few passes. Pinned vertices stay. Returns the faces left.
+int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullptr);
+
+// The outermost ring of the grid's vertices, pinned.
+std::vector<uint8_t> outer_ring(const SeatGrid& grid);
+
+}  // namespace seat

@@ -1,0 +1,87 @@
+#include "fit/pose_screening.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "fit/segment_vertices.h"
+
+namespace seat {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// The template's rows run from the feet forward of the seat to the back
+// behind it; thighs turned further than this from forward have no row.
+constexpr double kMaxThighYawDeg = 45.0;
+// A shin that runs backwards by more than half its length puts the foot
+// under the seat, where the feet and shin rows would cut the thighs.
+constexpr double kMaxBackwardShin = 0.5;
+// The seat row needs the pelvis and thighs to carry weight.
+constexpr double kMinSeatShare = 0.2;
+// Thighs this close to vertical stand rather than sit. The importance map
+// cannot tell: a rigid body supported from below anywhere puts load on the
+// buttocks of a standing person too.
+constexpr double kMinThighLiftDeg = 35.0;
+
+void check_thigh_yaw(const PosedBody& body) {
+  const Eigen::Vector3d d =
+      bone_direction(body, SEAT_ROLE_THIGH_L) + bone_direction(body, SEAT_ROLE_THIGH_R);
+  const double forward = -d.x(), lateral = d.y();
+  if (std::hypot(forward, lateral) < 1e-6) return;  // thighs straight down: no yaw
+  const double yaw = std::atan2(std::abs(lateral), forward) * 180.0 / kPi;
+  if (yaw > kMaxThighYawDeg) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE,
+         "sideways: the thighs point %.0f degrees to the %s of forward (the template "
+         "allows %.0f)",
+         yaw, lateral < 0 ? "left" : "right", kMaxThighYawDeg);
+  }
+}
+
+void check_feet_under(const PosedBody& body) {
+  const double l = bone_direction(body, SEAT_ROLE_SHIN_L).x();
+  const double r = bone_direction(body, SEAT_ROLE_SHIN_R).x();
+  if (l > kMaxBackwardShin && r > kMaxBackwardShin) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE,
+         "feet under the body: both shins run backwards from the knees (%.0f%% and %.0f%% "
+         "of their length), so the leg rows would cut the thighs",
+         100 * l, 100 * r);
+  }
+}
+
+void check_standing(const PosedBody& body) {
+  const Eigen::Vector3d d =
+      bone_direction(body, SEAT_ROLE_THIGH_L) + bone_direction(body, SEAT_ROLE_THIGH_R);
+  if (d.norm() < 1e-9) return;
+  const double from_vertical = std::acos(std::min(1.0, -d.normalized().z())) * 180.0 / kPi;
+  if (from_vertical < kMinThighLiftDeg) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE,
+         "no seat contact: the thighs hang %.0f degrees from vertical, so the person stands "
+         "(the seat row needs %.0f)",
+         from_vertical, kMinThighLiftDeg);
+  }
+}
+
+void check_seat_contact(const ImportanceMap& map) {
+  const ImportanceSummary& s = map.summary;
+  const double seat = s.vertical_load_per_role[SEAT_ROLE_PELVIS] +
+                      s.vertical_load_per_role[SEAT_ROLE_THIGH_L] +
+                      s.vertical_load_per_role[SEAT_ROLE_THIGH_R];
+  const double share = s.body_weight > 0 ? seat / s.body_weight : 0.0;
+  if (share < kMinSeatShare) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE,
+         "no seat contact: the pelvis and thighs carry %.0f%% of the body weight (the seat "
+         "row needs %.0f%%)",
+         100 * share, 100 * kMinSeatShare);
+  }
+}
+
+}  // namespace
+
+void screen_pose(const PosedBody& body, const ImportanceMap& map) {
+  check_standing(body);
+  check_seat_contact(map);
+  check_thigh_yaw(body);
+  check_feet_under(body);
+}
+
+}  // namespace seat

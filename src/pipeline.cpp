@@ -1,0 +1,105 @@
+#include "pipeline.h"
+
+#include <chrono>
+
+#include "body/body_stats.h"
+#include "core/error.h"
+#include "fit/advanced_template.h"
+#include "fit/armrests.h"
+#include "fit/border_rings.h"
+#include "fit/initial_template.h"
+#include "fit/penetration_repair.h"
+#include "fit/pose_screening.h"
+
+namespace seat {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Issue 5, point 9: a seat that cuts into the body or is not a valid grid is
+// reported as a pose the template cannot seat, never handed back silently.
+void refuse_broken_seat(const PosedBody& body, const SeatMetrics& m) {
+  if (m.penetrating_vertices > 0) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE,
+         "the fitted seat cuts %.1f mm beyond the softness into the body at %llu vertices",
+         1000.0 * m.penetration, static_cast<unsigned long long>(m.penetrating_vertices));
+  }
+  (void)body;
+  if (m.validity & SEAT_INVALID_SELF_INTERSECTION) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat intersects itself (%u faces)",
+         m.self_intersecting_faces);
+  }
+  if (m.validity & SEAT_INVALID_NON_CONVEX) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat has %u non-convex faces", m.non_convex_faces);
+  }
+  if (m.validity & SEAT_INVALID_SHORT_EDGE) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat has %u edges shorter than min_edge_length",
+         m.short_edges);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Template, repair, armrests and rings: the geometry, before any scoring.
+SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
+                    const std::vector<double>& softness, bool armrests) {
+  SeatGrid grid = settings.model == SEAT_MODEL_INITIAL
+                      ? build_initial_template(body, map.importance, softness, settings)
+                      : build_advanced_template(body, map.importance, softness, settings);
+  push_faces_out_of_body(body, softness, grid);
+  if (armrests) {
+    for (int side : {-1, +1}) {
+      const ArmrestFit arm = fit_armrest(body, map.importance, softness, settings, grid, side);
+      if (arm.accepted) grid = add_armrest_columns(grid, arm, side);
+    }
+  }
+  if (settings.border) {
+    grid = extrude_border_ring(grid, 0.5 * settings.border_width);
+    grid = add_ground_ring(grid, 2.0 * settings.min_edge_length);
+  }
+  const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
+  make_faces_convex(grid, settings.border ? &floor : nullptr);
+  return grid;
+}
+
+bool broken(const SeatMetrics& m) { return m.penetrating_vertices > 0 || m.validity != 0; }
+
+}  // namespace
+
+GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
+                            const FitSettings& settings) {
+  GeneratedSeat out;
+  const auto start = std::chrono::steady_clock::now();
+  screen_pose(body, map);
+  const std::vector<double> softness = vertex_softness(body, settings);
+  MetricsSettings ms;
+  ms.supporting_distance = settings.supporting_distance;
+  ms.softness = softness;
+  ms.min_edge_length = settings.min_edge_length;
+  double metrics_seconds = 0;
+  auto evaluate = [&](const SeatGrid& grid) {
+    const auto t = std::chrono::steady_clock::now();
+    SeatMetrics m = evaluate_seat(body, map, grid, ms);
+    metrics_seconds += seconds_since(t);
+    return m;
+  };
+  out.grid = build_grid(body, map, settings, softness, settings.armrests);
+  out.metrics = evaluate(out.grid);
+  // An armrest that breaks the seat is rejected as one that cannot be joined
+  // (thesis 4.3.4): the seat is built again without armrests.
+  const uint32_t armrest_bits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
+  if (broken(out.metrics) && (out.grid.structure & armrest_bits)) {
+    out.grid = build_grid(body, map, settings, softness, false);
+    out.metrics = evaluate(out.grid);
+  }
+  out.metrics_seconds = metrics_seconds;
+  out.fit_seconds = seconds_since(start) - metrics_seconds;
+  if (!settings.allow_invalid) refuse_broken_seat(body, out.metrics);
+  return out;
+}
+
+}  // namespace seat
