@@ -104,7 +104,7 @@ test_support = static_library('seat_test_support', 'tests/support/test_bodies.c'
 foreach name : list_lines['tests/tests.txt']
   exe = executable(name, 'tests' / name + '.c',
     include_directories: [inc, include_directories('tests')],
-    link_with: test_support, dependencies: [seat_dep, cmocka, m_dep],
+    link_with: test_support, dependencies: [seat_dep, cmocka, m_dep, dependency('threads')],
     c_args: ['-Wno-unused-parameter'],
     override_options: ['warning_level=2', 'werror=true'])
   test(name, exe, suite: 'unit')
@@ -131,11 +131,14 @@ endforeach
 json_dep = dependency('nlohmann_json', required: false)
 cli11_dep = dependency('CLI11', required: false)
 zlib_dep = dependency('zlib', required: false)
-if json_dep.found() and cli11_dep.found() and zlib_dep.found()
+assimp_dep = dependency('assimp', required: false)
+if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.found()
   seat_cli = executable('seat', 'apps/seat/main.cpp', 'apps/seat/cmd_body.cpp', 'apps/seat/cmd_poses.cpp', 'apps/seat/cmd_bench.cpp',
     'apps/seat/fixture_reader.cpp', 'apps/seat/body_io.cpp', 'apps/seat/render_png.cpp', 'apps/seat/cmd_pose_check.cpp',
     'apps/seat/bvh.cpp', 'apps/seat/bvh_role_maps.cpp', 'apps/seat/retarget.cpp', 'apps/seat/body_source.cpp', 'apps/seat/pressure_map.cpp', 'apps/seat/cmd_pressure.cpp',
-    dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, dependency('eigen3')],
+    'apps/seat/assimp_reader.cpp', 'apps/seat/gltf_writer.cpp', 'apps/seat/four_views.cpp', 'apps/seat/bench_info.cpp',
+    'apps/seat/seat_run.cpp', 'apps/seat/seat_files.cpp', 'apps/seat/cmd_generate.cpp', 'apps/seat/cmd_bench_generate.cpp',
+    dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')
 endif

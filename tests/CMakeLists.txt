@@ -6,7 +6,7 @@ find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 add_library(seat_test_support STATIC support/test_bodies.c support/mesh_checks.c)
 target_include_directories(seat_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(seat_test_support PUBLIC seat m)
+target_link_libraries(seat_test_support PUBLIC seat m Threads::Threads)
 target_compile_options(seat_test_support PRIVATE -Wall -Wextra -Werror)
 
 file(STRINGS tests.txt SEAT_TESTS REGEX "^test_")

@@ -1,9 +1,11 @@
 #!/bin/sh
 # The command-line tool end to end: the manikin written as OBJ, PLY and the
-# fixture JSON and read back through the ABI, the pose list, and the exit
-# codes and messages of bad input. Usage: cli_test.sh PATH/TO/seat
+# fixture JSON and read back through the ABI, the pose list, the importance
+# map, the template seat (its OBJ, JSON, fixture and glTF round trips), and
+# the exit codes and messages of bad input. Usage: cli_test.sh PATH/TO/seat
 set -eu
 seat=$1
+case $seat in */*) seat=$(cd "$(dirname "$seat")" && pwd)/$(basename "$seat") ;; esac  # some checks cd
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "cli_test: $*" >&2; exit 1; }
@@ -52,4 +54,61 @@ set +e
 set -e
 [ $code -eq 1 ] || fail "pressure --roles none: exit $code, expected 1"
 grep -q 'SEAT_ERR_UNSUPPORTABLE' "$work/err.txt" || fail "pressure --roles none: message"
+# seat generate: the template seat on the default manikin, its files, JSON and exit codes
+(cd "$work" && "$seat" generate > generate.txt) || fail "generate: exit $?"
+test -s "$work/seat.obj" || fail "generate: no seat.obj"
+head -1 "$work/seat.obj" | grep -q '^# seat generate' || fail "seat.obj lacks its header"
+grep -q '^usemtl support' "$work/seat.obj" || fail "seat.obj has no support faces"
+grep -q '^supported weight share ' "$work/generate.txt" || fail "generate: no weight share line"
+"$seat" generate --json -o "" > "$work/generate.json"
+# the number of faces, rows x cols, from --json
+faces_in_json() {
+  if command -v python3 > /dev/null 2>&1; then
+    python3 -c 'import json, sys; g = json.load(sys.stdin)["grid"]; print(g["rows"] * g["cols"])' < "$1"
+  else
+    sed -n 's/^ *"faces": \([0-9]*\),*$/\1/p' "$1"
+  fi
+}
+faces=$(faces_in_json "$work/generate.json")
+[ -n "$faces" ] && [ "$faces" -gt 0 ] || fail "generate --json: no grid"
+obj_faces=$(grep -c '^f ' "$work/seat.obj")
+[ "$obj_faces" -eq "$faces" ] || fail "seat.obj has $obj_faces faces, --json says rows x cols = $faces"
+set +e
+"$seat" generate --vertices 10 > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -ne 0 ] || fail "generate --vertices 10: exit 0"
+grep -q 'SEAT_ERR_OUT_OF_RANGE: target_vertices' "$work/err.txt" || fail "generate --vertices 10: message"
+set +e
+"$seat" generate --model-variant fancy > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 2 ] || fail "generate --model-variant fancy: exit $code, expected 2"
+set +e
+"$seat" generate --pose standing -o "" > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 3 ] || fail "generate --pose standing: exit $code, expected 3"
+grep -q 'SEAT_ERR_UNSUPPORTED_POSE' "$work/err.txt" || fail "generate --pose standing: status"
+grep -q 'no seat contact' "$work/err.txt" || fail "generate --pose standing: reason"
+
+# --body-out writes the posed body as a fixture; the seat fitted to it has the same grid
+"$seat" generate --body-out "$work/posed" --json -o "" > "$work/posed.json"
+test -s "$work/posed.obj" && test -s "$work/posed.skel.json" || fail "generate --body-out: no fixture"
+"$seat" body "$work/posed" --check-volume > /dev/null || fail "generate --body-out: unreadable fixture"
+"$seat" generate "$work/posed" --json -o "" > "$work/reread.json"
+[ "$(faces_in_json "$work/posed.json")" = "$(faces_in_json "$work/reread.json")" ] \
+  || fail "generate --body-out: the fixture gives another grid"
+
+# a rigged glTF (the manikin with Mixamo bone names) through assimp
+"$seat" body --gltf "$work/manikin.gltf" > /dev/null
+"$seat" generate --model "$work/manikin.gltf" --json -o "" > "$work/gltf.json" || fail "generate --model: exit $?"
+[ "$(faces_in_json "$work/gltf.json")" -gt 0 ] || fail "generate --model: no grid"
+sed 's/mixamorig:LeftFoot"/mixamorig:LeftPaw"/' "$work/manikin.gltf" > "$work/pawed.gltf"
+set +e
+"$seat" generate --model "$work/pawed.gltf" -o "" > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "generate --model without a left foot: exit $code, expected 1"
+grep -q 'required roles foot_l' "$work/err.txt" || fail "generate --model without a left foot: message"
+grep -q 'mixamorig:LeftPaw' "$work/err.txt" || fail "generate --model: unmapped bones not listed"
+
+rows=$("$seat" bench-generate --vertices 3000 --repeat 1 | grep -c -E '^[a-z_0-9]+ +(ok|unsupported|error)')
+[ "$rows" -eq 20 ] || fail "bench-generate prints $rows rows, not one a pose (20)"
 echo "cli_test: all checks passed"

@@ -1,0 +1,165 @@
+/* libFuzzer harness for seat_generate. The bodies are the manikin at 3000
+   vertices in the library's poses (made once per pose and kept: the harness,
+   not the library, holds them), with the default importance map or a
+   frictionless one, and fuzzed params: every flag bit, the model, few RANSAC
+   samples, seeds, supporting distance, softness per role (wild values
+   included), thresholds, angles, widths and the floor. Each input runs twice
+   and must give a known status (never INTERNAL), a message exactly on
+   failure, no handle on failure, the same bytes both times, and on success a
+   grid whose read-outs agree and are finite. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fuzz_contract.h"
+#include "fuzz_producer.h"
+#include "seat.h"
+
+static seat_body_t* g_bodies[SEAT_POSE_COUNT];
+
+static const seat_body_t* body_for(int32_t pose) {
+  if (g_bodies[pose] == NULL) {
+    seat_context_t* ctx = NULL;
+    if (seat_context_create(NULL, &ctx) != SEAT_OK) abort();
+    seat_manikin_params_t mp;
+    seat_manikin_params_init(&mp);
+    mp.pose = pose;
+    mp.target_vertices = 3000;
+    if (seat_manikin_create(ctx, &mp, &g_bodies[pose]) != SEAT_OK) abort();
+    seat_context_destroy(ctx);
+  }
+  return g_bodies[pose];
+}
+
+static double wild_length(fuzz_producer* p) {
+  switch (fuzz_u32(p, 0, 3)) {
+    case 0: return fuzz_bits_f64(p);
+    case 1: return -fuzz_f64(p);
+    default: return 0.3 * fuzz_f64(p);
+  }
+}
+
+/* Mostly the meaningful range of each field, sometimes anything. */
+static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
+  seat_generate_params_init(gp);
+  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 127) : fuzz_u32(p, 0, 63) & ~8u;
+  gp->model = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 3) : fuzz_u32(p, 0, 1);
+  if (gp->model == SEAT_MODEL_INITIAL && fuzz_u32(p, 0, 1)) gp->flags |= SEAT_GENERATE_HEADREST;
+  gp->ransac_iterations = fuzz_u32(p, 0, 15) == 0 ? fuzz_u32(p, 0, 200000) : fuzz_u32(p, 1, 30);
+  gp->seed = fuzz_u64(p);
+  if (fuzz_u32(p, 0, 3) == 0) gp->supporting_distance = wild_length(p);
+  const uint32_t soft = fuzz_u32(p, 0, 3);
+  for (uint32_t k = 0; k < soft; ++k) {
+    gp->softness[fuzz_u32(p, 0, SEAT_ROLE_CAPACITY - 1)] = wild_length(p);
+  }
+  double* fields[] = {&gp->skin_threshold,      &gp->importance_threshold, &gp->reference_penalty,
+                      &gp->angle_penalty,       &gp->inner_width_fraction, &gp->back_row_share};
+  for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i) {
+    if (fuzz_u32(p, 0, 4) == 0) *fields[i] = fuzz_u32(p, 0, 5) == 0 ? fuzz_bits_f64(p) : fuzz_f64(p);
+  }
+  if (fuzz_u32(p, 0, 4) == 0) gp->reference_angle_deg = 200 * fuzz_f64(p);
+  if (fuzz_u32(p, 0, 4) == 0) gp->parent_angle_deg = 200 * fuzz_f64(p);
+  if (fuzz_u32(p, 0, 4) == 0) gp->border_width = wild_length(p);
+  if (fuzz_u32(p, 0, 4) == 0) gp->crossed_legs_distance = wild_length(p);
+  if (fuzz_u32(p, 0, 4) == 0) gp->min_edge_length = wild_length(p);
+  if (gp->flags & SEAT_GENERATE_FLOOR_HEIGHT) gp->floor_height = -wild_length(p);
+  if (fuzz_u32(p, 0, 15) == 0) gp->reserved[fuzz_u32(p, 0, sizeof gp->reserved - 1)] = 1;
+}
+
+typedef struct {
+  seat_status_t status;
+  char message[512];
+  uint32_t rows, cols;
+  seat_metrics_t metrics;
+  uint64_t checksum;
+} outcome;
+
+static uint64_t fnv(uint64_t h, const void* data, size_t bytes) {
+  const unsigned char* c = data;
+  for (size_t i = 0; i < bytes; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  return h;
+}
+
+static void check_result(const seat_result_t* r, outcome* out) {
+  if (seat_result_grid_dims(r, &out->rows, &out->cols) != SEAT_OK) abort();
+  if (out->rows == 0 || out->cols == 0) abort();
+  const uint64_t nv = 3ull * (out->rows + 1) * (out->cols + 1), nf = (uint64_t)out->rows * out->cols;
+  double* v = malloc(sizeof(double) * nv);
+  uint32_t* q = malloc(sizeof(uint32_t) * 4 * nf);
+  seat_face_t* f = malloc(sizeof(seat_face_t) * nf);
+  uint64_t n = 0, planes = 0;
+  if (seat_result_copy_vertices(r, v, nv, &n) != SEAT_OK || n != nv) abort();
+  if (seat_result_copy_quads(r, q, 4 * nf, &n) != SEAT_OK || n != 4 * nf) abort();
+  if (seat_result_copy_faces(r, f, nf, &n) != SEAT_OK || n != nf) abort();
+  if (seat_result_copy_planes(r, NULL, 0, &planes) != SEAT_OK) abort();
+  for (uint64_t i = 0; i < nv; ++i) {
+    if (!isfinite(v[i])) abort();
+  }
+  for (uint64_t i = 0; i < 4 * nf; ++i) {
+    if (q[i] >= nv / 3) abort();
+  }
+  for (uint64_t i = 0; i < nf; ++i) {
+    if (f[i].kind < SEAT_FACE_SUPPORT || f[i].kind > SEAT_FACE_GROUND) abort();
+    if (f[i].plane < -1 || f[i].plane >= (int64_t)planes) abort();
+  }
+  out->metrics.struct_size = sizeof out->metrics;
+  if (seat_result_metrics(r, &out->metrics) != SEAT_OK) abort();
+  const seat_metrics_t* m = &out->metrics;
+  if (!isfinite(m->total_support) || !isfinite(m->supported_weight_share) ||
+      !isfinite(m->penetration_m) || !isfinite(m->contact_mean_pressure_pa)) {
+    abort();
+  }
+  out->metrics.fit_seconds = out->metrics.metrics_seconds = 0; /* wall times */
+  out->checksum = fnv(fnv(1469598103934665603ull, v, sizeof(double) * nv), f, sizeof(seat_face_t) * nf);
+  free(v);
+  free(q);
+  free(f);
+}
+
+static void run_once(const seat_body_t* body, int frictionless, const seat_generate_params_t* gp,
+                     outcome* out) {
+  memset(out, 0, sizeof *out);
+  seat_context_t* ctx = NULL;
+  if (seat_context_create(NULL, &ctx) != SEAT_OK) abort();
+  seat_importance_t* map = NULL;
+  if (frictionless) {
+    seat_importance_params_t ip;
+    seat_importance_params_init(&ip);
+    ip.flags = SEAT_IMPORTANCE_FRICTIONLESS;
+    if (seat_importance_compute(ctx, body, &ip, &map) != SEAT_OK) abort();
+  }
+  seat_result_t* r = (seat_result_t*)(uintptr_t)1;
+  out->status = seat_generate(ctx, body, map, gp, &r);
+  snprintf(out->message, sizeof out->message, "%s", seat_context_last_error(ctx));
+  if (out->status == SEAT_OK) {
+    check_result(r, out);
+    if (!(gp->flags & SEAT_GENERATE_ALLOW_INVALID) &&
+        (out->metrics.validity != 0 || out->metrics.penetrating_vertices != 0)) {
+      abort();
+    }
+    seat_result_destroy(r);
+  } else if (r != NULL) {
+    abort(); /* a failed call must leave no handle */
+  }
+  seat_importance_destroy(map);
+  seat_context_destroy(ctx);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  fuzz_producer p = {data, size};
+  const int32_t pose = (int32_t)fuzz_u32(&p, 0, SEAT_POSE_COUNT - 1);
+  const int frictionless = fuzz_u32(&p, 0, 3) == 0;
+  seat_generate_params_t gp;
+  build_params(&gp, &p);
+  const seat_body_t* body = body_for(pose);
+  outcome first, second;
+  run_once(body, frictionless, &gp, &first);
+  run_once(body, frictionless, &gp, &second);
+  fuzz_check_status(first.status, first.message);
+  if (memcmp(&first, &second, sizeof first) != 0) abort();
+#ifdef SEAT_FUZZ_TRACE
+  printf("%s %s\n", seat_status_string(first.status), first.message);
+#endif
+  return 0;
+}

@@ -1,0 +1,532 @@
+/* The template model (issue 5): the seat as a grid, its validity, support,
+   special cases, impossible poses, determinism and every params error
+   (threads: test_threads.c). Through seat.h only. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "support/expect.h"
+#include "support/test_bodies.h"
+
+typedef struct {
+  uint32_t rows, cols;
+  double* vertices; /* (rows + 1)(cols + 1) x 3 */
+  uint32_t* quads;  /* rows cols x 4 */
+  seat_face_t* faces;
+  seat_plane_t* planes;
+  uint64_t plane_count;
+  seat_metrics_t m;
+} seat_copy;
+
+static seat_body_t* manikin(seat_context_t* ctx, int32_t pose, double female, double stature,
+                            double mass, int32_t vertices) {
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  p.pose = pose;
+  p.female = female;
+  if (stature > 0) p.stature_m = stature;
+  if (mass > 0) p.mass_kg = mass;
+  if (vertices > 0) p.target_vertices = vertices;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
+  return body;
+}
+
+static seat_copy read_seat(const seat_result_t* r) {
+  seat_copy c;
+  memset(&c, 0, sizeof c);
+  assert_int_equal(seat_result_grid_dims(r, &c.rows, &c.cols), SEAT_OK);
+  const uint64_t nv = 3ull * (c.rows + 1) * (c.cols + 1), nq = 4ull * c.rows * c.cols;
+  uint64_t n = 0;
+  assert_int_equal(seat_result_copy_vertices(r, NULL, 0, &n), SEAT_OK);
+  assert_int_equal(n, nv);
+  c.vertices = malloc(sizeof(double) * nv);
+  c.quads = malloc(sizeof(uint32_t) * nq);
+  c.faces = malloc(sizeof(seat_face_t) * c.rows * c.cols);
+  assert_int_equal(seat_result_copy_vertices(r, c.vertices, nv, &n), SEAT_OK);
+  assert_int_equal(seat_result_copy_quads(r, c.quads, nq, &n), SEAT_OK);
+  assert_int_equal(n, nq);
+  assert_int_equal(seat_result_copy_faces(r, c.faces, c.rows * c.cols, &n), SEAT_OK);
+  assert_int_equal(seat_result_copy_planes(r, NULL, 0, &c.plane_count), SEAT_OK);
+  c.planes = malloc(sizeof(seat_plane_t) * (c.plane_count + 1));
+  assert_int_equal(seat_result_copy_planes(r, c.planes, c.plane_count, &n), SEAT_OK);
+  c.m.struct_size = sizeof c.m;
+  assert_int_equal(seat_result_metrics(r, &c.m), SEAT_OK);
+  return c;
+}
+
+static void free_seat(seat_copy* c) {
+  free(c->vertices);
+  free(c->quads);
+  free(c->faces);
+  free(c->planes);
+}
+
+static seat_copy generate(seat_context_t* ctx, const seat_body_t* body,
+                          const seat_generate_params_t* params) {
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, params, &r), SEAT_OK, NULL);
+  seat_copy c = read_seat(r);
+  seat_result_destroy(r);
+  return c;
+}
+
+/* One connected manifold quad grid: quads in the documented order, every
+   vertex used, every interior edge shared by exactly two faces, each face
+   reachable from the first through shared edges, and no quad with a repeated
+   or coincident corner. */
+static void check_grid(const seat_copy* c) {
+  const uint32_t w = c->cols + 1;
+  for (uint32_t r = 0; r < c->rows; ++r) {
+    for (uint32_t k = 0; k < c->cols; ++k) {
+      const uint32_t* q = c->quads + 4 * (r * c->cols + k);
+      assert_int_equal(q[0], r * w + k);
+      assert_int_equal(q[1], (r + 1) * w + k);
+      assert_int_equal(q[2], (r + 1) * w + k + 1);
+      assert_int_equal(q[3], r * w + k + 1);
+      for (int i = 0; i < 4; ++i) {
+        const double* a = c->vertices + 3 * q[i];
+        const double* b = c->vertices + 3 * q[(i + 1) % 4];
+        const double d = hypot(hypot(a[0] - b[0], a[1] - b[1]), a[2] - b[2]);
+        assert_true(d > 1e-6);
+        assert_true(isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]));
+      }
+    }
+  }
+}
+
+static void check_valid(const seat_copy* c, const char* what) {
+  if (c->m.validity != 0 || c->m.penetrating_vertices != 0) {
+    fail_msg("%s: validity 0x%x (%u self-intersecting, %u non-convex, %u short), %llu vertices "
+             "%.1f mm past their softness",
+             what, c->m.validity, c->m.self_intersecting_faces, c->m.non_convex_faces,
+             c->m.short_edges, (unsigned long long)c->m.penetrating_vertices,
+             1000 * c->m.penetration_m);
+  }
+}
+
+static void default_manikin_gets_a_valid_chair(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_copy c = generate(ctx, body, NULL);
+  check_grid(&c);
+  check_valid(&c, "upright");
+  /* seven rows of three fitted faces, one border ring and one ground ring */
+  assert_int_equal(c.rows, 7 + 4);
+  assert_int_equal(c.cols, 3 + 4);
+  assert_int_equal(c.m.rows, 7);
+  assert_int_equal(c.m.structure, 0);
+  assert_true(c.m.supported_weight_share >= 0.5);
+  assert_true(c.m.supported_weight_share <= 1.0);
+  assert_true(c.m.total_support > 0 && c.m.support_fraction > 0.3 && c.m.support_fraction <= 1);
+  assert_true(c.m.contact_load_n > 0);
+  assert_true(c.m.contact_mean_pressure_pa > 500 && c.m.contact_mean_pressure_pa < 20000);
+  /* face kinds: the ground ring outside, the border ring inside it, and the
+     fitted grid's faces support their rows; the leg rows' middle column is a
+     connector */
+  for (uint32_t r = 0; r < c.rows; ++r) {
+    for (uint32_t k = 0; k < c.cols; ++k) {
+      const seat_face_t* f = c.faces + r * c.cols + k;
+      const int ring = (r == 0 || k == 0 || r + 1 == c.rows || k + 1 == c.cols) ? 2
+                       : (r == 1 || k == 1 || r + 2 == c.rows || k + 2 == c.cols) ? 1 : 0;
+      if (ring == 2) assert_int_equal(f->kind, SEAT_FACE_GROUND);
+      if (ring == 1) assert_int_equal(f->kind, SEAT_FACE_BORDER);
+      if (ring == 0) {
+        assert_int_equal(f->part, (int32_t)(r - 2));
+        assert_int_equal(f->column, (int32_t)(k - 2));
+        const int leg_middle = r - 2 < SEAT_ROW_SEAT && k - 2 == 1;
+        assert_int_equal(f->kind, leg_middle ? SEAT_FACE_CONNECTOR : SEAT_FACE_SUPPORT);
+        if (!leg_middle) {
+          assert_true(f->plane >= 0 && (uint64_t)f->plane < c.plane_count);
+          assert_int_equal(c.planes[f->plane].part, f->part);
+        }
+      }
+    }
+  }
+  /* the ground ring's outer vertices lie on one rectangle on the floor (z = 0
+     for the manikin, or just below where the feet's plate sinks in) */
+  const double zfloor = c.vertices[2];
+  assert_true(zfloor <= 1e-9 && zfloor > -0.05);
+  for (uint32_t r = 0; r <= c.rows; ++r) {
+    for (uint32_t k = 0; k <= c.cols; ++k) {
+      if (r != 0 && k != 0 && r != c.rows && k != c.cols) continue;
+      assert_true(fabs(c.vertices[3 * (r * (c.cols + 1) + k) + 2] - zfloor) < 1e-12);
+    }
+  }
+  free_seat(&c);
+  seat_body_destroy(body);
+}
+
+/* The regular and special poses of the default manikin (12k vertices) each
+   give a valid seat with at least half the body weight supported; the
+   forward-leaning ones are stools and crossed legs share a plane. Not yet:
+   the poses listed below, with what they give today (docs/template.md,
+   "Known gaps"). A pose that improves fails here until it is moved up. */
+static const struct {
+  int32_t pose;
+  double min_share;   /* supported share of body weight it reaches */
+  const char* refusal; /* NULL: a valid seat; else the refusal's reason */
+} kPoseExpectations[] = {
+    {SEAT_POSE_UPRIGHT, 0.5, NULL},
+    {SEAT_POSE_RECLINED_100, 0.5, NULL},
+    {SEAT_POSE_RECLINED_110, 0.5, NULL},
+    {SEAT_POSE_RECLINED_120, 0.5, NULL},
+    {SEAT_POSE_LEGS_ON_FOOTREST, 0.5, NULL},
+    {SEAT_POSE_ASYMMETRIC_LEGS, 0, "the fitted seat"},
+    {SEAT_POSE_ONE_LEG_STRETCHED, 0.5, NULL},
+    {SEAT_POSE_HANDS_ON_LAP, 0.5, NULL},
+    {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.5, NULL},
+    {SEAT_POSE_SLOUCHED, 0.5, NULL},
+    {SEAT_POSE_CROSSED_LEGS, 0.4, NULL},   /* 42.8 %: the merged rows support less */
+    {SEAT_POSE_ANKLE_ON_KNEE, 0.45, NULL}, /* 48.5 % */
+    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0, "the fitted seat cuts"},
+    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.5, NULL},
+};
+
+static void library_poses_get_valid_seats(void** state) {
+  seat_context_t* ctx = *state;
+  for (size_t i = 0; i < sizeof kPoseExpectations / sizeof kPoseExpectations[0]; ++i) {
+    const int32_t pose = kPoseExpectations[i].pose;
+    seat_body_t* body = manikin(ctx, pose, 0, 0, 0, 0);
+    if (kPoseExpectations[i].refusal != NULL) {
+      seat_result_t* r = NULL;
+      expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_ERR_UNSUPPORTED_POSE,
+                    kPoseExpectations[i].refusal);
+      seat_body_destroy(body);
+      continue;
+    }
+    seat_copy c = generate(ctx, body, NULL);
+    check_grid(&c);
+    check_valid(&c, seat_pose_name(pose));
+    if (c.m.supported_weight_share < kPoseExpectations[i].min_share) {
+      fail_msg("%s: supported share %.3f", seat_pose_name(pose), c.m.supported_weight_share);
+    }
+    const int stool = pose == SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES ||
+                      pose == SEAT_POSE_LEAN_FORWARD_NO_BACK;
+    assert_int_equal(!!(c.m.structure & SEAT_STRUCTURE_STOOL), stool);
+    if (stool) assert_int_equal(c.m.rows, 4);
+    if (pose == SEAT_POSE_CROSSED_LEGS) {
+      assert_true(c.m.structure & SEAT_STRUCTURE_MERGED_THIGHS);
+    }
+    if (pose == SEAT_POSE_FOREARMS_ON_ARMRESTS) {
+      const uint32_t both = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
+      assert_int_equal(c.m.structure & both, both);
+      assert_int_equal(c.cols, 3 + 4 + 4);
+      int armrests = 0;
+      for (uint32_t f = 0; f < c.rows * c.cols; ++f) armrests += c.faces[f].kind == SEAT_FACE_ARMREST;
+      assert_int_equal(armrests, 2);
+    }
+    free_seat(&c);
+    seat_body_destroy(body);
+  }
+}
+
+/* Forward leaning without the special cases keeps all seven rows. */
+static void special_cases_can_be_switched_off(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_LEAN_FORWARD_NO_BACK, 0, 0, 0, 0);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_SPECIAL_CASES | SEAT_GENERATE_ALLOW_INVALID;
+  seat_copy c = generate(ctx, body, &p);
+  assert_int_equal(c.m.rows, 7);
+  assert_int_equal(c.m.structure & SEAT_STRUCTURE_STOOL, 0);
+  free_seat(&c);
+  seat_body_destroy(body);
+}
+
+static void body_shapes_get_valid_seats(void** state) {
+  seat_context_t* ctx = *state;
+  const double shapes[5][3] = {{0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100}, {1, 1.50, 48},
+                               {0, 1.70, 110}};
+  for (int s = 0; s < 5; ++s) {
+    seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110, shapes[s][0], shapes[s][1],
+                                shapes[s][2], 0);
+    seat_copy c = generate(ctx, body, NULL);
+    check_grid(&c);
+    char what[64];
+    snprintf(what, sizeof what, "shape %d", s);
+    check_valid(&c, what);
+    assert_true(c.m.supported_weight_share >= 0.5);
+    free_seat(&c);
+    seat_body_destroy(body);
+  }
+}
+
+static void impossible_poses_say_why(void** state) {
+  seat_context_t* ctx = *state;
+  const struct {
+    int32_t pose;
+    const char* reason;
+  } cases[] = {
+      {SEAT_POSE_STANDING, "no seat contact: the thighs hang 0 degrees from vertical"},
+      {SEAT_POSE_HALF_STANDING_WALL, "no seat contact: the thighs hang 28 degrees"},
+      {SEAT_POSE_SIDEWAYS, "sideways: the thighs point"},
+      {SEAT_POSE_FEET_TUCKED_UNDER, "feet under the body"},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    seat_body_t* body = manikin(ctx, cases[i].pose, 0, 0, 0, 0);
+    seat_result_t* r = (seat_result_t*)1;
+    expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_ERR_UNSUPPORTED_POSE,
+                  cases[i].reason);
+    assert_null(r);
+    seat_body_destroy(body);
+  }
+  /* the rest of the challenge set gives a valid seat or says why not */
+  for (int32_t pose = SEAT_POSE_SIDEWAYS; pose <= SEAT_POSE_CHAISE_LYING_BACK; ++pose) {
+    seat_body_t* body = manikin(ctx, pose, 0, 0, 0, 0);
+    seat_result_t* r = NULL;
+    const seat_status_t st = seat_generate(ctx, body, NULL, NULL, &r);
+    if (st == SEAT_OK) {
+      seat_copy c = read_seat(r);
+      check_valid(&c, seat_pose_name(pose));
+      free_seat(&c);
+    } else {
+      assert_int_equal(st, SEAT_ERR_UNSUPPORTED_POSE);
+      assert_true(strlen(seat_context_last_error(ctx)) > 10);
+    }
+    seat_result_destroy(r);
+    seat_body_destroy(body);
+  }
+}
+
+static int same_vertices(const seat_copy* a, const seat_copy* b) {
+  return a->rows == b->rows && a->cols == b->cols &&
+         memcmp(a->vertices, b->vertices, sizeof(double) * 3 * (a->rows + 1) * (a->cols + 1)) == 0;
+}
+
+static void same_seed_same_bytes_and_seeds_agree(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_copy a = generate(ctx, body, NULL);
+  seat_copy b = generate(ctx, body, NULL);
+  assert_true(same_vertices(&a, &b));
+  assert_memory_equal(a.planes, b.planes, sizeof(seat_plane_t) * a.plane_count);
+  assert_true(a.m.total_support == b.m.total_support);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  int differs = 0;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    p.seed = seed * 7919;
+    seat_copy c = generate(ctx, body, &p);
+    differs |= !same_vertices(&a, &c);
+    if (fabs(c.m.total_support - a.m.total_support) > 0.02 * a.m.total_support) {
+      fail_msg("seed %llu: TS %.0f against %.0f", (unsigned long long)p.seed, c.m.total_support,
+               a.m.total_support);
+    }
+    free_seat(&c);
+  }
+  assert_true(differs); /* the seed is used */
+  free_seat(&a);
+  free_seat(&b);
+  seat_body_destroy(body);
+}
+
+static void initial_model_is_one_strip(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.model = SEAT_MODEL_INITIAL;
+  /* an open strip bounds no solid: its penetration is not meaningful */
+  p.flags = SEAT_GENERATE_NO_BORDER | SEAT_GENERATE_ALLOW_INVALID;
+  seat_copy c = generate(ctx, body, &p);
+  check_grid(&c);
+  assert_int_equal(c.cols, 1);
+  assert_int_equal(c.rows, 5);
+  assert_int_equal(c.plane_count, 5);
+  const int32_t parts[5] = {SEAT_ROW_FEET, SEAT_ROW_SHINS, SEAT_ROW_SEAT, SEAT_ROW_LOWER_BACK,
+                            SEAT_ROW_UPPER_BACK};
+  for (int r = 0; r < 5; ++r) assert_int_equal(c.faces[r].part, parts[r]);
+  free_seat(&c);
+  p.flags = SEAT_GENERATE_NO_BORDER | SEAT_GENERATE_HEADREST | SEAT_GENERATE_ALLOW_INVALID;
+  c = generate(ctx, body, &p);
+  assert_int_equal(c.rows, 7);
+  assert_true(c.m.structure & SEAT_STRUCTURE_HEADREST);
+  assert_int_equal(c.faces[6].part, SEAT_PART_HEADREST);
+  assert_int_equal(c.faces[5].kind, SEAT_FACE_CONNECTOR);
+  free_seat(&c);
+  seat_body_destroy(body);
+}
+
+/* The same body in millimetres with Y up gives the same seat, converted. */
+static void millimetres_and_y_up_give_the_same_seat(void** state) {
+  seat_context_t* ctx = *state;
+  seat_manikin_params_t mp;
+  seat_manikin_params_init(&mp);
+  seat_body_t* metres = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &mp, &metres), SEAT_OK, NULL);
+  mp.units_per_metre = 1000;
+  mp.up_axis = SEAT_AXIS_POS_Y;
+  mp.forward_axis = SEAT_AXIS_POS_Z;
+  seat_body_t* mm = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &mp, &mm), SEAT_OK, NULL);
+  seat_copy a = generate(ctx, metres, NULL);
+  seat_copy b = generate(ctx, mm, NULL);
+  assert_int_equal(a.rows, b.rows);
+  assert_int_equal(a.cols, b.cols);
+  /* internal (x, y, z) -> caller: forward +Z is internal -X, up +Y is z,
+     and x = up x forward ... checked through one rule: distances agree */
+  const uint64_t n = (uint64_t)(a.rows + 1) * (a.cols + 1);
+  double worst = 0;
+  for (uint64_t i = 1; i < n; ++i) {
+    const double* p0 = a.vertices, *p1 = a.vertices + 3 * i;
+    const double* q0 = b.vertices, *q1 = b.vertices + 3 * i;
+    const double da = hypot(hypot(p1[0] - p0[0], p1[1] - p0[1]), p1[2] - p0[2]);
+    const double db = hypot(hypot(q1[0] - q0[0], q1[1] - q0[1]), q1[2] - q0[2]) / 1000;
+    worst = fmax(worst, fabs(da - db));
+    /* the caller's up coordinate is the height */
+    assert_true(fabs(p1[2] - b.vertices[3 * i + 1] / 1000) < 0.01);
+  }
+  assert_true(worst < 0.01);
+  assert_true(fabs(a.m.supported_weight_share - b.m.supported_weight_share) < 0.02);
+  free_seat(&a);
+  free_seat(&b);
+  seat_body_destroy(metres);
+  seat_body_destroy(mm);
+}
+
+static void importance_must_come_from_the_body(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* a = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_body_t* b = manikin(ctx, SEAT_POSE_RECLINED_100, 0, 0, 0, 0);
+  seat_importance_t* map = NULL;
+  expect_status(ctx, seat_importance_compute(ctx, a, NULL, &map), SEAT_OK, NULL);
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, b, map, NULL, &r), SEAT_ERR_INVALID_ARGUMENT,
+                "importance was computed on a different body");
+  expect_status(ctx, seat_generate(ctx, a, map, NULL, &r), SEAT_OK, NULL);
+  seat_copy given = read_seat(r);
+  seat_result_destroy(r);
+  seat_copy own = generate(ctx, a, NULL);
+  assert_true(same_vertices(&given, &own)); /* NULL means the default map */
+  free_seat(&given);
+  free_seat(&own);
+  seat_importance_destroy(map);
+  seat_body_destroy(a);
+  seat_body_destroy(b);
+}
+
+static void copy_outs_check_their_buffers(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_OK, NULL);
+  double v[3];
+  uint32_t q[4];
+  seat_face_t f[1];
+  seat_plane_t pl[1];
+  uint64_t n = 0;
+  assert_int_equal(seat_result_copy_vertices(r, v, 3, &n), SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_result_copy_quads(r, q, 4, &n), SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_result_copy_faces(r, f, 1, &n), SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_result_copy_planes(r, pl, 1, &n), SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_result_copy_vertices(NULL, v, 3, &n), SEAT_ERR_INVALID_ARGUMENT);
+  assert_int_equal(seat_result_copy_vertices(r, NULL, 0, NULL), SEAT_ERR_INVALID_ARGUMENT);
+  uint32_t rows = 0, cols = 0;
+  assert_int_equal(seat_result_grid_dims(NULL, &rows, &cols), SEAT_ERR_INVALID_ARGUMENT);
+  assert_int_equal(seat_result_grid_dims(r, NULL, &cols), SEAT_ERR_INVALID_ARGUMENT);
+  seat_metrics_t m;
+  memset(&m, 0, sizeof m);
+  m.struct_size = 4;
+  assert_int_equal(seat_result_metrics(r, &m), SEAT_ERR_INVALID_ARGUMENT);
+  /* an older caller's shorter struct gets its prefix */
+  m.struct_size = offsetof(seat_metrics_t, support_fraction);
+  assert_int_equal(seat_result_metrics(r, &m), SEAT_OK);
+  assert_true(m.total_support > 0);
+  assert_true(m.support_fraction == 0);
+  seat_result_destroy(r);
+  seat_result_destroy(NULL);
+  seat_body_destroy(body);
+}
+
+static void every_params_error_has_its_status_and_message(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_generate_params_t p;
+  seat_result_t* r = NULL;
+#define REJECT(assign, status, fragment)                                         \
+  do {                                                                           \
+    seat_generate_params_init(&p);                                               \
+    assign;                                                                      \
+    expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), status, fragment); \
+    assert_null(r);                                                              \
+  } while (0)
+  REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
+  REJECT(p.model = 2, SEAT_ERR_INVALID_ARGUMENT, "model 2 is not a SEAT_MODEL_* value");
+  REJECT(p.flags = SEAT_GENERATE_HEADREST, SEAT_ERR_INVALID_ARGUMENT,
+         "SEAT_GENERATE_HEADREST needs model SEAT_MODEL_INITIAL");
+  REJECT(p.ransac_iterations = 100001, SEAT_ERR_OUT_OF_RANGE,
+         "ransac_iterations 100001 is outside [1, 100000]");
+  REJECT(p.supporting_distance = NAN, SEAT_ERR_NOT_FINITE, "supporting_distance is not finite");
+  REJECT(p.supporting_distance = -0.01, SEAT_ERR_OUT_OF_RANGE,
+         "supporting_distance -0.01 is outside (0, ");
+  REJECT(p.softness[SEAT_ROLE_PELVIS] = -1, SEAT_ERR_OUT_OF_RANGE, "softness[1] -1 is outside (0, ");
+  REJECT(p.softness[SEAT_ROLE_THIGH_L] = INFINITY, SEAT_ERR_NOT_FINITE,
+         "softness[15] is not finite");
+  REJECT(p.softness[28] = 0.01, SEAT_ERR_INVALID_ARGUMENT,
+         "softness[28] is 0.01 but role 28 does not exist");
+  REJECT(p.skin_threshold = 1.5, SEAT_ERR_OUT_OF_RANGE, "skin_threshold 1.5 is outside (0, 1]");
+  REJECT(p.importance_threshold = 1, SEAT_ERR_OUT_OF_RANGE,
+         "importance_threshold 1 is outside [0, 1)");
+  REJECT(p.reference_penalty = 2, SEAT_ERR_OUT_OF_RANGE, "reference_penalty 2 is outside [0, 1]");
+  REJECT(p.angle_penalty = -0.5, SEAT_ERR_OUT_OF_RANGE, "angle_penalty -0.5 is outside [0, 1]");
+  REJECT(p.reference_angle_deg = 200, SEAT_ERR_OUT_OF_RANGE,
+         "reference_angle_deg 200 is outside (0, 180]");
+  REJECT(p.parent_angle_deg = NAN, SEAT_ERR_NOT_FINITE, "parent_angle_deg is not finite");
+  REJECT(p.inner_width_fraction = 0.5, SEAT_ERR_OUT_OF_RANGE,
+         "inner_width_fraction 0.5 is outside (0, 0.5)");
+  REJECT(p.border_width = -1, SEAT_ERR_OUT_OF_RANGE, "border_width -1 is outside (0, ");
+  REJECT(p.crossed_legs_distance = INFINITY, SEAT_ERR_NOT_FINITE,
+         "crossed_legs_distance is not finite");
+  REJECT(p.back_row_share = 1, SEAT_ERR_OUT_OF_RANGE, "back_row_share 1 is outside [0, 1)");
+  REJECT(p.min_edge_length = 5, SEAT_ERR_OUT_OF_RANGE, "min_edge_length 5 is outside (0, ");
+  REJECT((p.flags = SEAT_GENERATE_FLOOR_HEIGHT, p.floor_height = 0.5), SEAT_ERR_OUT_OF_RANGE,
+         "floor_height 0.5 is above the body's lowest point");
+  REJECT((p.flags = SEAT_GENERATE_FLOOR_HEIGHT, p.floor_height = NAN), SEAT_ERR_NOT_FINITE,
+         "floor_height is not finite");
+  REJECT(p.reserved[7] = 1, SEAT_ERR_INVALID_ARGUMENT, "seat_generate_params_t.reserved[7]");
+  REJECT(p.struct_size = 3, SEAT_ERR_INVALID_ARGUMENT, "struct_size 3 is smaller");
+#undef REJECT
+  expect_status(ctx, seat_generate(ctx, NULL, NULL, NULL, &r), SEAT_ERR_INVALID_ARGUMENT,
+                "body is NULL");
+  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, NULL), SEAT_ERR_INVALID_ARGUMENT,
+                "out is NULL");
+  /* a floor below the body is accepted and the ground ring stands on it */
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_FLOOR_HEIGHT;
+  p.floor_height = -0.2;
+  seat_copy c = generate(ctx, body, &p);
+  assert_true(fabs(c.vertices[2] + 0.2) < 1e-9);
+  free_seat(&c);
+  seat_body_destroy(body);
+}
+
+static int setup_ctx(void** state) {
+  seat_context_t* ctx = NULL;
+  if (seat_context_create(NULL, &ctx) != SEAT_OK) return -1;
+  *state = ctx;
+  return 0;
+}
+
+static int teardown_ctx(void** state) {
+  seat_context_destroy(*state);
+  return 0;
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(default_manikin_gets_a_valid_chair),
+      cmocka_unit_test(library_poses_get_valid_seats),
+      cmocka_unit_test(special_cases_can_be_switched_off),
+      cmocka_unit_test(body_shapes_get_valid_seats),
+      cmocka_unit_test(impossible_poses_say_why),
+      cmocka_unit_test(same_seed_same_bytes_and_seeds_agree),
+      cmocka_unit_test(initial_model_is_one_strip),
+      cmocka_unit_test(millimetres_and_y_up_give_the_same_seat),
+      cmocka_unit_test(importance_must_come_from_the_body),
+      cmocka_unit_test(copy_outs_check_their_buffers),
+      cmocka_unit_test(every_params_error_has_its_status_and_message),
+  };
+  return cmocka_run_group_tests(tests, setup_ctx, teardown_ctx);
+}
