@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config git binutils
   libeigen3-dev libceres-dev libcmocka-dev meson ninja-build valgrind
   clang libfuzzer-14-dev libclang-rt-14-dev
-  nlohmann-json3-dev libcli11-dev zlib1g-dev
+  nlohmann-json3-dev libcli11-dev zlib1g-dev libassimp-dev
 )
 missing=()
 for p in "${packages[@]}"; do

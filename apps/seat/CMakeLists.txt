@@ -1,13 +1,16 @@
 find_package(ZLIB REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)  # --model: rigged glTF/FBX/DAE bodies (the apps only, never libseat)
 add_executable(seat_cli main.cpp cmd_body.cpp cmd_poses.cpp cmd_bench.cpp fixture_reader.cpp body_io.cpp
                render_png.cpp cmd_pose_check.cpp bvh.cpp bvh_role_maps.cpp retarget.cpp
-               body_source.cpp pressure_map.cpp cmd_pressure.cpp)
+               body_source.cpp pressure_map.cpp cmd_pressure.cpp assimp_reader.cpp gltf_writer.cpp
+               four_views.cpp bench_info.cpp seat_run.cpp seat_files.cpp cmd_generate.cpp
+               cmd_bench_generate.cpp)
 set_target_properties(seat_cli PROPERTIES OUTPUT_NAME seat)
 target_link_libraries(seat_cli PRIVATE seat nlohmann_json::nlohmann_json CLI11::CLI11 ZLIB::ZLIB
-                      Eigen3::Eigen)
+                      Eigen3::Eigen assimp::assimp)
 target_compile_options(seat_cli PRIVATE -Wall -Wextra -Werror)
-# bench-pressure prints it beside its timings
+# the bench commands print it beside their timings
 target_compile_definitions(seat_cli PRIVATE SEAT_APP_BUILD_TYPE="$<CONFIG>")
 install(TARGETS seat_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

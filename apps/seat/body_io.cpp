@@ -1,6 +1,8 @@
 #include "body_io.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -36,11 +38,74 @@ BodyArrays read_body(const seat_body_t* body) {
 
 namespace {
 
-bool write_obj(const std::string& path, const std::string& name, const BodyArrays& b) {
+using Vec3 = std::array<double, 3>;
+
+Vec3 axis_vector(int32_t axis, const Vec3& fallback) {
+  switch (axis) {
+    case SEAT_AXIS_POS_X: return {1, 0, 0};
+    case SEAT_AXIS_NEG_X: return {-1, 0, 0};
+    case SEAT_AXIS_POS_Y: return {0, 1, 0};
+    case SEAT_AXIS_NEG_Y: return {0, -1, 0};
+    case SEAT_AXIS_POS_Z: return {0, 0, 1};
+    case SEAT_AXIS_NEG_Z: return {0, 0, -1};
+    default: return fallback;
+  }
+}
+
+double dot(const Vec3& a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Seat's axes (x towards the back, y towards the right, z up) in the frame's axes.
+struct SeatAxes {
+  Vec3 x, y, z;
+  double metres_per_unit;
+};
+
+SeatAxes seat_axes(const BodyFrame& f) {
+  const Vec3 up = axis_vector(f.up_axis, {0, 0, 1});
+  const Vec3 forward = axis_vector(f.forward_axis, {-1, 0, 0});
+  const Vec3 left = {up[1] * forward[2] - up[2] * forward[1], up[2] * forward[0] - up[0] * forward[2],
+                     up[0] * forward[1] - up[1] * forward[0]};
+  return {{-forward[0], -forward[1], -forward[2]},
+          {-left[0], -left[1], -left[2]},
+          up,
+          f.units_per_metre > 0 ? 1.0 / f.units_per_metre : 1.0};
+}
+
+void turn_in_place(const SeatAxes& axes, double scale, double* p) {
+  const Vec3 q = {scale * dot(axes.x, p), scale * dot(axes.y, p), scale * dot(axes.z, p)};
+  std::copy(q.begin(), q.end(), p);
+}
+
+}  // namespace
+
+void points_to_seat_frame(const BodyFrame& frame, std::vector<double>& xyz) {
+  const SeatAxes axes = seat_axes(frame);
+  for (size_t i = 0; i + 2 < xyz.size(); i += 3) turn_in_place(axes, axes.metres_per_unit, &xyz[i]);
+}
+
+void body_to_seat_frame(const BodyFrame& frame, BodyArrays& b) {
+  const SeatAxes axes = seat_axes(frame);
+  points_to_seat_frame(frame, b.positions);
+  for (size_t i = 0; i + 2 < b.normals.size(); i += 3) turn_in_place(axes, 1.0, &b.normals[i]);
+  for (seat_joint_t& j : b.joints) {
+    turn_in_place(axes, axes.metres_per_unit, j.head);
+    turn_in_place(axes, axes.metres_per_unit, j.tail);
+  }
+  b.stats.volume *= std::pow(axes.metres_per_unit, 3);
+}
+
+namespace {
+
+constexpr const char* kSeatFrame = "right-handed, Z up, facing -X, left -Y";
+
+bool write_obj(const std::string& path, const std::string& name, const FixtureSource& source,
+               const BodyArrays& b) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
-  std::fprintf(f, "# %s, written by seat %s\no %s\ng body\n", name.c_str(), seat_version_string(),
-               name.c_str());
+  std::fprintf(f, "# %s, written by seat %s\n# frame: metres, %s\n", name.c_str(),
+               seat_version_string(), kSeatFrame);
+  if (!source.description.empty()) std::fprintf(f, "# source: %s\n", source.description.c_str());
+  std::fprintf(f, "o %s\ng body\n", name.c_str());
   for (size_t i = 0; i + 2 < b.positions.size(); i += 3) {
     std::fprintf(f, "v %.6f %.6f %.6f\n", b.positions[i], b.positions[i + 1], b.positions[i + 2]);
   }
@@ -56,51 +121,169 @@ bool write_obj(const std::string& path, const std::string& name, const BodyArray
 
 nlohmann::json vec3(const double* v) { return {v[0], v[1], v[2]}; }
 
-bool write_skeleton(const std::string& path, const std::string& name, const BodyArrays& b) {
-  nlohmann::json j;
-  j["units"] = "m";
-  j["frame"] = "right-handed, Z up, facing -X, left -Y";
-  j["name"] = name;
-  j["obj"] = name + ".obj";
-  j["vertex_count"] = b.stats.vertex_count;
-  j["triangle_count"] = b.stats.triangle_count;
-  j["mass_kg_estimate"] = b.stats.mass_kg;
-  j["volume_m3"] = b.stats.volume;
-  j["source"] = {{"tool", std::string("seat ") + seat_version_string()}};
-  nlohmann::json joints = nlohmann::json::array();
-  for (size_t i = 0; i < b.joints.size(); ++i) {
-    const seat_joint_t& jt = b.joints[i];
-    joints.push_back({{"name", seat_role_name(jt.role)}, {"role", seat_role_name(jt.role)},
-                      {"parent", jt.parent}, {"head", vec3(jt.head)}, {"tail", vec3(jt.tail)}});
+nlohmann::json known(double v) { return v > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+constexpr int kFixtureInfluences = 4;
+constexpr long kMicro = 1000000;
+
+// One weights row of the format: the 4 largest influences renormalised, in
+// millionths, the largest absorbing the rounding so the row sums to 1.
+std::vector<std::pair<int32_t, long>> fixture_weight_row(const BodyArrays& b, size_t v) {
+  std::vector<std::pair<int32_t, double>> row;
+  for (uint32_t k = 0; k < b.influences; ++k) {
+    const int32_t joint = b.influence_joints[v * b.influences + k];
+    const double w = b.influence_weights[v * b.influences + k];
+    if (joint >= 0 && w > 0) row.push_back({joint, w});
   }
-  j["joints"] = joints;
+  std::stable_sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  if (row.size() > kFixtureInfluences) row.resize(kFixtureInfluences);
+  double sum = 0;
+  for (const auto& r : row) sum += r.second;
+  std::vector<std::pair<int32_t, long>> out;
+  long rest = kMicro;
+  for (size_t k = 1; k < row.size(); ++k) {
+    const long micro = std::lround(row[k].second / sum * kMicro);
+    if (micro <= 0) continue;
+    out.push_back({row[k].first, micro});
+    rest -= micro;
+  }
+  if (!row.empty()) out.insert(out.begin(), {row[0].first, rest});
+  return out;
+}
+
+nlohmann::json weights_json(const BodyArrays& b) {
   nlohmann::json indices = nlohmann::json::array(), weights = nlohmann::json::array();
   for (size_t v = 0; v < b.stats.vertex_count; ++v) {
     nlohmann::json ji = nlohmann::json::array(), jw = nlohmann::json::array();
-    for (uint32_t k = 0; k < b.influences; ++k) {
-      const int32_t joint = b.influence_joints[v * b.influences + k];
-      if (joint < 0) break;
+    for (const auto& [joint, micro] : fixture_weight_row(b, v)) {
       ji.push_back(joint);
-      jw.push_back(b.influence_weights[v * b.influences + k]);
+      jw.push_back(static_cast<double>(micro) / kMicro);
     }
     indices.push_back(ji);
     weights.push_back(jw);
   }
-  j["weights"] = {{"joint_indices", indices}, {"joint_weights", weights}};
+  return {{"joint_indices", indices}, {"joint_weights", weights}};
+}
+
+const seat_joint_t* first_of_role(const BodyArrays& b, int32_t role) {
+  for (const seat_joint_t& j : b.joints)
+    if (j.role == role) return &j;
+  return nullptr;
+}
+
+double degrees(double radians) { return radians * 180.0 / 3.14159265358979323846; }
+
+// Degrees below horizontal of a -> b (negative: b higher).
+double below_horizontal(const double* a, const double* b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+  return degrees(std::atan2(-dz, std::hypot(dx, dy)));
+}
+
+// The angle between a -> b and b -> c: 0 for a straight limb.
+double flexion(const double* a, const double* b, const double* c) {
+  const Vec3 u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+  const double nu = std::sqrt(dot(u, u.data())), nw = std::sqrt(dot(w, w.data()));
+  if (!(nu > 0 && nw > 0)) return 0;
+  return degrees(std::acos(std::clamp(dot(u, w.data()) / (nu * nw), -1.0, 1.0)));
+}
+
+// Section 7.4's fixture_metrics, measured on the joints (null without legs or neck).
+nlohmann::json fixture_metrics(const BodyArrays& b) {
+  const seat_joint_t* thigh_l = first_of_role(b, SEAT_ROLE_THIGH_L);
+  const seat_joint_t* thigh_r = first_of_role(b, SEAT_ROLE_THIGH_R);
+  const seat_joint_t* shin_l = first_of_role(b, SEAT_ROLE_SHIN_L);
+  const seat_joint_t* shin_r = first_of_role(b, SEAT_ROLE_SHIN_R);
+  const seat_joint_t* foot_l = first_of_role(b, SEAT_ROLE_FOOT_L);
+  const seat_joint_t* foot_r = first_of_role(b, SEAT_ROLE_FOOT_R);
+  const seat_joint_t* neck = first_of_role(b, SEAT_ROLE_NECK);
+  if (!thigh_l || !thigh_r || !shin_l || !shin_r || !foot_l || !foot_r) return nullptr;
+  double hipc[3];
+  for (int i = 0; i < 3; ++i) hipc[i] = 0.5 * (thigh_l->head[i] + thigh_r->head[i]);
+  nlohmann::json m = {
+      {"hipc_z", hipc[2]},
+      {"knee_z", 0.5 * (shin_l->head[2] + shin_r->head[2])},
+      {"ankle_z", 0.5 * (foot_l->head[2] + foot_r->head[2])},
+      {"thighL", below_horizontal(thigh_l->head, shin_l->head)},
+      {"thighR", below_horizontal(thigh_r->head, shin_r->head)},
+      {"kneeL", flexion(thigh_l->head, shin_l->head, foot_l->head)},
+      {"kneeR", flexion(thigh_r->head, shin_r->head, foot_r->head)},
+      {"trunk", nullptr}};
+  if (neck) {
+    // + = towards the knees, which lie at -X
+    m["trunk"] = degrees(std::atan2(-(neck->head[0] - hipc[0]), neck->head[2] - hipc[2])) + 0.0;  // no -0
+  }
+  return m;
+}
+
+double lowest_z(const BodyArrays& b) {
+  double z = INFINITY;
+  for (size_t i = 2; i < b.positions.size(); i += 3) z = std::min(z, b.positions[i]);
+  return std::isfinite(z) ? z : 0.0;
+}
+
+nlohmann::json joints_json(const BodyArrays& b, const FixtureSource& source) {
+  const bool named = source.joint_names.size() == b.joints.size();
+  nlohmann::json joints = nlohmann::json::array();
+  for (size_t i = 0; i < b.joints.size(); ++i) {
+    const seat_joint_t& jt = b.joints[i];
+    const char* role = seat_role_name(jt.role);
+    joints.push_back({{"name", named ? source.joint_names[i] : std::string(role)},
+                      {"role", role},
+                      {"parent", jt.parent},
+                      {"head", vec3(jt.head)},
+                      {"tail", vec3(jt.tail)}});
+  }
+  return joints;
+}
+
+// The elements of an array, one a line (the format's greppable layout).
+void write_rows(std::ostream& out, const nlohmann::json& rows) {
+  out << "[\n";
+  for (size_t i = 0; i < rows.size(); ++i) out << rows[i].dump() << (i + 1 < rows.size() ? ",\n" : "\n");
+  out << "]";
+}
+
+bool write_skeleton(const std::string& path, const std::string& name, const FixtureSource& source,
+                    const BodyArrays& b) {
+  const nlohmann::json body = source.description.empty() ? nlohmann::json(nullptr)
+                                                         : nlohmann::json(source.description);
+  const std::vector<std::pair<const char*, nlohmann::json>> fields = {
+      {"units", "m"},
+      {"frame", kSeatFrame},
+      {"name", name},
+      {"obj", name + ".obj"},
+      {"vertex_count", b.stats.vertex_count},
+      {"triangle_count", b.stats.triangle_count},
+      {"source", {{"tool", std::string("seat ") + seat_version_string()}, {"body", body}}},
+      {"mass_kg_estimate", b.stats.mass_kg},
+      {"stature_m", known(source.stature_m)},
+      {"volume_m3", b.stats.volume},
+      {"rest_volume_m3", known(source.rest_volume_m3)},
+      {"min_z_m", lowest_z(b)},
+      {"fixture_metrics", fixture_metrics(b)}};
+  const nlohmann::json weights = weights_json(b);
   std::ofstream out(path);
-  out << j.dump(1) << "\n";
+  out << "{\n";
+  for (const auto& [key, value] : fields) out << nlohmann::json(key).dump() << ": " << value.dump() << ",\n";
+  out << "\"joints\": ";
+  write_rows(out, joints_json(b, source));
+  out << ",\n\"weights\": {\n\"joint_indices\": ";
+  write_rows(out, weights["joint_indices"]);
+  out << ",\n\"joint_weights\": ";
+  write_rows(out, weights["joint_weights"]);
+  out << "\n}\n}\n";
   return static_cast<bool>(out);
 }
 
 }  // namespace
 
 bool write_fixture(const std::string& stem, const std::string& name, const BodyArrays& b,
-                   std::string* error) {
-  if (!write_obj(stem + ".obj", name, b)) {
+                   std::string* error, const FixtureSource& source) {
+  if (!write_obj(stem + ".obj", name, source, b)) {
     *error = "cannot write " + stem + ".obj";
     return false;
   }
-  if (!write_skeleton(stem + ".skel.json", name, b)) {
+  if (!write_skeleton(stem + ".skel.json", name, source, b)) {
     *error = "cannot write " + stem + ".skel.json";
     return false;
   }

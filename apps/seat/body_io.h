@@ -23,9 +23,36 @@ struct BodyArrays {
 // Copies everything out of a body (in the body's own units and axes).
 BodyArrays read_body(const seat_body_t* body);
 
-// Writes STEM.obj and STEM.skel.json. Returns false and sets *error on failure.
+// The units and axes a body was created in (seat_body_desc_t's fields; zero
+// axes are the defaults), which its copy-outs come back in.
+struct BodyFrame {
+  double units_per_metre = 1;
+  int32_t up_axis = SEAT_AXIS_DEFAULT, forward_axis = SEAT_AXIS_DEFAULT;
+};
+
+// Points (x, y, z triples) from `frame` into seat's frame: metres, Z up, the
+// person facing -X, left at -Y, as the fixture format and the pictures want.
+void points_to_seat_frame(const BodyFrame& frame, std::vector<double>& xyz);
+
+// The whole body (positions, normals, joints, volume, extents) into seat's frame.
+void body_to_seat_frame(const BodyFrame& frame, BodyArrays& body);
+
+// What the fixture JSON says about where a body came from; zero for unknown
+// (written as null).
+struct FixtureSource {
+  std::string description;  // "seat manikin: pose upright, ..." or the model file
+  double stature_m = 0;     // standing height of the body's rest pose
+  double rest_volume_m3 = 0;
+  std::vector<std::string> joint_names;  // one a joint; empty: the role names
+};
+
+// Writes STEM.obj and STEM.skel.json in the fixture format of
+// shared/data/README.md section 7 (the body must be in seat's frame; see
+// body_to_seat_frame): 1-4 influences a vertex, largest first, 6 decimals
+// summing to exactly 1. The joints carry no `rotation` (the ABI gives no rest
+// pose to measure it from). Returns false and sets *error on failure.
 bool write_fixture(const std::string& stem, const std::string& name, const BodyArrays& body,
-                   std::string* error);
+                   std::string* error, const FixtureSource& source = FixtureSource());
 
 // Writes an ASCII PLY with normals and a colour per vertex from the role of
 // its dominant joint (the same palette in every file).

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 
+#include "assimp_reader.h"
 #include "fixture_reader.h"
 #include "retarget.h"
 
@@ -65,7 +67,11 @@ void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
                 "mass in kg (manikin: 40-150, default 75; fixtures: default volume x 1010)");
   c->add_option("--pose", o.pose, "a pose of the library, by name or number");
   c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)");
-  c->add_flag("--no-normals", o.no_normals, "fixtures: let seat compute the normals");
+  c->add_flag("--no-normals", o.no_normals, "fixtures and models: let seat compute the normals");
+  c->add_option("--model", o.model, "a rigged body: glTF, GLB, FBX or DAE (through assimp)");
+  c->add_option("--model-roles", o.model_roles,
+                "--model bone names: auto, cmu, makehuman, mixamo, seat (role names)")
+      ->check(CLI::IsMember({"auto", "cmu", "makehuman", "mixamo", "seat"}));
 }
 
 bool check(seat_status_t status, seat_context_t* ctx, const std::string& what) {
@@ -115,6 +121,8 @@ bool make_fixture_body(seat_context_t* ctx, const BodySourceOptions& o, const st
     out->body.reset(body);
   }
   out->name = fixture.name;
+  out->description = "fixture " + path;
+  out->joint_names = fixture.joint_names;
   out->create_ms = median(times);
   out->fixture_volume = fixture.volume_m3;
   return true;
@@ -131,6 +139,7 @@ int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody*
   if (!o.bvh.empty()) {
     if (!aim_at_bvh_frame(o, directions, p)) return 1;
     out->name = o.bvh.substr(o.bvh.find_last_of('/') + 1) + ":" + std::to_string(o.frame);
+    out->description = "seat manikin in frame " + std::to_string(o.frame) + " of " + o.bvh;
   } else {
     p.pose = pose_from_text(o.pose);
     if (p.pose < 0) {
@@ -138,7 +147,11 @@ int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody*
       return 2;
     }
     out->name = o.pose;
+    out->description = "seat manikin, pose " + o.pose;
   }
+  char shape[96];
+  std::snprintf(shape, sizeof shape, ", sex %s, stature %g m", o.sex.c_str(), o.stature);
+  out->description += shape;
   seat_body_t* body = nullptr;
   const auto t0 = Clock::now();
   const bool ok = check(seat_manikin_create(ctx, &p, &body), ctx, out->name);
@@ -146,6 +159,66 @@ int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody*
   if (!ok) return 1;
   out->body.reset(body);
   return 0;
+}
+
+int make_model_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* out) {
+  ModelBody model;
+  try {
+    model = read_model(o.model, o.model_roles);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "seat: %s\n", e.what());
+    return 1;
+  }
+  for (const std::string& note : model.notes) std::fprintf(stderr, "seat: note: %s\n", note.c_str());
+  seat_body_desc_t desc = model.desc(!o.no_normals);
+  desc.mass_kg = o.mass_kg;
+  seat_body_t* body = nullptr;
+  const auto t0 = Clock::now();
+  const bool ok = check(seat_body_create(ctx, &desc, &body), ctx, model.name);
+  out->create_ms = milliseconds(t0, Clock::now());
+  if (!ok) return 1;
+  out->name = model.name;
+  out->body.reset(body);
+  out->frame = {desc.units_per_metre, desc.up_axis, desc.forward_axis};
+  out->joint_names = model.joint_names;
+  out->description = "model " + o.model + " (bones named by the " + model.role_table + " table)";
+  return 0;
+}
+
+int make_one_body(seat_context_t* ctx, const BodySourceOptions& o, const std::string& command,
+                  MadeBody* out) {
+  std::vector<std::string> paths;
+  if (const int status = fixture_paths(o, &paths)) return status;
+  const int sources = (paths.empty() ? 0 : 1) + (o.model.empty() ? 0 : 1) + (o.bvh.empty() ? 0 : 1);
+  if (sources > 1) {
+    std::fprintf(stderr, "seat: %s: give one of a fixture, --model or --bvh\n", command.c_str());
+    return 2;
+  }
+  if (paths.size() > 1) {
+    std::fprintf(stderr, "seat: %s takes one body (seat bench-%s takes several)\n",
+                 command.c_str(), command.c_str());
+    return 2;
+  }
+  if (!o.model.empty()) return make_model_body(ctx, o, out);
+  if (paths.empty()) return make_manikin_body(ctx, o, out);
+  return make_fixture_body(ctx, o, paths[0], 1, out) ? 0 : 1;
+}
+
+std::vector<std::string> fixtures_in(const std::string& dir, bool with_rest) {
+  std::vector<std::string> out;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::filesystem::path& p = entry.path();
+    if (p.extension() != ".obj") continue;
+    const std::string stem = p.stem().string();
+    const bool rest = stem.size() >= 5 && stem.compare(stem.size() - 5, 5, "_rest") == 0;
+    if (rest && !with_rest) continue;
+    out.push_back(p.string());
+  }
+  if (error)
+    std::fprintf(stderr, "seat: cannot list %s: %s\n", dir.c_str(), error.message().c_str());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace seat_app

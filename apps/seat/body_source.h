@@ -1,7 +1,8 @@
 // Where a command's body comes from: the built-in manikin (--sex, --stature,
-// --mass, --pose, --vertices), the manikin in a BVH frame (--bvh, --frame), or
-// fixture bodies (--input/--skel or positional paths). `seat body` and
-// `seat pressure` share these options, so both read bodies the same way.
+// --mass, --pose, --vertices), the manikin in a BVH frame (--bvh, --frame),
+// fixture bodies (--input/--skel or positional paths), or a rigged model read
+// through assimp (--model, --model-roles). `seat body`, `seat pressure` and
+// `seat generate` share these options, so all read bodies the same way.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "body_io.h"
 #include "seat.h"
 
 namespace seat_app {
@@ -22,6 +24,7 @@ struct BodySourceOptions {
   double stature = 1.75, mass_kg = 0;
   int vertices = 12000;
   bool no_normals = false;
+  std::string model, model_roles = "auto";
 };
 
 // Registers the options above on a subcommand; o must outlive the app.
@@ -37,6 +40,9 @@ struct MadeBody {
   BodyHandle body;
   double create_ms = 0;       // median over the repeats
   double fixture_volume = 0;  // as the fixture's JSON states it; 0 for the manikin
+  BodyFrame frame;            // the units and axes the body was created in
+  std::vector<std::string> joint_names;  // a model's bone names; empty for the others
+  std::string description;    // where the body came from, for files written about it
 };
 
 // The fixture files the options name (positional paths, then --input). Returns
@@ -51,6 +57,20 @@ bool make_fixture_body(seat_context_t* ctx, const BodySourceOptions& o, const st
 // The manikin the options describe. Returns 0, or the exit status after
 // printing the problem (2 for an unknown pose, 1 for a rejected body or clip).
 int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* out);
+
+// The body of a rigged glTF/GLB/FBX/DAE file (--model). Returns 0, or 1 after
+// printing why the file or its body was rejected.
+int make_model_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* out);
+
+// The one body the options name: a model, one fixture, or the manikin.
+// Returns 0, or the exit status after printing the problem (2 for options
+// that contradict each other or name several bodies).
+int make_one_body(seat_context_t* ctx, const BodySourceOptions& o, const std::string& command,
+                  MadeBody* out);
+
+// The fixtures (NAME.obj) of a folder, sorted; the standing NAME_rest bodies
+// only when with_rest. Prints a folder it cannot list.
+std::vector<std::string> fixtures_in(const std::string& dir, bool with_rest);
 
 // Prints "seat: WHAT: STATUS: message" for a failed library call.
 bool check(seat_status_t status, seat_context_t* ctx, const std::string& what);

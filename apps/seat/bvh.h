@@ -102,7 +102,9 @@ double guess_metres_per_unit(const BvhClip& clip);
 const std::vector<std::string>& builtin_role_tables();
 
 // The role a built-in table gives a joint name, or -1 when the table does not
-// know the name (or the table does not exist).
+// know the name (or the table does not exist). Besides the tables above,
+// "seat" reads names that are role names ("thigh_l"); "auto" never picks it
+// for a BVH clip.
 int32_t builtin_role(const std::string& table, const std::string& joint_name);
 
 // "thigh_l" -> SEAT_ROLE_THIGH_L; -1 for an unknown name. Same spelling as

@@ -238,6 +238,7 @@ int32_t builtin_role(const std::string& table, const std::string& joint_name) {
   if (table == "cmu") return lookup(kCmuRules, name);
   if (table == "makehuman") return lookup(kMakeHumanRules, name);
   if (table == "mixamo") return lookup(kMixamoRules, name);
+  if (table == "seat") return role_from_text(name);  // bones named by role, as seat writes them
   return -1;
 }
 

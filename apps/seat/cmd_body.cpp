@@ -5,8 +5,9 @@
 //   seat body --input NAME.obj --skel NAME.skel.json, or seat body FIXTURE...
 //             bodies in the fixture format, through the public ABI;
 //   seat body --list-poses             the pose library.
+//   seat body --model FILE             a rigged glTF/GLB/FBX/DAE body (assimp).
 // -o OUT.obj writes OUT.obj, OUT.ply (role colours) and OUT.skel.json;
-// --png a picture; --json machine-readable statistics.
+// --gltf OUT.gltf a rigged glTF; --png a picture; --json machine-readable statistics.
 // The body options themselves live in body_source.cpp (shared with seat pressure).
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "body_io.h"
 #include "body_source.h"
 #include "commands.h"
+#include "gltf_writer.h"
 #include "seat.h"
 
 namespace seat_app {
@@ -25,7 +27,7 @@ namespace {
 
 struct BodyOptions {
   BodySourceOptions source;
-  std::string out, png;
+  std::string out, png, gltf;
   bool json = false, list_poses = false, check_volume = false;
   int repeat = 1;
 };
@@ -130,6 +132,10 @@ bool write_outputs(const BodyOptions& o, const std::string& name, const BodyArra
       return false;
     }
   }
+  if (!o.gltf.empty() && !write_gltf(o.gltf, name, b, &error)) {
+    std::fprintf(stderr, "seat: %s\n", error.c_str());
+    return false;
+  }
   if (!o.png.empty() && !write_picture(o.png, name, b, &error)) {
     std::fprintf(stderr, "seat: %s\n", error.c_str());
     return false;
@@ -137,18 +143,21 @@ bool write_outputs(const BodyOptions& o, const std::string& name, const BodyArra
   return true;
 }
 
-int run_manikin(const BodyOptions& o) {
+// The manikin or a --model body; its files are written in seat's frame.
+int run_one(const BodyOptions& o) {
   seat_context_t* ctx = nullptr;
   if (seat_context_create(nullptr, &ctx) != SEAT_OK) return 2;
   MadeBody made;
-  const int status = make_manikin_body(ctx, o.source, &made);
+  const int status = make_one_body(ctx, o.source, "body", &made);
   seat_context_destroy(ctx);
   if (status != 0) return status;
-  const BodyArrays b = read_body(made.body.get());
+  BodyArrays b = read_body(made.body.get());
+  const seat_body_stats_t stats_as_made = b.stats;
+  body_to_seat_frame(made.frame, b);
   made.body.reset();
   BodyRow row;
   row.name = made.name;
-  row.stats = b.stats;
+  row.stats = stats_as_made;
   row.create_ms = made.create_ms;
   report({row}, o.json);
   return write_outputs(o, made.name, b) ? 0 : 1;
@@ -161,8 +170,8 @@ int run(const BodyOptions& o) {
   }
   std::vector<std::string> paths;
   if (const int status = fixture_paths(o.source, &paths)) return status;
-  if (!paths.empty()) return run_fixtures(o, paths);
-  return run_manikin(o);
+  if (!paths.empty() && o.source.model.empty()) return run_fixtures(o, paths);
+  return run_one(o);
 }
 
 }  // namespace
@@ -173,6 +182,7 @@ void add_body_command(CLI::App& app) {
   add_body_source_options(c, o->source);
   c->add_option("-o,--out", o->out, "write OUT.obj, OUT.ply (role colours) and OUT.skel.json");
   c->add_option("--png", o->png, "write a picture (front and left views)");
+  c->add_option("--gltf", o->gltf, "write a rigged glTF 2.0 file (Mixamo bone names)");
   c->add_flag("--json", o->json, "print the statistics as JSON");
   c->add_flag("--list-poses", o->list_poses, "list the pose library");
   c->add_option("--repeat", o->repeat, "fixtures: time seat_body_create over N runs (median)")

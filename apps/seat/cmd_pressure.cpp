@@ -6,13 +6,12 @@
 // library and fixture bodies (goal: 5 ms for a 12k-vertex body on one core).
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bench_info.h"
 #include "body_io.h"
 #include "body_source.h"
 #include "commands.h"
@@ -154,10 +153,12 @@ std::string picture_title(const std::string& name, const seat_importance_summary
   return text;
 }
 
-bool write_pressure_outputs(const PressureOptions& o, const std::string& name,
-                            const seat_body_t* body, const PressureResult& r) {
+// The PLY and the picture are in seat's frame, whatever frame a --model body came in.
+bool write_pressure_outputs(const PressureOptions& o, const MadeBody& made, const PressureResult& r) {
   if (o.out.empty() && o.png.empty()) return true;
-  const BodyArrays b = read_body(body);
+  BodyArrays b = read_body(made.body.get());
+  body_to_seat_frame(made.frame, b);
+  const std::string& name = made.name;
   const double scale_pa = o.scale_kpa > 0 ? o.scale_kpa * kPaPerKpa : r.summary.peak_pressure_pa;
   std::string error;
   if ((!o.out.empty() && !write_pressure_ply(o.out, b, r.pressure, scale_pa, &error)) ||
@@ -169,23 +170,11 @@ bool write_pressure_outputs(const PressureOptions& o, const std::string& name,
   return true;
 }
 
-// The one body the options name: a fixture or the manikin.
-int make_one_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* made) {
-  std::vector<std::string> paths;
-  if (const int status = fixture_paths(o, &paths)) return status;
-  if (paths.size() > 1) {
-    std::fprintf(stderr, "seat: pressure takes one body (seat bench-pressure takes several)\n");
-    return 2;
-  }
-  if (paths.empty()) return make_manikin_body(ctx, o, made);
-  return make_fixture_body(ctx, o, paths[0], 1, made) ? 0 : 1;
-}
-
 int run_pressure_with(seat_context_t* ctx, const PressureOptions& o) {
   seat_importance_params_t params;
   if (!importance_params(o.importance, &params)) return 2;
   MadeBody made;
-  if (const int status = make_one_body(ctx, o.source, &made)) return status;
+  if (const int status = make_one_body(ctx, o.source, "pressure", &made)) return status;
   PressureResult result;
   if (!compute_pressure(ctx, made.body.get(), params, o.repeat, made.name, &result)) return 1;
   if (o.json) {
@@ -193,7 +182,7 @@ int run_pressure_with(seat_context_t* ctx, const PressureOptions& o) {
   } else {
     print_pressure_text(made.name, params, result, o.repeat);
   }
-  return write_pressure_outputs(o, made.name, made.body.get(), result) ? 0 : 1;
+  return write_pressure_outputs(o, made, result) ? 0 : 1;
 }
 
 int run_pressure(const PressureOptions& o) {
@@ -219,50 +208,6 @@ struct BenchRow {
   std::string name;
   PressureResult result;
 };
-
-std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  }
-  return "unknown CPU";
-}
-
-std::string build_type() {
-#ifdef SEAT_APP_BUILD_TYPE
-  if (*SEAT_APP_BUILD_TYPE) return SEAT_APP_BUILD_TYPE;
-#endif
-    // Without CMake's build type (meson), say at least whether it is optimised.
-#if defined(__OPTIMIZE__) && defined(NDEBUG)
-  return "optimised, NDEBUG";
-#elif defined(__OPTIMIZE__)
-  return "optimised, assertions on";
-#else
-  return "unoptimised";
-#endif
-}
-
-// NAME.obj files of a fixture folder, sorted; the standing *_rest bodies are
-// not seated, so they are left out.
-std::vector<std::string> seated_fixtures(const std::string& dir) {
-  std::vector<std::string> out;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
-    const std::filesystem::path& p = entry.path();
-    if (p.extension() != ".obj") continue;
-    const std::string stem = p.stem().string();
-    if (stem.size() >= 5 && stem.compare(stem.size() - 5, 5, "_rest") == 0) continue;
-    out.push_back(p.string());
-  }
-  if (error)
-    std::fprintf(stderr, "seat: cannot list %s: %s\n", dir.c_str(), error.message().c_str());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 bool bench_body(seat_context_t* ctx, const seat_body_t* body, const std::string& name,
                 const seat_importance_params_t& params, int repeat, std::vector<BenchRow>& rows) {
@@ -363,7 +308,7 @@ int run_bench_pressure(const BenchPressureOptions& o) {
   if (!importance_params(o.importance, &params)) return 2;
   std::vector<std::string> paths = o.paths;
   if (!o.fixtures_dir.empty()) {
-    const std::vector<std::string> found = seated_fixtures(o.fixtures_dir);
+    const std::vector<std::string> found = fixtures_in(o.fixtures_dir, false);
     if (found.empty()) {
       std::fprintf(stderr, "seat: no seated fixture (NAME.obj, not *_rest) in %s\n",
                    o.fixtures_dir.c_str());

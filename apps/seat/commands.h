@@ -1,5 +1,5 @@
 // The subcommands of apps/seat. A subcommand's callback ends by throwing
-// CLI::RuntimeError(exit_code), which CLI11_PARSE turns into the exit status.
+// CLI::RuntimeError(exit_code), which main() turns into the exit status.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,5 +12,7 @@ void add_bench_manikin_command(CLI::App& app);  // cmd_bench.cpp
 void add_pose_check_command(CLI::App& app);  // cmd_pose_check.cpp
 void add_pressure_command(CLI::App& app);  // cmd_pressure.cpp
 void add_bench_pressure_command(CLI::App& app);  // cmd_pressure.cpp
+void add_generate_command(CLI::App& app);  // cmd_generate.cpp
+void add_bench_generate_command(CLI::App& app);  // cmd_bench_generate.cpp
 
 }  // namespace seat_app

@@ -1,5 +1,6 @@
 // seat: the command-line tool. Each subcommand lives in its own cmd_*.cpp.
-// Exits non-zero with the library's message when the library rejects input.
+// Exits non-zero with the library's message when the library rejects input,
+// and with 2 for a command line it cannot parse.
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -16,6 +17,15 @@ int main(int argc, char** argv) {
   seat_app::add_pressure_command(app);
   seat_app::add_bench_manikin_command(app);
   seat_app::add_bench_pressure_command(app);
-  CLI11_PARSE(app, argc, argv);
+  seat_app::add_generate_command(app);
+  seat_app::add_bench_generate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a subcommand's own exit status
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints the help, the version or the problem
+    return code == 0 ? 0 : 2;
+  }
   return 0;
 }

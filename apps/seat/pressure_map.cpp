@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "body_source.h"
+#include "four_views.h"
 #include "render_png.h"
 
 namespace seat_app {
@@ -71,66 +72,6 @@ std::string ramp_description(double scale_pa) {
                 "(yellow, and above); grey = unloaded; property pressure in Pa",
                 scale_pa);
   return text;
-}
-
-// The body turned so that the camera of render_image's front panel sees the
-// surface of interest; proper rotations, so the views are not mirrored.
-std::vector<double> turned_to_show_back(const std::vector<double>& p) {
-  std::vector<double> q(p.size());
-  for (size_t i = 0; i + 2 < p.size(); i += 3) {
-    q[i] = -p[i];
-    q[i + 1] = -p[i + 1];
-    q[i + 2] = p[i + 2];
-  }
-  return q;
-}
-
-// From below, with the body's front (-X) at the top of the picture.
-std::vector<double> turned_to_show_underside(const std::vector<double>& p) {
-  std::vector<double> q(p.size());
-  for (size_t i = 0; i + 2 < p.size(); i += 3) {
-    q[i] = p[i + 2];
-    q[i + 1] = p[i + 1];
-    q[i + 2] = -p[i];
-  }
-  return q;
-}
-
-bool render_body(const std::vector<double>& positions, const BodyArrays& body,
-                 const std::vector<uint8_t>& colours, const std::string& title, bool floor,
-                 RenderedImage* image, std::string* error) {
-  RenderMesh mesh;
-  mesh.positions = positions.data();
-  mesh.vertex_count = positions.size() / 3;
-  mesh.triangles = body.triangles.data();
-  mesh.triangle_count = body.triangles.size() / 3;
-  mesh.vertex_rgb = colours.data();
-  RenderOptions options;
-  options.title = title.c_str();
-  options.draw_floor = floor;
-  options.panel_width = 360;  // larger than seat body's pictures: the load patterns are small
-  options.height = 400;
-  return render_image({mesh}, {}, options, image, error);
-}
-
-// Copies the panel_width x height block at (sx, 0) of `from` to (dx, dy) of `to`.
-void blit(const RenderedImage& from, int sx, int width, RenderedImage& to, int dx, int dy) {
-  for (int y = 0; y < from.height && dy + y < to.height; ++y) {
-    const uint8_t* src = &from.rgb[3 * (static_cast<size_t>(y) * from.width + sx)];
-    uint8_t* dst = &to.rgb[3 * (static_cast<size_t>(dy + y) * to.width + dx)];
-    std::copy(src, src + 3 * static_cast<size_t>(width), dst);
-  }
-}
-
-void draw_divider_lines(RenderedImage& image, int panel_width, int row_height) {
-  for (int x = 0; x < image.width; ++x) {
-    uint8_t* p = &image.rgb[3 * (static_cast<size_t>(row_height) * image.width + x)];
-    p[0] = p[1] = p[2] = 160;
-  }
-  for (int y = row_height; y < image.height; ++y) {
-    uint8_t* p = &image.rgb[3 * (static_cast<size_t>(y) * image.width + panel_width)];
-    p[0] = p[1] = p[2] = 160;
-  }
 }
 
 }  // namespace
@@ -231,24 +172,16 @@ bool write_pressure_picture(const std::string& path, const std::string& title,
                             const BodyArrays& body, const std::vector<double>& pressure,
                             double scale_pa, std::string* error) {
   const std::vector<uint8_t> colours = pressure_colours(pressure, scale_pa);
-  RenderedImage front_and_left, behind, below;
-  if (!render_body(body.positions, body, colours, title, true, &front_and_left, error) ||
-      !render_body(turned_to_show_back(body.positions), body, colours, "from behind", true, &behind,
-                   error) ||
-      !render_body(turned_to_show_underside(body.positions), body, colours, "from below  front up",
-                   false, &below, error)) {
-    return false;
-  }
-  const int panel = front_and_left.width / 2, row = front_and_left.height;
-  RenderedImage picture;
-  picture.width = front_and_left.width;
-  picture.height = 2 * row;
-  picture.rgb.assign(3 * static_cast<size_t>(picture.width) * picture.height, 0);
-  blit(front_and_left, 0, picture.width, picture, 0, 0);
-  blit(behind, 0, panel, picture, 0, row);
-  blit(below, 0, panel, picture, panel, row);
-  draw_divider_lines(picture, panel, row);
-  return write_png_rgb(path, picture.width, picture.height, picture.rgb, error);
+  RenderMesh mesh;
+  mesh.positions = body.positions.data();
+  mesh.vertex_count = body.positions.size() / 3;
+  mesh.triangles = body.triangles.data();
+  mesh.triangle_count = body.triangles.size() / 3;
+  mesh.vertex_rgb = colours.data();
+  RenderOptions options;
+  options.panel_width = 360;  // larger than seat body's pictures: the load patterns are small
+  options.height = 400;
+  return write_four_view_png(path, title, {mesh}, {}, options, error);
 }
 
 }  // namespace seat_app

@@ -326,10 +326,16 @@ void fill_triangle(Canvas& canvas, const Rect& clip, const ScreenPoint& p0, cons
   }
 }
 
-// DDA line, 2 px wide, no depth test (drawn on top of the meshes).
-void draw_line(Canvas& canvas, const Rect& clip, double x0, double y0, double x1, double y1,
-               Rgb c) {
-  const double dx = x1 - x0, dy = y1 - y0;
+// DDA line, 2 px wide. With depth_test, samples behind the depth buffer
+// (beyond kSegmentDepthBias) are skipped; otherwise drawn on top.
+constexpr double kSegmentDepthBias = 0.01;  // m: an edge lying on its own face must win
+
+struct LineEnd {
+  double x, y, depth;
+};
+
+void draw_line(Canvas& canvas, const Rect& clip, LineEnd a, LineEnd b, Rgb c, bool depth_test) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
   // One sample per pixel along the longer axis; the end points were fitted
   // into the panel, so the count stays within the image size.
   const int steps =
@@ -337,10 +343,26 @@ void draw_line(Canvas& canvas, const Rect& clip, double x0, double y0, double x1
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     // A 2x2 stamp centred on the sample: its pixels have centres within 1 px of it.
-    const int x = static_cast<int>(std::floor(x0 + t * dx - 0.5));
-    const int y = static_cast<int>(std::floor(y0 + t * dy - 0.5));
-    canvas.fill_block(clip, x, y, 2, c);
+    const int x = static_cast<int>(std::floor(a.x + t * dx - 0.5));
+    const int y = static_cast<int>(std::floor(a.y + t * dy - 0.5));
+    if (!depth_test) {
+      canvas.fill_block(clip, x, y, 2, c);
+      continue;
+    }
+    const double depth = a.depth + t * (b.depth - a.depth) - kSegmentDepthBias;
+    for (int py = y; py < y + 2; ++py) {
+      for (int px = x; px < x + 2; ++px) {
+        if (clip.contains(px, py) && depth <= canvas.depth[canvas.index(px, py)]) {
+          canvas.put(px, py, c);
+        }
+      }
+    }
   }
+}
+
+void draw_line(Canvas& canvas, const Rect& clip, double x0, double y0, double x1, double y1,
+               Rgb c) {
+  draw_line(canvas, clip, {x0, y0, 0}, {x1, y1, 0}, c, false);
 }
 
 CornerColours corner_colours(const RenderMesh& mesh, const uint32_t* tri, bool front,
@@ -368,8 +390,8 @@ void draw_mesh(Canvas& canvas, const Panel& panel, const RenderMesh& mesh) {
     if (dot(n, n) == 0) continue;                    // degenerate triangle
     // Facing in 3-D (not screen winding) so the test does not depend on the
     // image's downward y axis.
-    const bool front = dot(n, panel.forward) < 0;
-    const Vec3 lit_normal = front ? n : -n;
+    const bool front = mesh.two_sided || dot(n, panel.forward) < 0;
+    const Vec3 lit_normal = dot(n, panel.forward) < 0 ? n : -n;
     const double intensity =
         kAmbient + (1 - kAmbient) * std::max(0.0, dot(lit_normal, panel.light));
     fill_triangle(canvas, panel.rect, panel.project(a), panel.project(b), panel.project(c),
@@ -377,10 +399,11 @@ void draw_mesh(Canvas& canvas, const Panel& panel, const RenderMesh& mesh) {
   }
 }
 
-void draw_segment(Canvas& canvas, const Panel& panel, const RenderSegment& s) {
+void draw_segment(Canvas& canvas, const Panel& panel, const RenderSegment& s, bool depth_test) {
   const ScreenPoint a = panel.project(load(s.a));
   const ScreenPoint b = panel.project(load(s.b));
-  draw_line(canvas, panel.rect, a.x, a.y, b.x, b.y, {s.rgb[0], s.rgb[1], s.rgb[2]});
+  draw_line(canvas, panel.rect, {a.x, a.y, a.depth}, {b.x, b.y, b.depth},
+            {s.rgb[0], s.rgb[1], s.rgb[2]}, depth_test);
 }
 
 void draw_floor(Canvas& canvas, const Panel& panel) {
@@ -554,10 +577,12 @@ std::string layout_panels(const Bounds& bounds, const RenderOptions& options, Pa
 }
 
 void draw_scene(Canvas& canvas, const Panel& panel, const std::vector<RenderMesh>& meshes,
-                const std::vector<RenderSegment>& segments, bool floor) {
-  if (floor) draw_floor(canvas, panel);  // first, so meshes standing on it cover it
+                const std::vector<RenderSegment>& segments, const RenderOptions& options) {
+  if (options.draw_floor) draw_floor(canvas, panel);  // first, so meshes standing on it cover it
   for (const RenderMesh& mesh : meshes) draw_mesh(canvas, panel, mesh);
-  for (const RenderSegment& segment : segments) draw_segment(canvas, panel, segment);
+  for (const RenderSegment& segment : segments) {
+    draw_segment(canvas, panel, segment, options.segments_depth_tested);
+  }
 }
 
 bool render(const std::vector<RenderMesh>& meshes, const std::vector<RenderSegment>& segments,
@@ -578,8 +603,8 @@ bool render(const std::vector<RenderMesh>& meshes, const std::vector<RenderSegme
   }
 
   Canvas canvas(2 * options.panel_width, options.height);
-  draw_scene(canvas, front, meshes, segments, options.draw_floor);
-  draw_scene(canvas, side, meshes, segments, options.draw_floor);
+  draw_scene(canvas, front, meshes, segments, options);
+  draw_scene(canvas, side, meshes, segments, options);
   for (int y = 0; y < canvas.height; ++y) canvas.put(options.panel_width, y, kDivider);
   if (title_band(options) > 0) draw_title(canvas, options.title);
   image->width = canvas.width;

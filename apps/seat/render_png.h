@@ -22,6 +22,9 @@ struct RenderMesh {
   // Optional V x 3 colours, blended across each triangle and Lambert-shaded
   // like rgb, which they replace; back faces stay magenta.
   const uint8_t* vertex_rgb = nullptr;
+  // A surface with no inside (a seat's quads): its back faces are shaded like
+  // its front instead of being flagged magenta.
+  bool two_sided = false;
 };
 
 // A line drawn on top of everything (no depth test), e.g. a skeleton bone.
@@ -35,6 +38,9 @@ struct RenderOptions {
   int height = 300;             // pixels
   bool draw_floor = true;       // brown line at z = 0 (z = 0 is then always inside the fit)
   const char* title = nullptr;  // drawn top-left in a 5x7 font; nullptr or "" for none
+  // Segments hidden behind meshes are not drawn (a surface's edges, where the
+  // default on-top drawing would show the edges of its far side through the body).
+  bool segments_depth_tested = false;
 };
 
 // Writes a PNG of two orthographic panels side by side at one common scale,

@@ -1,0 +1,301 @@
+// seat generate: the template seat fitted to one body, with its metrics.
+//   seat generate [body options of seat body, --model FILE [--model-roles T]]
+//                 [-o seat.obj] [--body-out PREFIX] [--json] [--png FILE] [--plain-body]
+//                 [--seed N] [--model-variant advanced|initial] [--no-armrests]
+//                 [--no-border] [--allow-invalid] [--repeat N] [importance options]
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "body_io.h"
+#include "body_source.h"
+#include "commands.h"
+#include "pressure_map.h"
+#include "seat.h"
+#include "seat_files.h"
+#include "seat_run.h"
+
+namespace seat_app {
+namespace {
+
+constexpr int kExitUnsupportedPose = 3;
+constexpr double kPaPerKpa = 1000, kCm2PerM2 = 1e4, kMmPerM = 1000;
+
+struct GenerateOptions {
+  BodySourceOptions source;
+  ImportanceOptions importance;
+  SeatOptions seat;
+  std::string out = "seat.obj", body_out, png;
+  bool json = false, plain_body = false;
+  int repeat = 1;
+};
+
+int report_failure(const SeatRun& run) {
+  std::fprintf(stderr, "seat: generate: %s: %s\n", seat_status_string(run.status),
+               run.message.c_str());
+  return run.status == SEAT_ERR_UNSUPPORTED_POSE ? kExitUnsupportedPose : 1;
+}
+
+bool is_manikin(const BodySourceOptions& o) {
+  return o.model.empty() && o.paths.empty() && o.input.empty();
+}
+
+// The fixture format's stature and rest volume are the standing body's: for
+// the manikin (in a pose or a BVH frame), the same manikin standing.
+void add_rest_measures(seat_context_t* ctx, const BodySourceOptions& o, FixtureSource& source) {
+  BodySourceOptions standing = o;
+  standing.bvh.clear();
+  standing.pose = seat_pose_name(SEAT_POSE_STANDING);
+  MadeBody rest;
+  if (make_manikin_body(ctx, standing, &rest) != 0) return;
+  seat_body_stats_t stats{};
+  stats.struct_size = sizeof stats;
+  if (seat_body_stats(rest.body.get(), &stats) != SEAT_OK) return;
+  source.stature_m = stats.height;
+  source.rest_volume_m3 = stats.volume;
+}
+
+// PREFIX.obj + PREFIX.skel.json in the fixture format, in seat's frame.
+bool write_body_out(seat_context_t* ctx, const GenerateOptions& o, const MadeBody& made,
+                    const BodyArrays& body) {
+  FixtureSource source;
+  source.description = made.description;
+  source.joint_names = made.joint_names;
+  if (is_manikin(o.source)) add_rest_measures(ctx, o.source, source);
+  std::string stem = o.body_out;
+  if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".obj") == 0)
+    stem.resize(stem.size() - 4);
+  const std::string name = stem.substr(stem.find_last_of('/') + 1);
+  std::string error;
+  if (write_fixture(stem, name, body, &error, source)) return true;
+  std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
+  return false;
+}
+
+std::string picture_title(const std::string& name, const seat_metrics_t& m) {
+  char text[160];
+  // short: the title is cut at the picture's edge, and the font has no % sign
+  std::snprintf(text, sizeof text, "%s  ts %.2f  weight %.0f pct  %.1f kpa", name.c_str(),
+                m.support_fraction, 100 * m.supported_weight_share,
+                m.contact_mean_pressure_pa / kPaPerKpa);
+  return text;
+}
+
+bool write_outputs(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
+                   const SeatRun& run) {
+  std::string error;
+  if (!o.out.empty() && !write_seat_obj(o.out, made.name, run, &error)) {
+    std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
+    return false;
+  }
+  if (o.png.empty()) return true;
+  std::vector<double> seat_vertices = run.vertices;
+  points_to_seat_frame(made.frame, seat_vertices);
+  if (!write_seat_picture(o.png, picture_title(made.name, run.metrics), seat_vertices, run, body,
+                          o.plain_body, &error)) {
+    std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// reports
+
+nlohmann::json structure_json(uint32_t s) {
+  return {{"bits", s},
+          {"stool", (s & SEAT_STRUCTURE_STOOL) != 0},
+          {"merged_feet", (s & SEAT_STRUCTURE_MERGED_FEET) != 0},
+          {"merged_shins", (s & SEAT_STRUCTURE_MERGED_SHINS) != 0},
+          {"merged_thighs", (s & SEAT_STRUCTURE_MERGED_THIGHS) != 0},
+          {"armrest_left", (s & SEAT_STRUCTURE_ARMREST_LEFT) != 0},
+          {"armrest_right", (s & SEAT_STRUCTURE_ARMREST_RIGHT) != 0},
+          {"headrest", (s & SEAT_STRUCTURE_HEADREST) != 0},
+          {"code", structure_code(s)}};
+}
+
+nlohmann::json validity_json(const seat_metrics_t& m) {
+  return {{"valid", m.validity == 0},
+          {"bits", m.validity},
+          {"self_intersection", (m.validity & SEAT_INVALID_SELF_INTERSECTION) != 0},
+          {"non_convex", (m.validity & SEAT_INVALID_NON_CONVEX) != 0},
+          {"short_edge", (m.validity & SEAT_INVALID_SHORT_EDGE) != 0},
+          {"self_intersecting_faces", m.self_intersecting_faces},
+          {"non_convex_faces", m.non_convex_faces},
+          {"short_edges", m.short_edges},
+          {"words", validity_words(m)}};
+}
+
+nlohmann::json metrics_json(const seat_metrics_t& m) {
+  return {{"rows", m.rows},
+          {"total_support", m.total_support},
+          {"total_importance", m.total_importance},
+          {"support_fraction", m.support_fraction},
+          {"supported_vertices", m.supported_vertices},
+          {"supported_weight_share", m.supported_weight_share},
+          {"supported_force_share", m.supported_force_share},
+          {"penetration_mm", m.penetration_m * kMmPerM},
+          {"penetrating_vertices", m.penetrating_vertices},
+          {"min_edge_length_m", m.min_edge_length_m},
+          {"contact_load_n", m.contact_load_n},
+          {"contact_weight_share", m.contact_weight_share},
+          {"contact_area_cm2", m.contact_area_m2 * kCm2PerM2},
+          {"contact_mean_pressure_kpa", m.contact_mean_pressure_pa / kPaPerKpa},
+          {"contact_peak_pressure_kpa", m.contact_peak_pressure_pa / kPaPerKpa},
+          {"contact_sink_mm", m.contact_sink_m * kMmPerM},
+          {"contact_iterations", m.contact_iterations}};
+}
+
+nlohmann::json planes_json(const std::vector<seat_plane_t>& planes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const seat_plane_t& p : planes) {
+    out.push_back({{"part", part_name(p.part)},
+                   {"column", p.column},
+                   {"method", fit_method_name(p.method)},
+                   {"centre", {p.centre[0], p.centre[1], p.centre[2]}},
+                   {"normal", {p.normal[0], p.normal[1], p.normal[2]}},
+                   {"supported_weight", p.supported_weight}});
+  }
+  return out;
+}
+
+nlohmann::json face_counts_json(const std::vector<seat_face_t>& faces) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (int32_t kind = SEAT_FACE_SUPPORT; kind <= SEAT_FACE_GROUND; ++kind)
+    counts[face_kind_name(kind)] = 0;
+  for (const seat_face_t& f : faces)
+    counts[face_kind_name(f.kind)] = counts[face_kind_name(f.kind)].get<int>() + 1;
+  return counts;
+}
+
+nlohmann::json outputs_json(const GenerateOptions& o) {
+  auto path_or_null = [](const std::string& p) {
+    return p.empty() ? nlohmann::json(nullptr) : nlohmann::json(p);
+  };
+  return {{"obj", path_or_null(o.out)},
+          {"png", path_or_null(o.png)},
+          {"body_out", path_or_null(o.body_out)}};
+}
+
+void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
+                const SeatRun& run) {
+  const seat_metrics_t& m = run.metrics;
+  const nlohmann::json out = {{"name", made.name},
+                              {"body",
+                               {{"vertices", body.stats.vertex_count},
+                                {"triangles", body.stats.triangle_count},
+                                {"mass_kg", body.stats.mass_kg}}},
+                              {"params",
+                               {{"model", o.seat.model_variant},
+                                {"seed", o.seat.seed},
+                                {"no_armrests", o.seat.no_armrests},
+                                {"no_border", o.seat.no_border},
+                                {"allow_invalid", o.seat.allow_invalid}}},
+                              {"grid",
+                               {{"rows", run.rows},
+                                {"cols", run.cols},
+                                {"faces", run.rows * run.cols},
+                                {"vertices", (run.rows + 1) * (run.cols + 1)},
+                                {"fitted_rows", m.rows},
+                                {"faces_by_kind", face_counts_json(run.faces)}}},
+                              {"structure", structure_json(m.structure)},
+                              {"metrics", metrics_json(m)},
+                              {"validity", validity_json(m)},
+                              {"planes", planes_json(run.planes)},
+                              {"times_ms",
+                               {{"importance", run.importance_ms},
+                                {"generate", run.generate_ms},
+                                {"fit", run.fit_ms},
+                                {"metrics", run.metrics_ms}}},
+                              {"repeat", o.repeat},
+                              {"outputs", outputs_json(o)}};
+  std::printf("%s\n", out.dump(2).c_str());
+}
+
+void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
+                const SeatRun& run) {
+  const seat_metrics_t& m = run.metrics;
+  std::printf("seat generate: %s (%llu vertices, %.1f kg); %s model, seed %llu\n",
+              made.name.c_str(), (unsigned long long)body.stats.vertex_count, body.stats.mass_kg,
+              o.seat.model_variant.c_str(), (unsigned long long)o.seat.seed);
+  std::printf("%-26s %u x %u faces, %u x %u vertices\n", "grid", run.rows, run.cols, run.rows + 1,
+              run.cols + 1);
+  std::printf("%-26s %s\n", "structure", structure_words(m).c_str());
+  std::printf("%-26s %.4g of %.4g\n", "total support (TS)", m.total_support, m.total_importance);
+  std::printf("%-26s %.3f\n", "support fraction", m.support_fraction);
+  std::printf("%-26s %.1f %% of body weight\n", "supported weight share",
+              100 * m.supported_weight_share);
+  std::printf("%-26s %.1f %%\n", "supported force share", 100 * m.supported_force_share);
+  std::printf("%-26s %.1f mm beyond the softness, %llu vertices\n", "penetration",
+              m.penetration_m * kMmPerM, (unsigned long long)m.penetrating_vertices);
+  std::printf("%-26s load %.1f N, area %.0f cm2, mean %.2f kPa, peak %.2f kPa\n",
+              "contact (elastic bed)", m.contact_load_n, m.contact_area_m2 * kCm2PerM2,
+              m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa);
+  std::printf("%-26s (office chairs measured 2.4 kPa mean, 6.7 kPa peak)\n", "");
+  std::printf("%-26s %s\n", "validity", validity_words(m).c_str());
+  std::printf("%-26s importance %.2f, fit %.2f, metrics %.2f (seat_generate %.2f; median of %d)\n",
+              "times ms", run.importance_ms, run.fit_ms, run.metrics_ms, run.generate_ms, o.repeat);
+  std::string wrote;
+  if (!o.out.empty()) wrote += o.out;
+  if (!o.png.empty()) wrote += (wrote.empty() ? "" : ", ") + o.png;
+  if (!o.body_out.empty()) wrote += (wrote.empty() ? "" : ", ") + o.body_out + ".{obj,skel.json}";
+  if (!wrote.empty()) std::printf("%-26s %s\n", "wrote", wrote.c_str());
+}
+
+// ---------------------------------------------------------------------------
+
+int run_generate_with(seat_context_t* ctx, const GenerateOptions& o) {
+  seat_importance_params_t importance;
+  if (!importance_params(o.importance, &importance)) return 2;
+  MadeBody made;
+  if (const int status = make_one_body(ctx, o.source, "generate", &made)) return status;
+  BodyArrays body = read_body(made.body.get());
+  body_to_seat_frame(made.frame, body);
+  if (!o.body_out.empty() && !write_body_out(ctx, o, made, body)) return 1;
+  SeatRun run;
+  if (!run_seat(ctx, made.body.get(), importance, generate_params(o.seat), o.repeat, &run)) {
+    return report_failure(run);
+  }
+  if (o.json) {
+    print_json(o, made, body, run);
+  } else {
+    print_text(o, made, body, run);
+  }
+  return write_outputs(o, made, body, run) ? 0 : 1;
+}
+
+int run_generate(const GenerateOptions& o) {
+  seat_context_t* ctx = nullptr;
+  if (seat_context_create(nullptr, &ctx) != SEAT_OK) return 1;
+  const int status = run_generate_with(ctx, o);
+  seat_context_destroy(ctx);
+  return status;
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  auto o = std::make_shared<GenerateOptions>();  // owned by the callback, which the app keeps
+  CLI::App* c = app.add_subcommand(
+      "generate", "fit the template seat to a body: seat.obj, its metrics and a picture");
+  add_body_source_options(c, o->source);
+  add_seat_options(c, o->seat);
+  add_importance_options(c, o->importance);
+  c->add_option("-o,--out", o->out, "the seat's quads as OBJ (and its .mtl); \"\" for none")
+      ->capture_default_str();
+  c->add_option("--body-out", o->body_out,
+                "write the posed body as PREFIX.obj + PREFIX.skel.json (the fixture format)");
+  c->add_flag("--json", o->json, "print every metric, the grid and the planes as JSON");
+  c->add_option("--png", o->png, "a picture of the seat under the body, in four views");
+  c->add_flag("--plain-body", o->plain_body, "--png: the body in one colour, not by importance");
+  c->add_option("--repeat", o->repeat, "time the importance map and the fit over N runs (median)")
+      ->check(CLI::Range(1, 1000));
+  c->footer(
+      "Exit status: 0 a seat was made; 1 the library or a file rejected the input;\n"
+      "2 a bad command line; 3 the template cannot seat this pose (the message says why).");
+  c->callback([o] { throw CLI::RuntimeError(run_generate(*o)); });
+}
+
+}  // namespace seat_app

@@ -1,0 +1,244 @@
+#include "seat_run.h"
+
+#include <chrono>
+
+#include "bench_info.h"
+#include "pressure_map.h"
+
+namespace seat_app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+bool failed(seat_status_t status, seat_context_t* ctx, const char* call, SeatRun* out) {
+  if (status == SEAT_OK) return false;
+  out->status = status;
+  out->failed_call = call;
+  out->message = seat_context_last_error(ctx);
+  return true;
+}
+
+template <typename T, typename Copy>
+std::vector<T> copy_all(const seat_result_t* result, Copy copy) {
+  uint64_t n = 0;
+  copy(result, nullptr, 0, &n);
+  std::vector<T> out(n);
+  copy(result, out.data(), n, &n);
+  return out;
+}
+
+void copy_result(const seat_result_t* result, SeatRun* out) {
+  seat_result_grid_dims(result, &out->rows, &out->cols);
+  out->vertices = copy_all<double>(result, seat_result_copy_vertices);
+  out->quads = copy_all<uint32_t>(result, seat_result_copy_quads);
+  out->faces = copy_all<seat_face_t>(result, seat_result_copy_faces);
+  out->planes = copy_all<seat_plane_t>(result, seat_result_copy_planes);
+  out->metrics.struct_size = sizeof out->metrics;
+  seat_result_metrics(result, &out->metrics);
+}
+
+void copy_importance(const seat_importance_t* map, SeatRun* out) {
+  uint64_t n = 0;
+  seat_importance_copy_importance(map, nullptr, 0, &n);
+  out->importance.resize(n);
+  seat_importance_copy_importance(map, out->importance.data(), n, &n);
+}
+
+std::string joined(const std::vector<std::string>& parts, const char* separator) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
+  return out;
+}
+
+std::string counted(uint32_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
+void add_seat_options(CLI::App* c, SeatOptions& o) {
+  c->add_option("--seed", o.seed, "RANSAC sampling seed (default 0)");
+  c->add_option("--model-variant", o.model_variant,
+                "advanced (the 3 x 7 grid) or initial (one strip of faces)")
+      ->check(CLI::IsMember({"advanced", "initial"}));
+  c->add_flag("--no-armrests", o.no_armrests, "never add armrests");
+  c->add_flag("--no-border", o.no_border, "no border or ground rings: the fitted grid only");
+  c->add_flag("--allow-invalid", o.allow_invalid,
+              "return a seat that cuts into the body or is invalid instead of failing");
+}
+
+seat_generate_params_t generate_params(const SeatOptions& o) {
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.seed = o.seed;
+  p.model = o.model_variant == "initial" ? SEAT_MODEL_INITIAL : SEAT_MODEL_ADVANCED;
+  if (o.no_armrests) p.flags |= SEAT_GENERATE_NO_ARMRESTS;
+  if (o.no_border) p.flags |= SEAT_GENERATE_NO_BORDER;
+  if (o.allow_invalid) p.flags |= SEAT_GENERATE_ALLOW_INVALID;
+  return p;
+}
+
+bool run_seat(seat_context_t* ctx, const seat_body_t* body,
+              const seat_importance_params_t& importance, const seat_generate_params_t& params,
+              int repeat, SeatRun* out) {
+  std::vector<double> importance_ms, generate_ms, fit_ms, metrics_ms;
+  ImportanceHandle map;
+  ResultHandle result;
+  // With repeats, one untimed run first: a host refitting on every slider
+  // move runs warm, and the first call of a process pays its first-touch faults.
+  const int runs = repeat > 1 ? repeat + 1 : 1;
+  for (int r = 0; r < runs; ++r) {
+    seat_importance_t* raw_map = nullptr;
+    auto t0 = Clock::now();
+    if (failed(seat_importance_compute(ctx, body, &importance, &raw_map), ctx, "importance", out))
+      return false;
+    const double map_ms = milliseconds_since(t0);
+    map.reset(raw_map);
+    seat_result_t* raw_result = nullptr;
+    t0 = Clock::now();
+    if (failed(seat_generate(ctx, body, map.get(), &params, &raw_result), ctx, "generate", out)) {
+      out->importance_ms = map_ms;  // a bench row still shows what the map cost
+      return false;
+    }
+    const double fit_wall_ms = milliseconds_since(t0);
+    result.reset(raw_result);
+    if (runs > 1 && r == 0) continue;
+    seat_metrics_t m{};
+    m.struct_size = sizeof m;
+    seat_result_metrics(result.get(), &m);
+    importance_ms.push_back(map_ms);
+    generate_ms.push_back(fit_wall_ms);
+    fit_ms.push_back(1000 * m.fit_seconds);
+    metrics_ms.push_back(1000 * m.metrics_seconds);
+  }
+  out->importance_ms = median(importance_ms);
+  out->generate_ms = median(generate_ms);
+  out->fit_ms = median(fit_ms);
+  out->metrics_ms = median(metrics_ms);
+  copy_importance(map.get(), out);
+  copy_result(result.get(), out);
+  return true;
+}
+
+std::string short_reason(const std::string& message) {
+  std::string reason = message;
+  const std::string fitted = "the fitted seat ";
+  if (reason.rfind(fitted, 0) == 0) reason.erase(0, fitted.size());
+  const size_t mm = reason.find(" mm ");
+  if (reason.rfind("cuts ", 0) == 0 && mm != std::string::npos)
+    return reason.substr(0, mm) + " mm into the body";
+  const size_t colon = reason.find(':');
+  return colon == std::string::npos ? reason : reason.substr(0, colon);
+}
+
+std::string structure_code(uint32_t s) {
+  std::string code = (s & SEAT_STRUCTURE_STOOL) ? "stool" : "chair";
+  const bool left = s & SEAT_STRUCTURE_ARMREST_LEFT, right = s & SEAT_STRUCTURE_ARMREST_RIGHT;
+  if (left && right)
+    code += "+arms";
+  else if (left)
+    code += "+arm_l";
+  else if (right)
+    code += "+arm_r";
+  std::vector<std::string> merged;
+  if (s & SEAT_STRUCTURE_MERGED_FEET) merged.push_back("f");
+  if (s & SEAT_STRUCTURE_MERGED_SHINS) merged.push_back("s");
+  if (s & SEAT_STRUCTURE_MERGED_THIGHS) merged.push_back("t");
+  if (!merged.empty()) code += "+merged:" + joined(merged, "");
+  if (s & SEAT_STRUCTURE_HEADREST) code += "+headrest";
+  return code;
+}
+
+std::string structure_words(const seat_metrics_t& m) {
+  const uint32_t s = m.structure;
+  std::vector<std::string> parts;
+  parts.push_back((s & SEAT_STRUCTURE_STOOL)
+                      ? "stool (back rows dropped: " + std::to_string(m.rows) + " of 7 rows kept)"
+                      : "chair with a back (" + std::to_string(m.rows) + " rows)");
+  std::vector<std::string> merged;
+  if (s & SEAT_STRUCTURE_MERGED_FEET) merged.push_back("feet");
+  if (s & SEAT_STRUCTURE_MERGED_SHINS) merged.push_back("shins");
+  if (s & SEAT_STRUCTURE_MERGED_THIGHS) merged.push_back("thighs");
+  if (!merged.empty()) parts.push_back("crossed legs: one plane for the " + joined(merged, ", "));
+  const bool left = s & SEAT_STRUCTURE_ARMREST_LEFT, right = s & SEAT_STRUCTURE_ARMREST_RIGHT;
+  parts.push_back(left && right ? "armrests left and right"
+                  : left        ? "an armrest on the left"
+                  : right       ? "an armrest on the right"
+                                : "no armrests");
+  if (s & SEAT_STRUCTURE_HEADREST) parts.push_back("a headrest");
+  return joined(parts, "; ");
+}
+
+std::string validity_words(const seat_metrics_t& m) {
+  if (m.validity == 0) return "valid";
+  std::vector<std::string> why;
+  if (m.validity & SEAT_INVALID_SELF_INTERSECTION)
+    why.push_back(
+        counted(m.self_intersecting_faces, "self-intersecting face", "self-intersecting faces"));
+  if (m.validity & SEAT_INVALID_NON_CONVEX)
+    why.push_back(counted(m.non_convex_faces, "non-convex face", "non-convex faces"));
+  if (m.validity & SEAT_INVALID_SHORT_EDGE)
+    why.push_back(counted(m.short_edges, "short edge", "short edges"));
+  return "invalid: " + joined(why, ", ");
+}
+
+std::string validity_code(uint32_t v) {
+  if (v == 0) return "valid";
+  std::vector<std::string> why;
+  if (v & SEAT_INVALID_SELF_INTERSECTION) why.push_back("SI");
+  if (v & SEAT_INVALID_NON_CONVEX) why.push_back("NC");
+  if (v & SEAT_INVALID_SHORT_EDGE) why.push_back("SE");
+  return "invalid:" + joined(why, ",");
+}
+
+const char* face_kind_name(int32_t kind) {
+  switch (kind) {
+    case SEAT_FACE_SUPPORT:
+      return "support";
+    case SEAT_FACE_CONNECTOR:
+      return "connector";
+    case SEAT_FACE_ARMREST:
+      return "armrest";
+    case SEAT_FACE_BORDER:
+      return "border";
+    case SEAT_FACE_GROUND:
+      return "ground";
+    default:
+      return "unknown";
+  }
+}
+
+const char* part_name(int32_t part) {
+  static const char* const kRows[SEAT_ROW_COUNT] = {
+      "feet", "shins", "thighs", "seat", "lower_back", "middle_back", "upper_back"};
+  if (part >= 0 && part < SEAT_ROW_COUNT) return kRows[part];
+  switch (part) {
+    case SEAT_PART_ARMREST_LEFT:
+      return "armrest_left";
+    case SEAT_PART_ARMREST_RIGHT:
+      return "armrest_right";
+    case SEAT_PART_HEADREST:
+      return "headrest";
+    default:
+      return "none";
+  }
+}
+
+const char* fit_method_name(int32_t method) {
+  switch (method) {
+    case SEAT_FIT_PCA:
+      return "pca";
+    case SEAT_FIT_RANSAC:
+      return "ransac";
+    case SEAT_FIT_FIXED_RANSAC:
+      return "fixed_ransac";
+    default:
+      return "unknown";
+  }
+}
+
+}  // namespace seat_app

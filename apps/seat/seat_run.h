@@ -1,0 +1,76 @@
+// What `seat generate` and `seat bench-generate` share: the seat options, one
+// timed run of importance map + template fit on a body with everything the
+// result holds copied out, and the words for its structure and validity bits.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seat.h"
+
+namespace seat_app {
+
+struct SeatOptions {
+  uint64_t seed = 0;
+  std::string model_variant = "advanced";
+  bool no_armrests = false, no_border = false, allow_invalid = false;
+};
+
+// Registers --seed, --model-variant, --no-armrests, --no-border and --allow-invalid.
+void add_seat_options(CLI::App* command, SeatOptions& o);
+
+// The parameters the options ask for (CLI11 has checked the variant's name).
+seat_generate_params_t generate_params(const SeatOptions& o);
+
+struct ResultDeleter {
+  void operator()(seat_result_t* result) const { seat_result_destroy(result); }
+};
+using ResultHandle = std::unique_ptr<seat_result_t, ResultDeleter>;
+
+struct SeatRun {
+  seat_status_t status = SEAT_OK;  // of the call that failed, else SEAT_OK
+  std::string failed_call;         // "importance" or "generate"
+  std::string message;             // the library's message for the failure
+  // medians over the repeats: wall times of the two calls, and the fit and
+  // metrics times the library measured inside seat_generate
+  double importance_ms = 0, generate_ms = 0, fit_ms = 0, metrics_ms = 0;
+  seat_metrics_t metrics{};
+  uint32_t rows = 0, cols = 0;
+  std::vector<double> vertices;  // (rows + 1) x (cols + 1) x 3, the body's units and axes
+  std::vector<uint32_t> quads;   // rows x cols x 4
+  std::vector<seat_face_t> faces;
+  std::vector<seat_plane_t> planes;
+  std::vector<double> importance;  // one a body vertex: what the fit weighed
+};
+
+// Computes the importance map and fits the seat `repeat` times (after one
+// untimed warm-up run when repeat > 1) and copies out the last result. False
+// when a call failed: out->status, failed_call and message say which and why.
+bool run_seat(seat_context_t* ctx, const seat_body_t* body,
+              const seat_importance_params_t& importance, const seat_generate_params_t& params,
+              int repeat, SeatRun* out);
+
+// "chair", "stool", with "+arms" / "+arm_l" / "+arm_r", "+merged:fst" (the
+// crossed-leg rows merged: feet, shins, thighs) and "+headrest" as the bits say.
+std::string structure_code(uint32_t structure);
+
+// The gist of a SEAT_ERR_UNSUPPORTED_POSE message, for a table cell:
+// "no seat contact", "cuts 7.8 mm into the body", "has 2 non-convex faces".
+std::string short_reason(const std::string& message);
+
+// The same in words, for the text report.
+std::string structure_words(const seat_metrics_t& m);
+
+// "valid", or "invalid: 2 self-intersecting faces, 1 short edge".
+std::string validity_words(const seat_metrics_t& m);
+
+// "valid" or "invalid:SI,NC,SE" (self-intersection, non-convex, short edge).
+std::string validity_code(uint32_t validity);
+
+const char* face_kind_name(int32_t kind);  // "support", ...
+const char* part_name(int32_t part);       // "seat", "lower_back", "armrest_left", "none", ...
+const char* fit_method_name(int32_t method);
+
+}  // namespace seat_app
