@@ -10,11 +10,11 @@
 namespace seat {
 namespace {
 
-// Cells of 10 cm (measured best of 5-15 cm): a seated body fills ~250, and a
-// near cell lists about twenty triangles. Bigger bodies get bigger cells, so
-// the dense cell array stays below kMaxCells.
+// Cells of 10 cm (measured best of 5-15 cm, and better than 5 cm cells
+// drawing on lists of 10-20 cm blocks): a seated body fills ~250. A body
+// over 6.4 m across gets bigger cells, so the dense cell array stays small.
 constexpr double kCellSize = 0.10;
-constexpr double kMaxCells = 1 << 18;
+constexpr double kMaxCellsPerAxis = 64;
 // Distances carry rounding of about 1e-16 m per metre; this margin, far
 // above it, keeps the Lipschitz shortcuts exact.
 constexpr double kSafety = 1e-9;
@@ -34,10 +34,7 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
   Box3 box;
   for (const Eigen::Vector3d& x : positions) box.extend(x);
   const Eigen::Vector3d extent = box.hi - box.lo;
-  cell_size_ = std::max(kCellSize, std::cbrt(extent.prod() / kMaxCells));
-  // Guard against a degenerate extent: the cell count is bounded either way.
-  for (int k = 0; k < 3; ++k)
-    cell_size_ = std::max(cell_size_, extent[k] / std::cbrt(kMaxCells) / 4);
+  cell_size_ = std::max(kCellSize, extent.maxCoeff() / kMaxCellsPerAxis);
   half_diagonal_ = 0.5 * std::sqrt(3.0) * cell_size_;
   origin_ = box.lo;
   nx_ = static_cast<int>(extent.x() / cell_size_) + 1;
@@ -65,6 +62,7 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
   cell_bound_.assign(cells, std::numeric_limits<double>::infinity());
   list_begin_.assign(cells, 0);
   list_end_.assign(cells, 0);
+
   uint32_t hint = kNoTriangle;  // the last cell's nearest: the next is beside it
   for (uint32_t c = 0; c < cells; ++c)
     if (start[c + 1] > start[c])
@@ -110,8 +108,9 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
   if (nearest != kNoTriangle) hint = nearest;
   cell_bound_[cell] = d_c;
 
-  if (d_c > limit) {
-    // Far: no vertex here is within radius. With the cell inside the empty
+  if (nearest == kNoTriangle) {
+    // Far (nothing within limit, d_c a lower bound >= limit): no vertex here
+    // is within radius. With the cell inside the empty
     // ball around c and clear of the floor plane, none crosses the solid's
     // boundary on its way from c: one ray decides the cell.
     const double floor_z = s.floor_z();
@@ -166,6 +165,7 @@ bool BodyProximity::closest_moved(uint32_t v, const Eigen::Vector3d& x, double b
                                   SurfaceHit& hit) const {
   hit = SurfaceHit{};
   if (cell_of_.empty() || bound_sq > radius_ * radius_) return surface_->empty();
+
   const uint32_t cell = cell_of_[v];
   const double from_centre = (x - centre_of(cell)).norm();
   if (from_centre > half_diagonal_ + margin_) return false;

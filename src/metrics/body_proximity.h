@@ -12,7 +12,7 @@
 
 namespace seat {
 
-// The body's vertices are bucketed into cubic cells. One tree query per cell,
+// The body's vertices are bucketed into cubic cells. One query per cell,
 // from its centre c (d_c: the distance there), settles the whole cell:
 //   - d_c > radius + reach: every vertex of it is farther than radius; and
 //     when the ball of radius d_c holds the cell, they share c's inside state;
@@ -37,6 +37,7 @@ class BodyProximity {
   // an inside vertex of an open seat's deep cut), and its triangle.
   bool found(size_t v) const { return triangle_[v] != kNoTriangle; }
   uint32_t triangle(size_t v) const { return triangle_[v]; }
+  const std::vector<uint32_t>& triangles() const { return triangle_; }
   // The distance to the seat: exact when found, a lower bound otherwise.
   double distance(size_t v) const { return distance_[v]; }
   const std::vector<double>& distances() const { return distance_; }

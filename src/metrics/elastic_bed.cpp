@@ -98,10 +98,10 @@ Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
 
 // The first pass, at the body's own pose: the proximity has every distance
 // (a vertex inside the seat deeper than the band is left out: the seat then
-// cuts through the body, which the penetration reports). band_vertices gets
-// the vertices it measured.
-std::vector<Spring> first_springs(const BedInput& in, std::vector<uint32_t>& band_vertices) {
+// cuts through the body, which the penetration reports).
+std::vector<Spring> first_springs(const BedInput& in) {
   const double band = in.settings.band;
+  std::vector<uint32_t> band_vertices;
   for (uint32_t v = 0; v < in.positions.size(); ++v)
     if (in.proximity.found(v) && in.proximity.distance(v) <= band && in.area[v] > 0)
       band_vertices.push_back(v);
@@ -114,67 +114,119 @@ std::vector<Spring> first_springs(const BedInput& in, std::vector<uint32_t>& ban
   return springs;
 }
 
-// A later pass, at a moved pose. The signed distance is 1-Lipschitz: a
-// vertex that started at d0 and moved by u is now at d >= d0 - u. So one with
-// d0 - u > later_band cannot be that close now and is not measured, and the
-// others are searched out to max(later_band, u - d0), which holds any depth
-// they can have reached. One that moved less than its first |d0| cannot have
-// crossed the surface and keeps its inside state without a ray. Vertices
-// still within their cell's reach use its list; the rest (a body that moved
-// far) get a proximity of their own. Only the first pass's band vertices
-// can come within later_band unless the body moved by band - later_band:
-// they are all that is looked at while it has not.
-std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, size_t expected,
-                                  const std::vector<uint32_t>& band_vertices) {
+// What the bed knows of every vertex between passes, at the pose the last
+// pass measured it in: bounds that stay valid as the body moves, because
+// distances are 1-Lipschitz, so a vertex that moved by u has a signed
+// distance of at least signed_low - u, and cannot have crossed the surface
+// (so keeps its inside state) while it moved less than its distance.
+struct Track {
+  std::vector<double> signed_low;  // lower bound on the signed distance
+  std::vector<double> clear;       // lower bound on the unsigned distance
+  std::vector<uint8_t> inside;
+  std::vector<double> lever;       // |x - c|, which a rigid motion keeps
+  Pose pose;                       // where these hold
+};
+
+Track start_track(const BedInput& in) {
+  const size_t n = in.positions.size();
+  Track t;
+  t.signed_low.resize(n);
+  t.clear.resize(n);
+  t.inside.resize(n);
+  t.lever.resize(n);
+  for (size_t v = 0; v < n; ++v) {
+    t.lever[v] = (in.positions[v] - in.centre).norm();
+    const double d = in.proximity.distance(v);
+    t.inside[v] = in.proximity.inside(v);
+    t.clear[v] = d;
+    // An inside vertex the proximity did not reach is deeper than the band.
+    t.signed_low[v] = !t.inside[v] ? d
+                      : in.proximity.found(v) ? -d
+                                              : -std::numeric_limits<double>::infinity();
+  }
+  return t;
+}
+
+// A later pass, at a moved pose (the last one's plus `step`): springs for
+// the vertices now inside the seat (to the band's depth, as in the first
+// pass) or within `later` of it. The step moved vertex v by at most
+// |t| + |theta| |x_v - c|; one that cannot be that close by its bounds is not
+// even moved. The others are searched out to max(later, -signed_low), which
+// holds any depth they can have reached. Vertices still within their first
+// cell's reach use its list; the rest (a body that moved far) get a
+// proximity of their own.
+std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Vector6d& step,
+                                  size_t expected, double later, Track& track) {
   std::vector<Spring> springs;
   springs.reserve(expected);
   const Eigen::Vector3d moved_centre = in.centre + pose.translation;
+  const Eigen::Vector3d last_centre = in.centre + track.pose.translation;
   const double floor_z = in.surface.floor_z();
-  const double band = in.settings.band, later = in.settings.later_band;
-  // How far any vertex has moved, at most: |t| + angle * the farthest lever.
-  double lever = 0;
-  for (const Eigen::Vector3d& x : in.positions) lever = std::max(lever, (x - in.centre).norm());
-  const double most = pose.translation.norm() + angle_of(pose.rotation) * lever;
-  std::vector<uint32_t> all;
-  if (most > band - later) {
-    all.reserve(in.positions.size());
-    for (uint32_t v = 0; v < in.positions.size(); ++v) all.push_back(v);
-  }
-  const std::vector<uint32_t>& candidates = all.empty() ? band_vertices : all;
-  std::vector<uint32_t> far_vertices;
+  const double band = in.settings.band;
+  struct Far {
+    uint32_t vertex;
+    double reach;
+    bool kept;
+  };
+  std::vector<Far> far;
   std::vector<Eigen::Vector3d> far_positions;
-  for (uint32_t v : candidates) {
+  double far_reach = later;
+  // Settles vertex v at x from hit (the closest within reach, or none).
+  auto settle = [&](uint32_t v, const Eigen::Vector3d& x, const SurfaceHit& hit, double reach,
+                    bool kept) {
+    if (!hit.found() || hit.squared_distance > reach * reach) {
+      // Not within reach, so not inside either (it could not be so deep).
+      track.signed_low[v] = track.clear[v] = reach;
+      track.inside[v] = 0;
+      return;
+    }
+    const double d = std::sqrt(hit.squared_distance);
+    const bool inside = kept ? track.inside[v] != 0 : in.surface.inside(x, hit);
+    track.signed_low[v] = inside ? -d : d;
+    track.clear[v] = d;
+    track.inside[v] = inside;
+    if (inside || d <= later) springs.push_back(make_spring(in, v, x, moved_centre, hit, inside));
+  };
+  const double step_t = step.head<3>().norm(), step_theta = step.tail<3>().norm();
+  for (uint32_t v = 0; v < in.positions.size(); ++v) {
     if (!(in.area[v] > 0)) continue;
-    const Eigen::Vector3d& x0 = in.positions[v];
-    const Eigen::Vector3d x = moved_centre + pose.rotation * (x0 - in.centre);
-    const double moved = (x - x0).norm();
-    const double first = in.proximity.distance(v);
-    const double d0 = in.proximity.inside(v) ? -first : first;
-    if (d0 - moved > later) continue;
-    // Deeper than the first pass's band: left out as in the first pass.
-    if (d0 < -band) continue;
-    const double reach = std::max(later, moved - d0);
-    SurfaceHit hit;
-    if (reach > band || !in.proximity.closest_moved(v, x, reach * reach, hit)) {
-      far_vertices.push_back(v);
-      far_positions.push_back(x);
+    // The cheap bound settles the far vertices; the rest are moved exactly.
+    const double most = step_t + step_theta * track.lever[v];
+    if (track.signed_low[v] - most > later) {
+      track.signed_low[v] -= most;
+      track.clear[v] -= most;
       continue;
     }
-    if (!hit.found()) continue;
-    const bool kept = in.surface.closed() && moved < first * (1 - 1e-9) &&
-                      (x.z() < floor_z) == (x0.z() < floor_z);
-    const bool inside = kept ? in.proximity.inside(v) : in.surface.inside(x, hit);
-    if (!inside && hit.squared_distance > later * later) continue;
-    springs.push_back(make_spring(in, v, x, moved_centre, hit, inside));
+    const Eigen::Vector3d& x0 = in.positions[v];
+    const Eigen::Vector3d x = moved_centre + pose.rotation * (x0 - in.centre);
+    const Eigen::Vector3d last = last_centre + track.pose.rotation * (x0 - in.centre);
+    const double moved = (x - last).norm();
+    track.signed_low[v] -= moved;
+    track.clear[v] -= moved;
+    const bool kept = in.surface.closed() && track.clear[v] > 1e-9 &&
+                      (x.z() < floor_z) == (last.z() < floor_z);
+    if (!kept) track.clear[v] = std::min(track.clear[v], 0.0);
+    if (track.signed_low[v] > later) continue;
+    const double reach = std::max(later, -track.signed_low[v]);
+    if (reach > band) continue;  // deeper than the band: left out, as in the first pass
+    SurfaceHit hit;
+    if (in.proximity.closest_moved(v, x, reach * reach, hit)) {
+      settle(v, x, hit, reach, kept);
+    } else {
+      far.push_back({v, reach, kept});
+      far_positions.push_back(x);
+      far_reach = std::max(far_reach, reach);
+    }
   }
-  if (far_vertices.empty()) return springs;
-  const BodyProximity local(in.surface, far_positions, band, 0.0);
-  for (size_t k = 0; k < far_vertices.size(); ++k) {
-    if (!local.found(k) || (!local.inside(k) && local.distance(k) > later)) continue;
-    const SurfaceHit hit = in.surface.closest_on(far_positions[k], local.triangle(k));
-    springs.push_back(
-        make_spring(in, far_vertices[k], far_positions[k], moved_centre, hit, local.inside(k)));
+  if (!far.empty()) {
+    const BodyProximity local(in.surface, far_positions, far_reach, 0.0);
+    for (size_t k = 0; k < far.size(); ++k) {
+      const SurfaceHit hit = local.found(k) ? in.surface.closest_on(far_positions[k], local.triangle(k))
+                                            : SurfaceHit{};
+      settle(far[k].vertex, far_positions[k], hit, far[k].reach, far[k].kept);
+    }
   }
+  track.pose = pose;
   return springs;
 }
 
@@ -362,12 +414,14 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
   const BedInput in{positions, stiffness, area, centre_of_mass, surface, proximity, settings};
   Pose pose;
   size_t expected = 0;
-  std::vector<uint32_t> band_vertices;
+  Track track = start_track(in);
+  Vector6d step = Vector6d::Zero();  // the last pass's motion
   for (uint32_t pass = 0; pass < std::max(1u, settings.passes); ++pass) {
-    const std::vector<Spring> springs = pass == 0 ? first_springs(in, band_vertices)
-                                                  : later_springs(in, pose, expected, band_vertices);
-    expected = springs.size();
+    const std::vector<Spring> springs =
+        pass == 0 ? first_springs(in)
+                  : later_springs(in, pose, step, expected, settings.later_band, track);
     const PassOutcome o = minimise(springs, weight, pose, settings);
+    expected = springs.size();
     ++out.passes;
     out.iterations += o.iterations;
     out.springs = springs.size();
@@ -377,14 +431,16 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
     // Move the body by the motion found: x' = c' + t + R(theta) (x - c').
     pose.translation += o.xi.head<3>();
     pose.rotation = rotation_of(o.xi.tail<3>()) * pose.rotation;
+    step = o.xi;
     const bool still = o.xi.head<3>().norm() < kStill && o.xi.tail<3>().norm() < kStill;
     if (!o.held || still) break;
   }
   out.translation = pose.translation;
   out.rotation = angle_of(pose.rotation);
-  out.sink = -pose.translation.z();
+  out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved
   if (settings.measure_final_residual) {
-    const std::vector<Spring> springs = later_springs(in, pose, expected, band_vertices);
+    const std::vector<Spring> springs =
+        later_springs(in, pose, step, expected, settings.later_band, track);
     ElasticBedResult scratch;
     report(springs, weight, Vector6d::Zero(), scratch, out.final_force_residual,
            out.final_torque_residual);

@@ -4,7 +4,9 @@
 // (compliant) seat of this shape would put on the body.
 //
 //   d_i  signed distance of vertex i to the seat (positive on the body side)
-//   m_i  the closest face's unit normal, the support direction into the body
+//   m_i  the support direction into the body: the closest face's unit
+//        normal, or the distance's gradient where the closest point is on an
+//        edge or corner
 //   a_i  [m_i ; r_i x m_i], r_i = x_i - centre of mass
 //   xi   (t, theta), a small rigid motion of the body
 //   delta_i = -d_i - a_i . xi,  p_i = k_i max(0, delta_i)
@@ -26,9 +28,10 @@ namespace seat {
 
 struct ElasticBedSettings {
   double band = 0.1;  // metres: the first pass's springs (<= the proximity's radius)
-  // Later passes start from a pose the first pass found; only vertices that
-  // may lie inside the seat or this close to it there are measured again.
-  double later_band = 0.03;
+  // Later passes start from a pose the first pass found and move the body
+  // by millimetres; only vertices that may lie inside the seat or this close
+  // to it there are measured again.
+  double later_band = 0.01;
   double default_stiffness = 2.5e5;  // N/m^3, where a vertex has none
   uint32_t passes = 3;               // linearisations (re-measured distances)
   uint32_t max_newton_iterations = 50;  // per pass
@@ -44,7 +47,7 @@ struct ElasticBedResult {
   uint32_t passes = 0;
   bool held = false;        // the last pass reached force and torque balance
   bool ran_away = false;    // stopped at max_translation / max_rotation
-  uint64_t springs = 0;     // band vertices in the last pass
+  uint64_t springs = 0;     // springs the last pass measured
   double load = 0;          // N, sum of p_i A_i
   double weight_share = 0;  // vertical part of the seat's force / M g
   double area = 0;          // m^2, sum of A_i where p_i > 0

@@ -77,8 +77,10 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   // not cover their faces.
   const std::vector<double>* bounds =
       surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
-  SupportMeasure support = measure_total_support(body, map.importance, map.force, weight, grid,
-                                                 settings.supporting_distance, softness, bounds);
+  SupportMeasure support =
+      measure_total_support(body, map.importance, map.force, weight, grid,
+                            settings.supporting_distance, softness, bounds,
+                            surface.empty() ? nullptr : &proximity.triangles());
   m.supported_vertices = support.supported_vertices;
   m.supported = std::move(support.supported);
   m.total_support = support.total_support;

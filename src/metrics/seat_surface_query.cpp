@@ -38,11 +38,13 @@ SeatSurface::SeatSurface(const SeatGrid& grid) : vertices_(grid.vertices) {
   normals_.assign(triangles_.size(), Eigen::Vector3d::Zero());
   offsets_.assign(triangles_.size(), 0.0);
   bound_of_.assign(triangles_.size(), kNoTriangle);
+  frames_.reserve(triangles_.size());
   for (uint32_t t = 0; t < triangles_.size(); ++t) {
     const auto& tri = triangles_[t];
     const Eigen::Vector3d& a = vertices_[tri[0]];
     const Eigen::Vector3d& b = vertices_[tri[1]];
     const Eigen::Vector3d& c = vertices_[tri[2]];
+    frames_.emplace_back(a, b, c);
     const Eigen::Vector3d n = (b - a).cross(c - a);
     const double size = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(),
                                   (a - c).squaredNorm()});
@@ -130,13 +132,16 @@ void SeatSurface::build_pseudo_normals() {
 
 void SeatSurface::consider(const Eigen::Vector3d& p, uint32_t t, SurfaceHit& best,
                            double& rejected) const {
-  const auto& tri = triangles_[t];
-  const ClosestOnTriangle c =
-      closest_on_triangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+  const ClosestOnTriangle c = frames_[t].closest(p);
   const double d2 = (p - c.point).squaredNorm();
-  if (d2 > best.squared_distance) rejected = std::min(rejected, d2);
-  if (d2 < best.squared_distance ||
-      (d2 == best.squared_distance && (!best.found() || t < best.triangle))) {
+  const bool wins = d2 < best.squared_distance ||
+                    (d2 == best.squared_distance && (!best.found() || t < best.triangle));
+  // rejected: the nearest of everything that is not the best, a superseded
+  // best included.
+  if (!wins) {
+    rejected = std::min(rejected, d2);
+  } else {
+    if (best.found()) rejected = std::min(rejected, best.squared_distance);
     best.triangle = t;
     best.squared_distance = d2;
     best.point = c.point;
@@ -167,9 +172,7 @@ SurfaceHit SeatSurface::closest(const Eigen::Vector3d& p, double bound_sq, uint3
 }
 
 SurfaceHit SeatSurface::closest_on(const Eigen::Vector3d& p, uint32_t triangle) const {
-  const auto& tri = triangles_[triangle];
-  const ClosestOnTriangle c =
-      closest_on_triangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+  const ClosestOnTriangle c = frames_[triangle].closest(p);
   SurfaceHit hit;
   hit.triangle = triangle;
   hit.point = c.point;

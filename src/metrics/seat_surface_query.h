@@ -102,11 +102,12 @@ class SeatSurface {
   int side_of(const Eigen::Vector3d& p, const SurfaceHit& hit) const;
   void consider(const Eigen::Vector3d& p, uint32_t t, SurfaceHit& best, double& rejected) const;
   // Squared lower bound on p's distance to b's triangle: its plane, its box.
-  static double bound_sq_of(const Bound& b, const Eigen::Vector3d& p) {
-    const double plane = b.normal.dot(p) - b.offset;
-    const double gx = std::max({b.lo.x() - p.x(), p.x() - b.hi.x(), 0.0});
-    const double gy = std::max({b.lo.y() - p.y(), p.y() - b.hi.y(), 0.0});
-    const double gz = std::max({b.lo.z() - p.z(), p.z() - b.hi.z(), 0.0});
+  static inline double bound_sq_of(const Bound& b, const Eigen::Vector3d& p) {
+    const double plane = b.normal.x() * p.x() + b.normal.y() * p.y() + b.normal.z() * p.z() -
+                         b.offset;
+    const double gx = std::max(std::max(b.lo.x() - p.x(), p.x() - b.hi.x()), 0.0);
+    const double gy = std::max(std::max(b.lo.y() - p.y(), p.y() - b.hi.y()), 0.0);
+    const double gz = std::max(std::max(b.lo.z() - p.z(), p.z() - b.hi.z()), 0.0);
     return std::max(plane * plane, gx * gx + gy * gy + gz * gz);
   }
   double edge_orientation(uint32_t from, uint32_t to, const Eigen::Vector3d& p) const;
@@ -116,6 +117,7 @@ class SeatSurface {
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::array<uint32_t, 3>> triangles_;
+  std::vector<TriangleFrame> frames_;
   std::vector<Eigen::Vector3d> normals_;  // zero for a zero-area triangle
   std::vector<double> offsets_;           // normal . vertex: the plane
   std::vector<Bound> bounds_;             // in triangle order

@@ -13,6 +13,8 @@
 namespace seat {
 namespace {
 
+constexpr uint32_t kNoSlab = 0xffffffffu;
+
 // A face's supporting slab: its plane, an in-plane basis, and the quad's
 // corners projected into that basis.
 struct FaceSlab {
@@ -55,7 +57,8 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
                                      const std::vector<double>& softness,
-                                     const std::vector<double>* distance_lower_bound) {
+                                     const std::vector<double>* distance_lower_bound,
+                                     const std::vector<uint32_t>* closest_triangle) {
   const size_t n = body.positions.size();
   SupportMeasure out;
   out.supported.assign(n, 0);
@@ -66,6 +69,7 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
 
   std::vector<FaceSlab> slabs;
   std::vector<Box3> boxes;
+  std::vector<uint32_t> slab_of_face(grid.faces.size(), kNoSlab);
   for (uint32_t r = 0; r < grid.rows; ++r) {
     for (uint32_t c = 0; c < grid.cols; ++c) {
       const std::array<uint32_t, 4> qi = grid.quad(r, c);
@@ -103,6 +107,7 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
       box.inflate(off_plane + reach);
       s.off_plane = off_plane;
       s.box = box;
+      slab_of_face[r * grid.cols + c] = static_cast<uint32_t>(slabs.size());
       slabs.push_back(s);
       boxes.push_back(box);
     }
@@ -138,7 +143,10 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
                               : (*distance_lower_bound)[v] - std::max(supporting_distance, soft);
     bool supported = false;
     if (excess <= 0) {
-      supported = tree.any_containing(x, supports);
+      const uint32_t t = closest_triangle ? (*closest_triangle)[v] : kNoSlab;
+      const uint32_t first = t != kNoSlab && t / 2 < slab_of_face.size() ? slab_of_face[t / 2]
+                                                                         : kNoSlab;
+      supported = (first != kNoSlab && supports(first)) || tree.any_containing(x, supports);
     } else {
       for (size_t k = 0; k < warped.size() && slabs[warped[k]].off_plane >= excess && !supported;
            ++k)

@@ -23,14 +23,17 @@ struct SupportMeasure {
 };
 
 // softness: per body vertex (t^s, metres); importance and force may be empty
-// (they then count as zero); weight: M g in newtons. distance_lower_bound:
-// optional, per vertex, a lower bound on its distance to the grid's
-// triangulated surface (both triangles of every face taking part); a vertex
-// too far from every face to be supported is then not tested.
+// (they then count as zero); weight: M g in newtons. Optional, per vertex:
+// distance_lower_bound, a lower bound on its distance to the grid's
+// triangulated surface (both triangles of every face taking part), so a
+// vertex too far from every face to be supported is not tested; and
+// closest_triangle (2 f or 2 f + 1 for face f, or kNoTriangle), whose face
+// is tried first: the one that supports it, nearly always.
 SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
                                      const std::vector<double>& softness,
-                                     const std::vector<double>* distance_lower_bound = nullptr);
+                                     const std::vector<double>* distance_lower_bound = nullptr,
+                                     const std::vector<uint32_t>* closest_triangle = nullptr);
 
 }  // namespace seat

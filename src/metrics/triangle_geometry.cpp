@@ -138,6 +138,49 @@ ClosestOnTriangle closest_on_triangle(const Vector3d& p, const Vector3d& a, cons
   return {a + ab * (vb / total) + ac * (vc / total), TriangleFeature::kFace};
 }
 
+TriangleFrame::TriangleFrame(const Vector3d& a_, const Vector3d& b_, const Vector3d& c_)
+    : a(a_), b(b_), c(c_), ab(b_ - a_), ac(c_ - a_) {
+  ab_ab = ab.squaredNorm();
+  ab_ac = ab.dot(ac);
+  ac_ac = ac.squaredNorm();
+  bc_bc = (c_ - b_).squaredNorm();
+  const double det = ab_ab * ac_ac - ab_ac * ab_ac;
+  // Below this the projection is ill-conditioned; the region walk copes.
+  if (det > 1e-14 * ab_ab * ac_ac) inverse_det = 1.0 / det;
+}
+
+ClosestOnTriangle TriangleFrame::closest(const Vector3d& p) const {
+  if (inverse_det == 0 || bc_bc <= 0) return closest_on_triangle(p, a, b, c);
+  const Vector3d ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  const double s = (ac_ac * d1 - ab_ac * d2) * inverse_det;  // towards b
+  const double t = (ab_ab * d2 - ab_ac * d1) * inverse_det;  // towards c
+  if (s >= 0 && t >= 0 && s + t <= 1) return {a + s * ab + t * ac, TriangleFeature::kFace};
+  // One or two edges face p; the nearest point of those is the answer.
+  ClosestOnTriangle best{a, TriangleFeature::kVertexA};
+  double best_d2 = std::numeric_limits<double>::infinity();
+  auto edge = [&](const Vector3d& from, const Vector3d& along, double along_sq, double dot,
+                  TriangleFeature start, TriangleFeature middle, TriangleFeature end) {
+    const double u = std::clamp(dot / along_sq, 0.0, 1.0);
+    const Vector3d q = from + u * along;
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = {q, u == 0 ? start : u == 1 ? end : middle};
+    }
+  };
+  if (t < 0)
+    edge(a, ab, ab_ab, d1, TriangleFeature::kVertexA, TriangleFeature::kEdgeAB,
+         TriangleFeature::kVertexB);
+  if (s < 0)
+    edge(a, ac, ac_ac, d2, TriangleFeature::kVertexA, TriangleFeature::kEdgeCA,
+         TriangleFeature::kVertexC);
+  if (s + t > 1)  // (p - b) . (c - b), from the dot products at hand
+    edge(b, ac - ab, bc_bc, d2 - d1 - ab_ac + ab_ab, TriangleFeature::kVertexB,
+         TriangleFeature::kEdgeBC, TriangleFeature::kVertexC);
+  return best;
+}
+
 bool triangles_intersect(const Vector3d& a0, const Vector3d& a1, const Vector3d& a2,
                          const Vector3d& b0, const Vector3d& b1, const Vector3d& b2,
                          double tolerance) {

@@ -31,6 +31,21 @@ struct ClosestOnTriangle {
 ClosestOnTriangle closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
+// A triangle with what its closest-point query needs precomputed. The query
+// solves for the projection's barycentric coordinates: inside the triangle
+// (the common case for a body resting on a seat) that is the answer; outside,
+// the closest point lies on an edge the point sees (one whose barycentric is
+// negative), so only those are measured. A (near) zero-area triangle uses
+// the Voronoi-region walk above.
+struct TriangleFrame {
+  Eigen::Vector3d a, b, c, ab, ac;
+  double ab_ab = 0, ab_ac = 0, ac_ac = 0, bc_bc = 0, inverse_det = 0;  // inverse_det 0: no area
+
+  TriangleFrame() = default;
+  TriangleFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+  ClosestOnTriangle closest(const Eigen::Vector3d& p) const;
+};
+
 // Whether two triangles share a point (closed sets: touching counts).
 // Möller's interval test for crossing planes, an exact-orientation 2-D test
 // for coplanar ones. Distances below tolerance (metres) count as zero, so a
