@@ -20,13 +20,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // Issue 5, point 9: a seat that cuts into the body or is not a valid grid is
 // reported as a pose the template cannot seat, never handed back silently.
-void refuse_broken_seat(const PosedBody& body, const SeatMetrics& m) {
+void refuse_broken_seat(const SeatMetrics& m) {
   if (m.penetrating_vertices > 0) {
     fail(SEAT_ERR_UNSUPPORTED_POSE,
          "the fitted seat cuts %.1f mm beyond the softness into the body at %llu vertices",
          1000.0 * m.penetration, static_cast<unsigned long long>(m.penetrating_vertices));
   }
-  (void)body;
   if (m.validity & SEAT_INVALID_SELF_INTERSECTION) {
     fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat intersects itself (%u faces)",
          m.self_intersecting_faces);
@@ -98,7 +97,7 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
   }
   out.metrics_seconds = metrics_seconds;
   out.fit_seconds = seconds_since(start) - metrics_seconds;
-  if (!settings.allow_invalid) refuse_broken_seat(body, out.metrics);
+  if (!settings.allow_invalid) refuse_broken_seat(out.metrics);
   return out;
 }
 

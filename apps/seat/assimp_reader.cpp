@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "bvh.h"
+#include "fixture_reader.h"
 
 namespace seat_app {
 namespace {
@@ -490,16 +491,6 @@ std::string stem_of(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
-seat_array_t view(const void* data, size_t count, int32_t type, int32_t components) {
-  seat_array_t a;
-  std::memset(&a, 0, sizeof a);
-  a.data = count ? data : nullptr;
-  a.count = count;
-  a.scalar_type = type;
-  a.components = components;
-  return a;
-}
-
 }  // namespace
 
 ModelBody read_model(const std::string& path, const std::string& role_table) {
@@ -541,15 +532,15 @@ seat_body_desc_t ModelBody::desc(bool with_normals) const {
   seat_body_desc_t d;
   seat_body_desc_init(&d);
   const size_t v = positions.size() / 3, j = parents.size();
-  d.positions = view(positions.data(), v, SEAT_SCALAR_F64, 3);
-  if (with_normals) d.normals = view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
-  d.triangles = view(triangles.data(), triangles.size() / 3, SEAT_SCALAR_U32, 3);
-  d.skin_weights = view(influence_weights.data(), v, SEAT_SCALAR_F64, influences);
-  d.skin_joints = view(influence_joints.data(), v, SEAT_SCALAR_I32, influences);
-  d.joint_parents = view(parents.data(), j, SEAT_SCALAR_I32, 1);
-  d.joint_roles = view(roles.data(), j, SEAT_SCALAR_I32, 1);
-  d.joint_heads = view(heads.data(), j, SEAT_SCALAR_F64, 3);
-  d.joint_tails = view(tails.data(), j, SEAT_SCALAR_F64, 3);
+  d.positions = seat_array_view(positions.data(), v, SEAT_SCALAR_F64, 3);
+  if (with_normals) d.normals = seat_array_view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
+  d.triangles = seat_array_view(triangles.data(), triangles.size() / 3, SEAT_SCALAR_U32, 3);
+  d.skin_weights = seat_array_view(influence_weights.data(), v, SEAT_SCALAR_F64, influences);
+  d.skin_joints = seat_array_view(influence_joints.data(), v, SEAT_SCALAR_I32, influences);
+  d.joint_parents = seat_array_view(parents.data(), j, SEAT_SCALAR_I32, 1);
+  d.joint_roles = seat_array_view(roles.data(), j, SEAT_SCALAR_I32, 1);
+  d.joint_heads = seat_array_view(heads.data(), j, SEAT_SCALAR_F64, 3);
+  d.joint_tails = seat_array_view(tails.data(), j, SEAT_SCALAR_F64, 3);
   d.units_per_metre = units_per_metre;
   d.up_axis = up_axis;
   d.forward_axis = forward_axis;

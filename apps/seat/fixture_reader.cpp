@@ -119,7 +119,9 @@ void read_skeleton_json(const std::string& file, FixtureBody& body) {
   }
 }
 
-seat_array_t view(const void* data, size_t count, int32_t type, int32_t components) {
+}  // namespace
+
+seat_array_t seat_array_view(const void* data, size_t count, int32_t type, int32_t components) {
   seat_array_t a;
   std::memset(&a, 0, sizeof a);
   a.data = count ? data : nullptr;
@@ -128,8 +130,6 @@ seat_array_t view(const void* data, size_t count, int32_t type, int32_t componen
   a.components = components;
   return a;
 }
-
-}  // namespace
 
 std::string read_fixture_stem(const std::string& path) { return strip_extension(path); }
 
@@ -146,16 +146,16 @@ seat_body_desc_t FixtureBody::desc(bool with_normals) const {
   seat_body_desc_t d;
   seat_body_desc_init(&d);
   const size_t v = positions.size() / 3, j = parents.size();
-  d.positions = view(positions.data(), v, SEAT_SCALAR_F64, 3);
-  if (with_normals) d.normals = view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
-  d.triangles = view(triangles.data(), triangles.size() / 3, SEAT_SCALAR_U32, 3);
-  d.skin_weights = view(weights.data(), weights.size() / kInfluences, SEAT_SCALAR_F32, kInfluences);
-  d.skin_joints = view(weight_joints.data(), weight_joints.size() / kInfluences,
+  d.positions = seat_array_view(positions.data(), v, SEAT_SCALAR_F64, 3);
+  if (with_normals) d.normals = seat_array_view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
+  d.triangles = seat_array_view(triangles.data(), triangles.size() / 3, SEAT_SCALAR_U32, 3);
+  d.skin_weights = seat_array_view(weights.data(), weights.size() / kInfluences, SEAT_SCALAR_F32, kInfluences);
+  d.skin_joints = seat_array_view(weight_joints.data(), weight_joints.size() / kInfluences,
                        SEAT_SCALAR_I32, kInfluences);
-  d.joint_parents = view(parents.data(), j, SEAT_SCALAR_I32, 1);
-  d.joint_roles = view(roles.data(), j, SEAT_SCALAR_I32, 1);
-  d.joint_heads = view(heads.data(), j, SEAT_SCALAR_F64, 3);
-  d.joint_tails = view(tails.data(), j, SEAT_SCALAR_F64, 3);
+  d.joint_parents = seat_array_view(parents.data(), j, SEAT_SCALAR_I32, 1);
+  d.joint_roles = seat_array_view(roles.data(), j, SEAT_SCALAR_I32, 1);
+  d.joint_heads = seat_array_view(heads.data(), j, SEAT_SCALAR_F64, 3);
+  d.joint_tails = seat_array_view(tails.data(), j, SEAT_SCALAR_F64, 3);
   return d;
 }
 

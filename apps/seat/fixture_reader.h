@@ -34,6 +34,10 @@ struct FixtureBody {
 // either file. Throws std::runtime_error with file and line on bad input.
 FixtureBody read_fixture(const std::string& path);
 
+// A seat_array_t over count rows of a host array (packed; data NULL when
+// count is 0), as the body readers hand their arrays to seat_body_create.
+seat_array_t seat_array_view(const void* data, size_t count, int32_t type, int32_t components);
+
 // The stem of a fixture path ("…/NAME" for NAME.obj or NAME.skel.json).
 std::string read_fixture_stem(const std::string& path);
 

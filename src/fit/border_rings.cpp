@@ -115,19 +115,18 @@ SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
   const uint32_t R = g.rows, C = g.cols;
   for (uint32_t k = 0; k <= R; ++k) {
     for (uint32_t j = 0; j <= C; ++j) {
-      Eigen::Vector3d d = Eigen::Vector3d::Zero();
       const int dk = k == 0 ? -1 : k == R ? 1 : 0;
       const int dj = j == 0 ? -1 : j == C ? 1 : 0;
       if (dk == 0 && dj == 0) continue;
-      if (dk != 0) d += outward(g, k, j, dk, 0);
-      if (dj != 0) d += outward(g, k, j, 0, dj);
+      // Edge vertices move once; a corner moves along both lines.
+      const Eigen::Vector3d& v = g.vertex(k, j);
+      const Eigen::Vector3d along_row = dk != 0 ? outward(g, k, j, dk, 0) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d along_col = dj != 0 ? outward(g, k, j, 0, dj) : Eigen::Vector3d::Zero();
       const uint32_t ok = static_cast<uint32_t>(static_cast<int>(k) + 1 + dk);
       const uint32_t oj = static_cast<uint32_t>(static_cast<int>(j) + 1 + dj);
-      // Edge vertices move once; a corner moves along both lines.
-      const Eigen::Vector3d moved = g.vertex(k, j) + d * width;
-      if (dk != 0) out.vertices[out.vertex_index(ok, j + 1)] = g.vertex(k, j) + outward(g, k, j, dk, 0) * width;
-      if (dj != 0) out.vertices[out.vertex_index(k + 1, oj)] = g.vertex(k, j) + outward(g, k, j, 0, dj) * width;
-      if (dk != 0 && dj != 0) out.vertices[out.vertex_index(ok, oj)] = moved;
+      if (dk != 0) out.vertices[out.vertex_index(ok, j + 1)] = v + along_row * width;
+      if (dj != 0) out.vertices[out.vertex_index(k + 1, oj)] = v + along_col * width;
+      if (dk != 0 && dj != 0) out.vertices[out.vertex_index(ok, oj)] = v + (along_row + along_col) * width;
     }
   }
   // The ring never dips below the floor (the feet's plate lies on it).
@@ -140,8 +139,7 @@ SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
 SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
   SeatGrid out = grown(g);
   const uint32_t R = g.rows, C = g.cols;
-  double zmin = g.floor_z;
-  for (const Eigen::Vector3d& v : g.vertices) zmin = std::min(zmin, v.z());
+  const double zmin = std::min(g.floor_z, lowest_z(g));
   out.floor_z = zmin;
   // Every boundary vertex drops to the floor along one direction, sloping
   // backwards: parallel rungs never cross, and a back that rises keeps its

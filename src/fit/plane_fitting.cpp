@@ -270,8 +270,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
       fit.plane.normal = cand.second;
       if (min_collision_margin(points, fit.plane) < -1e-9) continue;
       if (!passes_degeneration(fit.plane, a, guard)) continue;
-      PlaneContext side_only = ctx;
-      score(points, side_only, c, fit);
+      score(points, ctx, c, fit);
       if (fit.score > 0 && fit.score >= best.score) best = fit;
     }
     if (best.found) return best;
