@@ -483,6 +483,8 @@ static void every_params_error_has_its_status_and_message(void** state) {
   REJECT(p.min_edge_length = 5, SEAT_ERR_OUT_OF_RANGE, "min_edge_length 5 is outside (0, ");
   REJECT((p.flags = SEAT_GENERATE_FLOOR_HEIGHT, p.floor_height = 0.5), SEAT_ERR_OUT_OF_RANGE,
          "floor_height 0.5 is above the body's lowest point");
+  REJECT((p.flags = SEAT_GENERATE_FLOOR_HEIGHT, p.floor_height = -5), SEAT_ERR_OUT_OF_RANGE,
+         "floor_height -5 is more than the body's size below its lowest point");
   REJECT((p.flags = SEAT_GENERATE_FLOOR_HEIGHT, p.floor_height = NAN), SEAT_ERR_NOT_FINITE,
          "floor_height is not finite");
   REJECT(p.reserved[7] = 1, SEAT_ERR_INVALID_ARGUMENT, "seat_generate_params_t.reserved[7]");
