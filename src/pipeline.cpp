@@ -62,6 +62,7 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
+  clear_cuts(body, softness, grid, settings.border ? &floor : nullptr);
   return grid;
 }
 

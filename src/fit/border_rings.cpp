@@ -146,11 +146,23 @@ SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
   // rungs in order however it curves (docs/template.md).
   const double slope = std::tan(kGroundSlopeDeg * 3.14159265358979323846 / 180.0);
   auto landing_x = [&](const Eigen::Vector3d& v) { return v.x() + (v.z() - zmin) * slope; };
+  // A side of the ring that doubles back (a foot drawn back behind its knee)
+  // would twist the ground faces under it: its vertices first move along x
+  // until they land in order, so each rung has its own stretch of floor.
+  for (uint32_t j : {0u, C}) {
+    std::vector<double> landing;
+    for (uint32_t k = 0; k <= R; ++k) landing.push_back(landing_x(g.vertex(k, j)));
+    const std::vector<double> ordered =
+        spread(landing, -std::numeric_limits<double>::infinity(),
+               std::numeric_limits<double>::infinity(), 0.5 * min_spacing);
+    for (uint32_t k = 0; k <= R; ++k)
+      out.vertices[out.vertex_index(k + 1, j + 1)].x() += ordered[k] - landing[k];
+  }
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for (uint32_t k = 0; k <= R; ++k) {
     for (uint32_t j = 0; j <= C; ++j) {
       if (k != 0 && k != R && j != 0 && j != C) continue;
-      const Eigen::Vector3d& v = g.vertex(k, j);
+      const Eigen::Vector3d& v = out.vertex(k + 1, j + 1);
       xmin = std::min(xmin, landing_x(v));
       xmax = std::max(xmax, landing_x(v));
       ymin = std::min(ymin, v.y());
@@ -170,8 +182,8 @@ SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
     back.push_back(g.vertex(R, j).y());
   }
   for (uint32_t k = 0; k <= R; ++k) {
-    left.push_back(landing_x(g.vertex(k, 0)));
-    right.push_back(landing_x(g.vertex(k, C)));
+    left.push_back(landing_x(out.vertex(k + 1, 1)));
+    right.push_back(landing_x(out.vertex(k + 1, C + 1)));
   }
   // The corners are the rectangle's; the side vertices keep a gap from them.
   const double gy = std::min(min_spacing, 0.25 * (ymax - ymin) / (C + 1));

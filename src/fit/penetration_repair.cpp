@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+
+#include "geometry/body_proximity.h"
+#include "geometry/seat_surface_query.h"
 
 namespace seat {
 namespace {
@@ -24,6 +28,11 @@ constexpr double kCreaseMargin = 0.03;
 constexpr double kConvexMargin = 0.05;
 constexpr int kConvexPasses = 12;
 constexpr double kBulge = 0.15;
+// clear_cuts: passes, how far from the seat a cut vertex is looked for (the
+// metrics' band), and how far past the softness a cleared vertex ends (m).
+constexpr int kCutPasses = 10;
+constexpr double kCutSearchRadius = 0.1;
+constexpr double kCutClearance = 0.002;
 
 struct FaceFrame {
   Eigen::Vector3d centre, normal, axis_u, axis_v;
@@ -184,6 +193,69 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
     }
   }
   return left;
+}
+
+namespace {
+
+// The repair's own view of the metrics' question (docs/metrics.md): the
+// deepest cut beyond the softness, and per face the push that clears it.
+double cuts_per_face(const PosedBody& body, const std::vector<double>& softness,
+                     const SeatGrid& g, std::vector<double>& push) {
+  const SeatSurface surface(g);
+  const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0);
+  push.assign(g.faces.size(), 0.0);
+  double deepest = 0;
+  for (size_t v = 0; v < body.positions.size(); ++v) {
+    if (!proximity.inside(v) || !proximity.found(v)) continue;
+    const double beyond = proximity.distance(v) - softness[v];
+    if (beyond <= 0) continue;
+    // Triangles 2 f and 2 f + 1 make face f (geometry/seat_surface_query.h).
+    const uint32_t f = proximity.triangle(v) / 2;
+    push[f] = std::max(push[f], beyond + kCutClearance);
+    deepest = std::max(deepest, beyond);
+  }
+  return deepest;
+}
+
+}  // namespace
+
+double clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
+                  const std::vector<uint8_t>* pinned) {
+  const std::vector<Eigen::Vector3d> original = g.vertices;
+  std::vector<Eigen::Vector3d> best = g.vertices;
+  double best_cut = std::numeric_limits<double>::infinity();
+  std::vector<double> push;
+  for (int pass = 0; pass < kCutPasses; ++pass) {
+    const double cut = cuts_per_face(body, softness, g, push);
+    if (cut < best_cut) {
+      best_cut = cut;
+      best = g.vertices;
+    }
+    if (cut <= 0) break;
+    // As push_faces_out_of_body: each corner moves back along each of its
+    // faces' normals at least as far as that face needs.
+    std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
+    for (uint32_t r = 0; r < g.rows; ++r) {
+      for (uint32_t c = 0; c < g.cols; ++c) {
+        const double p = push[r * g.cols + c];
+        if (p <= 0) continue;
+        const FaceFrame frame = face_frame(g, r, c);
+        for (uint32_t i : g.quad(r, c)) {
+          const double along = -move[i].dot(frame.normal);
+          if (along < p) move[i] -= frame.normal * (p - along);
+        }
+      }
+    }
+    for (size_t i = 0; i < g.vertices.size(); ++i) {
+      if (pinned != nullptr && (*pinned)[i]) continue;
+      Eigen::Vector3d total = g.vertices[i] + move[i] - original[i];
+      if (total.norm() > kMaxDisplacement) total *= kMaxDisplacement / total.norm();
+      g.vertices[i] = original[i] + total;
+    }
+    make_faces_convex(g, pinned);
+  }
+  g.vertices = best;
+  return best_cut;
 }
 
 }  // namespace seat

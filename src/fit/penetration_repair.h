@@ -24,6 +24,15 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
 // through its neighbours, a few passes. Pinned vertices stay. Returns the faces left.
 int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullptr);
 
+// The last repair, on the whole grid with its rings: the metrics' own
+// inside-the-solid query (geometry/body_proximity.h) names each body vertex
+// deeper than its softness and the face it lies behind; those faces move
+// back along their normals, the faces are made convex again, a few passes.
+// Keeps the passes' best grid (no vertex further than 6 cm from where it
+// started); returns the deepest cut left beyond the softness (m).
+double clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
+                  const std::vector<uint8_t>* pinned);
+
 // The outermost ring of the grid's vertices, pinned.
 std::vector<uint8_t> outer_ring(const SeatGrid& grid);
 

@@ -8,8 +8,8 @@
 #include <limits>
 #include <vector>
 
-#include "metrics/box_tree.h"
-#include "metrics/triangle_geometry.h"
+#include "geometry/box_tree.h"
+#include "geometry/triangle_geometry.h"
 
 namespace seat {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "core/error.h"
 #include "importance/support_candidates.h"
-#include "metrics/body_proximity.h"
+#include "geometry/body_proximity.h"
 #include "metrics/elastic_bed.h"
 #include "metrics/grid_validity.h"
 #include "metrics/seat_penetration.h"
-#include "metrics/seat_surface_query.h"
+#include "geometry/seat_surface_query.h"
 #include "metrics/total_support.h"
 
 namespace seat {

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "metrics/body_proximity.h"
-#include "metrics/seat_surface_query.h"
+#include "geometry/body_proximity.h"
+#include "geometry/seat_surface_query.h"
 
 namespace seat {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "metrics/box_tree.h"
+#include "geometry/box_tree.h"
 
 namespace seat {
 namespace {

@@ -1,5 +1,5 @@
 // Building the metrics' bounding-box tree (docs/metrics.md, "Cost").
-#include "metrics/box_tree.h"
+#include "geometry/box_tree.h"
 
 #include <algorithm>
 #include <numeric>

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fit/seat_grid.h"
-#include "metrics/triangle_geometry.h"
+#include "geometry/triangle_geometry.h"
 
 namespace seat {
 

@@ -1,6 +1,6 @@
 // Triangle primitives for the seat metrics (docs/metrics.md, "Validity" and
 // "Penetration").
-#include "metrics/triangle_geometry.h"
+#include "geometry/triangle_geometry.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

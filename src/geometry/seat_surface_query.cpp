@@ -1,6 +1,6 @@
 // The triangulated seat surface (docs/metrics.md, "The seat's solid"):
 // closest points and the inside test.
-#include "metrics/seat_surface_query.h"
+#include "geometry/seat_surface_query.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-#include "metrics/box_tree.h"
+#include "geometry/box_tree.h"
 
 namespace seat {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "metrics/seat_surface_query.h"
+#include "geometry/seat_surface_query.h"
 
 namespace seat {
 

@@ -1,11 +1,11 @@
 // Body-to-seat proximity (docs/metrics.md, "Cost").
-#include "metrics/body_proximity.h"
+#include "geometry/body_proximity.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "metrics/box_tree.h"
+#include "geometry/box_tree.h"
 
 namespace seat {
 namespace {
