@@ -479,7 +479,8 @@ typedef struct seat_importance seat_importance_t;
 enum {
   SEAT_IMPORTANCE_FRICTIONLESS = 1, /* normal forces only (mu and K unused) */
   SEAT_IMPORTANCE_FLOOR = 2,        /* the feet stand on a floor: see floor_band */
-  SEAT_IMPORTANCE_FRONT_SUPPORT = 4 /* let the support push from the front too */
+  SEAT_IMPORTANCE_FRONT_SUPPORT = 4, /* let the support push from the front too */
+  SEAT_IMPORTANCE_THROUGH_BODY = 8   /* and where the body covers itself: see below */
 };
 
 /* params.supported_roles: bit r set = role r may be supported. */
@@ -504,7 +505,12 @@ enum {
  *                    in front: support directions within 60 degrees of pushing
  *                    the person backwards (the front of the chest, shins and
  *                    knees) are not candidates unless the flags have
- *                    SEAT_IMPORTANCE_FRONT_SUPPORT.
+ *                    SEAT_IMPORTANCE_FRONT_SUPPORT. Nor are vertices that
+ *                    the body covers itself: another part of it lies within
+ *                    0.2 m in front of them along their normal (the forearms
+ *                    of hands on the lap, the upper leg of crossed legs), so
+ *                    no seat can reach them; SEAT_IMPORTANCE_THROUGH_BODY
+ *                    keeps them.
  *   floor_band       with SEAT_IMPORTANCE_FLOOR: the feet and toes are carried
  *                    straight up by a floor at their lowest vertex, and only
  *                    their vertices within floor_band above it touch it; in the

@@ -157,67 +157,91 @@ static void default_manikin_gets_a_valid_chair(void** state) {
   seat_body_destroy(body);
 }
 
-/* The regular and special poses of the default manikin (12k vertices) each
-   give a valid seat with at least half the body weight supported; the
-   forward-leaning ones are stools and crossed legs share a plane. Not yet:
-   the poses listed below, with what they give today (docs/template.md,
-   "Known gaps"). A pose that improves fails here until it is moved up. */
+/* Five body shapes (sex 0 male .. 1 female, stature m, mass kg): the default
+   manikin first. */
+static const double kShapes[5][3] = {{0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100},
+                                     {1, 1.50, 48}, {0, 1.70, 110}};
+
+/* The regular and special poses, each in the five shapes (12k vertices), give
+   valid seats; the forward-leaning ones are stools and crossed legs share a
+   plane. min_share is the supported share of body weight every shape
+   reaches: at least half, except where noted with the lowest it reaches
+   today (docs/template.md, "Known gaps"). */
 static const struct {
   int32_t pose;
-  double min_share;   /* supported share of body weight it reaches */
-  const char* refusal; /* NULL: a valid seat; else the refusal's reason */
+  double min_share;
 } kPoseExpectations[] = {
-    {SEAT_POSE_UPRIGHT, 0.5, NULL},
-    {SEAT_POSE_RECLINED_100, 0.5, NULL},
-    {SEAT_POSE_RECLINED_110, 0.5, NULL},
-    {SEAT_POSE_RECLINED_120, 0.5, NULL},
-    {SEAT_POSE_LEGS_ON_FOOTREST, 0.5, NULL},
-    {SEAT_POSE_ASYMMETRIC_LEGS, 0.49, NULL}, /* 49.5 % */
-    {SEAT_POSE_ONE_LEG_STRETCHED, 0.5, NULL},
-    {SEAT_POSE_HANDS_ON_LAP, 0.5, NULL},
-    {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.5, NULL},
-    {SEAT_POSE_SLOUCHED, 0.5, NULL},
-    {SEAT_POSE_CROSSED_LEGS, 0.4, NULL},   /* 42.8 %: the merged rows support less */
-    {SEAT_POSE_ANKLE_ON_KNEE, 0.45, NULL}, /* 48.5 % */
-    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.5, NULL},
-    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.5, NULL},
+    {SEAT_POSE_UPRIGHT, 0.6},
+    {SEAT_POSE_RECLINED_100, 0.6},
+    {SEAT_POSE_RECLINED_110, 0.55},
+    {SEAT_POSE_RECLINED_120, 0.5},
+    {SEAT_POSE_LEGS_ON_FOOTREST, 0.6},
+    {SEAT_POSE_ASYMMETRIC_LEGS, 0.48},   /* 49.4 % (1.62 m), 54.6 % default */
+    {SEAT_POSE_ONE_LEG_STRETCHED, 0.6},
+    {SEAT_POSE_HANDS_ON_LAP, 0.6},
+    {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.6},
+    {SEAT_POSE_SLOUCHED, 0.5},
+    {SEAT_POSE_CROSSED_LEGS, 0.43},      /* 44.4 % default: the merged rows */
+    {SEAT_POSE_ANKLE_ON_KNEE, 0.48},     /* 49.3 % (1.95 m), 51.5 % default */
+    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.9 % (1.50 m) */
+    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.44},         /* 45.4 % (110 kg) */
 };
 
-static void library_poses_get_valid_seats(void** state) {
+/* Both armrests for the default manikin; the two female shapes get only the
+   left one today (docs/template.md, "Known gaps"). */
+static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
+  const int stool = pose == SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES ||
+                    pose == SEAT_POSE_LEAN_FORWARD_NO_BACK;
+  assert_int_equal(!!(c->m.structure & SEAT_STRUCTURE_STOOL), stool);
+  if (stool) assert_int_equal(c->m.rows, 4);
+  /* The shins and feet always; the thighs too where they lie within
+     crossed_legs_distance (not for the 1.95 m shape). */
+  const uint32_t lower_legs = SEAT_STRUCTURE_MERGED_FEET | SEAT_STRUCTURE_MERGED_SHINS;
+  if (pose == SEAT_POSE_CROSSED_LEGS) assert_int_equal(c->m.structure & lower_legs, lower_legs);
+  if (pose == SEAT_POSE_CROSSED_LEGS && shape == 0)
+    assert_true(c->m.structure & SEAT_STRUCTURE_MERGED_THIGHS);
+  if (pose == SEAT_POSE_FOREARMS_ON_ARMRESTS) {
+    const uint32_t both = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
+    const uint32_t arms = c->m.structure & both;
+    const int count = (arms & SEAT_STRUCTURE_ARMREST_LEFT ? 1 : 0) +
+                      (arms & SEAT_STRUCTURE_ARMREST_RIGHT ? 1 : 0);
+    if (shape == 0) assert_int_equal(arms, both);
+    assert_true(count >= 1);
+    assert_int_equal(c->cols, 3 + 4 + 2 * (uint32_t)count); /* armrest and bridge columns */
+    int armrests = 0;
+    for (uint32_t f = 0; f < c->rows * c->cols; ++f)
+      armrests += c->faces[f].kind == SEAT_FACE_ARMREST;
+    assert_int_equal(armrests, count);
+  }
+}
+
+/* SEAT_TEST_QUICK (set by CI for the Valgrind and sanitizer runs, which need
+   the code paths, not every body): one shape per pose, in turn. */
+static int quick_run(void) {
+  const char* quick = getenv("SEAT_TEST_QUICK");
+  return quick != NULL && quick[0] != '\0' && strcmp(quick, "0") != 0;
+}
+
+static void library_poses_and_shapes_get_valid_seats(void** state) {
   seat_context_t* ctx = *state;
+  const int quick = quick_run();
   for (size_t i = 0; i < sizeof kPoseExpectations / sizeof kPoseExpectations[0]; ++i) {
     const int32_t pose = kPoseExpectations[i].pose;
-    seat_body_t* body = manikin(ctx, pose, 0, 0, 0, 0);
-    if (kPoseExpectations[i].refusal != NULL) {
-      seat_result_t* r = NULL;
-      expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_ERR_UNSUPPORTED_POSE,
-                    kPoseExpectations[i].refusal);
+    for (int s = 0; s < 5; ++s) {
+      if (quick && (size_t)s != i % 5) continue;
+      seat_body_t* body = manikin(ctx, pose, kShapes[s][0], kShapes[s][1], kShapes[s][2], 0);
+      seat_copy c = generate(ctx, body, NULL);
+      char what[96];
+      snprintf(what, sizeof what, "%s, shape %d", seat_pose_name(pose), s);
+      check_grid(&c);
+      check_valid(&c, what);
+      if (c.m.supported_weight_share < kPoseExpectations[i].min_share) {
+        fail_msg("%s: supported share %.3f", what, c.m.supported_weight_share);
+      }
+      check_pose_structure(&c, pose, s);
+      free_seat(&c);
       seat_body_destroy(body);
-      continue;
     }
-    seat_copy c = generate(ctx, body, NULL);
-    check_grid(&c);
-    check_valid(&c, seat_pose_name(pose));
-    if (c.m.supported_weight_share < kPoseExpectations[i].min_share) {
-      fail_msg("%s: supported share %.3f", seat_pose_name(pose), c.m.supported_weight_share);
-    }
-    const int stool = pose == SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES ||
-                      pose == SEAT_POSE_LEAN_FORWARD_NO_BACK;
-    assert_int_equal(!!(c.m.structure & SEAT_STRUCTURE_STOOL), stool);
-    if (stool) assert_int_equal(c.m.rows, 4);
-    if (pose == SEAT_POSE_CROSSED_LEGS) {
-      assert_true(c.m.structure & SEAT_STRUCTURE_MERGED_THIGHS);
-    }
-    if (pose == SEAT_POSE_FOREARMS_ON_ARMRESTS) {
-      const uint32_t both = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
-      assert_int_equal(c.m.structure & both, both);
-      assert_int_equal(c.cols, 3 + 4 + 4);
-      int armrests = 0;
-      for (uint32_t f = 0; f < c.rows * c.cols; ++f) armrests += c.faces[f].kind == SEAT_FACE_ARMREST;
-      assert_int_equal(armrests, 2);
-    }
-    free_seat(&c);
-    seat_body_destroy(body);
   }
 }
 
@@ -233,24 +257,6 @@ static void special_cases_can_be_switched_off(void** state) {
   assert_int_equal(c.m.structure & SEAT_STRUCTURE_STOOL, 0);
   free_seat(&c);
   seat_body_destroy(body);
-}
-
-static void body_shapes_get_valid_seats(void** state) {
-  seat_context_t* ctx = *state;
-  const double shapes[5][3] = {{0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100}, {1, 1.50, 48},
-                               {0, 1.70, 110}};
-  for (int s = 0; s < 5; ++s) {
-    seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110, shapes[s][0], shapes[s][1],
-                                shapes[s][2], 0);
-    seat_copy c = generate(ctx, body, NULL);
-    check_grid(&c);
-    char what[64];
-    snprintf(what, sizeof what, "shape %d", s);
-    check_valid(&c, what);
-    assert_true(c.m.supported_weight_share >= 0.5);
-    free_seat(&c);
-    seat_body_destroy(body);
-  }
 }
 
 static void impossible_poses_say_why(void** state) {
@@ -519,9 +525,8 @@ static int teardown_ctx(void** state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(default_manikin_gets_a_valid_chair),
-      cmocka_unit_test(library_poses_get_valid_seats),
+      cmocka_unit_test(library_poses_and_shapes_get_valid_seats),
       cmocka_unit_test(special_cases_can_be_switched_off),
-      cmocka_unit_test(body_shapes_get_valid_seats),
       cmocka_unit_test(impossible_poses_say_why),
       cmocka_unit_test(same_seed_same_bytes_and_seeds_agree),
       cmocka_unit_test(initial_model_is_one_strip),

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "support/expect.h"
 #include "support/test_bodies.h"
@@ -156,6 +157,94 @@ static void box_with_friction_pressure_is_weight_over_area(void** state) {
   check_uniform_box(ctx, &p);
 }
 
+static double role_load(const seat_importance_summary_t* s, int role);
+
+/* Two tiled boxes 0.5 x 0.4 x 0.3 m, the second 5 cm above the first, as one
+   body: the lower skinned to the pelvis, the upper to the spine. */
+static void make_stacked_boxes(tb_body* b) {
+  tb_body top;
+  tb_make_tiled_box(b, 0.5, 0.4, 0.3, 6);
+  tb_make_tiled_box(&top, 0.5, 0.4, 0.3, 6);
+  const uint32_t v = b->vertex_count, t = b->triangle_count;
+  b->positions = realloc(b->positions, sizeof(double) * 6 * v);
+  b->weights = realloc(b->weights, sizeof(double) * 2 * v * TB_JOINTS);
+  b->triangles = realloc(b->triangles, sizeof(uint32_t) * 6 * t);
+  assert_true(b->positions && b->weights && b->triangles);
+  for (uint32_t i = 0; i < 3 * v; ++i)
+    b->positions[3 * v + i] = top.positions[i] + (i % 3 == 2 ? 0.35 : 0.0);
+  /* The upper box is another part (the spine): the body covering itself
+     means one part in front of another (seat.h, support_cone_deg). */
+  memset(b->weights + v * TB_JOINTS, 0, sizeof(double) * v * TB_JOINTS);
+  for (uint32_t i = 0; i < v; ++i) b->weights[(v + i) * TB_JOINTS + TB_SPINE] = 1.0;
+  for (uint32_t i = 0; i < 3 * t; ++i) b->triangles[3 * t + i] = top.triangles[i] + v;
+  b->vertex_count = 2 * v;
+  b->triangle_count = 2 * t;
+  tb_update_desc(b);
+  tb_free(&top);
+}
+
+/* The upper box's underside faces the lower box's top 5 cm below it, so no
+   seat can reach it (seat.h, support_cone_deg): the lower underside carries
+   the whole weight, evenly. Seen through the body, both undersides share it. */
+static void covered_vertices_carry_nothing(void** state) {
+  seat_context_t* ctx = *state;
+  tb_body stack;
+  make_stacked_boxes(&stack);
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_body_create(ctx, &stack.desc, &body), SEAT_OK, NULL);
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  p.flags = SEAT_IMPORTANCE_FRICTIONLESS;
+  p.support_cone_deg = 80;
+  for (int through = 0; through < 2; ++through) {
+    if (through) p.flags |= SEAT_IMPORTANCE_THROUGH_BODY;
+    map_result r = compute(ctx, body, &p);
+    check_equilibrium(body, &r);
+    const double area = 0.5 * 0.4, weight = body_weight(body);
+    for (uint64_t i = 0; i < r.vertices; ++i) {
+      const int bottom = r.normals[3 * i + 2] < -0.5;
+      const int upper = r.positions[3 * i + 2] > 0.32;
+      const double want = !bottom ? 0.0 : through ? weight / (2 * area)
+                                         : upper ? 0.0 : weight / area;
+      if (fabs(r.pressure[i] - want) > 1e-9 * weight / area) {
+        fail_msg("%s: vertex %llu (%s %s) pressure %.12g, expected %.12g",
+                 through ? "through the body" : "default", (unsigned long long)i,
+                 upper ? "upper" : "lower", bottom ? "underside" : "side or top", r.pressure[i],
+                 want);
+      }
+    }
+    assert_int_equal(r.s.loaded_vertices, through ? 98 : 49);
+    free_result(&r);
+  }
+  seat_body_destroy(body);
+  tb_free(&stack);
+}
+
+/* A hand on the lap and the upper leg of crossed legs rest on the body, not
+   on a seat: their vertices are not candidates, and the load they took seen
+   through the body moves to the parts a seat can reach. */
+static void self_covered_parts_lose_their_load(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = make_manikin(ctx, SEAT_POSE_HANDS_ON_LAP, 6000);
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  map_result covered = compute(ctx, body, &p);
+  p.flags = SEAT_IMPORTANCE_THROUGH_BODY;
+  map_result through = compute(ctx, body, &p);
+  check_equilibrium(body, &covered);
+  assert_true(covered.s.candidate_vertices < through.s.candidate_vertices);
+  const double arms_covered = role_load(&covered.s, SEAT_ROLE_FOREARM_L) +
+                              role_load(&covered.s, SEAT_ROLE_FOREARM_R);
+  const double arms_through = role_load(&through.s, SEAT_ROLE_FOREARM_L) +
+                              role_load(&through.s, SEAT_ROLE_FOREARM_R);
+  if (!(arms_covered < 0.75 * arms_through)) {
+    fail_msg("forearms carry %.1f N, %.1f N seen through the body", arms_covered, arms_through);
+  }
+  free_result(&covered);
+  free_result(&through);
+  seat_body_destroy(body);
+}
+
 /* ---- KKT -------------------------------------------------------------- */
 
 /* Solves the 6x6 system a x = b by Gaussian elimination with pivoting. */
@@ -207,7 +296,8 @@ static void frictionless_map_satisfies_kkt(void** state) {
   seat_body_t* body = make_manikin(ctx, SEAT_POSE_UPRIGHT, 6000);
   seat_importance_params_t p;
   seat_importance_params_init(&p);
-  p.flags = SEAT_IMPORTANCE_FRICTIONLESS;
+  /* Every facing vertex a candidate, as the check below assumes. */
+  p.flags = SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_THROUGH_BODY;
   p.supported_roles = ALL_ROLES; /* every vertex has the same stiffness k */
   const double k = p.role_stiffness[0];
   map_result r = compute(ctx, body, &p);
@@ -290,6 +380,7 @@ static void friction_map_satisfies_kkt(void** state) {
   seat_body_t* body = make_manikin(ctx, SEAT_POSE_RECLINED_110, 3000);
   seat_importance_params_t p;
   seat_importance_params_init(&p);
+  p.flags = SEAT_IMPORTANCE_THROUGH_BODY; /* every facing vertex a candidate */
   p.supported_roles = ALL_ROLES;
   const double k = p.role_stiffness[0], mu = p.friction_mu;
   enum { K = 8 };
@@ -571,35 +662,53 @@ static seat_body_t* refine_by_midpoints(seat_context_t* ctx, const seat_body_t* 
   return fine;
 }
 
+/* The solver is mesh independent to 1 % + 0.1 % of the weight per role. The
+   self-cover (seat.h, support_cone_deg) is resolved to about an edge: its
+   edge moves up to 0.2 % of the weight between roles and changes the loaded
+   area by up to 3 % (docs/importance.md). */
 static void map_is_mesh_independent_on_one_surface(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* coarse = make_manikin(ctx, SEAT_POSE_UPRIGHT, 6000);
   seat_body_t* fine = refine_by_midpoints(ctx, coarse);
-  map_result a = compute(ctx, coarse, NULL), b = compute(ctx, fine, NULL);
-  check_equilibrium(fine, &b);
-  assert_true(b.vertices > 3 * a.vertices);
-  const double weight = a.s.body_weight_n;
-  for (int role = 0; role < SEAT_ROLE_COUNT; ++role) {
-    const double x = role_load(&a.s, role), y = role_load(&b.s, role);
-    if (fabs(x - y) > 0.01 * fabs(y) + 0.001 * weight) {
-      fail_msg("%s carries %.3f N, refined %.3f N", seat_role_name(role), x, y);
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  for (int through = 1; through >= 0; --through) {
+    p.flags = through ? SEAT_IMPORTANCE_THROUGH_BODY : 0;
+    const double role_tolerance = through ? 0.001 : 0.002, area_tolerance = through ? 0.01 : 0.03;
+    map_result a = compute(ctx, coarse, &p), b = compute(ctx, fine, &p);
+    check_equilibrium(fine, &b);
+    assert_true(b.vertices > 3 * a.vertices);
+    const double weight = a.s.body_weight_n;
+    for (int role = 0; role < SEAT_ROLE_COUNT; ++role) {
+      const double x = role_load(&a.s, role), y = role_load(&b.s, role);
+      if (fabs(x - y) > 0.01 * fabs(y) + role_tolerance * weight) {
+        fail_msg("%s: %s carries %.3f N, refined %.3f N", through ? "through" : "default",
+                 seat_role_name(role), x, y);
+      }
     }
+    const double mean = a.s.mean_pressure_pa / b.s.mean_pressure_pa - 1;
+    const double area = a.s.loaded_area_m2 / b.s.loaded_area_m2 - 1;
+    if (fabs(mean) > area_tolerance || fabs(area) > area_tolerance) {
+      fail_msg("mean pressure differs by %.2f %%, loaded area by %.2f %%", 100 * mean,
+               100 * area);
+    }
+    /* the pressure at the original vertices, too, where no cover edge runs
+       between them */
+    if (!through) {
+      free_result(&a);
+      free_result(&b);
+      continue;
+    }
+    double largest = 0, worst = 0;
+    for (uint64_t i = 0; i < a.vertices; ++i) {
+      if (a.pressure[i] > largest) largest = a.pressure[i];
+      const double d = fabs(a.pressure[i] - b.pressure[i]);
+      if (d > worst) worst = d;
+    }
+    if (worst > 0.05 * largest) fail_msg("pressure differs by up to %g Pa of %g", worst, largest);
+    free_result(&a);
+    free_result(&b);
   }
-  const double mean = a.s.mean_pressure_pa / b.s.mean_pressure_pa - 1;
-  const double area = a.s.loaded_area_m2 / b.s.loaded_area_m2 - 1;
-  if (fabs(mean) > 0.01 || fabs(area) > 0.01) {
-    fail_msg("mean pressure differs by %.2f %%, loaded area by %.2f %%", 100 * mean, 100 * area);
-  }
-  /* the pressure at the original vertices, too */
-  double largest = 0, worst = 0;
-  for (uint64_t i = 0; i < a.vertices; ++i) {
-    if (a.pressure[i] > largest) largest = a.pressure[i];
-    const double d = fabs(a.pressure[i] - b.pressure[i]);
-    if (d > worst) worst = d;
-  }
-  if (worst > 0.05 * largest) fail_msg("pressure differs by up to %g Pa of %g", worst, largest);
-  free_result(&a);
-  free_result(&b);
   seat_body_destroy(fine);
   seat_body_destroy(coarse);
 }
@@ -998,7 +1107,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
     assign;                                \
     expect_rejected(f, &p, status, fragment); \
   } while (0)
-  REJECT(p.flags = 8, SEAT_ERR_INVALID_ARGUMENT, "flags 0x8 has bits");
+  REJECT(p.flags = 16, SEAT_ERR_INVALID_ARGUMENT, "flags 0x10 has bits");
   REJECT(p.supported_roles = SEAT_ROLE_BIT(25), SEAT_ERR_INVALID_ARGUMENT,
          "supported_roles bit 25 names no role");
   REJECT(p.supported_roles = SEAT_ROLES_NONE | 2, SEAT_ERR_INVALID_ARGUMENT,
@@ -1077,6 +1186,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(box_frictionless_pressure_is_weight_over_area),
       cmocka_unit_test(box_with_friction_pressure_is_weight_over_area),
+      cmocka_unit_test(covered_vertices_carry_nothing),
+      cmocka_unit_test(self_covered_parts_lose_their_load),
       cmocka_unit_test(frictionless_map_satisfies_kkt),
       cmocka_unit_test(friction_map_satisfies_kkt),
       cmocka_unit_test(friction_forces_lie_in_the_cone),

@@ -1,6 +1,6 @@
 // seat pressure: the importance map (support pressure) of one body.
 //   seat pressure [body options of seat body] [--frictionless] [--mu X]
-//                 [--edges K] [--floor] [--front-support] [--cone DEG] [--roles LIST]
+//                 [--edges K] [--floor] [--front-support] [--through-body] [--cone DEG] [--roles LIST]
 //                 [--repeat N] [--json] [-o OUT.ply] [--png OUT.png]
 // seat bench-pressure: issue 4's plausibility and speed table over the pose
 // library and fixture bodies (goal: 5 ms for a 12k-vertex body on one core).
@@ -37,6 +37,7 @@ nlohmann::json params_json(const seat_importance_params_t& p) {
   return {{"frictionless", (p.flags & SEAT_IMPORTANCE_FRICTIONLESS) != 0},
           {"floor", (p.flags & SEAT_IMPORTANCE_FLOOR) != 0},
           {"front_support", (p.flags & SEAT_IMPORTANCE_FRONT_SUPPORT) != 0},
+          {"through_body", (p.flags & SEAT_IMPORTANCE_THROUGH_BODY) != 0},
           {"friction_mu", p.friction_mu},
           {"friction_edges", p.friction_edges},
           {"support_cone_deg", p.support_cone_deg},
@@ -54,6 +55,7 @@ std::string params_text(const seat_importance_params_t& p) {
   std::string out = text;
   if (p.flags & SEAT_IMPORTANCE_FLOOR) out += ", floor";
   if (p.flags & SEAT_IMPORTANCE_FRONT_SUPPORT) out += ", front support";
+  if (p.flags & SEAT_IMPORTANCE_THROUGH_BODY) out += ", through the body";
   return out;
 }
 

@@ -85,6 +85,8 @@ void add_importance_options(CLI::App* c, ImportanceOptions& o) {
   c->add_flag("--floor", o.floor, "the feet stand on a floor, which carries them straight up");
   c->add_flag("--front-support", o.front_support,
               "let the support push from in front too (chest, shins, knees)");
+  c->add_flag("--through-body", o.through_body,
+              "support vertices the body covers itself too (a hand on the lap)");
   c->add_option("--cone", o.cone_deg, "support cone in degrees from up (0-180], default 100")
       ->check(CLI::PositiveNumber);
   c->add_option("--roles", o.roles,
@@ -96,6 +98,7 @@ bool importance_params(const ImportanceOptions& o, seat_importance_params_t* p) 
   if (o.frictionless) p->flags |= SEAT_IMPORTANCE_FRICTIONLESS;
   if (o.floor) p->flags |= SEAT_IMPORTANCE_FLOOR;
   if (o.front_support) p->flags |= SEAT_IMPORTANCE_FRONT_SUPPORT;
+  if (o.through_body) p->flags |= SEAT_IMPORTANCE_THROUGH_BODY;
   if (o.mu > 0) p->friction_mu = o.mu;
   if (o.edges > 0) p->friction_edges = static_cast<uint32_t>(o.edges);
   if (o.cone_deg > 0) p->support_cone_deg = o.cone_deg;

@@ -14,7 +14,7 @@
 namespace seat_app {
 
 struct ImportanceOptions {
-  bool frictionless = false, floor = false, front_support = false;
+  bool frictionless = false, floor = false, front_support = false, through_body = false;
   double mu = 0, cone_deg = 0;  // 0: the library's default
   int edges = 0;                // 0: the library's default
   std::string roles;            // comma-separated role names, "none" or "default"

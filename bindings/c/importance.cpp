@@ -16,7 +16,8 @@ using namespace seat;
 namespace {
 
 constexpr uint32_t kKnownFlags =
-    SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR | SEAT_IMPORTANCE_FRONT_SUPPORT;
+    SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR | SEAT_IMPORTANCE_FRONT_SUPPORT |
+    SEAT_IMPORTANCE_THROUGH_BODY;
 
 void fill_summary(const ImportanceSummary& s, uint64_t vertices,
                   seat_importance_summary_t& out) {

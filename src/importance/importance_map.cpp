@@ -115,7 +115,8 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
     sum.total_normal_force += normal;
     tangential += (f - normal * p.direction).norm();
     magnitude += f.norm();
-    if (normal > 0) add_role_loads(body, s, p.vertex, p.stiffness, normal, f.z(), sum);
+    if (normal > 0)
+      add_role_loads(body, s, p.vertex, candidates.vertex_stiffness[p.vertex], normal, f.z(), sum);
     if (map.pressure[p.vertex] > sum.peak_pressure) {
       sum.peak_pressure = map.pressure[p.vertex];
       sum.peak_vertex = p.vertex;

@@ -82,6 +82,7 @@ ImportanceSettings validate_importance_params(const seat_importance_params_t& p,
   s.frictionless = (p.flags & SEAT_IMPORTANCE_FRICTIONLESS) != 0;
   s.floor = (p.flags & SEAT_IMPORTANCE_FLOOR) != 0;
   s.front_support = (p.flags & SEAT_IMPORTANCE_FRONT_SUPPORT) != 0;
+  s.through_body = (p.flags & SEAT_IMPORTANCE_THROUGH_BODY) != 0;
 
   if (p.friction_edges != 0) {
     if (p.friction_edges < 3 || p.friction_edges > 64) {

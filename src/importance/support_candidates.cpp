@@ -6,12 +6,17 @@
 #include <limits>
 
 #include "core/error.h"
+#include "importance/self_cover.h"
 
 namespace seat {
 namespace {
 
 // cos 60 degrees: directions within 60 degrees of +X push from the front.
 constexpr double kFrontCos = 0.5;
+// How far in front of a vertex another part of the body keeps a seat away
+// from it (m): wholly up to kCoverFull (a forearm on the thighs, a thigh on
+// the other leg), less and less up to kCoverReach.
+constexpr double kCoverFull = 0.1, kCoverReach = 0.2;
 
 bool is_foot_role(int32_t role) {
   return role == SEAT_ROLE_FOOT_L || role == SEAT_ROLE_FOOT_R || role == SEAT_ROLE_TOES_L ||
@@ -40,6 +45,38 @@ void tangent_basis(const Eigen::Vector3d& m, Eigen::Vector3d& t1, Eigen::Vector3
       std::abs(m.z()) < 0.7 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   t1 = (reference - reference.dot(m) * m).normalized();
   t2 = m.cross(t1);
+}
+
+// A share per point: 0 for a part of the body nearer than kCoverFull in
+// front of it, growing to 1 at kCoverReach and beyond.
+std::vector<double> cover_shares(const PosedBody& body, const SupportCandidates& out) {
+  std::vector<uint8_t> ask(body.positions.size(), 0);
+  for (const SupportPoint& p : out.points)
+    ask[p.vertex] = p.direction == -body.normals[p.vertex] ? 1 : 0;
+  const std::vector<double> distance = distance_to_body(body, ask, kCoverReach);
+  std::vector<double> share;
+  share.reserve(out.points.size());
+  for (const SupportPoint& p : out.points) {
+    share.push_back(std::clamp((distance[p.vertex] - kCoverFull) / (kCoverReach - kCoverFull),
+                               0.0, 1.0));
+  }
+  return share;
+}
+
+// The floor's points push straight up from below the soles and are never
+// covered; the others keep their cover share of their stiffness.
+void soften_covered_points(const PosedBody& body, SupportCandidates& out) {
+  const std::vector<double> share = cover_shares(body, out);
+  std::vector<SupportPoint> kept;
+  kept.reserve(out.points.size());
+  for (size_t i = 0; i < out.points.size(); ++i) {
+    if (share[i] < 1) ++out.covered_vertices;
+    if (share[i] <= 0) continue;
+    SupportPoint p = out.points[i];
+    p.stiffness *= share[i];
+    kept.push_back(p);
+  }
+  out.points = std::move(kept);
 }
 
 }  // namespace
@@ -96,6 +133,7 @@ SupportCandidates select_support_candidates(const PosedBody& body,
     tangent_basis(p.direction, p.tangent1, p.tangent2);
     out.points.push_back(p);
   }
+  if (!s.through_body) soften_covered_points(body, out);
 
   if (out.supportable_vertices == 0) {
     fail(SEAT_ERR_UNSUPPORTABLE,
