@@ -93,6 +93,15 @@ static void check_grid(const seat_copy* c) {
       }
     }
   }
+  /* A grid with a ground ring stands on the floor: the outer ring lies on it
+     (its first vertex is on the floor) and nothing goes below. */
+  const int ringed = c->rows > 0 && c->cols > 0 && c->faces[0].kind == SEAT_FACE_GROUND;
+  for (uint32_t v = 0; ringed && v < (c->rows + 1) * w; ++v) {
+    if (c->vertices[3 * v + 2] < c->vertices[2] - 1e-12) {
+      fail_msg("seat vertex %u lies %.3g mm below the floor", v,
+               1000 * (c->vertices[2] - c->vertices[3 * v + 2]));
+    }
+  }
 }
 
 static void check_valid(const seat_copy* c, const char* what) {

@@ -142,6 +142,8 @@ int make_faces_convex(SeatGrid& g, const std::vector<uint8_t>* pinned) {
         const Eigen::Vector3d mid = 0.5 * (g.vertices[q[(i + 1) % 4]] + g.vertices[q[(i + 3) % 4]]);
         const Eigen::Vector3d target = mid + kBulge * (mid - g.vertices[q[(i + 2) % 4]]);
         g.vertices[corner] += 0.5 * (target - g.vertices[corner]);
+        // With the floor rectangle pinned, the seat stands on the floor.
+        if (pinned != nullptr) g.vertices[corner].z() = std::max(g.vertices[corner].z(), g.floor_z);
       }
     }
     if (left == 0) return 0;
@@ -251,6 +253,7 @@ double clear_cuts(const PosedBody& body, const std::vector<double>& softness, Se
       Eigen::Vector3d total = g.vertices[i] + move[i] - original[i];
       if (total.norm() > kMaxDisplacement) total *= kMaxDisplacement / total.norm();
       g.vertices[i] = original[i] + total;
+      if (pinned != nullptr) g.vertices[i].z() = std::max(g.vertices[i].z(), g.floor_z);
     }
     make_faces_convex(g, pinned);
   }
