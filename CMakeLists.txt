@@ -114,6 +114,7 @@ endif()
 if(SEAT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/internal)
   add_subdirectory(fuzz)
 endif()
 

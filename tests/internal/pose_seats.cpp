@@ -1,0 +1,39 @@
+#include "pose_seats.h"
+
+#include "body/manikin.h"
+#include "body/pose_library.h"
+#include "core/error.h"
+#include "importance/importance_settings.h"
+
+namespace seat_test {
+
+std::vector<PoseSeat> library_seats() {
+  std::vector<PoseSeat> out;
+  for (const seat::NamedPose& pose : seat::named_poses()) {
+    PoseSeat s;
+    s.pose = pose.id;
+    s.name = pose.name;
+    seat::ManikinInput in;
+    in.pose = pose.id;
+    s.body = seat::make_manikin(in);
+    seat_importance_params_t ip;
+    seat_importance_params_init(&ip);
+    s.map = seat::compute_importance_map(s.body, seat::validate_importance_params(ip, s.body));
+    seat_generate_params_t gp;
+    seat_generate_params_init(&gp);
+    s.fit = seat::validate_generate_params(gp, s.body);
+    try {
+      s.seat = seat::generate_seat(s.body, s.map, s.fit);
+    } catch (const seat::Error& e) {
+      if (e.status() == SEAT_ERR_UNSUPPORTED_POSE) continue;
+      throw;
+    }
+    s.metrics.supporting_distance = s.fit.supporting_distance;
+    s.metrics.softness = seat::vertex_softness(s.body, s.fit);
+    s.metrics.min_edge_length = s.fit.min_edge_length;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace seat_test
