@@ -115,6 +115,15 @@ test('symbols', find_program('sh'),
   args: [files('tests/check_symbols.sh'), seat_shared, files('docs/symbols.txt')],
   suite: 'scripts')
 
+# The internal tests link the core's objects (tests/internal/CMakeLists.txt).
+test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',
+  'tests/internal/pose_seats.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc, include_directories('tests/internal')],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_optimize', test_optimize, suite: 'internal', timeout: 120)
+
 # ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request
 foreach name : list_lines['fuzz/harnesses.txt']
   replay = executable(name + '_replay', 'fuzz' / name + '.c', 'fuzz/regression_driver.c',

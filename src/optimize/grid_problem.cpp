@@ -208,15 +208,31 @@ void GridProblem::add_penalties(const OptimizeSettings& s) {
   if (!parameters_.has_base()) return;
   // The base between its minimum and the lowest point of the rest (5.5),
   // both as penalties on the one height, read at a corner.
+  // Only vertices that start near the base can reach it; leaving out the
+  // others keeps the base's blocks out of most of the normal equations
+  // (constraint_violations() checks every vertex after the solve).
   const uint32_t corner = g.vertex_index(0, 0);
+  const double base = g.vertices[corner].z();
   for (uint32_t r = 1; r < g.rows; ++r) {
     for (uint32_t c = 1; c < g.cols; ++c) {
+      if (g.vertex(r, c).z() - base > kBaseReach) continue;
       add_term(base_height_cost(derivatives_, scale), {corner, g.vertex_index(r, c)});
     }
   }
   // A start below the minimum lowers the minimum rather than lifting the base.
   const double floor = std::min(g.floor_z + s.min_base_height, g.vertices[corner].z());
-  add_term(min_height_cost(derivatives_, floor, scale), {corner});
+  // The floor is the harder limit: a vertex pushed below the base must not
+  // drag the base through it.
+  add_term(min_height_cost(derivatives_, floor, kFloorStiffening * scale), {corner});
+  // A base already at the lowest point of the rest and at its minimum has no
+  // room to move: holding it still keeps the two penalties from trading.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (uint32_t r = 1; r < g.rows; ++r)
+    for (uint32_t c = 1; c < g.cols; ++c) lowest = std::min(lowest, g.vertex(r, c).z());
+  double* h = &parameters_.values()[parameters_.blocks()[parameters_.height_block()].offset];
+  if (lowest - floor <= kBaseRoom && problem_->HasParameterBlock(h)) {
+    problem_->SetParameterBlockConstant(h);
+  }
 }
 
 double GridProblem::energy(std::vector<double>* gradient) const {

@@ -26,6 +26,14 @@ constexpr double kPenaltyStiffness = 1e6;
 // The edge penalty starts this much above min_edge_length, so that a solve
 // ending on the penalty's slope still clears the limit.
 constexpr double kEdgeMargin = 0.05;
+// Vertices starting more than this above the base (m) get no base-height
+// penalty: no solve moves them that far.
+constexpr double kBaseReach = 0.1;
+// The base's minimum penalty is this many times stiffer than the others.
+constexpr double kFloorStiffening = 10.0;
+// Below this much room (m) between its minimum and the lowest point of the
+// rest the base's height is held constant.
+constexpr double kBaseRoom = 1e-9;
 
 class GridProblem {
  public:

@@ -75,10 +75,16 @@ ceres::Solver::Options solver_options(const OptimizeSettings& s, ceres::Iteratio
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // Eigen's sparse Cholesky solved these ~200-variable systems in half
+  // SuiteSparse's time (docs/optimize.md).
   o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   o.num_threads = 1;
   o.max_num_iterations = static_cast<int>(s.max_iterations);
-  o.function_tolerance = 1e-7;
+  // The first full Gauss-Newton step through the angle terms overshoots by
+  // orders of magnitude; starting small saves the rejected steps.
+  o.initial_trust_region_radius = 1e-2;
+  o.function_tolerance = 1e-5;
   o.gradient_tolerance = 1e-10;
   o.parameter_tolerance = 1e-9;
   o.logging_type = ceres::SILENT;
@@ -98,22 +104,53 @@ SeatGrid blend(const SeatGrid& from, const SeatGrid& to, double t) {
 // The solver's grid, or as much of its displacement as adds no validity
 // flag the input did not have (a blend keeps the rectangle and its order).
 SeatGrid keep_validity(const SeatGrid& input, const SeatGrid& solved, uint32_t before,
-                       double min_edge, double& kept) {
+                       double min_edge, double& kept, GridValidity& validity) {
   kept = 1.0;
   for (int halving = 0; halving <= kBackoffHalvings; ++halving) {
-    const SeatGrid candidate = halving == 0 ? solved : blend(input, solved, kept);
-    if ((check_grid_validity(candidate, min_edge).validity & ~before) == 0) return candidate;
+    SeatGrid candidate = halving == 0 ? solved : blend(input, solved, kept);
+    validity = check_grid_validity(candidate, min_edge);
+    if ((validity.validity & ~before) == 0) return candidate;
     kept *= 0.5;
   }
   kept = 0.0;
+  validity = check_grid_validity(input, min_edge);
   return input;
+}
+
+// The base's limits are penalties during the solve (5.5); what they leave, a
+// few micrometres, is closed here: the base is raised to its minimum, then
+// every other vertex to the base. Returns the largest lift.
+double lift_onto_base(SeatGrid& g, double minimum) {
+  if (!has_ground_ring(g)) return 0.0;
+  double lift = 0.0;
+  for (uint32_t r = 0; r <= g.rows; ++r) {
+    for (uint32_t c = 0; c <= g.cols; ++c) {
+      if (r != 0 && c != 0 && r != g.rows && c != g.cols) continue;
+      Eigen::Vector3d& v = g.vertices[g.vertex_index(r, c)];
+      lift = std::max(lift, minimum - v.z());
+      v.z() = std::max(v.z(), minimum);
+    }
+  }
+  const double base = g.vertex(0, 0).z();
+  for (uint32_t r = 1; r < g.rows; ++r) {
+    for (uint32_t c = 1; c < g.cols; ++c) {
+      Eigen::Vector3d& v = g.vertices[g.vertex_index(r, c)];
+      lift = std::max(lift, base - v.z());
+      v.z() = std::max(v.z(), base);
+    }
+  }
+  return lift;
 }
 
 }  // namespace
 
 ConstraintViolations constraint_violations(const SeatGrid& g, const OptimizeSettings& s) {
+  return constraint_violations(g, s, check_grid_validity(g, s.min_edge_length));
+}
+
+ConstraintViolations constraint_violations(const SeatGrid& g, const OptimizeSettings& s,
+                                           const GridValidity& validity) {
   ConstraintViolations out;
-  const GridValidity validity = check_grid_validity(g, s.min_edge_length);
   out.short_edges = validity.short_edges;
   out.min_edge_shortfall = std::max(0.0, s.min_edge_length - validity.min_edge_length);
   if (!has_ground_ring(g)) return out;
@@ -156,7 +193,8 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   out.grid = grid;
   out.before = energy_terms(grid, grid, s);
   out.visual_error_before = out.before.visual_error();
-  out.validity_before = check_grid_validity(grid, s.min_edge_length).validity;
+  const GridValidity validity_before = check_grid_validity(grid, s.min_edge_length);
+  out.validity_before = validity_before.validity;
   auto keep_input = [&](OptimizeOutcome outcome) {
     out.grid = grid;
     out.outcome = outcome;
@@ -165,7 +203,7 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
     out.after = out.before;
     out.visual_error_after = out.visual_error_before;
     out.validity_after = out.validity_before;
-    out.violations = constraint_violations(grid, s);
+    out.violations = constraint_violations(grid, s, validity_before);
     return out;
   };
   if (s.progress && !s.progress(0.0)) return keep_input(OptimizeOutcome::kCancelled);
@@ -181,12 +219,18 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   if (summary.termination_type == ceres::FAILURE) return keep_input(OptimizeOutcome::kSolverFailed);
   out.outcome = summary.termination_type == ceres::NO_CONVERGENCE ? OptimizeOutcome::kIterationLimit
                                                                    : OptimizeOutcome::kConverged;
-  out.grid = keep_validity(grid, problem.grid(), out.validity_before, s.min_edge_length,
-                           out.kept_share);
+  SeatGrid solved = problem.grid();
+  // As the solve's penalty had it: a start below the minimum lowers it.
+  const double minimum = std::min(grid.floor_z + s.min_base_height, grid.vertex(0, 0).z());
+  const double lift = lift_onto_base(solved, minimum);
+  GridValidity validity_after;
+  out.grid = keep_validity(grid, solved, out.validity_before, s.min_edge_length, out.kept_share,
+                           validity_after);
   out.after = energy_terms(out.grid, grid, s);
   out.visual_error_after = out.after.visual_error();
-  out.validity_after = check_grid_validity(out.grid, s.min_edge_length).validity;
-  out.violations = constraint_violations(out.grid, s);
+  out.validity_after = validity_after.validity;
+  out.violations = constraint_violations(out.grid, s, validity_after);
+  out.violations.base_lift = lift;
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "fit/seat_grid.h"
+#include "metrics/grid_validity.h"
 #include "optimize/energy_report.h"
 #include "optimize/optimize_settings.h"
 
@@ -22,6 +23,9 @@ struct ConstraintViolations {
   uint32_t order_violations = 0;  // floor-side vertices not strictly between their neighbours
   double rectangle_deviation = 0;  // m: farthest a floor-loop vertex is off its side or height
   double base_height_violation = 0;  // m: base above the rest's lowest point or below its minimum
+  // m: the most a vertex was lifted after the solve to close what the base's
+  // penalties left (the base below its minimum, a vertex below the base).
+  double base_lift = 0;
 };
 
 enum class OptimizeOutcome { kConverged, kIterationLimit, kCancelled, kSolverFailed };
@@ -49,5 +53,8 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& setting
 // The figures of ConstraintViolations for any grid: the base is judged
 // against floor_z + min_base_height and the lowest of the other vertices.
 ConstraintViolations constraint_violations(const SeatGrid& grid, const OptimizeSettings& settings);
+// The same with the grid's validity already checked at min_edge_length.
+ConstraintViolations constraint_violations(const SeatGrid& grid, const OptimizeSettings& settings,
+                                           const GridValidity& validity);
 
 }  // namespace seat
