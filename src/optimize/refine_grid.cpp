@@ -7,6 +7,7 @@
 #include <limits>
 
 #include <ceres/iteration_callback.h>
+#include <ceres/problem.h>
 #include <ceres/solver.h>
 
 #include "core/error.h"
@@ -210,6 +211,13 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   GridProblem problem(grid, s, s.automatic_derivatives ? Derivatives::kAutomatic
                                                        : Derivatives::kAnalytic);
   out.has_base = problem.parameters().has_base();
+  // Nothing to minimise (every factor and limit 0): Ceres is not asked.
+  if (problem.problem().NumResidualBlocks() == 0) {
+    OptimizeResult same = keep_input(OptimizeOutcome::kConverged);
+    same.kept_share = 1.0;
+    same.has_base = out.has_base;
+    return same;
+  }
   ProgressCallback callback(s);
   const ceres::Solver::Options options = solver_options(s, &callback);
   ceres::Solver::Summary summary;

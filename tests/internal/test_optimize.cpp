@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include <ceres/crs_matrix.h>
+#include <ceres/problem.h>
+
 #include "core/error.h"
 #include "metrics/grid_validity.h"
 #include "optimize/grid_problem.h"
@@ -136,6 +139,30 @@ void test_gradient_matches_central_differences(void**) {
       }
       assert_true(worst <= 1e-10 * scale);
     }
+  }
+}
+
+// Residuals and Jacobian as the solver evaluates them, both derivatives,
+// timed; printed for docs/optimize.md, not asserted.
+void test_derivative_timing(void**) {
+  const SeatGrid& grid = upright().seat.grid;
+  for (seat::Derivatives d : {seat::Derivatives::kAnalytic, seat::Derivatives::kAutomatic}) {
+    seat::GridProblem problem(grid, OptimizeSettings{}, d);
+    ceres::CRSMatrix jacobian;
+    double cost = 0;
+    const int repeats = 200;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) {
+      problem.problem().Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+                                 &jacobian);
+    }
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count() / repeats;
+    std::printf("%s: residuals + Jacobian (%d x %d, %zu non-zeros) in %.1f us\n",
+                d == seat::Derivatives::kAnalytic ? "analytic" : "autodiff", jacobian.num_rows,
+                jacobian.num_cols, jacobian.values.size(), us);
+    assert_true(cost > 0);
   }
 }
 
@@ -313,6 +340,15 @@ void test_settings_errors(void**) {
   OptimizeSettings s;
   s.max_iterations = 0;
   expect_error(grid, s, "optimize.max_iterations is 0; it must be at least 1");
+  // Every factor and limit 0 is not an error: nothing moves.
+  OptimizeSettings nothing;
+  nothing.f_s = nothing.f_d = nothing.min_edge_length = 0;
+  nothing.min_base_height = -1;  // the base at its minimum would still be held
+  const OptimizeResult same = seat::refine_grid(grid, nothing);
+  assert_false(same.cancelled);
+  // The floor loop comes back through exp(log(width)) * share: rounding.
+  for (size_t v = 0; v < grid.vertices.size(); ++v)
+    assert_true((same.grid.vertices[v] - grid.vertices[v]).norm() <= 1e-12);
   SeatGrid broken = grid;
   broken.vertices[5].y() = nan;
   expect_error(broken, OptimizeSettings{}, "grid vertex 5 is not finite");
@@ -396,6 +432,7 @@ int main() {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_gradient_matches_central_differences),
       cmocka_unit_test(test_energy_matches_its_report),
+      cmocka_unit_test(test_derivative_timing),
       cmocka_unit_test(test_settings_errors),
       cmocka_unit_test(test_constraints_hold_and_valid_stays_valid),
       cmocka_unit_test(test_huge_data_factor_keeps_vertices),
