@@ -12,7 +12,7 @@ namespace seat {
 // A vertex's importance is kMinimalImportance plus kPrimaryImportance for
 // every supporting (or armrest) face it belongs to: an inner vertex of the
 // seat, shared by four such faces, weighs most.
-constexpr double kMinimalImportance = 0.01;
+constexpr double kMinimalImportance = 0.03;
 constexpr double kPrimaryImportance = 1.0;
 // Laplacian neighbour weight of a vertex on the grid's outer loop (the floor
 // rectangle when there is a ground ring); 1 elsewhere.

@@ -386,8 +386,9 @@ double solve_ms(const SeatGrid& grid, const OptimizeSettings& s, OptimizeResult&
 // or turns the grid invalid. The times are printed, not asserted: the
 // machine may be shared.
 void test_pose_library_figures(void**) {
-  std::printf("\n%-22s %5s %4s %8s %8s %7s %6s %6s %4s %4s %8s %8s\n", "pose", "grid", "it",
-              "VE0", "VE1", "dVE%", "wt0%", "wt1%", "pen0", "pen1", "ms", "ms_ad");
+  std::printf("\n%-22s %5s %4s %8s %8s %7s %6s %6s %4s %4s %7s %7s %8s %8s\n", "pose", "grid",
+              "it", "VE0", "VE1", "dVE%", "wt0%", "wt1%", "pen0", "pen1", "fit_mm", "all_mm",
+              "ms", "ms_ad");
   double ratio_sum = 0, ms_sum = 0, ms_ad_sum = 0, ms_max = 0, worst_drop = 0;
   for (const auto& p : *g_seats) {
     OptimizeSettings s;
@@ -403,12 +404,24 @@ void test_pose_library_figures(void**) {
     ms_sum += ms;
     ms_ad_sum += ms_ad;
     ms_max = std::max(ms_max, ms);
-    std::printf("%-22s %2ux%-2u %4u %8.2f %8.2f %7.1f %6.1f %6.1f %4llu %4llu %8.2f %8.2f\n",
+    // How far the fitted faces' vertices and all vertices moved (mm).
+    double fitted_moved = 0, all_moved = 0;
+    for (uint32_t row = 0; row <= r.grid.rows; ++row) {
+      for (uint32_t col = 0; col <= r.grid.cols; ++col) {
+        const uint32_t v = r.grid.vertex_index(row, col);
+        const double d = (r.grid.vertices[v] - p.seat.grid.vertices[v]).norm();
+        all_moved = std::max(all_moved, d);
+        const bool ring = std::min({row, col, r.grid.rows - row, r.grid.cols - col}) < 2;
+        if (!ring) fitted_moved = std::max(fitted_moved, d);
+      }
+    }
+    std::printf("%-22s %2ux%-2u %4u %8.2f %8.2f %7.1f %6.1f %6.1f %4llu %4llu %7.1f %7.1f %8.2f %8.2f\n",
                 p.name.c_str(), r.grid.rows, r.grid.cols, r.iterations, r.visual_error_before,
                 r.visual_error_after, 100 * (r.visual_error_after / r.visual_error_before - 1),
                 100 * m0.supported_weight_share, 100 * m1.supported_weight_share,
                 static_cast<unsigned long long>(m0.penetrating_vertices),
-                static_cast<unsigned long long>(m1.penetrating_vertices), ms, ms_ad);
+                static_cast<unsigned long long>(m1.penetrating_vertices), 1000 * fitted_moved,
+                1000 * all_moved, ms, ms_ad);
     assert_true(drop <= 1.0);
     assert_true(m1.penetrating_vertices <= m0.penetrating_vertices);
     assert_int_equal(m1.validity & ~m0.validity, 0);
