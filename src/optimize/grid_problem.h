@@ -20,8 +20,10 @@ class CostFunction;
 
 namespace seat {
 
-// Penalty stiffness per unit of (f_s + f_d), 1/m^2: a millimetre past a limit
-// costs as much as a supporting vertex moved by about 5 cm.
+// Penalty stiffness per unit of (f_s + f_d), 1/m^2: at the defaults a
+// millimetre past a limit costs as much as an inner supporting vertex moved by
+// 1.7 cm. Stiffer made Levenberg-Marquardt reject most steps that touch a
+// limit (docs/optimize.md).
 constexpr double kPenaltyStiffness = 1e6;
 // The edge penalty starts this much above min_edge_length, so that a solve
 // ending on the penalty's slope still clears the limit.
