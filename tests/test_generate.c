@@ -185,13 +185,13 @@ static const struct {
     {SEAT_POSE_RECLINED_110, 0.55},
     {SEAT_POSE_RECLINED_120, 0.5},
     {SEAT_POSE_LEGS_ON_FOOTREST, 0.6},
-    {SEAT_POSE_ASYMMETRIC_LEGS, 0.48},   /* 49.4 % (1.62 m), 54.6 % default */
+    {SEAT_POSE_ASYMMETRIC_LEGS, 0.5},
     {SEAT_POSE_ONE_LEG_STRETCHED, 0.6},
     {SEAT_POSE_HANDS_ON_LAP, 0.6},
     {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.6},
     {SEAT_POSE_SLOUCHED, 0.5},
     {SEAT_POSE_CROSSED_LEGS, 0.43},      /* 44.4 % default: the merged rows */
-    {SEAT_POSE_ANKLE_ON_KNEE, 0.48},     /* 49.3 % (1.95 m), 51.5 % default */
+    {SEAT_POSE_ANKLE_ON_KNEE, 0.48},     /* 49.3 % (1.95 m), 51.4 % default */
     {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.9 % (1.50 m) */
     {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.44},         /* 45.4 % (110 kg) */
 };

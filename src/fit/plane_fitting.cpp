@@ -11,6 +11,9 @@
 namespace seat {
 namespace {
 
+// Rounds of the local optimisation after the sampling (fit_plane_ransac).
+constexpr int kRefineRounds = 3;
+
 constexpr double kPi = 3.14159265358979323846;
 // Candidate planes of the fixed RANSAC closer than this about the locked axis
 // are the same plane to within the mesh's resolution (docs/template.md).
@@ -145,6 +148,46 @@ PlaneFit fit_plane_along(const SegmentPoints& points, const Eigen::Vector3d& nor
   return fit;
 }
 
+namespace {
+
+// Local optimisation of the best sample (Chum, Matas & Kittler, "Locally
+// optimized RANSAC", 2003): the importance-weighted least-squares plane of
+// the vertices it supports, shifted out of collision, replaces it while it
+// scores higher. Samples that find the same support then end on the same
+// plane, so the seed moves the result less (issue 5, point 6).
+void refine_on_support(const SegmentPoints& points, const PlaneContext& ctx, const FitControls& c,
+                       PlaneFit& best) {
+  for (int round = 0; round < kRefineRounds; ++round) {
+    double total = 0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    std::vector<size_t> support;
+    for (size_t i = 0; i < points.relevant.size(); ++i) {
+      const double d = (points.relevant[i] - best.plane.centre).dot(best.plane.normal);
+      if (d < -points.relevant_softness[i] || d > c.supporting_distance) continue;
+      support.push_back(i);
+      centre += points.weight[i] * points.relevant[i];
+      total += points.weight[i];
+    }
+    if (support.size() < 3 || !(total > 0)) return;
+    centre /= total;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (size_t i : support) {
+      const Eigen::Vector3d d = points.relevant[i] - centre;
+      cov += points.weight[i] * d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    PlaneFit candidate = best;
+    candidate.plane.centre = centre;
+    candidate.plane.normal = oriented(eig.eigenvectors().col(0).normalized(), points.reference);
+    shift_out_of_collision(points, candidate.plane);
+    score(points, ctx, c, candidate);
+    if (!(candidate.score > best.score)) return;
+    best = candidate;
+  }
+}
+
+}  // namespace
+
 PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
                           const FitControls& c, Random& random) {
   PlaneFit best = fit_plane_pca(points, c);
@@ -183,6 +226,7 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     score(points, ctx, c, candidate);
     if (candidate.score >= best.score && candidate.score > 0) best = candidate;
   }
+  if (best.method == SEAT_FIT_RANSAC) refine_on_support(points, ctx, c, best);
   return best;
 }
 

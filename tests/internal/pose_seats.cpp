@@ -1,5 +1,8 @@
 #include "pose_seats.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "body/manikin.h"
 #include "body/pose_library.h"
 #include "core/error.h"
@@ -7,9 +10,18 @@
 
 namespace seat_test {
 
+// SEAT_TEST_QUICK (CI's sanitizer runs): every fourth pose, upright first.
+bool quick_run() {
+  const char* quick = std::getenv("SEAT_TEST_QUICK");
+  return quick != nullptr && quick[0] != '\0' && std::strcmp(quick, "0") != 0;
+}
+
 std::vector<PoseSeat> library_seats() {
   std::vector<PoseSeat> out;
+  const bool quick = quick_run();
+  size_t index = 0;
   for (const seat::NamedPose& pose : seat::named_poses()) {
+    if (quick && index++ % 4 != 0) continue;
     PoseSeat s;
     s.pose = pose.id;
     s.name = pose.name;
