@@ -62,7 +62,6 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
-  clear_cuts(body, softness, grid, settings.border ? &floor : nullptr);
   return grid;
 }
 
@@ -87,15 +86,23 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
     metrics_seconds += seconds_since(t);
     return m;
   };
-  out.grid = build_grid(body, map, settings, softness, settings.armrests);
-  out.metrics = evaluate(out.grid);
+  // The last repair runs only where the metrics found a cut: it asks the
+  // metrics' own question (geometry/body_proximity.h), so a seat they call
+  // clear needs none, and most seats pay nothing for it.
+  auto build_and_score = [&](bool armrests) {
+    out.grid = build_grid(body, map, settings, softness, armrests);
+    out.metrics = evaluate(out.grid);
+    if (out.metrics.penetrating_vertices == 0) return;
+    const std::vector<uint8_t> floor =
+        settings.border ? outer_ring(out.grid) : std::vector<uint8_t>();
+    clear_cuts(body, softness, out.grid, settings.border ? &floor : nullptr);
+    out.metrics = evaluate(out.grid);
+  };
+  build_and_score(settings.armrests);
   // An armrest that breaks the seat is rejected as one that cannot be joined
   // (thesis 4.3.4): the seat is built again without armrests.
   const uint32_t armrest_bits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
-  if (broken(out.metrics) && (out.grid.structure & armrest_bits)) {
-    out.grid = build_grid(body, map, settings, softness, false);
-    out.metrics = evaluate(out.grid);
-  }
+  if (broken(out.metrics) && (out.grid.structure & armrest_bits)) build_and_score(false);
   out.metrics_seconds = metrics_seconds;
   out.fit_seconds = seconds_since(start) - metrics_seconds;
   if (!settings.allow_invalid) refuse_broken_seat(out.metrics);
