@@ -31,6 +31,7 @@ constexpr double kBulge = 0.15;
 // clear_cuts: passes, how far from the seat a cut vertex is looked for (the
 // metrics' band), and how far past the softness a cleared vertex ends (m).
 constexpr int kCutPasses = 10;
+constexpr int kCutStall = 2;  // passes without a shallower cut before giving up
 constexpr double kCutSearchRadius = 0.1;
 constexpr double kCutClearance = 0.002;
 
@@ -227,11 +228,15 @@ double clear_cuts(const PosedBody& body, const std::vector<double>& softness, Se
   std::vector<Eigen::Vector3d> best = g.vertices;
   double best_cut = std::numeric_limits<double>::infinity();
   std::vector<double> push;
+  int stalled = 0;
   for (int pass = 0; pass < kCutPasses; ++pass) {
     const double cut = cuts_per_face(body, softness, g, push);
     if (cut < best_cut) {
       best_cut = cut;
       best = g.vertices;
+      stalled = 0;
+    } else if (++stalled == kCutStall) {
+      break;  // pushing further only moves the cut around
     }
     if (cut <= 0) break;
     // As push_faces_out_of_body: each corner moves back along each of its
