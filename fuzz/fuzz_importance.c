@@ -113,7 +113,7 @@ static void build_blob(blob* b, fuzz_producer* p) {
 /* Mostly the meaningful range of each field, sometimes anything. */
 static void build_params(seat_importance_params_t* ip, blob* b, fuzz_producer* p) {
   seat_importance_params_init(ip);
-  ip->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 7) : fuzz_u32(p, 0, 3);
+  ip->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 31) : fuzz_u32(p, 0, 3);
   switch (fuzz_u32(p, 0, 3)) {
     case 0: ip->supported_roles = fuzz_u32(p, 0, UINT32_MAX); break;
     case 1: ip->supported_roles = fuzz_u32(p, 0, 0x7FFFFF); break;

@@ -89,6 +89,30 @@ double needed_push(const PosedBody& body, const std::vector<double>& softness, c
   return push;
 }
 
+// Each corner of a face moves at least `push` back along the face's normal;
+// a corner shared by faces takes the largest push in each direction.
+void push_corners_back(const SeatGrid& g, uint32_t r, uint32_t c, const Eigen::Vector3d& normal,
+                       double push, std::vector<Eigen::Vector3d>& move) {
+  for (uint32_t i : g.quad(r, c)) {
+    const double along = -move[i].dot(normal);
+    if (along < push) move[i] -= normal * (push - along);
+  }
+}
+
+// The moves added to where the vertices stood before the passes, capped at
+// kMaxDisplacement in all. Pinned vertices stay; with the floor rectangle
+// pinned, the seat stands on the floor, so nothing goes below it.
+void apply_moves(SeatGrid& g, const std::vector<Eigen::Vector3d>& original,
+                 const std::vector<Eigen::Vector3d>& move, const std::vector<uint8_t>* pinned) {
+  for (size_t i = 0; i < g.vertices.size(); ++i) {
+    if (pinned != nullptr && (*pinned)[i]) continue;
+    Eigen::Vector3d total = g.vertices[i] + move[i] - original[i];
+    if (total.norm() > kMaxDisplacement) total *= kMaxDisplacement / total.norm();
+    g.vertices[i] = original[i] + total;
+    if (pinned != nullptr) g.vertices[i].z() = std::max(g.vertices[i].z(), g.floor_z);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -178,22 +202,11 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
         const double push = needed_push(body, softness, f, radius);
         if (push <= 0) continue;
         left = std::max(left, push - kClearance);
-        // Each corner moves at least as far back along this face's normal as
-        // the face needs; a corner shared by faces takes the largest push in
-        // each direction.
-        for (uint32_t i : g.quad(r, c)) {
-          const double along = -move[i].dot(f.normal);
-          if (along < push) move[i] -= f.normal * (push - along);
-        }
+        push_corners_back(g, r, c, f.normal, push, move);
       }
     }
     if (left <= 0) return 0;
-    for (size_t i = 0; i < g.vertices.size(); ++i) {
-      if (pinned != nullptr && (*pinned)[i]) continue;
-      Eigen::Vector3d total = g.vertices[i] + move[i] - original[i];
-      if (total.norm() > kMaxDisplacement) total *= kMaxDisplacement / total.norm();
-      g.vertices[i] = original[i] + total;
-    }
+    apply_moves(g, original, move, pinned);
   }
   return left;
 }
@@ -239,27 +252,14 @@ double clear_cuts(const PosedBody& body, const std::vector<double>& softness, Se
       break;  // pushing further only moves the cut around
     }
     if (cut <= 0) break;
-    // As push_faces_out_of_body: each corner moves back along each of its
-    // faces' normals at least as far as that face needs.
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     for (uint32_t r = 0; r < g.rows; ++r) {
       for (uint32_t c = 0; c < g.cols; ++c) {
         const double p = push[r * g.cols + c];
-        if (p <= 0) continue;
-        const FaceFrame frame = face_frame(g, r, c);
-        for (uint32_t i : g.quad(r, c)) {
-          const double along = -move[i].dot(frame.normal);
-          if (along < p) move[i] -= frame.normal * (p - along);
-        }
+        if (p > 0) push_corners_back(g, r, c, face_frame(g, r, c).normal, p, move);
       }
     }
-    for (size_t i = 0; i < g.vertices.size(); ++i) {
-      if (pinned != nullptr && (*pinned)[i]) continue;
-      Eigen::Vector3d total = g.vertices[i] + move[i] - original[i];
-      if (total.norm() > kMaxDisplacement) total *= kMaxDisplacement / total.norm();
-      g.vertices[i] = original[i] + total;
-      if (pinned != nullptr) g.vertices[i].z() = std::max(g.vertices[i].z(), g.floor_z);
-    }
+    apply_moves(g, original, move, pinned);
     make_faces_convex(g, pinned);
   }
   g.vertices = best;

@@ -70,7 +70,6 @@ void soften_covered_points(const PosedBody& body, SupportCandidates& out) {
   std::vector<SupportPoint> kept;
   kept.reserve(out.points.size());
   for (size_t i = 0; i < out.points.size(); ++i) {
-    if (share[i] < 1) ++out.covered_vertices;
     if (share[i] <= 0) continue;
     SupportPoint p = out.points[i];
     p.stiffness *= share[i];

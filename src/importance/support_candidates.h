@@ -27,7 +27,6 @@ struct SupportCandidates {
   std::vector<double> vertex_area;       // every vertex: a third of its triangles, m^2
   std::vector<double> vertex_stiffness;  // every vertex, N/m^3 (0: not supportable)
   uint64_t supportable_vertices = 0;     // vertices of supported roles, facing or not
-  uint64_t covered_vertices = 0;         // facing, but covered by the body itself
 };
 
 // Vertex areas: a third of each incident triangle (degenerate ones add 0).
