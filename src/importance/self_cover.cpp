@@ -62,7 +62,7 @@ class TriangleGrid {
   }
 
   // The nearest distance in (lo, hi] at which the ray from vertex v along
-  // unit d meets a triangle of another part (dominant role) than v's;
+  // unit d meets a triangle of another part (strongest role) than v's;
   // infinity for none.
   double first_hit(uint32_t v, const Eigen::Vector3d& d, double lo, double hi) const {
     const Eigen::Vector3d o = body_.positions[v];
@@ -76,44 +76,21 @@ class TriangleGrid {
       next[a] = d[a] != 0 ? std::abs(wall - o[a]) * inv : inv;
       delta[a] = cell_ * inv;
     }
-    const float of[3] = {static_cast<float>(o.x()), static_cast<float>(o.y()),
-                         static_cast<float>(o.z())};
-    const float df[3] = {static_cast<float>(d.x()), static_cast<float>(d.y()),
-                         static_cast<float>(d.z())};
-    const uint8_t own = role_[v];
-    const uint32_t others = ~(1u << own);
+    const uint32_t others = ~(1u << role_[v]);
     double entered = 0;
     while (entered <= hi) {
       const size_t c = index(cell[0], cell[1], cell[2]);
       const int a = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
       // Most cells near v hold only v's own part: nothing to test there.
-      if ((cell_roles_[c] & others) == 0) {
-        entered = next[a];
-        cell[a] += step[a];
-        if (cell[a] < 0 || cell[a] >= size_[a]) break;
-        next[a] += delta[a];
-        continue;
+      if ((cell_roles_[c] & others) != 0) {
+        // A hit lies in its triangle's box, so in a cell that lists it: each
+        // cell needs only the hits inside itself.
+        const double from = std::max(lo, entered - kCellSlack);
+        const double to = std::min(hi, next[a] + kCellSlack);
+        const double nearest = nearest_in_cell(c, v, o, d, from, to);
+        // The cells are walked in ray order, so a hit in this one is the first.
+        if (nearest <= hi) return nearest;
       }
-      // A hit lies in its triangle's box, so in a cell that lists it: each
-      // cell needs only the hits inside itself.
-      const double from = std::max(lo, entered - kCellSlack);
-      const double to = std::min(hi, next[a] + kCellSlack);
-      const float from_f = static_cast<float>(from) - kScreenSlack;
-      const float to_f = static_cast<float>(to) + kScreenSlack;
-      double nearest = std::numeric_limits<double>::infinity();
-      for (uint32_t i = begin_[c]; i < begin_[c + 1]; ++i) {
-        const uint32_t t = triangle_[i];
-        if (triangle_role_[t] == own) continue;
-        // n . (o + t d) = offset with unit n: t = (offset - n . o) / (n . d).
-        const Screen& e = screen_[t];
-        const float along = e.nx * df[0] + e.ny * df[1] + e.nz * df[2];
-        const float ahead = e.offset - (e.nx * of[0] + e.ny * of[1] + e.nz * of[2]);
-        const bool near = along > 0 ? ahead > from_f * along && ahead <= to_f * along
-                                    : along < 0 && ahead < from_f * along && ahead >= to_f * along;
-        if (near) nearest = std::min(nearest, hit_distance(t, v, o, d, from, to));
-      }
-      // The cells are walked in ray order, so a hit in this one is the first.
-      if (nearest <= hi) return nearest;
       entered = next[a];
       cell[a] += step[a];
       if (cell[a] < 0 || cell[a] >= size_[a]) break;
@@ -123,6 +100,32 @@ class TriangleGrid {
   }
 
  private:
+  // The nearest hit in (from, to] among cell c's triangles of other parts
+  // than v's: a single-precision screen by their planes, then the exact test.
+  double nearest_in_cell(size_t c, uint32_t v, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                         double from, double to) const {
+    const float of[3] = {static_cast<float>(o.x()), static_cast<float>(o.y()),
+                         static_cast<float>(o.z())};
+    const float df[3] = {static_cast<float>(d.x()), static_cast<float>(d.y()),
+                         static_cast<float>(d.z())};
+    const float from_f = static_cast<float>(from) - kScreenSlack;
+    const float to_f = static_cast<float>(to) + kScreenSlack;
+    const uint8_t own = role_[v];
+    double nearest = std::numeric_limits<double>::infinity();
+    for (uint32_t i = begin_[c]; i < begin_[c + 1]; ++i) {
+      const uint32_t t = triangle_[i];
+      if (triangle_role_[t] == own) continue;
+      // n . (o + t d) = offset with unit n: t = (offset - n . o) / (n . d).
+      const Screen& e = screen_[t];
+      const float along = e.nx * df[0] + e.ny * df[1] + e.nz * df[2];
+      const float ahead = e.offset - (e.nx * of[0] + e.ny * of[1] + e.nz * of[2]);
+      const bool near = along > 0 ? ahead > from_f * along && ahead <= to_f * along
+                                  : along < 0 && ahead < from_f * along && ahead >= to_f * along;
+      if (near) nearest = std::min(nearest, hit_distance(t, v, o, d, from, to));
+    }
+    return nearest;
+  }
+
   size_t index(int i, int j, int k) const {
     return (static_cast<size_t>(i) * size_[1] + j) * size_[2] + k;
   }

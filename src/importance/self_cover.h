@@ -15,11 +15,13 @@
 namespace seat {
 
 // For each vertex v with ask[v] set, the smallest t in (kCoverMinDistance,
-// reach] at which its ray x_v + t n_v meets a body triangle that does not
-// touch v; infinity where there is none (and for the vertices not asked).
+// reach] at which its ray x_v + t n_v meets a body triangle of another part
+// (the strongest role of the triangle's first vertex against v's) that does
+// not touch v; infinity where there is none (and for the vertices not asked).
 // Exact on the triangles, so the answer does not depend on how finely a
 // surface is meshed. Cost: one walk through a uniform grid of the triangles
-// per asked vertex, stopping at the first cell with a hit.
+// per asked vertex, stopping at the first cell with a hit; cells holding
+// only v's own part are passed over.
 std::vector<double> distance_to_body(const PosedBody& body, const std::vector<uint8_t>& ask,
                                      double reach);
 
