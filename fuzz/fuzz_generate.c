@@ -43,7 +43,7 @@ static double wild_length(fuzz_producer* p) {
 /* Mostly the meaningful range of each field, sometimes anything. */
 static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
   seat_generate_params_init(gp);
-  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 127) : fuzz_u32(p, 0, 63) & ~8u;
+  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 255) : fuzz_u32(p, 0, 127) & ~8u;
   gp->model = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 3) : fuzz_u32(p, 0, 1);
   if (gp->model == SEAT_MODEL_INITIAL && fuzz_u32(p, 0, 1)) gp->flags |= SEAT_GENERATE_HEADREST;
   gp->ransac_iterations = fuzz_u32(p, 0, 15) == 0 ? fuzz_u32(p, 0, 200000) : fuzz_u32(p, 1, 30);
@@ -65,6 +65,26 @@ static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
   if (fuzz_u32(p, 0, 4) == 0) gp->min_edge_length = wild_length(p);
   if (gp->flags & SEAT_GENERATE_FLOOR_HEIGHT) gp->floor_height = -wild_length(p);
   if (fuzz_u32(p, 0, 15) == 0) gp->reserved[fuzz_u32(p, 0, sizeof gp->reserved - 1)] = 1;
+  double* factors[] = {&gp->smoothing_factor,     &gp->data_factor,
+                       &gp->laplacian_factor,     &gp->regular_angle_factor,
+                       &gp->max_angle_factor,     &gp->vertex_distance_factor,
+                       &gp->plane_distance_factor};
+  for (size_t i = 0; i < sizeof factors / sizeof factors[0]; ++i) {
+    if (fuzz_u32(p, 0, 5) == 0) {
+      *factors[i] = fuzz_u32(p, 0, 5) == 0 ? fuzz_bits_f64(p) : 40 * fuzz_f64(p) - 2;
+    }
+  }
+  if (fuzz_u32(p, 0, 7) == 0) gp->min_base_height = wild_length(p);
+  if (fuzz_u32(p, 0, 7) == 0) gp->optimize_iterations = fuzz_u32(p, 0, 1100);
+  if (fuzz_u32(p, 0, 31) == 0) gp->reserved_0_5 = 1;
+}
+
+/* Cancels at the stop-th report: the cancel path must leave no handle. */
+static int32_t cancel_at(void* user, int32_t stage, double fraction) {
+  (void)stage;
+  (void)fraction;
+  uint32_t* left = user;
+  return *left > 0 && --*left == 0;
 }
 
 typedef struct {
@@ -111,6 +131,7 @@ static void check_result(const seat_result_t* r, outcome* out) {
     abort();
   }
   out->metrics.fit_seconds = out->metrics.metrics_seconds = 0; /* wall times */
+  out->metrics.optimize_seconds = 0;
   out->checksum = fnv(fnv(1469598103934665603ull, v, sizeof(double) * nv), f, sizeof(seat_face_t) * nf);
   free(v);
   free(q);
@@ -118,7 +139,7 @@ static void check_result(const seat_result_t* r, outcome* out) {
 }
 
 static void run_once(const seat_body_t* body, int frictionless, const seat_generate_params_t* gp,
-                     outcome* out) {
+                     uint32_t cancel_report, outcome* out) {
   memset(out, 0, sizeof *out);
   seat_context_t* ctx = NULL;
   if (seat_context_create(NULL, &ctx) != SEAT_OK) abort();
@@ -129,6 +150,8 @@ static void run_once(const seat_body_t* body, int frictionless, const seat_gener
     ip.flags = SEAT_IMPORTANCE_FRICTIONLESS;
     if (seat_importance_compute(ctx, body, &ip, &map) != SEAT_OK) abort();
   }
+  uint32_t left = cancel_report;
+  if (seat_context_set_progress(ctx, cancel_at, &left) != SEAT_OK) abort();
   seat_result_t* r = (seat_result_t*)(uintptr_t)1;
   out->status = seat_generate(ctx, body, map, gp, &r);
   snprintf(out->message, sizeof out->message, "%s", seat_context_last_error(ctx));
@@ -152,10 +175,12 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int frictionless = fuzz_u32(&p, 0, 3) == 0;
   seat_generate_params_t gp;
   build_params(&gp, &p);
+  /* 0: never; else the report at which the callback cancels */
+  const uint32_t cancel_report = fuzz_u32(&p, 0, 7) == 0 ? fuzz_u32(&p, 1, 40) : 0;
   const seat_body_t* body = body_for(pose);
   outcome first, second;
-  run_once(body, frictionless, &gp, &first);
-  run_once(body, frictionless, &gp, &second);
+  run_once(body, frictionless, &gp, cancel_report, &first);
+  run_once(body, frictionless, &gp, cancel_report, &second);
   fuzz_check_status(first.status, first.message);
   if (memcmp(&first, &second, sizeof first) != 0) abort();
 #ifdef SEAT_FUZZ_TRACE

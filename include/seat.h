@@ -20,8 +20,10 @@
  *             Distinct handles are independent and may be used from different
  *             threads at once; the library has no global mutable state and no
  *             init function. seat_version_number(), seat_version_string(),
- *             seat_status_string() and seat_role_name() may be called from any
- *             thread at any time.
+ *             seat_status_string(), seat_role_name() and seat_stage_name() may be
+ *             called from any thread at any time, and
+ *             seat_context_request_cancel() from any thread while another uses
+ *             the context.
  * Ownership.  Input arrays are read during the call and copied; the library
  *             never keeps a pointer to caller memory. Every handle the library
  *             returns is owned by the caller until passed to its destroy
@@ -58,7 +60,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 4
+#define SEAT_VERSION_MINOR 5
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -149,6 +151,37 @@ SEAT_API void seat_context_destroy(seat_context_t* ctx);
 /* The message of the last call that took ctx ("" after success). Owned by ctx.
    A NULL ctx gives a static message saying so. */
 SEAT_API const char* seat_context_last_error(const seat_context_t* ctx);
+
+/* ---- progress and cancel ------------------------------------------------- */
+/* Stages a long call reports, in the order they run. */
+enum {
+  SEAT_STAGE_IMPORTANCE = 0, /* the importance map (seat_importance_compute, or
+                                seat_generate without a map) */
+  SEAT_STAGE_FIT = 1,        /* the template fit, repairs, armrests and rings */
+  SEAT_STAGE_OPTIMIZE = 2,   /* the mesh optimisation (thesis chapter 5) */
+  SEAT_STAGE_METRICS = 3     /* scoring the seat that is handed back */
+};
+/* "importance", "fit", "optimize", "metrics"; "unknown" otherwise. Static. */
+SEAT_API const char* seat_stage_name(int32_t stage);
+
+/* Called on the calling thread by seat_generate and seat_importance_compute
+   when a stage starts (fraction 0), ends (1) and, in the optimisation, after
+   every solver iteration (the share of the iteration budget spent), and in
+   between; within a stage the fraction never falls. Return 0
+   to go on; any other value cancels the call, which then returns
+   SEAT_ERR_CANCELLED. It must not call the library with the same context. */
+typedef int32_t (*seat_progress_fn)(void* user, int32_t stage, double fraction);
+
+/* fn NULL removes the callback. user is passed back as it is. */
+SEAT_API seat_status_t seat_context_set_progress(seat_context_t* ctx, seat_progress_fn fn,
+                                                 void* user);
+/* Asks the call running on ctx to stop: it returns SEAT_ERR_CANCELLED within
+   50 ms and makes nothing (*out stays NULL). Safe from any thread while
+   another uses ctx. Every call that reports progress clears the request when
+   it starts, so a request made while no call runs is dropped, never left to
+   cancel the next one (a host that cancels and restarts on every slider move
+   relies on that). */
+SEAT_API seat_status_t seat_context_request_cancel(seat_context_t* ctx);
 
 /* ---- strided typed arrays ------------------------------------------------- */
 enum {
@@ -626,9 +659,10 @@ enum {
   SEAT_GENERATE_NO_SPECIAL_CASES = 4, /* neither drop back rows nor merge crossed legs */
   SEAT_GENERATE_HEADREST = 8,       /* SEAT_MODEL_INITIAL only: add a headrest face */
   SEAT_GENERATE_FLOOR_HEIGHT = 16,  /* floor_height is given (else the body's lowest point) */
-  SEAT_GENERATE_ALLOW_INVALID = 32  /* return a seat that cuts into the body or is
+  SEAT_GENERATE_ALLOW_INVALID = 32, /* return a seat that cuts into the body or is
                                        invalid (flagged in the metrics) instead of
                                        SEAT_ERR_UNSUPPORTED_POSE */
+  SEAT_GENERATE_NO_OPTIMIZE = 64    /* skip the mesh optimisation: the fitted grid */
 };
 
 /* Template rows, from the floor up (thesis 4.3.1). */
@@ -692,6 +726,27 @@ enum {
  *                         the body's lowest point; otherwise ignored and the
  *                         floor is at the body's lowest point (the manikin's
  *                         floor).
+ *
+ * The mesh optimisation (thesis chapter 5, docs/optimize.md), after the fit
+ * unless SEAT_GENERATE_NO_OPTIMIZE; every factor must be finite and >= 0, and
+ * 0 takes the default (to weaken a term give a small factor, not 0):
+ *   smoothing_factor      f_S = lambda_S of eq. 5.1 (default 1, thesis 7.2.1).
+ *   data_factor           f_D = lambda_D of eq. 5.1 (default 5; the thesis's
+ *                         alternative is 2).
+ *   laplacian_factor, regular_angle_factor, max_angle_factor,
+ *   vertex_distance_factor, plane_distance_factor
+ *                         multiply the default weight of S_L (eq. 5.2), the
+ *                         two parts of S_A (eq. 5.3), D_V (eq. 5.4) and D_P
+ *                         (eq. 5.5) (default 1 each; docs/optimize.md gives
+ *                         the weights they scale).
+ *   min_base_height       the ground rectangle may sink no lower than this
+ *                         above the floor, body units: [0, body size]
+ *                         (default 0: on the floor).
+ *   optimize_iterations   the solver's iteration budget: 1 .. 1000 (default 15).
+ * The optimised grid is handed back only if it cuts into the body nowhere,
+ * stays a valid grid and keeps the supported share of body weight within one
+ * percentage point; otherwise the fitted one is, and the metrics say why
+ * (seat_metrics_t.optimize_status).
  */
 typedef struct seat_generate_params_s {
   uint32_t struct_size; /* sizeof(seat_generate_params_t) */
@@ -714,6 +769,17 @@ typedef struct seat_generate_params_s {
   double min_edge_length;
   double floor_height;
   uint8_t reserved[64]; /* must be zero */
+  /* 0.5.0 */
+  double smoothing_factor;
+  double data_factor;
+  double laplacian_factor;
+  double regular_angle_factor;
+  double max_angle_factor;
+  double vertex_distance_factor;
+  double plane_distance_factor;
+  double min_base_height;
+  uint32_t optimize_iterations;
+  uint32_t reserved_0_5; /* must be zero */
 } seat_generate_params_t;
 
 SEAT_API void seat_generate_params_init(seat_generate_params_t* params);
@@ -792,6 +858,19 @@ enum {
   SEAT_STRUCTURE_HEADREST = 64
 };
 
+/* seat_metrics_t.optimize_status: what became of the mesh optimisation. */
+enum {
+  SEAT_OPTIMIZE_OFF = 0,             /* SEAT_GENERATE_NO_OPTIMIZE */
+  SEAT_OPTIMIZE_APPLIED = 1,         /* the optimised grid is the result */
+  SEAT_OPTIMIZE_SKIPPED_BROKEN = 2,  /* the fitted seat cut into the body or was
+                                        invalid (SEAT_GENERATE_ALLOW_INVALID): not run */
+  SEAT_OPTIMIZE_REJECTED_CUT = 3,    /* the optimised grid cut into the body */
+  SEAT_OPTIMIZE_REJECTED_INVALID = 4, /* ... was not a valid grid */
+  SEAT_OPTIMIZE_REJECTED_SHARE = 5,  /* ... lost more than one point of the
+                                        supported share of body weight */
+  SEAT_OPTIMIZE_SOLVER_FAILED = 6    /* the solver found no step */
+};
+
 /*
  * Metrics of the fitted seat (docs/template.md, "Metrics"):
  *   total_support          TS (thesis 7.1.1): the importance of the body
@@ -810,6 +889,24 @@ enum {
  *                          rests on the seat as on springs of the role
  *                          stiffness; load_n is the force the seat carries.
  *   rows                   rows of the fitted grid kept (7, or fewer for a stool).
+ * Since 0.5.0, the mesh optimisation (docs/optimize.md):
+ *   optimize_status        SEAT_OPTIMIZE_*; the fields below are 0 for OFF
+ *                          and SKIPPED_BROKEN, and the *_before fields equal
+ *                          the others unless APPLIED.
+ *   visual_error_*         VE = S_L + S_A (thesis 7.1.1) with the
+ *                          optimisation's weights, before and after the solve
+ *                          (after: of the grid handed back).
+ *   total_support_before, supported_weight_share_before
+ *                          TS and the share of the fitted grid.
+ *   optimize_kept_share    the share of the solver's displacement kept so the
+ *                          grid stays valid (1 = all of it).
+ *   edge_shortfall_m, base_height_violation_m, base_lift_m
+ *                          what the penalties of 5.5 left: how far the
+ *                          shortest edge falls below min_edge_length, the base
+ *                          above the rest's lowest point or below its
+ *                          minimum, and the most a vertex was lifted after the
+ *                          solve to close that; order_violations and
+ *                          rectangle_deviation_m check what is built in (0).
  */
 typedef struct seat_metrics_s {
   uint32_t struct_size; /* sizeof(seat_metrics_t) */
@@ -837,6 +934,21 @@ typedef struct seat_metrics_s {
   double contact_sink_m;       /* how far the body settled into the springs */
   double fit_seconds;          /* wall time of the fit, not deterministic */
   double metrics_seconds;
+  /* 0.5.0 */
+  uint32_t optimize_status;
+  uint32_t optimize_iterations;
+  double visual_error_before;
+  double visual_error_after;
+  double total_support_before;
+  double supported_weight_share_before;
+  double optimize_kept_share;
+  double edge_shortfall_m;
+  double base_height_violation_m;
+  double base_lift_m;
+  double rectangle_deviation_m;
+  uint32_t order_violations;
+  uint32_t reserved_0_5;    /* 0 */
+  double optimize_seconds;  /* wall time of the solve, not deterministic */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

@@ -44,12 +44,15 @@ void refuse_broken_seat(const SeatMetrics& m) {
 namespace {
 
 // Template, repair, armrests and rings: the geometry, before any scoring.
+// The progress reports between the steps keep a cancel within 50 ms.
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
-                    const std::vector<double>& softness, bool armrests) {
+                    const std::vector<double>& softness, bool armrests, const Progress& progress) {
   SeatGrid grid = settings.model == SEAT_MODEL_INITIAL
                       ? build_initial_template(body, map.importance, softness, settings)
                       : build_advanced_template(body, map.importance, softness, settings);
+  progress.report(SEAT_STAGE_FIT, 0.4);
   push_faces_out_of_body(body, softness, grid);
+  progress.report(SEAT_STAGE_FIT, 0.5);
   if (armrests) {
     for (int side : {-1, +1}) {
       const ArmrestFit arm = fit_armrest(body, map.importance, softness, settings, grid, side);
@@ -67,12 +70,67 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
 
 bool broken(const SeatMetrics& m) { return m.penetrating_vertices > 0 || m.validity != 0; }
 
+// Issue 6: the optimised grid replaces the fitted one only when it keeps what
+// the fit achieved: no cut, a valid grid, the supported share of body weight
+// within one point (the issue's bound, enforced rather than hoped for).
+constexpr double kMaxShareLoss = 0.01;
+
+uint32_t judge_optimised(const SeatMetrics& fitted, const SeatMetrics& optimised) {
+  if (optimised.penetrating_vertices > 0) return SEAT_OPTIMIZE_REJECTED_CUT;
+  if (optimised.validity != 0) return SEAT_OPTIMIZE_REJECTED_INVALID;
+  if (fitted.supported_weight_share - optimised.supported_weight_share > kMaxShareLoss) {
+    return SEAT_OPTIMIZE_REJECTED_SHARE;
+  }
+  return SEAT_OPTIMIZE_APPLIED;
+}
+
+template <typename Evaluate>
+void optimise_seat(const OptimizeSettings& settings, const Progress& progress,
+                   Evaluate&& evaluate, GeneratedSeat& out) {
+  OptimizeReport& r = out.optimize;
+  r.total_support_before = out.metrics.total_support;
+  r.supported_weight_share_before = out.metrics.supported_weight_share;
+  if (broken(out.metrics)) {
+    r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
+    return;
+  }
+  OptimizeSettings run = settings;
+  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
+  const auto start = std::chrono::steady_clock::now();
+  OptimizeResult solved = refine_grid(out.grid, run);
+  r.seconds = seconds_since(start);
+  if (solved.cancelled) progress.throw_cancelled();
+  progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
+  r.iterations = solved.iterations;
+  r.visual_error_before = solved.visual_error_before;
+  r.visual_error_after = solved.visual_error_before;
+  r.kept_share = solved.kept_share;
+  if (solved.outcome == OptimizeOutcome::kSolverFailed) {
+    r.status = SEAT_OPTIMIZE_SOLVER_FAILED;
+    r.violations = constraint_violations(out.grid, settings);
+    return;
+  }
+  progress.report(SEAT_STAGE_METRICS, 0.0);
+  SeatMetrics m = evaluate(solved.grid);
+  r.status = judge_optimised(out.metrics, m);
+  if (r.status != SEAT_OPTIMIZE_APPLIED) {
+    r.violations = constraint_violations(out.grid, settings);
+    return;
+  }
+  r.visual_error_after = solved.visual_error_after;
+  r.violations = solved.violations;
+  out.grid = std::move(solved.grid);
+  out.metrics = std::move(m);
+}
+
 }  // namespace
 
 GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
-                            const FitSettings& settings) {
+                            const FitSettings& settings, const OptimizeSettings& optimize,
+                            const Progress& progress) {
   GeneratedSeat out;
   const auto start = std::chrono::steady_clock::now();
+  progress.report(SEAT_STAGE_FIT, 0.0);
   screen_pose(body, map);
   const std::vector<double> softness = vertex_softness(body, settings);
   MetricsSettings ms;
@@ -90,8 +148,10 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
   // metrics' own question (geometry/body_proximity.h), so a seat they call
   // clear needs none, and most seats pay nothing for it.
   auto build_and_score = [&](bool armrests) {
-    out.grid = build_grid(body, map, settings, softness, armrests);
+    out.grid = build_grid(body, map, settings, softness, armrests, progress);
+    progress.report(SEAT_STAGE_FIT, 0.8);
     out.metrics = evaluate(out.grid);
+    progress.report(SEAT_STAGE_FIT, 0.9);
     if (out.metrics.penetrating_vertices == 0) return;
     const std::vector<uint8_t> floor =
         settings.border ? outer_ring(out.grid) : std::vector<uint8_t>();
@@ -103,9 +163,19 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
   // (thesis 4.3.4): the seat is built again without armrests.
   const uint32_t armrest_bits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
   if (broken(out.metrics) && (out.grid.structure & armrest_bits)) build_and_score(false);
-  out.metrics_seconds = metrics_seconds;
   out.fit_seconds = seconds_since(start) - metrics_seconds;
   if (!settings.allow_invalid) refuse_broken_seat(out.metrics);
+  progress.report(SEAT_STAGE_FIT, 1.0);
+  if (settings.optimize) {
+    progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
+    optimise_seat(optimize, progress, evaluate, out);
+  } else {
+    out.optimize.total_support_before = out.metrics.total_support;
+    out.optimize.supported_weight_share_before = out.metrics.supported_weight_share;
+    progress.report(SEAT_STAGE_METRICS, 0.0);
+  }
+  progress.report(SEAT_STAGE_METRICS, 1.0);
+  out.metrics_seconds = metrics_seconds;
   return out;
 }
 

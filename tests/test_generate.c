@@ -468,6 +468,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
     assert_null(r);                                                              \
   } while (0)
   REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
+  REJECT(p.flags = 1u << 7, SEAT_ERR_INVALID_ARGUMENT, "flags 0x80 has bits");
   REJECT(p.model = 2, SEAT_ERR_INVALID_ARGUMENT, "model 2 is not a SEAT_MODEL_* value");
   REJECT(p.flags = SEAT_GENERATE_HEADREST, SEAT_ERR_INVALID_ARGUMENT,
          "SEAT_GENERATE_HEADREST needs model SEAT_MODEL_INITIAL");
@@ -509,12 +510,19 @@ static void every_params_error_has_its_status_and_message(void** state) {
                 "body is NULL");
   expect_status(ctx, seat_generate(ctx, body, NULL, NULL, NULL), SEAT_ERR_INVALID_ARGUMENT,
                 "out is NULL");
-  /* a floor below the body is accepted and the ground ring stands on it */
+  /* a floor below the body is accepted and the ground ring stands on it; the
+     optimisation may then raise the base, never above the rest of the seat
+     (thesis 5.5) nor below the floor */
   seat_generate_params_init(&p);
-  p.flags = SEAT_GENERATE_FLOOR_HEIGHT;
+  p.flags = SEAT_GENERATE_FLOOR_HEIGHT | SEAT_GENERATE_NO_OPTIMIZE;
   p.floor_height = -0.2;
   seat_copy c = generate(ctx, body, &p);
   assert_true(fabs(c.vertices[2] + 0.2) < 1e-9);
+  free_seat(&c);
+  p.flags = SEAT_GENERATE_FLOOR_HEIGHT;
+  c = generate(ctx, body, &p);
+  assert_int_equal(c.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+  assert_true(c.vertices[2] >= -0.2 - 1e-9);
   free_seat(&c);
   seat_body_destroy(body);
 }

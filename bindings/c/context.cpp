@@ -39,4 +39,20 @@ SEAT_API const char* seat_context_last_error(const seat_context_t* ctx) {
   return ctx != nullptr ? ctx->last_error.c_str() : "ctx is NULL";
 }
 
+SEAT_API seat_status_t seat_context_set_progress(seat_context_t* ctx, seat_progress_fn fn,
+                                                 void* user) {
+  if (ctx == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  ctx->progress_fn = fn;
+  ctx->progress_user = fn != nullptr ? user : nullptr;
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_context_request_cancel(seat_context_t* ctx) {
+  if (ctx == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  ctx->cancel_requested.store(true, std::memory_order_relaxed);
+  return SEAT_OK;
+}
+
+SEAT_API const char* seat_stage_name(int32_t stage) { return stage_name(stage); }
+
 }  // extern "C"

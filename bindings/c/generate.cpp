@@ -12,6 +12,7 @@
 #include "body/body_stats.h"
 #include "fit/fit_settings.h"
 #include "importance/importance_settings.h"
+#include "optimize/optimize_params.h"
 #include "pipeline.h"
 
 using namespace seat;
@@ -25,7 +26,7 @@ namespace {
 
 // The map the caller gave, or the default one computed here.
 const ImportanceMap& importance_for(const seat_body_t* body, const seat_importance_t* given,
-                                    ImportanceMap& own) {
+                                    const Progress& progress, ImportanceMap& own) {
   if (given != nullptr) {
     if (given->body_fingerprint != body_fingerprint(body->body)) {
       fail(SEAT_ERR_INVALID_ARGUMENT,
@@ -35,7 +36,9 @@ const ImportanceMap& importance_for(const seat_body_t* body, const seat_importan
   }
   seat_importance_params_t p;
   seat_importance_params_init(&p);
+  progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
   own = compute_importance_map(body->body, validate_importance_params(p, body->body));
+  progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
   return own;
 }
 
@@ -65,6 +68,20 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   out.contact_sink_m = m.contact_sink;
   out.fit_seconds = g.fit_seconds;
   out.metrics_seconds = g.metrics_seconds;
+  const OptimizeReport& o = g.optimize;
+  out.optimize_status = o.status;
+  out.optimize_iterations = o.iterations;
+  out.visual_error_before = o.visual_error_before;
+  out.visual_error_after = o.visual_error_after;
+  out.total_support_before = o.total_support_before;
+  out.supported_weight_share_before = o.supported_weight_share_before;
+  out.optimize_kept_share = o.kept_share;
+  out.edge_shortfall_m = o.violations.min_edge_shortfall;
+  out.base_height_violation_m = o.violations.base_height_violation;
+  out.base_lift_m = o.violations.base_lift;
+  out.rectangle_deviation_m = o.violations.rectangle_deviation;
+  out.order_violations = o.violations.order_violations;
+  out.optimize_seconds = o.seconds;
 }
 
 }  // namespace
@@ -84,6 +101,14 @@ SEAT_API void seat_generate_params_init(seat_generate_params_t* params) {
   params->parent_angle_deg = kDefaultParentAngleDeg;
   params->inner_width_fraction = kDefaultInnerWidthFraction;
   params->back_row_share = kDefaultBackRowShare;
+  params->smoothing_factor = kDefaultSmoothingFactor;
+  params->data_factor = kDefaultDataFactor;
+  params->laplacian_factor = 1.0;
+  params->regular_angle_factor = 1.0;
+  params->max_angle_factor = 1.0;
+  params->vertex_distance_factor = 1.0;
+  params->plane_distance_factor = 1.0;
+  params->optimize_iterations = kDefaultOptimizeIterations;
 }
 
 SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* body,
@@ -101,10 +126,13 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
       capi::check_reserved_zero(p.reserved, "seat_generate_params_t");
     }
     const FitSettings settings = validate_generate_params(p, body->body);
+    const OptimizeSettings optimize =
+        validate_optimize_params(p, body->body, settings.min_edge_length);
+    const Progress progress = capi::start_progress(ctx);
     ImportanceMap own;
-    const ImportanceMap& map = importance_for(body, importance, own);
+    const ImportanceMap& map = importance_for(body, importance, progress, own);
     auto made = std::make_unique<seat_result_t>();
-    made->seat = generate_seat(body->body, map, settings);
+    made->seat = generate_seat(body->body, map, settings, optimize, progress);
     made->frame = body->body.frame;
     *out = made.release();
   });

@@ -79,8 +79,11 @@ SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx, const seat_b
       capi::check_reserved_zero(p.reserved, "seat_importance_params_t");
     }
     const ImportanceSettings settings = validate_importance_params(p, body->body);
+    const Progress progress = capi::start_progress(ctx);
+    progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
     auto made = std::make_unique<seat_importance_t>();
     made->map = compute_importance_map(body->body, settings);
+    progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
     made->frame = body->body.frame;
     made->body_fingerprint = body_fingerprint(body->body);
     *out = made.release();

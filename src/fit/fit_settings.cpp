@@ -12,7 +12,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr uint32_t kKnownFlags = SEAT_GENERATE_NO_ARMRESTS | SEAT_GENERATE_NO_BORDER |
                                  SEAT_GENERATE_NO_SPECIAL_CASES | SEAT_GENERATE_HEADREST |
-                                 SEAT_GENERATE_FLOOR_HEIGHT | SEAT_GENERATE_ALLOW_INVALID;
+                                 SEAT_GENERATE_FLOOR_HEIGHT | SEAT_GENERATE_ALLOW_INVALID |
+                                 SEAT_GENERATE_NO_OPTIMIZE;
 
 // A length field in body units, 0 = the default in metres; returns metres.
 double resolve_length(const char* field, double value, double default_m, const PosedBody& body) {
@@ -110,6 +111,7 @@ FitSettings validate_generate_params(const seat_generate_params_t& p, const Pose
   s.special_cases = !(p.flags & SEAT_GENERATE_NO_SPECIAL_CASES);
   s.headrest = (p.flags & SEAT_GENERATE_HEADREST) != 0;
   s.allow_invalid = (p.flags & SEAT_GENERATE_ALLOW_INVALID) != 0;
+  s.optimize = !(p.flags & SEAT_GENERATE_NO_OPTIMIZE);
   if (s.headrest && s.model != SEAT_MODEL_INITIAL) {
     fail(SEAT_ERR_INVALID_ARGUMENT, "SEAT_GENERATE_HEADREST needs model SEAT_MODEL_INITIAL");
   }

@@ -30,6 +30,7 @@ struct FitSettings {
   uint32_t model = SEAT_MODEL_ADVANCED;
   bool armrests = true, border = true, special_cases = true, headrest = false;
   bool allow_invalid = false;
+  bool optimize = true;  // run the mesh optimisation after the fit (src/optimize)
   uint64_t seed = 0;
   uint32_t ransac_iterations = kDefaultRansacIterations;
   double supporting_distance = kDefaultSupportingDistance;

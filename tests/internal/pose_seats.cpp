@@ -33,9 +33,10 @@ std::vector<PoseSeat> library_seats() {
     s.map = seat::compute_importance_map(s.body, seat::validate_importance_params(ip, s.body));
     seat_generate_params_t gp;
     seat_generate_params_init(&gp);
+    gp.flags |= SEAT_GENERATE_NO_OPTIMIZE;  // test_optimize runs the optimisation itself
     s.fit = seat::validate_generate_params(gp, s.body);
     try {
-      s.seat = seat::generate_seat(s.body, s.map, s.fit);
+      s.seat = seat::generate_seat(s.body, s.map, s.fit, seat::OptimizeSettings{}, seat::Progress{});
     } catch (const seat::Error& e) {
       if (e.status() == SEAT_ERR_UNSUPPORTED_POSE) continue;
       throw;

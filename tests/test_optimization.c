@@ -1,0 +1,511 @@
+/* The mesh optimisation inside seat_generate (issue 6, thesis chapter 5): the
+   constraints of 5.5 on every returned grid, a valid seat stays valid and
+   keeps its support, the factors do what 5.4.1 says, determinism, progress,
+   cancel (callback and another thread) and every params error. Through
+   seat.h only. */
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "support/expect.h"
+
+typedef struct {
+  uint32_t rows, cols;
+  double* v; /* (rows + 1)(cols + 1) x 3 */
+  seat_metrics_t m;
+} grid;
+
+static int quick_run(void) {
+  const char* quick = getenv("SEAT_TEST_QUICK");
+  return quick != NULL && quick[0] != '\0' && quick[0] != '0';
+}
+
+static seat_body_t* manikin(seat_context_t* ctx, int32_t pose) {
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  p.pose = pose;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
+  return body;
+}
+
+static grid read_grid(const seat_result_t* r) {
+  grid g;
+  memset(&g, 0, sizeof g);
+  assert_int_equal(seat_result_grid_dims(r, &g.rows, &g.cols), SEAT_OK);
+  const uint64_t n = 3ull * (g.rows + 1) * (g.cols + 1);
+  g.v = malloc(sizeof(double) * n);
+  uint64_t written = 0;
+  assert_int_equal(seat_result_copy_vertices(r, g.v, n, &written), SEAT_OK);
+  g.m.struct_size = sizeof g.m;
+  assert_int_equal(seat_result_metrics(r, &g.m), SEAT_OK);
+  return g;
+}
+
+/* SEAT_OK and the grid, or another status and an empty grid. */
+static seat_status_t try_generate(seat_context_t* ctx, const seat_body_t* body,
+                                  const seat_generate_params_t* p, grid* out) {
+  seat_result_t* r = NULL;
+  const seat_status_t st = seat_generate(ctx, body, NULL, p, &r);
+  memset(out, 0, sizeof *out);
+  if (st == SEAT_OK) *out = read_grid(r);
+  seat_result_destroy(r);
+  return st;
+}
+
+static grid generate(seat_context_t* ctx, const seat_body_t* body,
+                     const seat_generate_params_t* p) {
+  grid g;
+  expect_status(ctx, try_generate(ctx, body, p, &g), SEAT_OK, NULL);
+  return g;
+}
+
+static const double* vtx(const grid* g, uint32_t r, uint32_t c) {
+  return g->v + 3 * ((size_t)r * (g->cols + 1) + c);
+}
+
+static double edge(const double* a, const double* b) {
+  return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+              (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/* One side of the floor rectangle, from corner a to corner b: every vertex
+   on the side's line (x or y shared with the corners) and strictly between
+   its neighbours along it. */
+static void check_side(const double* const* side, int n, const char* what) {
+  const int along = fabs(side[0][0] - side[n - 1][0]) > fabs(side[0][1] - side[n - 1][1]) ? 0 : 1;
+  const int across = 1 - along;
+  const double sign = side[n - 1][along] > side[0][along] ? 1.0 : -1.0;
+  for (int i = 0; i < n; ++i) {
+    if (fabs(side[i][across] - side[0][across]) > 1e-9) {
+      fail_msg("%s: vertex %d is %.3g m off its side", what, i, side[i][across] - side[0][across]);
+    }
+    if (i > 0 && !(sign * (side[i][along] - side[i - 1][along]) > 0)) {
+      fail_msg("%s: vertex %d is out of order along its side", what, i);
+    }
+  }
+}
+
+/* Thesis 5.5 on a returned grid with a ground ring: the outer vertex loop
+   on the edges of one axis-aligned rectangle, in order, at one height
+   between the floor and the lowest point of the rest; every grid edge at
+   least min_edge_length long. The floor is where the fit put the base: the
+   body's lowest point or, where the feet's plate sinks into the soles, just
+   below it (floor_z). */
+static void check_constraints(const grid* g, double floor_z, double min_edge, const char* what) {
+  const uint32_t R = g->rows, C = g->cols;
+  const double base = vtx(g, 0, 0)[2];
+  double lowest_rest = INFINITY;
+  for (uint32_t r = 0; r <= R; ++r) {
+    for (uint32_t c = 0; c <= C; ++c) {
+      const int outer = r == 0 || r == R || c == 0 || c == C;
+      const double z = vtx(g, r, c)[2];
+      if (outer && fabs(z - base) > 1e-9) fail_msg("%s: base vertex (%u, %u) off its height", what, r, c);
+      if (!outer && z < lowest_rest) lowest_rest = z;
+      if (r < R && edge(vtx(g, r, c), vtx(g, r + 1, c)) < min_edge - 1e-9) {
+        fail_msg("%s: edge (%u, %u)-(%u, %u) shorter than %g", what, r, c, r + 1, c, min_edge);
+      }
+      if (c < C && edge(vtx(g, r, c), vtx(g, r, c + 1)) < min_edge - 1e-9) {
+        fail_msg("%s: edge (%u, %u)-(%u, %u) shorter than %g", what, r, c, r, c + 1, min_edge);
+      }
+    }
+  }
+  if (base < floor_z - 1e-9) fail_msg("%s: base %.6f below the floor %.6f", what, base, floor_z);
+  assert_true(base <= lowest_rest + 1e-9);
+  const double** side = malloc(sizeof(double*) * (R > C ? R + 1 : C + 1));
+  for (uint32_t c = 0; c <= C; ++c) side[c] = vtx(g, 0, c);
+  check_side(side, (int)C + 1, what);
+  for (uint32_t c = 0; c <= C; ++c) side[c] = vtx(g, R, c);
+  check_side(side, (int)C + 1, what);
+  for (uint32_t r = 0; r <= R; ++r) side[r] = vtx(g, r, 0);
+  check_side(side, (int)R + 1, what);
+  for (uint32_t r = 0; r <= R; ++r) side[r] = vtx(g, r, C);
+  check_side(side, (int)R + 1, what);
+  free(side);
+  /* and the metrics say the same */
+  assert_int_equal(g->m.order_violations, 0);
+  assert_true(g->m.rectangle_deviation_m < 1e-9);
+  assert_true(g->m.edge_shortfall_m == 0);
+  assert_true(g->m.base_height_violation_m < 1e-6);
+}
+
+static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_OPTIMIZE;
+  grid fitted = generate(ctx, body, &p);
+  grid optimised = generate(ctx, body, NULL);
+  assert_int_equal(fitted.m.optimize_status, SEAT_OPTIMIZE_OFF);
+  assert_true(fitted.m.visual_error_before == 0 && fitted.m.optimize_iterations == 0);
+  assert_true(fitted.m.total_support_before == fitted.m.total_support);
+  const seat_metrics_t* m = &optimised.m;
+  assert_int_equal(m->optimize_status, SEAT_OPTIMIZE_APPLIED);
+  /* the same fit underneath, then a lower VE (at least the 5 % of issue 6) */
+  assert_true(m->total_support_before == fitted.m.total_support);
+  assert_true(m->supported_weight_share_before == fitted.m.supported_weight_share);
+  assert_true(m->visual_error_before > 0);
+  assert_true(m->visual_error_after < 0.95 * m->visual_error_before);
+  assert_true(m->supported_weight_share >= m->supported_weight_share_before - 0.01);
+  assert_int_equal(m->penetrating_vertices, 0);
+  assert_int_equal(m->validity, 0);
+  assert_true(m->optimize_iterations >= 1 && m->optimize_iterations <= 15);
+  assert_true(m->optimize_kept_share > 0 && m->optimize_kept_share <= 1);
+  assert_true(m->optimize_seconds > 0);
+  assert_int_equal(optimised.rows, fitted.rows);
+  assert_int_equal(optimised.cols, fitted.cols);
+  check_constraints(&optimised, fitted.v[2], 0.01, "upright");
+  free(fitted.v);
+  free(optimised.v);
+  seat_body_destroy(body);
+}
+
+/* Every library pose (every 4th under SEAT_TEST_QUICK) that the fit seats:
+   the optimised seat is valid, does not cut into the body, keeps the share
+   within one point and meets 5.5 under both of the thesis's data factors;
+   on average VE falls by at least 5 %. */
+static void every_seat_stays_valid_and_constrained(void** state) {
+  seat_context_t* ctx = *state;
+  const int step = quick_run() ? 4 : 1;
+  const double data_factors[] = {5, 2};
+  for (int k = 0; k < 2; ++k) {
+    double ve_change = 0;
+    int seated = 0, applied = 0;
+    for (int32_t pose = 0; pose < SEAT_POSE_COUNT; pose += step) {
+      seat_body_t* body = manikin(ctx, pose);
+      seat_generate_params_t p;
+      seat_generate_params_init(&p);
+      p.data_factor = data_factors[k];
+      grid g, fitted;
+      const seat_status_t st = try_generate(ctx, body, &p, &g);
+      p.flags = SEAT_GENERATE_NO_OPTIMIZE;
+      const seat_status_t fitted_st = try_generate(ctx, body, &p, &fitted);
+      seat_body_destroy(body);
+      assert_int_equal(st, fitted_st); /* the optimisation never refuses a seat */
+      if (st == SEAT_ERR_UNSUPPORTED_POSE) continue;
+      expect_status(ctx, st, SEAT_OK, NULL);
+      const double floor_z = fitted.v[2];
+      free(fitted.v);
+      char what[64];
+      snprintf(what, sizeof what, "%s fD %g", seat_pose_name(pose), data_factors[k]);
+      assert_int_equal(g.m.validity, 0);
+      assert_int_equal(g.m.penetrating_vertices, 0);
+      assert_true(g.m.supported_weight_share >= g.m.supported_weight_share_before - 0.01);
+      check_constraints(&g, floor_z, 0.01, what);
+      ++seated;
+      if (g.m.optimize_status == SEAT_OPTIMIZE_APPLIED) {
+        ++applied;
+        ve_change += g.m.visual_error_after / g.m.visual_error_before - 1;
+      } else {
+        assert_true(g.m.visual_error_after == g.m.visual_error_before);
+      }
+      free(g.v);
+    }
+    print_message("fD %g: %d seated, %d optimised, mean VE change %.1f %%\n", data_factors[k],
+                  seated, applied, applied > 0 ? 100 * ve_change / applied : 0.0);
+    assert_true(seated >= (quick_run() ? 3 : 12));
+    assert_true(applied >= seated - 1);
+    if (!(ve_change / applied < -0.05)) {
+      fail_msg("fD %g: mean VE change %.1f %%", data_factors[k], 100 * ve_change / applied);
+    }
+  }
+}
+
+static double largest_move(const grid* a, const grid* b) {
+  double most = 0;
+  const uint64_t n = (uint64_t)(a->rows + 1) * (a->cols + 1);
+  for (uint64_t i = 0; i < n; ++i) {
+    const double d = edge(a->v + 3 * i, b->v + 3 * i);
+    if (d > most) most = d;
+  }
+  return most;
+}
+
+static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_OPTIMIZE;
+  grid fitted = generate(ctx, body, &p);
+  seat_generate_params_init(&p);
+  p.data_factor = 1e6; /* a huge data term: nothing may move */
+  grid held = generate(ctx, body, &p);
+  assert_int_equal(held.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+  assert_true(largest_move(&fitted, &held) < 1e-4);
+  assert_true(fabs(held.m.visual_error_after - held.m.visual_error_before) <
+              1e-3 * held.m.visual_error_before);
+  /* raising f_S lowers VE, solved to convergence so only f_S decides */
+  const double smoothing[] = {0.5, 1, 2, 4};
+  double previous = INFINITY, moved = 0;
+  for (int k = 0; k < 4; ++k) {
+    seat_generate_params_init(&p);
+    p.smoothing_factor = smoothing[k];
+    p.optimize_iterations = 200;
+    grid g = generate(ctx, body, &p);
+    assert_int_equal(g.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+    if (!(g.m.visual_error_after <= previous * (1 + 1e-9))) {
+      fail_msg("f_S %g: VE %.3f after %.3f", smoothing[k], g.m.visual_error_after, previous);
+    }
+    previous = g.m.visual_error_after;
+    const double d = largest_move(&fitted, &g);
+    assert_true(d >= moved - 1e-9); /* and moves the seat further */
+    moved = d;
+    free(g.v);
+  }
+  assert_true(moved > 1e-3);
+  free(fitted.v);
+  free(held.v);
+  seat_body_destroy(body);
+}
+
+static void same_input_same_bytes(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_SLOUCHED);
+  grid a = generate(ctx, body, NULL), b = generate(ctx, body, NULL);
+  assert_int_equal(a.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+  assert_memory_equal(a.v, b.v, sizeof(double) * 3 * (a.rows + 1) * (a.cols + 1));
+  assert_true(a.m.visual_error_after == b.m.visual_error_after);
+  assert_int_equal(a.m.optimize_iterations, b.m.optimize_iterations);
+  free(a.v);
+  free(b.v);
+  seat_body_destroy(body);
+}
+
+/* ---- progress and cancel ------------------------------------------------ */
+
+typedef struct {
+  int32_t stage[256];
+  double fraction[256];
+  int count;
+  int cancel_at_stage; /* -1: never */
+} report_log;
+
+static int32_t log_report(void* user, int32_t stage, double fraction) {
+  report_log* log = user;
+  if (log->count < 256) {
+    log->stage[log->count] = stage;
+    log->fraction[log->count] = fraction;
+    ++log->count;
+  }
+  return stage == log->cancel_at_stage && fraction > 0;
+}
+
+static void progress_reports_every_stage_in_order(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  report_log log;
+  memset(&log, 0, sizeof log);
+  log.cancel_at_stage = -1;
+  assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
+  grid g = generate(ctx, body, NULL);
+  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
+  assert_true(log.count > 8 && log.count < 256);
+  int seen[4] = {0, 0, 0, 0};
+  for (int i = 0; i < log.count; ++i) {
+    assert_true(log.stage[i] >= SEAT_STAGE_IMPORTANCE && log.stage[i] <= SEAT_STAGE_METRICS);
+    assert_true(log.fraction[i] >= 0 && log.fraction[i] <= 1);
+    seen[log.stage[i]] = 1;
+    if (i > 0) {
+      assert_true(log.stage[i] >= log.stage[i - 1]); /* stages in order */
+      if (log.stage[i] == log.stage[i - 1]) assert_true(log.fraction[i] >= log.fraction[i - 1]);
+    }
+  }
+  assert_true(seen[0] && seen[1] && seen[2] && seen[3]);
+  assert_int_equal(log.stage[0], SEAT_STAGE_IMPORTANCE);
+  assert_true(log.fraction[0] == 0);
+  assert_int_equal(log.stage[log.count - 1], SEAT_STAGE_METRICS);
+  assert_true(log.fraction[log.count - 1] == 1);
+  /* one report per solver iteration at least */
+  int optimise_reports = 0;
+  for (int i = 0; i < log.count; ++i) optimise_reports += log.stage[i] == SEAT_STAGE_OPTIMIZE;
+  assert_true(optimise_reports >= (int)g.m.optimize_iterations);
+  assert_string_equal(seat_stage_name(SEAT_STAGE_OPTIMIZE), "optimize");
+  assert_string_equal(seat_stage_name(SEAT_STAGE_IMPORTANCE), "importance");
+  assert_string_equal(seat_stage_name(99), "unknown");
+  free(g.v);
+  seat_body_destroy(body);
+}
+
+static void callback_cancels_any_stage(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  static const char* const expected[] = {
+      "cancelled by the progress callback during the importance stage",
+      "cancelled by the progress callback during the fit stage",
+      "cancelled by the progress callback during the optimize stage",
+      "cancelled by the progress callback during the metrics stage"};
+  for (int32_t stage = SEAT_STAGE_IMPORTANCE; stage <= SEAT_STAGE_METRICS; ++stage) {
+    report_log log;
+    memset(&log, 0, sizeof log);
+    log.cancel_at_stage = stage;
+    assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
+    seat_result_t* r = (seat_result_t*)(uintptr_t)1;
+    const seat_status_t st = seat_generate(ctx, body, NULL, NULL, &r);
+    if (st != SEAT_ERR_CANCELLED) fail_msg("stage %d: %s", stage, seat_status_string(st));
+    expect_status(ctx, st, SEAT_ERR_CANCELLED, expected[stage]);
+    assert_null(r);
+    assert_int_equal(log.stage[log.count - 1], stage); /* nothing ran after the cancel */
+  }
+  /* the importance map alone honours it too */
+  report_log log;
+  memset(&log, 0, sizeof log);
+  log.cancel_at_stage = SEAT_STAGE_IMPORTANCE;
+  assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
+  seat_importance_t* map = (seat_importance_t*)(uintptr_t)1;
+  expect_status(ctx, seat_importance_compute(ctx, body, NULL, &map), SEAT_ERR_CANCELLED,
+                expected[0]);
+  assert_null(map);
+  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
+  assert_int_equal(seat_context_set_progress(NULL, log_report, NULL), SEAT_ERR_INVALID_ARGUMENT);
+  assert_int_equal(seat_context_request_cancel(NULL), SEAT_ERR_INVALID_ARGUMENT);
+  seat_body_destroy(body);
+}
+
+typedef struct {
+  seat_context_t* ctx;
+  const seat_body_t* body;
+  seat_status_t status;
+  seat_result_t* result;
+  struct timespec returned;
+  volatile int fitting; /* set by the callback once the fit has started */
+} cancel_job;
+
+static int32_t note_fit(void* user, int32_t stage, double fraction) {
+  (void)fraction;
+  cancel_job* job = user;
+  if (stage >= SEAT_STAGE_FIT) __atomic_store_n(&job->fitting, 1, __ATOMIC_RELEASE);
+  return 0;
+}
+
+static void* generate_job(void* arg) {
+  cancel_job* job = arg;
+  job->status = seat_generate(job->ctx, job->body, NULL, NULL, &job->result);
+  clock_gettime(CLOCK_MONOTONIC, &job->returned);
+  return NULL;
+}
+
+static double seconds_between(struct timespec a, struct timespec b) {
+  return (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
+}
+
+/* seat_context_request_cancel from another thread stops the call within
+   50 ms (2 s under Valgrind and the sanitizers, SEAT_TEST_QUICK), and a
+   request made between calls does not cancel the next one. */
+static void cancel_from_another_thread(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110);
+  cancel_job job;
+  memset(&job, 0, sizeof job);
+  job.ctx = ctx;
+  job.body = body;
+  assert_int_equal(seat_context_set_progress(ctx, note_fit, &job), SEAT_OK);
+  pthread_t t;
+  assert_int_equal(pthread_create(&t, NULL, generate_job, &job), 0);
+  while (!__atomic_load_n(&job.fitting, __ATOMIC_ACQUIRE)) {
+    const struct timespec pause = {0, 100000};
+    nanosleep(&pause, NULL);
+  }
+  struct timespec asked;
+  clock_gettime(CLOCK_MONOTONIC, &asked);
+  assert_int_equal(seat_context_request_cancel(ctx), SEAT_OK);
+  assert_int_equal(pthread_join(t, NULL), 0);
+  assert_int_equal(job.status, SEAT_ERR_CANCELLED);
+  assert_null(job.result);
+  const double latency = seconds_between(asked, job.returned);
+  if (latency > (quick_run() ? 2.0 : 0.05)) fail_msg("cancel took %.1f ms", 1e3 * latency);
+  assert_non_null(strstr(seat_context_last_error(ctx), "seat_context_request_cancel"));
+  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
+  /* a request while nothing runs is dropped when the next call starts */
+  assert_int_equal(seat_context_request_cancel(ctx), SEAT_OK);
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_OK, NULL);
+  seat_result_destroy(r);
+  seat_body_destroy(body);
+}
+
+/* ---- params --------------------------------------------------------------- */
+
+static void every_optimisation_params_error_has_its_message(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_generate_params_t p;
+  seat_result_t* r = NULL;
+#define REJECT(assign, status, fragment)                                         \
+  do {                                                                           \
+    seat_generate_params_init(&p);                                               \
+    assign;                                                                      \
+    expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), status, fragment); \
+    assert_null(r);                                                              \
+  } while (0)
+  REJECT(p.smoothing_factor = -1, SEAT_ERR_OUT_OF_RANGE,
+         "smoothing_factor -1 is outside [0, 1e+06]");
+  REJECT(p.smoothing_factor = NAN, SEAT_ERR_NOT_FINITE, "smoothing_factor is not finite");
+  REJECT(p.data_factor = -0.5, SEAT_ERR_OUT_OF_RANGE, "data_factor -0.5 is outside [0, 1e+06]");
+  REJECT(p.data_factor = INFINITY, SEAT_ERR_NOT_FINITE, "data_factor is not finite");
+  REJECT(p.laplacian_factor = -2, SEAT_ERR_OUT_OF_RANGE, "laplacian_factor -2 is outside");
+  REJECT(p.regular_angle_factor = NAN, SEAT_ERR_NOT_FINITE, "regular_angle_factor is not finite");
+  REJECT(p.max_angle_factor = 2e6, SEAT_ERR_OUT_OF_RANGE, "max_angle_factor 2e+06 is outside");
+  REJECT(p.vertex_distance_factor = -1e-3, SEAT_ERR_OUT_OF_RANGE,
+         "vertex_distance_factor -0.001 is outside");
+  REJECT(p.plane_distance_factor = -INFINITY, SEAT_ERR_NOT_FINITE,
+         "plane_distance_factor is not finite");
+  REJECT(p.min_base_height = -0.1, SEAT_ERR_OUT_OF_RANGE, "min_base_height -0.1 is outside [0, ");
+  REJECT(p.min_base_height = 9, SEAT_ERR_OUT_OF_RANGE, "min_base_height 9 is outside [0, ");
+  REJECT(p.min_base_height = NAN, SEAT_ERR_NOT_FINITE, "min_base_height is not finite");
+  REJECT(p.optimize_iterations = 1001, SEAT_ERR_OUT_OF_RANGE,
+         "optimize_iterations 1001 is outside [1, 1000]");
+  REJECT(p.reserved_0_5 = 3, SEAT_ERR_INVALID_ARGUMENT,
+         "seat_generate_params_t.reserved_0_5 is not zero");
+#undef REJECT
+  /* a 0.4.0 caller's struct ends before the optimisation's fields: defaults */
+  seat_generate_params_init(&p);
+  p.struct_size = (uint32_t)offsetof(seat_generate_params_t, smoothing_factor);
+  p.smoothing_factor = -1; /* beyond the caller's struct: never read */
+  grid old = generate(ctx, body, &p);
+  grid now = generate(ctx, body, NULL);
+  assert_int_equal(old.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+  assert_memory_equal(old.v, now.v, sizeof(double) * 3 * (now.rows + 1) * (now.cols + 1));
+  /* and a 0.4.0 caller's metrics struct gets its prefix, nothing past it */
+  seat_result_t* res = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &res), SEAT_OK, NULL);
+  seat_metrics_t m;
+  memset(&m, 0xAB, sizeof m);
+  m.struct_size = (uint32_t)offsetof(seat_metrics_t, optimize_status);
+  assert_int_equal(seat_result_metrics(res, &m), SEAT_OK);
+  assert_int_equal(m.optimize_status, 0xABABABABu);
+  assert_true(m.total_support == now.m.total_support);
+  seat_result_destroy(res);
+  free(old.v);
+  free(now.v);
+  seat_body_destroy(body);
+}
+
+static int setup_ctx(void** state) {
+  seat_context_t* ctx = NULL;
+  if (seat_context_create(NULL, &ctx) != SEAT_OK) return -1;
+  *state = ctx;
+  return 0;
+}
+
+static int teardown_ctx(void** state) {
+  seat_context_destroy(*state);
+  return 0;
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(upright_seat_gets_smoother_and_keeps_its_support),
+      cmocka_unit_test(every_seat_stays_valid_and_constrained),
+      cmocka_unit_test(data_factor_holds_and_smoothing_factor_smooths),
+      cmocka_unit_test(same_input_same_bytes),
+      cmocka_unit_test(progress_reports_every_stage_in_order),
+      cmocka_unit_test(callback_cancels_any_stage),
+      cmocka_unit_test(cancel_from_another_thread),
+      cmocka_unit_test(every_optimisation_params_error_has_its_message),
+  };
+  return cmocka_run_group_tests(tests, setup_ctx, teardown_ctx);
+}
