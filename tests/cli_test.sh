@@ -111,4 +111,14 @@ grep -q 'mixamorig:LeftPaw' "$work/err.txt" || fail "generate --model: unmapped 
 
 rows=$("$seat" bench-generate --vertices 3000 --repeat 1 | grep -c -E '^[a-z_0-9]+ +(ok|unsupported|error)')
 [ "$rows" -eq 20 ] || fail "bench-generate prints $rows rows, not one a pose (20)"
+# seat bench: the thesis's Tables 7.1/7.2, one table per f_D, and the optimisation options
+"$seat" bench --vertices 3000 --one-shape --repeat 1 > "$work/bench.txt" || fail "bench failed"
+rows=$(grep -c -E '^[a-z_0-9]+ +m1\.75/75 +[a-z_]+' "$work/bench.txt")
+[ "$rows" -eq 40 ] || fail "bench prints $rows rows, not one a pose and f_D (2 x 20)"
+[ "$(grep -c '^summary f_D [52]:' "$work/bench.txt")" -eq 2 ] || fail "bench: no summary per f_D"
+grep -q '^machine: .*build: ' "$work/bench.txt" || fail "bench: no machine line"
+[ "$(grep -c 'new penetration/validity flags 0;' "$work/bench.txt")" -eq 2 ] || fail "bench: the optimisation added a cut"
+"$seat" bench --vertices 3000 --one-shape --repeat 1 --no-poses --fixtures "$work" --fd 2 --json | grep -q '"data_factor": 2' || fail "bench --json"
+"$seat" generate --vertices 3000 -o "" --no-optimize | grep -q '^optimisation  *off' || fail "generate --no-optimize"
+"$seat" generate --vertices 3000 -o "" --fd 2 --json | grep -q '"data_factor": 2' || fail "generate --fd: params"
 echo "cli_test: all checks passed"

@@ -152,7 +152,7 @@ static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   assert_true(m->supported_weight_share >= m->supported_weight_share_before - 0.01);
   assert_int_equal(m->penetrating_vertices, 0);
   assert_int_equal(m->validity, 0);
-  assert_true(m->optimize_iterations >= 1 && m->optimize_iterations <= 15);
+  assert_true(m->optimize_iterations >= 1 && m->optimize_iterations <= 15); /* the budget */
   assert_true(m->optimize_kept_share > 0 && m->optimize_kept_share <= 1);
   assert_true(m->optimize_seconds > 0);
   assert_int_equal(optimised.rows, fitted.rows);

@@ -34,6 +34,15 @@ std::string build_type() {
 #endif
 }
 
+std::string machine_line() {
+  return "machine: " + cpu_model() + ", " + std::to_string(cpu_cores()) +
+         " cores; build: " + build_type();
+}
+
+nlohmann::json machine_json() {
+  return {{"cpu", cpu_model()}, {"cores", cpu_cores()}, {"build", build_type()}, {"threads", 1}};
+}
+
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());

@@ -1,22 +1,18 @@
 // seat bench-generate: the template seat on many bodies, one table row each:
 // the pose library (the default manikin), every fixture of a folder and every
 // frame of the BVH clips of a folder, with the metrics and the time of each step.
-//   seat bench-generate [--vertices N] [--fixtures DIR] [--bvh-dir DIR] [--no-poses]
-//                       [--repeat N] [--json] [seat options]
+//   seat bench-generate [--vertices N] [--fixtures DIR] [--bvh-dir DIR] [--data DIR]
+//                       [--no-poses] [--repeat N] [--json] [seat and optimisation options]
 #include <algorithm>
 #include <cstdio>
-#include <exception>
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "bench_info.h"
-#include "body_source.h"
-#include "bvh.h"
+#include "body_set.h"
 #include "commands.h"
-#include "fixture_reader.h"
 #include "pressure_map.h"
 #include "seat.h"
 #include "seat_run.h"
@@ -28,10 +24,10 @@ constexpr double kPaPerKpa = 1000, kMmPerM = 1000;
 constexpr size_t kStatusWidth = 40;
 
 struct BenchGenerateOptions {
-  std::string fixtures_dir, bvh_dir;
+  BodySetOptions bodies;
   SeatOptions seat;
-  int repeat = 3, vertices = 12000;
-  bool json = false, no_poses = false;
+  int repeat = 3;
+  bool json = false;
 };
 
 struct BenchRow {
@@ -42,96 +38,21 @@ struct BenchRow {
   bool ok() const { return made && run.status == SEAT_OK; }
 };
 
-std::string status_of(const SeatRun& run) {
-  if (run.status == SEAT_OK) return "ok";
-  if (run.status == SEAT_ERR_UNSUPPORTED_POSE) return "unsupported: " + short_reason(run.message);
-  return "error: " + std::string(seat_status_string(run.status)) + ": " + run.message;
-}
-
-void bench_body(seat_context_t* ctx, const MadeBody& made, const BenchGenerateOptions& o,
+void bench_body(seat_context_t* ctx, const BodySpec& spec, const BenchGenerateOptions& o,
                 const seat_importance_params_t& importance, std::vector<BenchRow>& rows) {
   BenchRow row;
-  row.name = made.name;
+  row.name = spec.name;
+  MadeBody made;
+  if (!make_listed_body(ctx, spec, &made)) {
+    row.status = "error: the body was not made (above)";
+    rows.push_back(std::move(row));
+    return;
+  }
   row.made = true;
   run_seat(ctx, made.body.get(), importance, generate_params(o.seat), o.repeat, &row.run);
-  row.run.vertices.clear();  // the table needs the metrics only
-  row.run.importance.clear();
-  row.status = status_of(row.run);
+  keep_metrics_only(&row.run);  // the table needs the metrics only
+  row.status = run_status_words(row.run);
   rows.push_back(std::move(row));
-}
-
-void unmade_row(const std::string& name, std::vector<BenchRow>& rows) {
-  BenchRow row;
-  row.name = name;
-  row.status = "error: the body was not made (above)";
-  rows.push_back(std::move(row));
-}
-
-void bench_poses(seat_context_t* ctx, const BenchGenerateOptions& o,
-                 const seat_importance_params_t& importance, std::vector<BenchRow>& rows) {
-  for (int32_t pose = 0; pose < SEAT_POSE_COUNT; ++pose) {
-    BodySourceOptions source;
-    source.pose = seat_pose_name(pose);
-    source.vertices = o.vertices;
-    MadeBody made;
-    if (make_manikin_body(ctx, source, &made) == 0) {
-      bench_body(ctx, made, o, importance, rows);
-    } else {
-      unmade_row(source.pose, rows);
-    }
-  }
-}
-
-void bench_fixtures(seat_context_t* ctx, const BenchGenerateOptions& o,
-                    const seat_importance_params_t& importance, std::vector<BenchRow>& rows) {
-  const BodySourceOptions source;  // fixture defaults: the OBJ's normals, mass from volume
-  for (const std::string& path : fixtures_in(o.fixtures_dir, true)) {
-    MadeBody made;
-    if (make_fixture_body(ctx, source, path, 1, &made)) {
-      bench_body(ctx, made, o, importance, rows);
-    } else {
-      unmade_row(read_fixture_stem(path), rows);
-    }
-  }
-}
-
-std::vector<std::string> clips_in(const std::string& dir) {
-  std::vector<std::string> out;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, error))
-    if (entry.path().extension() == ".bvh") out.push_back(entry.path().string());
-  if (error)
-    std::fprintf(stderr, "seat: cannot list %s: %s\n", dir.c_str(), error.message().c_str());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// Every frame, the calibration T-poses included: they show how a standing
-// body is turned away.
-void bench_clips(seat_context_t* ctx, const BenchGenerateOptions& o,
-                 const seat_importance_params_t& importance, std::vector<BenchRow>& rows) {
-  for (const std::string& path : clips_in(o.bvh_dir)) {
-    int frames = 0;
-    try {
-      frames = read_bvh(path).frame_count;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "seat: %s\n", e.what());
-      unmade_row(path, rows);
-      continue;
-    }
-    for (int frame = 0; frame < frames; ++frame) {
-      BodySourceOptions source;
-      source.bvh = path;
-      source.frame = frame;
-      source.vertices = o.vertices;
-      MadeBody made;
-      if (make_manikin_body(ctx, source, &made) == 0) {
-        bench_body(ctx, made, o, importance, rows);
-      } else {
-        unmade_row(path + ":" + std::to_string(frame), rows);
-      }
-    }
-  }
 }
 
 std::string short_status(const std::string& status) {
@@ -145,8 +66,7 @@ void print_header(const BenchGenerateOptions& o) {
       "seat_importance_compute + seat_generate after one untimed, one thread\n",
       seat_version_string(), o.seat.model_variant.c_str(), (unsigned long long)o.seat.seed,
       o.repeat);
-  std::printf("machine: %s, %u cores; build: %s\n", cpu_model().c_str(), cpu_cores(),
-              build_type().c_str());
+  std::printf("%s\n", machine_line().c_str());
   std::printf(
       "structure: chair/stool, +arms = armrests, +merged:fst = crossed legs, one plane for the "
       "feet/shins/thighs; validity: SI self-intersection, NC non-convex, SE short edge\n");
@@ -229,8 +149,7 @@ void print_json(const BenchGenerateOptions& o, const std::vector<BenchRow>& rows
   for (const BenchRow& row : rows) out_rows.push_back(row_json(row));
   const nlohmann::json out = {
       {"seat_version", seat_version_string()},
-      {"machine",
-       {{"cpu", cpu_model()}, {"cores", cpu_cores()}, {"build", build_type()}, {"threads", 1}}},
+      {"machine", machine_json()},
       {"repeat", o.repeat},
       {"model", o.seat.model_variant},
       {"seed", o.seat.seed},
@@ -244,9 +163,8 @@ int run_bench_generate(const BenchGenerateOptions& o) {
   seat_context_t* ctx = nullptr;
   if (seat_context_create(nullptr, &ctx) != SEAT_OK) return 1;
   std::vector<BenchRow> rows;
-  if (!o.no_poses) bench_poses(ctx, o, importance, rows);
-  if (!o.fixtures_dir.empty()) bench_fixtures(ctx, o, importance, rows);
-  if (!o.bvh_dir.empty()) bench_clips(ctx, o, importance, rows);
+  for (const BodySpec& spec : list_bodies(o.bodies, {default_shape()}))
+    bench_body(ctx, spec, o, importance, rows);
   seat_context_destroy(ctx);
   if (o.json) {
     print_json(o, rows);
@@ -268,14 +186,12 @@ void add_bench_generate_command(CLI::App& app) {
   auto o = std::make_shared<BenchGenerateOptions>();
   CLI::App* c = app.add_subcommand(
       "bench-generate", "the template seat's metrics and speed over poses, fixtures and clips");
-  c->add_option("--fixtures", o->fixtures_dir, "every fixture (NAME.obj) of this folder");
-  c->add_option("--bvh-dir", o->bvh_dir, "every frame of every BVH clip of this folder");
-  c->add_flag("--no-poses", o->no_poses, "leave out the pose library");
-  c->add_option("--vertices", o->vertices, "manikin resolution (3000-50000)");
+  add_body_set_options(c, o->bodies);
   c->add_option("--repeat", o->repeat, "runs per body (median reported)")
       ->check(CLI::Range(1, 1000));
   c->add_flag("--json", o->json, "print the rows as JSON");
   add_seat_options(c, o->seat);
+  add_optimize_options(c, o->seat);
   c->callback([o] { throw CLI::RuntimeError(run_bench_generate(*o)); });
 }
 

@@ -2,7 +2,8 @@
 //   seat generate [body options of seat body, --model FILE [--model-roles T]]
 //                 [-o seat.obj] [--body-out PREFIX] [--json] [--png FILE] [--plain-body]
 //                 [--seed N] [--model-variant advanced|initial] [--no-armrests]
-//                 [--no-border] [--allow-invalid] [--repeat N] [importance options]
+//                 [--no-border] [--allow-invalid] [--no-optimize] [--fs F] [--fd F]
+//                 [--optimize-iterations N] [--repeat N] [importance options]
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -148,6 +149,34 @@ nlohmann::json metrics_json(const seat_metrics_t& m) {
           {"contact_iterations", m.contact_iterations}};
 }
 
+nlohmann::json optimize_json(const seat_metrics_t& m) {
+  return {{"status", optimize_status_name(m.optimize_status)},
+          {"iterations", m.optimize_iterations},
+          {"visual_error_before", m.visual_error_before},
+          {"visual_error_after", m.visual_error_after},
+          {"total_support_before", m.total_support_before},
+          {"supported_weight_share_before", m.supported_weight_share_before},
+          {"kept_share", m.optimize_kept_share},
+          {"edge_shortfall_mm", m.edge_shortfall_m * kMmPerM},
+          {"base_height_violation_mm", m.base_height_violation_m * kMmPerM},
+          {"base_lift_mm", m.base_lift_m * kMmPerM},
+          {"rectangle_deviation_mm", m.rectangle_deviation_m * kMmPerM},
+          {"order_violations", m.order_violations}};
+}
+
+nlohmann::json params_json(const SeatOptions& o) {
+  const seat_generate_params_t p = generate_params(o);
+  return {{"model", o.model_variant},
+          {"seed", o.seed},
+          {"no_armrests", o.no_armrests},
+          {"no_border", o.no_border},
+          {"allow_invalid", o.allow_invalid},
+          {"no_optimize", o.no_optimize},
+          {"smoothing_factor", p.smoothing_factor},
+          {"data_factor", p.data_factor},
+          {"optimize_iterations", p.optimize_iterations}};
+}
+
 nlohmann::json planes_json(const std::vector<seat_plane_t>& planes) {
   nlohmann::json out = nlohmann::json::array();
   for (const seat_plane_t& p : planes) {
@@ -187,12 +216,7 @@ void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays
                                {{"vertices", body.stats.vertex_count},
                                 {"triangles", body.stats.triangle_count},
                                 {"mass_kg", body.stats.mass_kg}}},
-                              {"params",
-                               {{"model", o.seat.model_variant},
-                                {"seed", o.seat.seed},
-                                {"no_armrests", o.seat.no_armrests},
-                                {"no_border", o.seat.no_border},
-                                {"allow_invalid", o.seat.allow_invalid}}},
+                              {"params", params_json(o.seat)},
                               {"grid",
                                {{"rows", run.rows},
                                 {"cols", run.cols},
@@ -203,15 +227,42 @@ void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays
                               {"structure", structure_json(m.structure)},
                               {"metrics", metrics_json(m)},
                               {"validity", validity_json(m)},
+                              {"optimize", optimize_json(m)},
                               {"planes", planes_json(run.planes)},
                               {"times_ms",
                                {{"importance", run.importance_ms},
                                 {"generate", run.generate_ms},
                                 {"fit", run.fit_ms},
+                                {"optimize", run.optimize_ms},
                                 {"metrics", run.metrics_ms}}},
                               {"repeat", o.repeat},
                               {"outputs", outputs_json(o)}};
   std::printf("%s\n", out.dump(2).c_str());
+}
+
+void print_optimisation(const SeatOptions& o, const SeatRun& run) {
+  const seat_metrics_t& m = run.metrics;
+  const char* status = optimize_status_name(m.optimize_status);
+  if (m.optimize_status == SEAT_OPTIMIZE_OFF || m.optimize_status == SEAT_OPTIMIZE_SKIPPED_BROKEN) {
+    std::printf("%-26s %s%s\n", "optimisation", status,
+                m.optimize_status == SEAT_OPTIMIZE_OFF
+                    ? " (--no-optimize)"
+                    : ": the fitted seat cuts into the body or is invalid");
+    return;
+  }
+  const seat_generate_params_t p = generate_params(o);
+  const double total = m.total_importance > 0 ? m.total_importance : 1;
+  const double ve0 = m.visual_error_before, ve1 = m.visual_error_after;
+  std::printf("%-26s %s, %u iterations, %.2f ms (f_S %g, f_D %g)\n", "optimisation", status,
+              m.optimize_iterations, run.optimize_ms, p.smoothing_factor, p.data_factor);
+  std::printf(
+      "%-26s VE %.2f -> %.2f (%+.1f %%), TS %.3f -> %.3f of the importance, weight "
+      "share %.1f -> %.1f %%\n",
+      "", ve0, ve1, ve0 > 0 ? 100 * (ve1 - ve0) / ve0 : 0.0, m.total_support_before / total,
+      m.total_support / total, 100 * m.supported_weight_share_before,
+      100 * m.supported_weight_share);
+  std::printf("%-26s kept share %.3g, base lift %.2f mm, edge shortfall %.2f mm\n", "",
+              m.optimize_kept_share, m.base_lift_m * kMmPerM, m.edge_shortfall_m * kMmPerM);
 }
 
 void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
@@ -235,8 +286,12 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
               m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa);
   std::printf("%-26s (office chairs measured 2.4 kPa mean, 6.7 kPa peak)\n", "");
   std::printf("%-26s %s\n", "validity", validity_words(m).c_str());
-  std::printf("%-26s importance %.2f, fit %.2f, metrics %.2f (seat_generate %.2f; median of %d)\n",
-              "times ms", run.importance_ms, run.fit_ms, run.metrics_ms, run.generate_ms, o.repeat);
+  print_optimisation(o.seat, run);
+  std::printf(
+      "%-26s importance %.2f, fit %.2f, optimisation %.2f, metrics %.2f (seat_generate %.2f; "
+      "median of %d)\n",
+      "times ms", run.importance_ms, run.fit_ms, run.optimize_ms, run.metrics_ms, run.generate_ms,
+      o.repeat);
   std::string wrote;
   if (!o.out.empty()) wrote += o.out;
   if (!o.png.empty()) wrote += (wrote.empty() ? "" : ", ") + o.png;
@@ -282,6 +337,7 @@ void add_generate_command(CLI::App& app) {
       "generate", "fit the template seat to a body: seat.obj, its metrics and a picture");
   add_body_source_options(c, o->source);
   add_seat_options(c, o->seat);
+  add_optimize_options(c, o->seat);
   add_importance_options(c, o->importance);
   c->add_option("-o,--out", o->out, "the seat's quads as OBJ (and its .mtl); \"\" for none")
       ->capture_default_str();

@@ -71,6 +71,20 @@ void add_seat_options(CLI::App* c, SeatOptions& o) {
               "return a seat that cuts into the body or is invalid instead of failing");
 }
 
+void add_optimize_options(CLI::App* c, SeatOptions& o) {
+  c->add_flag("--no-optimize", o.no_optimize,
+              "skip the mesh optimisation (thesis chapter 5): the fitted grid");
+  c->add_option("--smoothing-factor,--fs", o.smoothing_factor,
+                "f_S, the weight of the smoothness terms (default 1)")
+      ->check(CLI::Range(0.0, 1e6));
+  c->add_option("--data-factor,--fd", o.data_factor,
+                "f_D, the weight of the data terms (default 5; the thesis's alternative is 2)")
+      ->check(CLI::Range(0.0, 1e6));
+  c->add_option("--optimize-iterations", o.optimize_iterations,
+                "the solver's iteration budget (1-1000, default 15)")
+      ->check(CLI::Range(1, 1000));
+}
+
 seat_generate_params_t generate_params(const SeatOptions& o) {
   seat_generate_params_t p;
   seat_generate_params_init(&p);
@@ -79,13 +93,17 @@ seat_generate_params_t generate_params(const SeatOptions& o) {
   if (o.no_armrests) p.flags |= SEAT_GENERATE_NO_ARMRESTS;
   if (o.no_border) p.flags |= SEAT_GENERATE_NO_BORDER;
   if (o.allow_invalid) p.flags |= SEAT_GENERATE_ALLOW_INVALID;
+  if (o.no_optimize) p.flags |= SEAT_GENERATE_NO_OPTIMIZE;
+  if (o.smoothing_factor > 0) p.smoothing_factor = o.smoothing_factor;
+  if (o.data_factor > 0) p.data_factor = o.data_factor;
+  if (o.optimize_iterations > 0) p.optimize_iterations = o.optimize_iterations;
   return p;
 }
 
 bool run_seat(seat_context_t* ctx, const seat_body_t* body,
               const seat_importance_params_t& importance, const seat_generate_params_t& params,
               int repeat, SeatRun* out) {
-  std::vector<double> importance_ms, generate_ms, fit_ms, metrics_ms;
+  std::vector<double> importance_ms, generate_ms, fit_ms, metrics_ms, optimize_ms;
   ImportanceHandle map;
   ResultHandle result;
   // With repeats, one untimed run first: a host refitting on every slider
@@ -114,14 +132,51 @@ bool run_seat(seat_context_t* ctx, const seat_body_t* body,
     generate_ms.push_back(fit_wall_ms);
     fit_ms.push_back(1000 * m.fit_seconds);
     metrics_ms.push_back(1000 * m.metrics_seconds);
+    optimize_ms.push_back(1000 * m.optimize_seconds);
   }
   out->importance_ms = median(importance_ms);
   out->generate_ms = median(generate_ms);
   out->fit_ms = median(fit_ms);
   out->metrics_ms = median(metrics_ms);
+  out->optimize_ms = median(optimize_ms);
   copy_importance(map.get(), out);
   copy_result(result.get(), out);
   return true;
+}
+
+void keep_metrics_only(SeatRun* run) {
+  run->vertices = {};
+  run->quads = {};
+  run->faces = {};
+  run->planes = {};
+  run->importance = {};
+}
+
+std::string run_status_words(const SeatRun& run) {
+  if (run.status == SEAT_OK) return "ok";
+  if (run.status == SEAT_ERR_UNSUPPORTED_POSE) return "unsupported: " + short_reason(run.message);
+  return "error: " + std::string(seat_status_string(run.status)) + ": " + run.message;
+}
+
+const char* optimize_status_name(uint32_t status) {
+  switch (status) {
+    case SEAT_OPTIMIZE_OFF:
+      return "off";
+    case SEAT_OPTIMIZE_APPLIED:
+      return "applied";
+    case SEAT_OPTIMIZE_SKIPPED_BROKEN:
+      return "skipped_broken";
+    case SEAT_OPTIMIZE_REJECTED_CUT:
+      return "rejected_cut";
+    case SEAT_OPTIMIZE_REJECTED_INVALID:
+      return "rejected_invalid";
+    case SEAT_OPTIMIZE_REJECTED_SHARE:
+      return "rejected_share";
+    case SEAT_OPTIMIZE_SOLVER_FAILED:
+      return "solver_failed";
+    default:
+      return "unknown";
+  }
 }
 
 std::string short_reason(const std::string& message) {

@@ -16,10 +16,18 @@ struct SeatOptions {
   uint64_t seed = 0;
   std::string model_variant = "advanced";
   bool no_armrests = false, no_border = false, allow_invalid = false;
+  // the mesh optimisation (docs/optimize.md); 0 keeps the library's default
+  bool no_optimize = false;
+  double smoothing_factor = 0, data_factor = 0;
+  uint32_t optimize_iterations = 0;
 };
 
 // Registers --seed, --model-variant, --no-armrests, --no-border and --allow-invalid.
 void add_seat_options(CLI::App* command, SeatOptions& o);
+
+// Registers --no-optimize, --smoothing-factor/--fs, --data-factor/--fd and
+// --optimize-iterations (`seat bench` registers its own --fs and --fd list).
+void add_optimize_options(CLI::App* command, SeatOptions& o);
 
 // The parameters the options ask for (CLI11 has checked the variant's name).
 seat_generate_params_t generate_params(const SeatOptions& o);
@@ -33,9 +41,9 @@ struct SeatRun {
   seat_status_t status = SEAT_OK;  // of the call that failed, else SEAT_OK
   std::string failed_call;         // "importance" or "generate"
   std::string message;             // the library's message for the failure
-  // medians over the repeats: wall times of the two calls, and the fit and
-  // metrics times the library measured inside seat_generate
-  double importance_ms = 0, generate_ms = 0, fit_ms = 0, metrics_ms = 0;
+  // medians over the repeats: wall times of the two calls, and the fit,
+  // metrics and optimisation times the library measured inside seat_generate
+  double importance_ms = 0, generate_ms = 0, fit_ms = 0, metrics_ms = 0, optimize_ms = 0;
   seat_metrics_t metrics{};
   uint32_t rows = 0, cols = 0;
   std::vector<double> vertices;  // (rows + 1) x (cols + 1) x 3, the body's units and axes
@@ -51,6 +59,16 @@ struct SeatRun {
 bool run_seat(seat_context_t* ctx, const seat_body_t* body,
               const seat_importance_params_t& importance, const seat_generate_params_t& params,
               int repeat, SeatRun* out);
+
+// Frees the arrays, keeping the status, times and metrics (a bench row's part).
+void keep_metrics_only(SeatRun* run);
+
+// "ok", "unsupported: REASON" (short_reason) or "error: STATUS: message".
+std::string run_status_words(const SeatRun& run);
+
+// "off", "applied", "skipped_broken", "rejected_cut", "rejected_invalid",
+// "rejected_share", "solver_failed" (SEAT_OPTIMIZE_*); "unknown" otherwise.
+const char* optimize_status_name(uint32_t status);
 
 // "chair", "stool", with "+arms" / "+arm_l" / "+arm_r", "+merged:fst" (the
 // crossed-leg rows merged: feet, shins, thighs) and "+headrest" as the bits say.

@@ -222,7 +222,10 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   const ceres::Solver::Options options = solver_options(s, &callback);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem.problem(), &summary);
-  out.iterations = static_cast<uint32_t>(summary.num_successful_steps + summary.num_unsuccessful_steps);
+  // summary.iterations starts with iteration 0, the start, which Ceres also
+  // counts as a successful step: the iterations run are one fewer.
+  out.iterations =
+      summary.iterations.empty() ? 0 : static_cast<uint32_t>(summary.iterations.size() - 1);
   if (summary.termination_type == ceres::USER_FAILURE) return keep_input(OptimizeOutcome::kCancelled);
   if (summary.termination_type == ceres::FAILURE) return keep_input(OptimizeOutcome::kSolverFailed);
   out.outcome = summary.termination_type == ceres::NO_CONVERGENCE ? OptimizeOutcome::kIterationLimit
