@@ -76,10 +76,13 @@ ceres::Solver::Options solver_options(const OptimizeSettings& s, ceres::Iteratio
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  // Eigen's sparse Cholesky solved these ~200-variable systems in half
-  // SuiteSparse's time (docs/optimize.md).
-  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  o.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  // Conjugate gradients on the normal equations, Jacobi-preconditioned: the
+  // floor parameterisation couples every side vertex to all of its side's
+  // parameters, so a sparse Cholesky of these 200-450-variable systems fills
+  // in and took 0.6-1.8 ms a step; CGNR's inexact steps reach the same VE to
+  // 1e-4 in a third less time (docs/optimize.md, "Solver").
+  o.linear_solver_type = ceres::CGNR;
+  o.preconditioner_type = ceres::JACOBI;
   o.num_threads = 1;
   o.max_num_iterations = static_cast<int>(s.max_iterations);
   // The first full Gauss-Newton step through the angle terms overshoots by
