@@ -88,7 +88,11 @@ ceres::Solver::Options solver_options(const OptimizeSettings& s, ceres::Iteratio
   // The first full Gauss-Newton step through the angle terms overshoots by
   // orders of magnitude; starting small saves the rejected steps.
   o.initial_trust_region_radius = 1e-2;
-  o.function_tolerance = 1e-5;
+  // CGNR's first, inexact step inside the small trust region can lower the
+  // cost by less than 1e-5 of it; at 1e-5 Ceres then stopped after one step
+  // (chaise_lying_back, f1.50/48: VE unchanged). 1e-6 costs no time on the
+  // library (every solve ends on the iteration budget or converges sooner).
+  o.function_tolerance = 1e-6;
   o.gradient_tolerance = 1e-10;
   o.parameter_tolerance = 1e-9;
   o.logging_type = ceres::SILENT;
