@@ -890,9 +890,11 @@ enum {
  *                          stiffness; load_n is the force the seat carries.
  *   rows                   rows of the fitted grid kept (7, or fewer for a stool).
  * Since 0.5.0, the mesh optimisation (docs/optimize.md):
- *   optimize_status        SEAT_OPTIMIZE_*; the fields below are 0 for OFF
- *                          and SKIPPED_BROKEN, and the *_before fields equal
- *                          the others unless APPLIED.
+ *   optimize_status        SEAT_OPTIMIZE_*. For OFF and SKIPPED_BROKEN (the
+ *                          solver did not run) every field below is 0 except
+ *                          the two *_before fields, which always hold the
+ *                          fitted grid's figures (equal to total_support and
+ *                          supported_weight_share unless APPLIED).
  *   visual_error_*         VE = S_L + S_A (thesis 7.1.1) with the
  *                          optimisation's weights, before and after the solve
  *                          (after: of the grid handed back).
