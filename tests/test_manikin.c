@@ -153,10 +153,16 @@ static void every_pose_shape_and_resolution_is_sound(void** state) {
   static const double shapes[5][3] = {{1, 1.45, 42}, {1, 1.63, 60}, {0.5, 1.72, 70}, {0, 1.78, 82},
                                       {0, 2.05, 130}};
   static const int32_t resolutions[3] = {3000, 6000, 12000};
+  /* SEAT_TEST_QUICK (the Valgrind and sanitizer runs of .ci/run): one shape
+     a pose, turning through the five, every resolution: each shape, pose and
+     resolution is still built, in 60 bodies instead of 300. */
+  const char* quick = getenv("SEAT_TEST_QUICK");
+  const int one_shape = quick != NULL && quick[0] != '\0' && quick[0] != '0';
   seat_context_t* ctx = NULL;
   assert_int_equal(seat_context_create(NULL, &ctx), SEAT_OK);
   for (int32_t pose = 0; pose < SEAT_POSE_COUNT; ++pose) {
     for (int s = 0; s < 5; ++s) {
+      if (one_shape && s != pose % 5) continue;
       for (int r = 0; r < 3; ++r) {
         seat_manikin_params_t p = params(shapes[s][0], shapes[s][1], shapes[s][2], pose, resolutions[r]);
         seat_body_t* body = make(ctx, &p);
