@@ -224,16 +224,9 @@ static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
   }
 }
 
-/* SEAT_TEST_QUICK (set by CI for the Valgrind and sanitizer runs, which need
-   the code paths, not every body): one shape per pose, in turn. */
-static int quick_run(void) {
-  const char* quick = getenv("SEAT_TEST_QUICK");
-  return quick != NULL && quick[0] != '\0' && strcmp(quick, "0") != 0;
-}
-
 static void library_poses_and_shapes_get_valid_seats(void** state) {
   seat_context_t* ctx = *state;
-  const int quick = quick_run();
+  const int quick = seat_test_quick(); /* one shape per pose, in turn */
   for (size_t i = 0; i < sizeof kPoseExpectations / sizeof kPoseExpectations[0]; ++i) {
     const int32_t pose = kPoseExpectations[i].pose;
     for (int s = 0; s < 5; ++s) {
@@ -527,18 +520,6 @@ static void every_params_error_has_its_status_and_message(void** state) {
   seat_body_destroy(body);
 }
 
-static int setup_ctx(void** state) {
-  seat_context_t* ctx = NULL;
-  if (seat_context_create(NULL, &ctx) != SEAT_OK) return -1;
-  *state = ctx;
-  return 0;
-}
-
-static int teardown_ctx(void** state) {
-  seat_context_destroy(*state);
-  return 0;
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(default_manikin_gets_a_valid_chair),
@@ -552,5 +533,5 @@ int main(void) {
       cmocka_unit_test(copy_outs_check_their_buffers),
       cmocka_unit_test(every_params_error_has_its_status_and_message),
   };
-  return cmocka_run_group_tests(tests, setup_ctx, teardown_ctx);
+  return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

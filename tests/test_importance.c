@@ -1170,18 +1170,6 @@ static void every_params_error_has_its_status_and_message(void** state) {
                 SEAT_ERR_INVALID_ARGUMENT, "of the unknown tail is not zero");
 }
 
-static int setup_ctx(void** state) {
-  seat_context_t* ctx = NULL;
-  if (seat_context_create(NULL, &ctx) != SEAT_OK) return -1;
-  *state = ctx;
-  return 0;
-}
-
-static int teardown_ctx(void** state) {
-  seat_context_destroy(*state);
-  return 0;
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(box_frictionless_pressure_is_weight_over_area),
@@ -1209,5 +1197,5 @@ int main(void) {
       cmocka_unit_test_setup_teardown(every_params_error_has_its_status_and_message, setup_body,
                                       teardown_body),
   };
-  return cmocka_run_group_tests(tests, setup_ctx, teardown_ctx);
+  return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

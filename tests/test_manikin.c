@@ -156,8 +156,7 @@ static void every_pose_shape_and_resolution_is_sound(void** state) {
   /* SEAT_TEST_QUICK (the Valgrind and sanitizer runs of .ci/run): one shape
      a pose, turning through the five, every resolution: each shape, pose and
      resolution is still built, in 60 bodies instead of 300. */
-  const char* quick = getenv("SEAT_TEST_QUICK");
-  const int one_shape = quick != NULL && quick[0] != '\0' && quick[0] != '0';
+  const int one_shape = seat_test_quick();
   seat_context_t* ctx = NULL;
   assert_int_equal(seat_context_create(NULL, &ctx), SEAT_OK);
   for (int32_t pose = 0; pose < SEAT_POSE_COUNT; ++pose) {

@@ -17,11 +17,6 @@ typedef struct {
   seat_metrics_t m;
 } grid;
 
-static int quick_run(void) {
-  const char* quick = getenv("SEAT_TEST_QUICK");
-  return quick != NULL && quick[0] != '\0' && quick[0] != '0';
-}
-
 static seat_body_t* manikin(seat_context_t* ctx, int32_t pose) {
   seat_manikin_params_t p;
   seat_manikin_params_init(&p);
@@ -60,6 +55,14 @@ static grid generate(seat_context_t* ctx, const seat_body_t* body,
   grid g;
   expect_status(ctx, try_generate(ctx, body, p, &g), SEAT_OK, NULL);
   return g;
+}
+
+/* The seat as the fit left it: SEAT_GENERATE_NO_OPTIMIZE, defaults otherwise. */
+static grid generate_fitted(seat_context_t* ctx, const seat_body_t* body) {
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_OPTIMIZE;
+  return generate(ctx, body, &p);
 }
 
 static const double* vtx(const grid* g, uint32_t r, uint32_t c) {
@@ -134,10 +137,7 @@ static void check_constraints(const grid* g, double floor_z, double min_edge, co
 static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_generate_params_t p;
-  seat_generate_params_init(&p);
-  p.flags = SEAT_GENERATE_NO_OPTIMIZE;
-  grid fitted = generate(ctx, body, &p);
+  grid fitted = generate_fitted(ctx, body);
   grid optimised = generate(ctx, body, NULL);
   assert_int_equal(fitted.m.optimize_status, SEAT_OPTIMIZE_OFF);
   assert_true(fitted.m.visual_error_before == 0 && fitted.m.optimize_iterations == 0);
@@ -169,7 +169,7 @@ static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
    on average VE falls by at least 5 %. */
 static void every_seat_stays_valid_and_constrained(void** state) {
   seat_context_t* ctx = *state;
-  const int step = quick_run() ? 4 : 1;
+  const int step = seat_test_quick() ? 4 : 1;
   const double data_factors[] = {5, 2};
   for (int k = 0; k < 2; ++k) {
     double ve_change = 0;
@@ -206,7 +206,7 @@ static void every_seat_stays_valid_and_constrained(void** state) {
     }
     print_message("fD %g: %d seated, %d optimised, mean VE change %.1f %%\n", data_factors[k],
                   seated, applied, applied > 0 ? 100 * ve_change / applied : 0.0);
-    assert_true(seated >= (quick_run() ? 3 : 12));
+    assert_true(seated >= (seat_test_quick() ? 3 : 12));
     assert_true(applied >= seated - 1);
     if (!(ve_change / applied < -0.05)) {
       fail_msg("fD %g: mean VE change %.1f %%", data_factors[k], 100 * ve_change / applied);
@@ -227,10 +227,8 @@ static double largest_move(const grid* a, const grid* b) {
 static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110);
+  grid fitted = generate_fitted(ctx, body);
   seat_generate_params_t p;
-  seat_generate_params_init(&p);
-  p.flags = SEAT_GENERATE_NO_OPTIMIZE;
-  grid fitted = generate(ctx, body, &p);
   seat_generate_params_init(&p);
   p.data_factor = 1e6; /* a huge data term: nothing may move */
   grid held = generate(ctx, body, &p);
@@ -416,7 +414,7 @@ static void cancel_from_another_thread(void** state) {
   assert_int_equal(job.status, SEAT_ERR_CANCELLED);
   assert_null(job.result);
   const double latency = seconds_between(asked, job.returned);
-  if (latency > (quick_run() ? 2.0 : 0.05)) fail_msg("cancel took %.1f ms", 1e3 * latency);
+  if (latency > (seat_test_quick() ? 2.0 : 0.05)) fail_msg("cancel took %.1f ms", 1e3 * latency);
   assert_non_null(strstr(seat_context_last_error(ctx), "seat_context_request_cancel"));
   assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
   /* a request while nothing runs is dropped when the next call starts */
@@ -484,18 +482,6 @@ static void every_optimisation_params_error_has_its_message(void** state) {
   seat_body_destroy(body);
 }
 
-static int setup_ctx(void** state) {
-  seat_context_t* ctx = NULL;
-  if (seat_context_create(NULL, &ctx) != SEAT_OK) return -1;
-  *state = ctx;
-  return 0;
-}
-
-static int teardown_ctx(void** state) {
-  seat_context_destroy(*state);
-  return 0;
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(upright_seat_gets_smoother_and_keeps_its_support),
@@ -507,5 +493,5 @@ int main(void) {
       cmocka_unit_test(cancel_from_another_thread),
       cmocka_unit_test(every_optimisation_params_error_has_its_message),
   };
-  return cmocka_run_group_tests(tests, setup_ctx, teardown_ctx);
+  return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

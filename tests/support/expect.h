@@ -1,11 +1,13 @@
 /* cmocka helpers shared by the tests: a call's status and a substring of the
-   context's message, checked together. */
+   context's message, checked together; the context fixture; the quick-run
+   switch. */
 #ifndef SEAT_TEST_EXPECT_H
 #define SEAT_TEST_EXPECT_H
 
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -30,5 +32,26 @@ static inline void expect_status_at(seat_context_t* ctx, seat_status_t got,
 }
 #define expect_status(ctx, status, expected, fragment) \
   expect_status_at((ctx), (status), (expected), (fragment), __FILE__, __LINE__)
+
+/* cmocka group setup and teardown: one context in *state for every test. */
+static inline int seat_test_setup_ctx(void** state) {
+  seat_context_t* ctx = NULL;
+  if (seat_context_create(NULL, &ctx) != SEAT_OK) return -1;
+  *state = ctx;
+  return 0;
+}
+
+static inline int seat_test_teardown_ctx(void** state) {
+  seat_context_destroy(*state);
+  return 0;
+}
+
+/* SEAT_TEST_QUICK (set by .ci/run for the Valgrind and sanitizer runs, which
+   need the code paths, not every body): the tests that loop over many bodies
+   take a subset. Any value but "" or "0" turns it on. */
+static inline int seat_test_quick(void) {
+  const char* quick = getenv("SEAT_TEST_QUICK");
+  return quick != NULL && quick[0] != '\0' && strcmp(quick, "0") != 0;
+}
 
 #endif
