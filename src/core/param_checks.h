@@ -23,4 +23,14 @@ inline void check_range(const char* field, double value, double lo, double hi, b
   }
 }
 
+// A params field with a range: finite, 0 takes default_value, otherwise in
+// the range (returned as it is).
+inline double resolve_in_range(const char* field, double value, double default_value, double lo,
+                               double hi, bool lo_open, bool hi_open) {
+  check_finite_value(field, value);
+  if (value == 0) return default_value;
+  check_range(field, value, lo, hi, lo_open, hi_open);
+  return value;
+}
+
 }  // namespace seat

@@ -24,16 +24,8 @@ double resolve_length(const char* field, double value, double default_m, const P
   return value / f.units_per_metre();
 }
 
-double resolve_fraction(const char* field, double value, double default_value, double lo,
-                        double hi, bool lo_open, bool hi_open) {
-  check_finite_value(field, value);
-  if (value == 0) return default_value;
-  check_range(field, value, lo, hi, lo_open, hi_open);
-  return value;
-}
-
 double resolve_angle(const char* field, double value, double default_deg) {
-  return resolve_fraction(field, value, default_deg, 0.0, 180.0, true, false) * kPi / 180.0;
+  return resolve_in_range(field, value, default_deg, 0.0, 180.0, true, false) * kPi / 180.0;
 }
 
 void resolve_softness(const seat_generate_params_t& p, const PosedBody& body, FitSettings& s) {
@@ -126,23 +118,23 @@ FitSettings validate_generate_params(const seat_generate_params_t& p, const Pose
   s.supporting_distance =
       resolve_length("supporting_distance", p.supporting_distance, kDefaultSupportingDistance, body);
   resolve_softness(p, body, s);
-  s.skin_threshold = resolve_fraction("skin_threshold", p.skin_threshold, kDefaultSkinThreshold,
+  s.skin_threshold = resolve_in_range("skin_threshold", p.skin_threshold, kDefaultSkinThreshold,
                                       0.0, 1.0, true, false);
-  s.importance_threshold = resolve_fraction("importance_threshold", p.importance_threshold,
+  s.importance_threshold = resolve_in_range("importance_threshold", p.importance_threshold,
                                             kDefaultImportanceThreshold, 0.0, 1.0, false, true);
   s.reference_penalty =
-      resolve_fraction("reference_penalty", p.reference_penalty, 1.0, 0.0, 1.0, false, false);
-  s.angle_penalty = resolve_fraction("angle_penalty", p.angle_penalty, 1.0, 0.0, 1.0, false, false);
+      resolve_in_range("reference_penalty", p.reference_penalty, 1.0, 0.0, 1.0, false, false);
+  s.angle_penalty = resolve_in_range("angle_penalty", p.angle_penalty, 1.0, 0.0, 1.0, false, false);
   s.reference_angle =
       resolve_angle("reference_angle_deg", p.reference_angle_deg, kDefaultReferenceAngleDeg);
   s.parent_angle = resolve_angle("parent_angle_deg", p.parent_angle_deg, kDefaultParentAngleDeg);
   s.inner_width_fraction =
-      resolve_fraction("inner_width_fraction", p.inner_width_fraction,
+      resolve_in_range("inner_width_fraction", p.inner_width_fraction,
                        kDefaultInnerWidthFraction, 0.0, 0.5, true, true);
   s.border_width = resolve_length("border_width", p.border_width, kDefaultBorderWidth, body);
   s.crossed_legs_distance = resolve_length("crossed_legs_distance", p.crossed_legs_distance,
                                            kDefaultCrossedLegsDistance, body);
-  s.back_row_share = resolve_fraction("back_row_share", p.back_row_share, kDefaultBackRowShare,
+  s.back_row_share = resolve_in_range("back_row_share", p.back_row_share, kDefaultBackRowShare,
                                       0.0, 1.0, false, true);
   s.min_edge_length =
       resolve_length("min_edge_length", p.min_edge_length, kDefaultMinEdgeLength, body);

@@ -8,10 +8,7 @@ namespace {
 
 // A factor: finite, in [0, kMaxOptimizeFactor]; 0 takes the default.
 double resolve_factor(const char* field, double value, double default_value) {
-  check_finite_value(field, value);
-  if (value == 0) return default_value;
-  check_range(field, value, 0.0, kMaxOptimizeFactor, false);
-  return value;
+  return resolve_in_range(field, value, default_value, 0.0, kMaxOptimizeFactor, false, false);
 }
 
 }  // namespace
