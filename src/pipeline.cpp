@@ -88,8 +88,6 @@ template <typename Evaluate>
 void optimise_seat(const OptimizeSettings& settings, const Progress& progress,
                    Evaluate&& evaluate, GeneratedSeat& out) {
   OptimizeReport& r = out.optimize;
-  r.total_support_before = out.metrics.total_support;
-  r.supported_weight_share_before = out.metrics.supported_weight_share;
   if (broken(out.metrics)) {
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
     return;
@@ -166,12 +164,12 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
   out.fit_seconds = seconds_since(start) - metrics_seconds;
   if (!settings.allow_invalid) refuse_broken_seat(out.metrics);
   progress.report(SEAT_STAGE_FIT, 1.0);
+  out.optimize.total_support_before = out.metrics.total_support;
+  out.optimize.supported_weight_share_before = out.metrics.supported_weight_share;
   if (settings.optimize) {
     progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
     optimise_seat(optimize, progress, evaluate, out);
   } else {
-    out.optimize.total_support_before = out.metrics.total_support;
-    out.optimize.supported_weight_share_before = out.metrics.supported_weight_share;
     progress.report(SEAT_STAGE_METRICS, 0.0);
   }
   progress.report(SEAT_STAGE_METRICS, 1.0);

@@ -124,6 +124,9 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
     if (params != nullptr) {
       p = capi::gate_struct(params, sizeof(uint32_t), "seat_generate_params_t");
       capi::check_reserved_zero(p.reserved, "seat_generate_params_t");
+      if (p.reserved_0_5 != 0) {
+        fail(SEAT_ERR_INVALID_ARGUMENT, "seat_generate_params_t.reserved_0_5 is not zero");
+      }
     }
     const FitSettings settings = validate_generate_params(p, body->body);
     const OptimizeSettings optimize =

@@ -15,9 +15,6 @@ double resolve_factor(const char* field, double value, double default_value) {
 
 OptimizeSettings validate_optimize_params(const seat_generate_params_t& p, const PosedBody& body,
                                           double min_edge_length) {
-  if (p.reserved_0_5 != 0) {
-    fail(SEAT_ERR_INVALID_ARGUMENT, "seat_generate_params_t.reserved_0_5 is not zero");
-  }
   OptimizeSettings s;
   s.f_s = resolve_factor("smoothing_factor", p.smoothing_factor, kDefaultSmoothingFactor);
   s.f_d = resolve_factor("data_factor", p.data_factor, kDefaultDataFactor);

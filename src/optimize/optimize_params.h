@@ -14,6 +14,7 @@ namespace seat {
 constexpr double kMaxOptimizeFactor = 1e6;
 constexpr uint32_t kMaxOptimizeIterations = 1000;
 
+// The shim has already gated struct_size and the reserved bytes.
 // min_edge_length is the fit's, in metres (the optimisation keeps the edge
 // length the fit's validity check asks for).
 OptimizeSettings validate_optimize_params(const seat_generate_params_t& params,
