@@ -303,6 +303,10 @@ static int same_vertices(const seat_copy* a, const seat_copy* b) {
          memcmp(a->vertices, b->vertices, sizeof(double) * 3 * (a->rows + 1) * (a->cols + 1)) == 0;
 }
 
+/* Same seed, same bytes; and over five seeds total support spreads (max - min
+   over the mean) by under 2 % (issue 5, point 6), also in the poses where the
+   sampled planes alone spread it by 9-18 % (docs/template.md, "Normal
+   search"). */
 static void same_seed_same_bytes_and_seeds_agree(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
@@ -311,23 +315,41 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
   assert_true(same_vertices(&a, &b));
   assert_memory_equal(a.planes, b.planes, sizeof(seat_plane_t) * a.plane_count);
   assert_true(a.m.total_support == b.m.total_support);
-  seat_generate_params_t p;
-  seat_generate_params_init(&p);
-  int differs = 0;
-  for (uint64_t seed = 1; seed <= 4; ++seed) {
-    p.seed = seed * 7919;
-    seat_copy c = generate(ctx, body, &p);
-    differs |= !same_vertices(&a, &c);
-    if (fabs(c.m.total_support - a.m.total_support) > 0.02 * a.m.total_support) {
-      fail_msg("seed %llu: TS %.0f against %.0f", (unsigned long long)p.seed, c.m.total_support,
-               a.m.total_support);
-    }
-    free_seat(&c);
-  }
-  assert_true(differs); /* the seed is used */
   free_seat(&a);
   free_seat(&b);
   seat_body_destroy(body);
+
+  static const int32_t kPoses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_SLOUCHED,
+                                   SEAT_POSE_ASYMMETRIC_LEGS, SEAT_POSE_CROSSED_LEGS,
+                                   SEAT_POSE_ANKLE_ON_KNEE};
+  const int quick = seat_test_quick();
+  const size_t poses = quick ? 2 : sizeof kPoses / sizeof kPoses[0];
+  const uint64_t seeds = quick ? 3 : 5;
+  int differs = 0;
+  for (size_t i = 0; i < poses; ++i) {
+    body = manikin(ctx, kPoses[i], 0, 0, 0, 0);
+    seat_generate_params_t p;
+    seat_generate_params_init(&p);
+    seat_copy first = generate(ctx, body, &p);
+    double lo = first.m.total_support, hi = lo, sum = lo;
+    for (uint64_t seed = 1; seed < seeds; ++seed) {
+      p.seed = seed * 7919;
+      seat_copy c = generate(ctx, body, &p);
+      differs |= !same_vertices(&first, &c);
+      lo = fmin(lo, c.m.total_support);
+      hi = fmax(hi, c.m.total_support);
+      sum += c.m.total_support;
+      free_seat(&c);
+    }
+    const double spread = (hi - lo) / (sum / (double)seeds);
+    if (!(spread < 0.02)) {
+      fail_msg("%s: TS spreads by %.1f %% over %llu seeds", seat_pose_name(kPoses[i]),
+               100 * spread, (unsigned long long)seeds);
+    }
+    free_seat(&first);
+    seat_body_destroy(body);
+  }
+  assert_true(differs); /* the seed is used */
 }
 
 static void initial_model_is_one_strip(void** state) {

@@ -15,6 +15,11 @@ namespace {
 constexpr int kRefineRounds = 3;
 
 constexpr double kPi = 3.14159265358979323846;
+// The normal search's first grid over the reference cone, and the step at
+// which its refinement stops (search_normals, docs/template.md).
+constexpr double kNormalGridStep = 9.0 * kPi / 180.0;
+constexpr double kNormalFinestStep = 0.25 * kPi / 180.0;
+constexpr int kNormalNeighbours = 8;
 // Candidate planes of the fixed RANSAC closer than this about the locked axis
 // are the same plane to within the mesh's resolution (docs/template.md).
 constexpr double kFixedAngleStep = 0.25 * kPi / 180.0;
@@ -186,6 +191,78 @@ void refine_on_support(const SegmentPoints& points, const PlaneContext& ctx, con
   }
 }
 
+// The plane of a normal: eq. 4.5 moves it until it touches the collision
+// vertices, so its place follows from the normal alone.
+PlaneFit plane_of_normal(const SegmentPoints& points, const PlaneContext& ctx,
+                         const FitControls& c, const Eigen::Vector3d& normal,
+                         const Eigen::Vector3d& centroid) {
+  PlaneFit fit;
+  fit.method = SEAT_FIT_RANSAC;
+  fit.found = true;
+  fit.plane.normal = normal;
+  fit.plane.centre = centroid;
+  shift_out_of_collision(points, fit.plane);
+  score(points, ctx, c, fit);
+  return fit;
+}
+
+bool inside_reference_cone(const Eigen::Vector3d& n, const SegmentPoints& points,
+                           const FitControls& c) {
+  return c.reference_penalty < 1.0 ||
+         std::abs(angle_between(n, points.reference)) < c.reference_angle;
+}
+
+// A deterministic search of the same score over the normal (docs/template.md,
+// "Normal search"): a grid over the reference cone, then a compass search
+// (Kolda, Lewis & Torczon 2003) that halves its step down to a quarter degree.
+// Sampled triples land near the best plane but each seed elsewhere, and the
+// grid's vertices follow the planes: the seed moved total support by up to
+// 17 %. The search lands on one plane whatever the seed.
+PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
+                        const FitControls& c) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < points.relevant.size(); ++i) {
+    centroid += points.weight[i] * points.relevant[i];
+  }
+  centroid /= points.total_weight;
+  const Eigen::Vector3d r = points.reference.normalized();
+  const Eigen::Vector3d e1 = r.unitOrthogonal(), e2 = r.cross(e1);
+  const double cap = c.reference_penalty >= 1.0 ? c.reference_angle : 0.5 * kPi;
+  PlaneFit found;
+  for (int ring = 0; ring * kNormalGridStep < cap; ++ring) {
+    const double theta = ring * kNormalGridStep;
+    const int around =
+        std::max(1, static_cast<int>(std::ceil(2 * kPi * std::sin(theta) / kNormalGridStep)));
+    for (int k = 0; k < around; ++k) {
+      const double phi = 2 * kPi * k / around;
+      const Eigen::Vector3d n =
+          std::cos(theta) * r + std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
+      if (fit.score > found.score) found = fit;
+    }
+  }
+  if (!(found.score > 0)) return found;
+  for (double step = 0.5 * kNormalGridStep; step >= kNormalFinestStep;) {
+    const Eigen::Vector3d n0 = found.plane.normal;
+    const Eigen::Vector3d t1 = n0.unitOrthogonal(), t2 = n0.cross(t1);
+    bool moved = false;
+    for (int k = 0; k < kNormalNeighbours && !moved; ++k) {
+      const double phi = 2 * kPi * k / kNormalNeighbours;
+      const Eigen::Vector3d n =
+          (std::cos(step) * n0 + std::sin(step) * (std::cos(phi) * t1 + std::sin(phi) * t2))
+              .normalized();
+      if (!inside_reference_cone(n, points, c)) continue;
+      const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
+      if (fit.score > found.score) {
+        found = fit;
+        moved = true;
+      }
+    }
+    if (!moved) step *= 0.5;
+  }
+  return found;
+}
+
 }  // namespace
 
 PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
@@ -201,7 +278,6 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
   std::vector<double> cumulative(points.weight.size());
   double run = 0;
   for (size_t i = 0; i < points.weight.size(); ++i) cumulative[i] = run += points.weight[i];
-  const bool hard_reference = c.reference_penalty >= 1.0;
   for (uint32_t it = 0; it < c.iterations; ++it) {
     const size_t i0 = sample_index(cumulative, random);
     const size_t i1 = sample_index(cumulative, random);
@@ -214,9 +290,7 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     const double len = n.norm();
     if (!(len > 1e-12)) continue;
     n = oriented(n / len, points.reference);
-    if (hard_reference && std::abs(angle_between(n, points.reference)) >= c.reference_angle) {
-      continue;  // its score would be 0
-    }
+    if (!inside_reference_cone(n, points, c)) continue;  // its score would be 0
     PlaneFit candidate;
     candidate.method = SEAT_FIT_RANSAC;
     candidate.found = true;
@@ -227,6 +301,9 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     if (candidate.score >= best.score && candidate.score > 0) best = candidate;
   }
   if (best.method == SEAT_FIT_RANSAC) refine_on_support(points, ctx, c, best);
+  // The search wins ties, so equal scores give the seed-independent plane.
+  const PlaneFit searched = search_normals(points, ctx, c);
+  if (searched.score > 0 && searched.score >= best.score) best = searched;
   return best;
 }
 
@@ -303,10 +380,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
     for (const auto& cand : candidates) {
       if (cand.first - last_angle < kFixedAngleStep) continue;
       last_angle = cand.first;
-      if (c.reference_penalty >= 1.0 &&
-          std::abs(angle_between(cand.second, points.reference)) >= c.reference_angle) {
-        continue;
-      }
+      if (!inside_reference_cone(cand.second, points, c)) continue;
       PlaneFit fit;
       fit.method = SEAT_FIT_FIXED_RANSAC;
       fit.found = true;

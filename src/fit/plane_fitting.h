@@ -62,7 +62,9 @@ PlaneFit fit_plane_pca(const SegmentPoints& points, const FitControls& controls)
 PlaneFit fit_plane_along(const SegmentPoints& points, const Eigen::Vector3d& normal,
                          const FitControls& controls);
 
-// Algorithm 6.12. Falls back to the PCA plane when no sample is accepted.
+// Algorithm 6.12, its best sample locally optimised, then a deterministic
+// search of the same score over the normal that wins ties (docs/template.md,
+// "Normal search"). Falls back to the PCA plane when nothing is accepted.
 PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& context,
                           const FitControls& controls, Random& random);
 
