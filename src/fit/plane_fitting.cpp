@@ -80,6 +80,22 @@ size_t sample_index(const std::vector<double>& cumulative, Random& random) {
   return std::min(static_cast<size_t>(it - cumulative.begin()), cumulative.size() - 1);
 }
 
+// Eq. 4.9 with w_P at its largest (every relevant vertex supported) and the
+// parent factor at its largest (1): what a plane with this normal can score
+// at most. A candidate whose bound cannot beat the best so far skips the
+// collision shift and the support count, which are the fit's inner loops;
+// the result is the same.
+double score_bound(const SegmentPoints& points, double all_weight, const Eigen::Vector3d& normal,
+                   const FitControls& c) {
+  return all_weight * reference_factor(normal, points, c);
+}
+
+double weight_sum(const SegmentPoints& points) {
+  double sum = 0;
+  for (double w : points.weight) sum += w;
+  return sum;
+}
+
 void score(const SegmentPoints& points, const PlaneContext& ctx, const FitControls& c,
            PlaneFit& fit) {
   const double parent = parent_factor(fit.plane, ctx, c);
@@ -228,6 +244,7 @@ PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
   const Eigen::Vector3d r = points.reference.normalized();
   const Eigen::Vector3d e1 = r.unitOrthogonal(), e2 = r.cross(e1);
   const double cap = c.reference_penalty >= 1.0 ? c.reference_angle : 0.5 * kPi;
+  const double all_weight = weight_sum(points);
   PlaneFit found;
   for (int ring = 0; ring * kNormalGridStep < cap; ++ring) {
     const double theta = ring * kNormalGridStep;
@@ -237,6 +254,7 @@ PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
       const double phi = 2 * kPi * k / around;
       const Eigen::Vector3d n =
           std::cos(theta) * r + std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      if (score_bound(points, all_weight, n, c) <= found.score) continue;
       const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
       if (fit.score > found.score) found = fit;
     }
@@ -252,6 +270,7 @@ PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
           (std::cos(step) * n0 + std::sin(step) * (std::cos(phi) * t1 + std::sin(phi) * t2))
               .normalized();
       if (!inside_reference_cone(n, points, c)) continue;
+      if (score_bound(points, all_weight, n, c) <= found.score) continue;
       const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
       if (fit.score > found.score) {
         found = fit;
@@ -278,6 +297,7 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
   std::vector<double> cumulative(points.weight.size());
   double run = 0;
   for (size_t i = 0; i < points.weight.size(); ++i) cumulative[i] = run += points.weight[i];
+  const double all_weight = weight_sum(points);
   for (uint32_t it = 0; it < c.iterations; ++it) {
     const size_t i0 = sample_index(cumulative, random);
     const size_t i1 = sample_index(cumulative, random);
@@ -291,6 +311,7 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     if (!(len > 1e-12)) continue;
     n = oriented(n / len, points.reference);
     if (!inside_reference_cone(n, points, c)) continue;  // its score would be 0
+    if (score_bound(points, all_weight, n, c) < best.score) continue;
     PlaneFit candidate;
     candidate.method = SEAT_FIT_RANSAC;
     candidate.found = true;
@@ -373,6 +394,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
   std::sort(candidates.begin(), candidates.end(),
             [](const auto& x, const auto& y) { return x.first < y.first; });
   FitControls c = controls;
+  const double all_weight = weight_sum(points);
   for (int widening = 0; widening <= kWidenings; ++widening) {
     PlaneFit best;
     best.method = SEAT_FIT_FIXED_RANSAC;
@@ -381,6 +403,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
       if (cand.first - last_angle < kFixedAngleStep) continue;
       last_angle = cand.first;
       if (!inside_reference_cone(cand.second, points, c)) continue;
+      if (score_bound(points, all_weight, cand.second, c) < best.score) continue;
       PlaneFit fit;
       fit.method = SEAT_FIT_FIXED_RANSAC;
       fit.found = true;
