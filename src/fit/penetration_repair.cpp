@@ -8,6 +8,7 @@
 
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
+#include "geometry/vertex_buckets.h"
 
 namespace seat {
 namespace {
@@ -16,6 +17,8 @@ constexpr int kPasses = 12;
 // Vertices further behind a face than this belong to another part of the
 // body, seen through the face's infinite extension (m).
 constexpr double kDepthLimit = 0.12;
+// The cells of the body's vertex buckets: about a face's reach (m).
+constexpr double kBucketCell = 0.1;
 // Pushes overshoot by this much so rounding does not leave a cut (m).
 constexpr double kClearance = 0.004;
 // No vertex moves further than this in all (m): a face that cannot get clear
@@ -75,17 +78,17 @@ bool inside(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vector2d& p) {
 }
 
 // How far the face must move back for no body vertex to lie deeper than its softness.
-double needed_push(const PosedBody& body, const std::vector<double>& softness, const FaceFrame& f,
-                   double radius) {
+double needed_push(const PosedBody& body, const VertexBuckets& buckets,
+                   const std::vector<double>& softness, const FaceFrame& f, double radius) {
   double push = 0;
-  for (size_t v = 0; v < body.positions.size(); ++v) {
+  buckets.for_each_near(f.centre, radius, [&](uint32_t v) {
     const Eigen::Vector3d d = body.positions[v] - f.centre;
-    if (d.squaredNorm() > radius * radius) continue;
+    if (d.squaredNorm() > radius * radius) return;
     const double depth = -d.dot(f.normal);
-    if (depth <= softness[v] || depth > kDepthLimit) continue;
-    if (!inside(f.corners, Eigen::Vector2d(d.dot(f.axis_u), d.dot(f.axis_v)))) continue;
+    if (depth <= softness[v] || depth > kDepthLimit) return;
+    if (!inside(f.corners, Eigen::Vector2d(d.dot(f.axis_u), d.dot(f.axis_v)))) return;
     push = std::max(push, depth - softness[v] + kClearance);
-  }
+  });
   return push;
 }
 
@@ -190,6 +193,7 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
                               SeatGrid& g, const std::vector<uint8_t>* pinned) {
   double left = 0;
   const std::vector<Eigen::Vector3d> original = g.vertices;
+  const VertexBuckets buckets(body.positions, kBucketCell);
   for (int pass = 0; pass < kPasses; ++pass) {
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     left = 0;
@@ -199,7 +203,7 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
         double radius = 0;
         for (const Eigen::Vector2d& p : f.corners) radius = std::max(radius, p.norm());
         radius = std::hypot(radius, kDepthLimit);
-        const double push = needed_push(body, softness, f, radius);
+        const double push = needed_push(body, buckets, softness, f, radius);
         if (push <= 0) continue;
         left = std::max(left, push - kClearance);
         push_corners_back(g, r, c, f.normal, push, move);
