@@ -190,14 +190,14 @@ static const struct {
     {SEAT_POSE_HANDS_ON_LAP, 0.6},
     {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.6},
     {SEAT_POSE_SLOUCHED, 0.5},
-    {SEAT_POSE_CROSSED_LEGS, 0.43},      /* 44.4 % default: the merged rows */
-    {SEAT_POSE_ANKLE_ON_KNEE, 0.48},     /* 49.3 % (1.95 m), 51.4 % default */
-    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.9 % (1.50 m) */
-    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.44},         /* 45.4 % (110 kg) */
+    {SEAT_POSE_CROSSED_LEGS, 0.45},      /* 46.0 % default: the merged rows */
+    {SEAT_POSE_ANKLE_ON_KNEE, 0.5},      /* 50.7 % (1.95 m) */
+    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.7 % (110 kg), 48.8 % (1.50 m) */
+    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.44},         /* 45.0 % (110 kg) */
 };
 
-/* Both armrests for the default manikin; the two female shapes get only the
-   left one today (docs/template.md, "Known gaps"). */
+/* Both armrests in every shape: the female shapes' forearms lie partly over
+   the seat's edge, and their armrests are trimmed to clear it. */
 static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
   const int stool = pose == SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES ||
                     pose == SEAT_POSE_LEAN_FORWARD_NO_BACK;
@@ -214,8 +214,7 @@ static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
     const uint32_t arms = c->m.structure & both;
     const int count = (arms & SEAT_STRUCTURE_ARMREST_LEFT ? 1 : 0) +
                       (arms & SEAT_STRUCTURE_ARMREST_RIGHT ? 1 : 0);
-    if (shape == 0) assert_int_equal(arms, both);
-    assert_true(count >= 1);
+    assert_int_equal(arms, both);
     assert_int_equal(c->cols, 3 + 4 + 2 * (uint32_t)count); /* armrest and bridge columns */
     int armrests = 0;
     for (uint32_t f = 0; f < c->rows * c->cols; ++f)

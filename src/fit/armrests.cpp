@@ -26,6 +26,9 @@ constexpr double kMinWidth = 0.06, kMinLength = 0.15;
 constexpr double kCutDepth = 0.10;
 // The armrest's inner edge must clear the seat's edge by this much (m).
 constexpr double kJoinGap = 0.01;
+// An armrest is trimmed to clear the seat only when its width runs sideways
+// at least this much (the cosine of about 70 degrees).
+constexpr double kMinLateral = 0.35;
 // The armrest plane's seed: fixed offsets keep the two sides independent of
 // each other and of the seat's sampling.
 constexpr uint64_t kSeedOffset[2] = {0x61726d6c, 0x61726d72};
@@ -165,6 +168,33 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   inner_first(corner[2], corner[3]);
   out.corners = {corner[0], corner[2], corner[3], corner[1]};
 
+  // It must be joinable to the seat: its inner edge clears the seat's side.
+  // Where the forearm lies partly over the seat's edge (the narrower
+  // shoulders of the female shapes), the inner part is trimmed off while the
+  // rest stays at least kMinWidth wide; only then is it rejected.
+  double seat_edge = side < 0 ? 1e300 : -1e300;
+  const uint32_t j = side < 0 ? 0 : grid.cols;
+  for (uint32_t k = 0; k <= grid.rows; ++k) {
+    const double y = grid.vertex(k, j).y();
+    seat_edge = side < 0 ? std::min(seat_edge, y) : std::max(seat_edge, y);
+  }
+  const double inner = side < 0 ? std::max(out.corners[0].y(), out.corners[1].y())
+                                : std::min(out.corners[0].y(), out.corners[1].y());
+  const double overlap = kJoinGap - side * (inner - seat_edge);
+  if (overlap > 0) {
+    const Eigen::Vector3d outwards = out.corners[3] - out.corners[0];
+    const double width = outwards.norm();
+    const double lateral = width > 0 ? side * outwards.y() / width : 0.0;
+    const double trim = lateral > kMinLateral ? overlap / lateral : width;
+    if (width - trim < kMinWidth) {
+      out.reason = std::string("the ") + side_name(side) + " armrest lies over the seat";
+      return out;
+    }
+    const Eigen::Vector3d shift = outwards * (trim / width);
+    out.corners[0] += shift;
+    out.corners[1] += shift;
+  }
+
   // Rejected when it cuts another part of the body (the thigh under a hand on the lap).
   const Eigen::Vector3d ra = out.corners[1] - out.corners[0], rb = out.corners[3] - out.corners[0];
   for (size_t i = 0; i < body.positions.size(); ++i) {
@@ -177,19 +207,6 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
     const char* role = seat_role_name(dominant_role(body, i));
     out.reason = std::string("the ") + side_name(side) + " armrest would cut the " +
                  (role != nullptr ? role : "body");
-    return out;
-  }
-  // ... or cannot be joined to the seat: its inner edge must clear the seat's side.
-  double seat_edge = side < 0 ? 1e300 : -1e300;
-  const uint32_t j = side < 0 ? 0 : grid.cols;
-  for (uint32_t k = 0; k <= grid.rows; ++k) {
-    const double y = grid.vertex(k, j).y();
-    seat_edge = side < 0 ? std::min(seat_edge, y) : std::max(seat_edge, y);
-  }
-  const double inner = side < 0 ? std::max(out.corners[0].y(), out.corners[1].y())
-                                : std::min(out.corners[0].y(), out.corners[1].y());
-  if (side * (inner - seat_edge) < kJoinGap) {
-    out.reason = std::string("the ") + side_name(side) + " armrest lies over the seat";
     return out;
   }
   out.plane.centre = fit.plane.centre;
