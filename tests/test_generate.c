@@ -185,15 +185,15 @@ static const struct {
     {SEAT_POSE_RECLINED_110, 0.55},
     {SEAT_POSE_RECLINED_120, 0.5},
     {SEAT_POSE_LEGS_ON_FOOTREST, 0.6},
-    {SEAT_POSE_ASYMMETRIC_LEGS, 0.5},
+    {SEAT_POSE_ASYMMETRIC_LEGS, 0.55},
     {SEAT_POSE_ONE_LEG_STRETCHED, 0.6},
     {SEAT_POSE_HANDS_ON_LAP, 0.6},
     {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.6},
     {SEAT_POSE_SLOUCHED, 0.5},
-    {SEAT_POSE_CROSSED_LEGS, 0.45},      /* 46.0 % default: the merged rows */
-    {SEAT_POSE_ANKLE_ON_KNEE, 0.5},      /* 50.7 % (1.95 m) */
-    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.7 % (110 kg), 48.8 % (1.50 m) */
-    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.44},         /* 45.0 % (110 kg) */
+    {SEAT_POSE_CROSSED_LEGS, 0.46},      /* 46.9 % (110 kg): the merged rows */
+    {SEAT_POSE_ANKLE_ON_KNEE, 0.6},
+    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.7 % (110 kg) */
+    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.55},
 };
 
 /* Both armrests in every shape: the female shapes' forearms lie partly over

@@ -65,6 +65,8 @@ class Builder {
                            const Eigen::Vector3d& up, const Eigen::Vector3d& side,
                            int row = -1) const;
 
+  void drop_collision_before_joint(SegmentPoints& pts, int row, int side,
+                                   const Eigen::Vector3d& dir) const;
   void fit_leg_rows();
   void fit_leg_row(int row, int side);
   void fit_merged_leg_row(int row);
@@ -107,6 +109,57 @@ SegmentPoints Builder::points_for(const std::vector<uint32_t>& relevant, uint32_
                              side, kFootprintMargin, row == SEAT_ROW_FEET ? 0.0 : kFootprintTrim);
 }
 
+// A leg row's face begins at its lower joint (the knee for the thighs, the
+// ankle for the shins; end_rows_at_joints), so the skin past the joint is the
+// next row's to clear. Past the joint means on the far side of the plane that
+// bisects the joint's angle, as skinning splits a limb: the calf under a bent
+// knee lies behind the knee along the thigh, and only the bisector tells it
+// from the thigh. Left in, a heavy body's calf, 10 cm under the thigh, pushed
+// the thigh's plane off the thigh (lean forward, 110 kg: the right thigh's
+// face supported a quarter of its weight).
+void Builder::drop_collision_before_joint(SegmentPoints& pts, int row, int side,
+                                          const Eigen::Vector3d& /*dir*/) const {
+  if (row != SEAT_ROW_THIGHS && row != SEAT_ROW_SHINS) return;
+  struct Joint {
+    Eigen::Vector3d head, tail;  // the row's bone (hip-knee or knee-ankle)
+    Eigen::Vector3d bisector;    // the normal of the joint's bisecting plane at tail
+    bool ok = false;
+  };
+  auto joint_of_leg = [&](int leg) {
+    const int32_t upper = row == SEAT_ROW_THIGHS ? (leg > 0 ? SEAT_ROLE_THIGH_R : SEAT_ROLE_THIGH_L)
+                                                 : (leg > 0 ? SEAT_ROLE_SHIN_R : SEAT_ROLE_SHIN_L);
+    const int32_t lower = row == SEAT_ROW_THIGHS ? (leg > 0 ? SEAT_ROLE_SHIN_R : SEAT_ROLE_SHIN_L)
+                                                 : (leg > 0 ? SEAT_ROLE_FOOT_R : SEAT_ROLE_FOOT_L);
+    Joint j;
+    if (joint_of_role(body_, upper) < 0 || joint_of_role(body_, lower) < 0) return j;
+    j.head = joint_head(body_, upper);
+    j.tail = joint_head(body_, lower);
+    j.bisector = -bone_direction(body_, upper) - bone_direction(body_, lower);
+    j.ok = j.bisector.norm() > 1e-9;
+    return j;
+  };
+  auto bone_distance = [](const Joint& j, const Eigen::Vector3d& x) {
+    const Eigen::Vector3d d = j.tail - j.head;
+    const double t = d.squaredNorm() > 0 ? std::clamp((x - j.head).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (x - (j.head + t * d)).squaredNorm();
+  };
+  const Joint left = joint_of_leg(-1), right = joint_of_leg(+1);
+  size_t kept = 0;
+  for (size_t i = 0; i < pts.collision.size(); ++i) {
+    const Eigen::Vector3d& x = pts.collision[i];
+    // A merged row (crossed legs) judges each vertex by the leg it lies on.
+    const Joint& j = side < 0 ? left
+                     : side > 0 ? right
+                                : (bone_distance(left, x) <= bone_distance(right, x) ? left : right);
+    if (j.ok && (x - j.tail).dot(j.bisector) < 0) continue;
+    pts.collision[kept] = x;
+    pts.collision_softness[kept] = pts.collision_softness[i];
+    ++kept;
+  }
+  pts.collision.resize(kept);
+  pts.collision_softness.resize(kept);
+}
+
 PlaneFit Builder::fit_segment(const SegmentPoints& points, const PlaneContext& context,
                               bool weak, const Eigen::Vector3d& support) {
   if (weak) return fit_plane_along(points, support, controls_);
@@ -128,6 +181,7 @@ void Builder::fit_leg_row(int row, int side) {
   const Eigen::Vector3d dir = row_direction(row, side);
   const Eigen::Vector3d lat = lateral(row);
   SegmentPoints pts = points_for(ids, collision_roles(row, side), dir, lat, row);
+  drop_collision_before_joint(pts, row, side, dir);
   PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
   Segment& seg = seg_[row][side < 0 ? 0 : 2];
   seg.fitted = true;
@@ -142,6 +196,7 @@ void Builder::fit_merged_leg_row(int row) {
   const std::vector<uint32_t>& ids = sel.ids;
   const Eigen::Vector3d dir = row_direction(row, 0);
   SegmentPoints pts = points_for(ids, collision_roles(row, 0), dir, lateral(row), row);
+  drop_collision_before_joint(pts, row, 0, dir);
   const PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
   for (int c = 0; c < 3; ++c) {
     seg_[row][c].fitted = true;
