@@ -174,26 +174,26 @@ static const double kShapes[5][3] = {{0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100
 /* The regular and special poses, each in the five shapes (12k vertices), give
    valid seats; the forward-leaning ones are stools and crossed legs share a
    plane. min_share is the supported share of body weight every shape
-   reaches: at least half, except where noted with the lowest it reaches
-   today (docs/template.md, "Known gaps"). */
+   reaches, at least half (issue 5); the lowest shape's share is noted where
+   it is within a few points (docs/template_bench.md has the table). */
 static const struct {
   int32_t pose;
   double min_share;
 } kPoseExpectations[] = {
     {SEAT_POSE_UPRIGHT, 0.6},
     {SEAT_POSE_RECLINED_100, 0.6},
-    {SEAT_POSE_RECLINED_110, 0.55},
-    {SEAT_POSE_RECLINED_120, 0.5},
-    {SEAT_POSE_LEGS_ON_FOOTREST, 0.6},
-    {SEAT_POSE_ASYMMETRIC_LEGS, 0.55},
-    {SEAT_POSE_ONE_LEG_STRETCHED, 0.6},
+    {SEAT_POSE_RECLINED_110, 0.6},
+    {SEAT_POSE_RECLINED_120, 0.55},  /* 55.7 % (1.95 m) */
+    {SEAT_POSE_LEGS_ON_FOOTREST, 0.65},
+    {SEAT_POSE_ASYMMETRIC_LEGS, 0.6},
+    {SEAT_POSE_ONE_LEG_STRETCHED, 0.65},
     {SEAT_POSE_HANDS_ON_LAP, 0.6},
-    {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.6},
-    {SEAT_POSE_SLOUCHED, 0.5},
-    {SEAT_POSE_CROSSED_LEGS, 0.46},      /* 46.9 % (110 kg): the merged rows */
-    {SEAT_POSE_ANKLE_ON_KNEE, 0.6},
-    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.48}, /* 48.7 % (110 kg) */
-    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.55},
+    {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.7},
+    {SEAT_POSE_SLOUCHED, 0.55},
+    {SEAT_POSE_CROSSED_LEGS, 0.5},   /* 51.0 % (110 kg), 51.1 % (1.75 m): the merged rows */
+    {SEAT_POSE_ANKLE_ON_KNEE, 0.65},
+    {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.5}, /* 53.9 % (110 kg) */
+    {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.55},        /* 57.2 % (110 kg) */
 };
 
 /* Both armrests in every shape: the female shapes' forearms lie partly over

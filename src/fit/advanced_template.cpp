@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -65,8 +66,7 @@ class Builder {
                            const Eigen::Vector3d& up, const Eigen::Vector3d& side,
                            int row = -1) const;
 
-  void drop_collision_before_joint(SegmentPoints& pts, int row, int side,
-                                   const Eigen::Vector3d& dir) const;
+  void keep_collision_between_joints(SegmentPoints& pts, int row, int side) const;
   void fit_leg_rows();
   void fit_leg_row(int row, int side);
   void fit_merged_leg_row(int row);
@@ -109,49 +109,82 @@ SegmentPoints Builder::points_for(const std::vector<uint32_t>& relevant, uint32_
                              side, kFootprintMargin, row == SEAT_ROW_FEET ? 0.0 : kFootprintTrim);
 }
 
-// A leg row's face begins at its lower joint (the knee for the thighs, the
-// ankle for the shins; end_rows_at_joints), so the skin past the joint is the
-// next row's to clear. Past the joint means on the far side of the plane that
-// bisects the joint's angle, as skinning splits a limb: the calf under a bent
-// knee lies behind the knee along the thigh, and only the bisector tells it
-// from the thigh. Left in, a heavy body's calf, 10 cm under the thigh, pushed
-// the thigh's plane off the thigh (lean forward, 110 kg: the right thigh's
-// face supported a quarter of its weight).
-void Builder::drop_collision_before_joint(SegmentPoints& pts, int row, int side,
-                                          const Eigen::Vector3d& /*dir*/) const {
+namespace {
+
+// The plane that bisects a joint's angle, as skinning splits a limb, its
+// normal towards the side a row keeps.
+struct JointPlane {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+  bool keeps(const Eigen::Vector3d& x) const { return (x - point).dot(normal) >= 0; }
+};
+
+// A leg's bone for a row and the joint planes that end the row.
+struct LegRowBounds {
+  Eigen::Vector3d head = Eigen::Vector3d::Zero(), tail = Eigen::Vector3d::Zero();
+  std::array<JointPlane, 2> ends;
+  int count = 0;
+  double distance2(const Eigen::Vector3d& x) const {
+    const Eigen::Vector3d d = tail - head;
+    const double t = d.squaredNorm() > 0 ? std::clamp((x - head).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (x - (head + t * d)).squaredNorm();
+  }
+  bool keeps(const Eigen::Vector3d& x) const {
+    for (int k = 0; k < count; ++k) {
+      if (!ends[k].keeps(x)) return false;
+    }
+    return true;
+  }
+};
+
+// Between bones `proximal` and `distal`, at the distal bone's head; false
+// when the skeleton lacks either or the limb is straight back on itself.
+bool joint_plane(const PosedBody& body, int32_t proximal, int32_t distal, bool keep_distal,
+                 JointPlane& out) {
+  if (joint_of_role(body, proximal) < 0 || joint_of_role(body, distal) < 0) return false;
+  const Eigen::Vector3d n = -bone_direction(body, proximal) - bone_direction(body, distal);
+  if (n.norm() < 1e-9) return false;
+  out.point = joint_head(body, distal);
+  out.normal = keep_distal ? Eigen::Vector3d(-n) : n;
+  return true;
+}
+
+LegRowBounds leg_row_bounds(const PosedBody& body, int row, int leg) {
+  const int32_t thigh = leg > 0 ? SEAT_ROLE_THIGH_R : SEAT_ROLE_THIGH_L;
+  const int32_t shin = leg > 0 ? SEAT_ROLE_SHIN_R : SEAT_ROLE_SHIN_L;
+  const int32_t foot = leg > 0 ? SEAT_ROLE_FOOT_R : SEAT_ROLE_FOOT_L;
+  LegRowBounds b;
+  const int32_t bone = row == SEAT_ROW_THIGHS ? thigh : shin;
+  const int32_t next = row == SEAT_ROW_THIGHS ? shin : foot;
+  if (joint_of_role(body, bone) < 0 || joint_of_role(body, next) < 0) return b;
+  b.head = joint_head(body, bone);
+  b.tail = joint_head(body, next);
+  if (joint_plane(body, bone, next, false, b.ends[b.count])) ++b.count;
+  if (row == SEAT_ROW_SHINS && joint_plane(body, thigh, shin, true, b.ends[b.count])) ++b.count;
+  return b;
+}
+
+}  // namespace
+
+// A leg row's face runs between its joints (end_rows_at_joints), so the skin
+// past a joint is the next row's to clear: the thighs keep what lies on the
+// thigh's side of the knee's bisecting plane, the shins what lies between the
+// knee's and the ankle's. The calf under a bent knee lies behind the knee
+// along the thigh, and only the bisector tells it from the thigh. Left in, it
+// pushed the thigh's plane off the thigh (lean forward, 110 kg: the right
+// thigh's face supported a quarter of its weight), and the back of the thigh
+// pushed the shins' plane off the calves. Merged rows (crossed legs) judge
+// each vertex by the leg it lies nearer.
+void Builder::keep_collision_between_joints(SegmentPoints& pts, int row, int side) const {
   if (row != SEAT_ROW_THIGHS && row != SEAT_ROW_SHINS) return;
-  struct Joint {
-    Eigen::Vector3d head, tail;  // the row's bone (hip-knee or knee-ankle)
-    Eigen::Vector3d bisector;    // the normal of the joint's bisecting plane at tail
-    bool ok = false;
-  };
-  auto joint_of_leg = [&](int leg) {
-    const int32_t upper = row == SEAT_ROW_THIGHS ? (leg > 0 ? SEAT_ROLE_THIGH_R : SEAT_ROLE_THIGH_L)
-                                                 : (leg > 0 ? SEAT_ROLE_SHIN_R : SEAT_ROLE_SHIN_L);
-    const int32_t lower = row == SEAT_ROW_THIGHS ? (leg > 0 ? SEAT_ROLE_SHIN_R : SEAT_ROLE_SHIN_L)
-                                                 : (leg > 0 ? SEAT_ROLE_FOOT_R : SEAT_ROLE_FOOT_L);
-    Joint j;
-    if (joint_of_role(body_, upper) < 0 || joint_of_role(body_, lower) < 0) return j;
-    j.head = joint_head(body_, upper);
-    j.tail = joint_head(body_, lower);
-    j.bisector = -bone_direction(body_, upper) - bone_direction(body_, lower);
-    j.ok = j.bisector.norm() > 1e-9;
-    return j;
-  };
-  auto bone_distance = [](const Joint& j, const Eigen::Vector3d& x) {
-    const Eigen::Vector3d d = j.tail - j.head;
-    const double t = d.squaredNorm() > 0 ? std::clamp((x - j.head).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    return (x - (j.head + t * d)).squaredNorm();
-  };
-  const Joint left = joint_of_leg(-1), right = joint_of_leg(+1);
+  const LegRowBounds left = leg_row_bounds(body_, row, -1);
+  const LegRowBounds right = leg_row_bounds(body_, row, +1);
   size_t kept = 0;
   for (size_t i = 0; i < pts.collision.size(); ++i) {
     const Eigen::Vector3d& x = pts.collision[i];
-    // A merged row (crossed legs) judges each vertex by the leg it lies on.
-    const Joint& j = side < 0 ? left
-                     : side > 0 ? right
-                                : (bone_distance(left, x) <= bone_distance(right, x) ? left : right);
-    if (j.ok && (x - j.tail).dot(j.bisector) < 0) continue;
+    const LegRowBounds& leg = side < 0   ? left
+                              : side > 0 ? right
+                                         : (left.distance2(x) <= right.distance2(x) ? left : right);
+    if (!leg.keeps(x)) continue;
     pts.collision[kept] = x;
     pts.collision_softness[kept] = pts.collision_softness[i];
     ++kept;
@@ -181,7 +214,7 @@ void Builder::fit_leg_row(int row, int side) {
   const Eigen::Vector3d dir = row_direction(row, side);
   const Eigen::Vector3d lat = lateral(row);
   SegmentPoints pts = points_for(ids, collision_roles(row, side), dir, lat, row);
-  drop_collision_before_joint(pts, row, side, dir);
+  keep_collision_between_joints(pts, row, side);
   PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
   Segment& seg = seg_[row][side < 0 ? 0 : 2];
   seg.fitted = true;
@@ -196,7 +229,7 @@ void Builder::fit_merged_leg_row(int row) {
   const std::vector<uint32_t>& ids = sel.ids;
   const Eigen::Vector3d dir = row_direction(row, 0);
   SegmentPoints pts = points_for(ids, collision_roles(row, 0), dir, lateral(row), row);
-  drop_collision_before_joint(pts, row, 0, dir);
+  keep_collision_between_joints(pts, row, 0);
   const PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
   for (int c = 0; c < 3; ++c) {
     seg_[row][c].fitted = true;
