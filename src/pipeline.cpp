@@ -43,16 +43,24 @@ void refuse_broken_seat(const SeatMetrics& m) {
 
 namespace {
 
-// Template, repair, armrests and rings: the geometry, before any scoring.
-// The progress reports between the steps keep a cancel within 50 ms.
-SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
-                    const std::vector<double>& softness, bool armrests, const Progress& progress) {
+// The template and its repair: the fitted grid, which the seat without
+// armrests reuses when an armrest broke the seat.
+SeatGrid build_fitted_grid(const PosedBody& body, const ImportanceMap& map,
+                           const FitSettings& settings, const std::vector<double>& softness,
+                           const Progress& progress) {
   SeatGrid grid = settings.model == SEAT_MODEL_INITIAL
                       ? build_initial_template(body, map.importance, softness, settings)
                       : build_advanced_template(body, map.importance, softness, settings);
   progress.report(SEAT_STAGE_FIT, 0.4);
   push_faces_out_of_body(body, softness, grid);
   progress.report(SEAT_STAGE_FIT, 0.5);
+  return grid;
+}
+
+// Armrests and rings on the fitted grid: the geometry, before any scoring.
+// The progress reports between the steps keep a cancel within 50 ms.
+SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
+                    const std::vector<double>& softness, SeatGrid grid, bool armrests) {
   if (armrests) {
     for (int side : {-1, +1}) {
       const ArmrestFit arm = fit_armrest(body, map.importance, softness, settings, grid, side);
@@ -145,8 +153,9 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
   // The last repair runs only where the metrics found a cut: it asks the
   // metrics' own question (geometry/body_proximity.h), so a seat they call
   // clear needs none, and most seats pay nothing for it.
+  const SeatGrid fitted = build_fitted_grid(body, map, settings, softness, progress);
   auto build_and_score = [&](bool armrests) {
-    out.grid = build_grid(body, map, settings, softness, armrests, progress);
+    out.grid = build_grid(body, map, settings, softness, fitted, armrests);
     progress.report(SEAT_STAGE_FIT, 0.8);
     out.metrics = evaluate(out.grid);
     progress.report(SEAT_STAGE_FIT, 0.9);
