@@ -256,6 +256,10 @@ double clear_cuts(const PosedBody& body, const std::vector<double>& softness, Se
       break;  // pushing further only moves the cut around
     }
     if (cut <= 0) break;
+    // No vertex moves more than kMaxDisplacement from where it began, so a
+    // cut deeper than that stays (an armrest through the thigh, a seat
+    // through a twisted back): the passes would only spend time on it.
+    if (cut > kMaxDisplacement) break;
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     for (uint32_t r = 0; r < g.rows; ++r) {
       for (uint32_t c = 0; c < g.cols; ++c) {
