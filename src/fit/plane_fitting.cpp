@@ -85,15 +85,9 @@ size_t sample_index(const std::vector<double>& cumulative, Random& random) {
 // at most. A candidate whose bound cannot beat the best so far skips the
 // collision shift and the support count, which are the fit's inner loops;
 // the result is the same.
-double score_bound(const SegmentPoints& points, double all_weight, const Eigen::Vector3d& normal,
+double score_bound(const SegmentPoints& points, const Eigen::Vector3d& normal,
                    const FitControls& c) {
-  return all_weight * reference_factor(normal, points, c);
-}
-
-double weight_sum(const SegmentPoints& points) {
-  double sum = 0;
-  for (double w : points.weight) sum += w;
-  return sum;
+  return points.total_weight * reference_factor(normal, points, c);
 }
 
 void score(const SegmentPoints& points, const PlaneContext& ctx, const FitControls& c,
@@ -207,16 +201,17 @@ void refine_on_support(const SegmentPoints& points, const PlaneContext& ctx, con
   }
 }
 
-// The plane of a normal: eq. 4.5 moves it until it touches the collision
-// vertices, so its place follows from the normal alone.
+// The plane of a normal through a point, scored: eq. 4.5 moves it until it
+// touches the collision vertices, so with any collision vertices its place
+// follows from the normal alone.
 PlaneFit plane_of_normal(const SegmentPoints& points, const PlaneContext& ctx,
                          const FitControls& c, const Eigen::Vector3d& normal,
-                         const Eigen::Vector3d& centroid) {
+                         const Eigen::Vector3d& through) {
   PlaneFit fit;
   fit.method = SEAT_FIT_RANSAC;
   fit.found = true;
   fit.plane.normal = normal;
-  fit.plane.centre = centroid;
+  fit.plane.centre = through;
   shift_out_of_collision(points, fit.plane);
   score(points, ctx, c, fit);
   return fit;
@@ -244,7 +239,6 @@ PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
   const Eigen::Vector3d r = points.reference.normalized();
   const Eigen::Vector3d e1 = r.unitOrthogonal(), e2 = r.cross(e1);
   const double cap = c.reference_penalty >= 1.0 ? c.reference_angle : 0.5 * kPi;
-  const double all_weight = weight_sum(points);
   PlaneFit found;
   for (int ring = 0; ring * kNormalGridStep < cap; ++ring) {
     const double theta = ring * kNormalGridStep;
@@ -254,7 +248,7 @@ PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
       const double phi = 2 * kPi * k / around;
       const Eigen::Vector3d n =
           std::cos(theta) * r + std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      if (score_bound(points, all_weight, n, c) <= found.score) continue;
+      if (score_bound(points, n, c) <= found.score) continue;
       const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
       if (fit.score > found.score) found = fit;
     }
@@ -270,7 +264,7 @@ PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
           (std::cos(step) * n0 + std::sin(step) * (std::cos(phi) * t1 + std::sin(phi) * t2))
               .normalized();
       if (!inside_reference_cone(n, points, c)) continue;
-      if (score_bound(points, all_weight, n, c) <= found.score) continue;
+      if (score_bound(points, n, c) <= found.score) continue;
       const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
       if (fit.score > found.score) {
         found = fit;
@@ -297,7 +291,6 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
   std::vector<double> cumulative(points.weight.size());
   double run = 0;
   for (size_t i = 0; i < points.weight.size(); ++i) cumulative[i] = run += points.weight[i];
-  const double all_weight = weight_sum(points);
   for (uint32_t it = 0; it < c.iterations; ++it) {
     const size_t i0 = sample_index(cumulative, random);
     const size_t i1 = sample_index(cumulative, random);
@@ -311,14 +304,8 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     if (!(len > 1e-12)) continue;
     n = oriented(n / len, points.reference);
     if (!inside_reference_cone(n, points, c)) continue;  // its score would be 0
-    if (score_bound(points, all_weight, n, c) < best.score) continue;
-    PlaneFit candidate;
-    candidate.method = SEAT_FIT_RANSAC;
-    candidate.found = true;
-    candidate.plane.normal = n;
-    candidate.plane.centre = (a + b + d) / 3.0;
-    shift_out_of_collision(points, candidate.plane);
-    score(points, ctx, c, candidate);
+    if (score_bound(points, n, c) < best.score) continue;
+    const PlaneFit candidate = plane_of_normal(points, ctx, c, n, (a + b + d) / 3.0);
     if (candidate.score >= best.score && candidate.score > 0) best = candidate;
   }
   if (best.method == SEAT_FIT_RANSAC) refine_on_support(points, ctx, c, best);
@@ -394,7 +381,6 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
   std::sort(candidates.begin(), candidates.end(),
             [](const auto& x, const auto& y) { return x.first < y.first; });
   FitControls c = controls;
-  const double all_weight = weight_sum(points);
   for (int widening = 0; widening <= kWidenings; ++widening) {
     PlaneFit best;
     best.method = SEAT_FIT_FIXED_RANSAC;
@@ -403,7 +389,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
       if (cand.first - last_angle < kFixedAngleStep) continue;
       last_angle = cand.first;
       if (!inside_reference_cone(cand.second, points, c)) continue;
-      if (score_bound(points, all_weight, cand.second, c) < best.score) continue;
+      if (score_bound(points, cand.second, c) < best.score) continue;
       PlaneFit fit;
       fit.method = SEAT_FIT_FIXED_RANSAC;
       fit.found = true;
