@@ -17,8 +17,10 @@ constexpr int kPasses = 12;
 // Vertices further behind a face than this belong to another part of the
 // body, seen through the face's infinite extension (m).
 constexpr double kDepthLimit = 0.12;
-// The cells of the body's vertex buckets: about a face's reach (m).
+// The cells of the body's vertex buckets: about a face's reach (m), bigger
+// for a body over 6.4 m across.
 constexpr double kBucketCell = 0.1;
+constexpr double kMaxBucketsPerAxis = 64;
 // Pushes overshoot by this much so rounding does not leave a cut (m).
 constexpr double kClearance = 0.004;
 // No vertex moves further than this in all (m): a face that cannot get clear
@@ -193,7 +195,7 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
                               SeatGrid& g, const std::vector<uint8_t>* pinned) {
   double left = 0;
   const std::vector<Eigen::Vector3d> original = g.vertices;
-  const VertexBuckets buckets(body.positions, kBucketCell);
+  const VertexBuckets buckets(body.positions, kBucketCell, kMaxBucketsPerAxis);
   for (int pass = 0; pass < kPasses; ++pass) {
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     left = 0;

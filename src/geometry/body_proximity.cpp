@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "geometry/box_tree.h"
 
 namespace seat {
 namespace {
@@ -24,49 +23,26 @@ constexpr double kSafety = 1e-9;
 BodyProximity::BodyProximity(const SeatSurface& surface,
                              const std::vector<Eigen::Vector3d>& positions, double radius,
                              double margin)
-    : surface_(&surface), radius_(radius), margin_(margin) {
+    : surface_(&surface),
+      radius_(radius),
+      margin_(margin),
+      buckets_(positions, kCellSize, kMaxCellsPerAxis) {
   const size_t n = positions.size();
   triangle_.assign(n, kNoTriangle);
   distance_.assign(n, std::numeric_limits<double>::infinity());
   inside_.assign(n, 0);
   if (n == 0 || surface.empty()) return;
 
-  Box3 box;
-  for (const Eigen::Vector3d& x : positions) box.extend(x);
-  const Eigen::Vector3d extent = box.hi - box.lo;
-  cell_size_ = std::max(kCellSize, extent.maxCoeff() / kMaxCellsPerAxis);
-  half_diagonal_ = 0.5 * std::sqrt(3.0) * cell_size_;
-  origin_ = box.lo;
-  nx_ = static_cast<int>(extent.x() / cell_size_) + 1;
-  ny_ = static_cast<int>(extent.y() / cell_size_) + 1;
-  nz_ = static_cast<int>(extent.z() / cell_size_) + 1;
-  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
-
-  // Counting sort: each cell's vertices, in ascending vertex order.
-  cell_of_.resize(n);
-  std::vector<uint32_t> start(cells + 1, 0);
-  for (size_t v = 0; v < n; ++v) {
-    const Eigen::Vector3d q = (positions[v] - origin_) / cell_size_;
-    const int ix = std::min(nx_ - 1, static_cast<int>(q.x()));
-    const int iy = std::min(ny_ - 1, static_cast<int>(q.y()));
-    const int iz = std::min(nz_ - 1, static_cast<int>(q.z()));
-    cell_of_[v] = static_cast<uint32_t>((static_cast<size_t>(ix) * ny_ + iy) * nz_ + iz);
-    ++start[cell_of_[v] + 1];
-  }
-  for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  std::vector<uint32_t> members(n);
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (uint32_t v = 0; v < n; ++v) members[fill[cell_of_[v]]++] = v;
-  }
+  half_diagonal_ = 0.5 * std::sqrt(3.0) * buckets_.cell_size();
+  const uint32_t cells = buckets_.cells();
   cell_bound_.assign(cells, std::numeric_limits<double>::infinity());
   list_begin_.assign(cells, 0);
   list_end_.assign(cells, 0);
 
   uint32_t hint = kNoTriangle;  // the last cell's nearest: the next is beside it
   for (uint32_t c = 0; c < cells; ++c)
-    if (start[c + 1] > start[c])
-      settle_cell(c, positions, members.data() + start[c], members.data() + start[c + 1], hint);
+    if (buckets_.begin(c) != buckets_.end(c))
+      settle_cell(c, positions, buckets_.begin(c), buckets_.end(c), hint);
 
   if (surface.closed()) return;
   double deepest = 0;
@@ -86,17 +62,10 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
   }
 }
 
-Eigen::Vector3d BodyProximity::centre_of(uint32_t cell) const {
-  const int iz = static_cast<int>(cell % nz_);
-  const int iy = static_cast<int>((cell / nz_) % ny_);
-  const int ix = static_cast<int>(cell / nz_ / ny_);
-  return origin_ + cell_size_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
-}
-
 void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d>& positions,
                                 const uint32_t* first, const uint32_t* last, uint32_t& hint) {
   const SeatSurface& s = *surface_;
-  const Eigen::Vector3d c = centre_of(cell);
+  const Eigen::Vector3d c = buckets_.centre_of(cell);
   const double reach = half_diagonal_ + margin_;
   // Every point x within reach of c has its closest triangle within
   // d_c + 2 |x - c| of c, and any triangle within radius of x lies within
@@ -114,7 +83,7 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
     // ball around c and clear of the floor plane, none crosses the solid's
     // boundary on its way from c: one ray decides the cell.
     const double floor_z = s.floor_z();
-    const bool clear_of_floor = std::abs(c.z() - floor_z) > 0.5 * cell_size_ + kSafety;
+    const bool clear_of_floor = std::abs(c.z() - floor_z) > 0.5 * buckets_.cell_size() + kSafety;
     const bool shared = s.closed() && clear_of_floor && d_c > half_diagonal_ + kSafety;
     const bool centre_inside = shared && s.inside_by_ray(c);
     for (const uint32_t* v = first; v != last; ++v) {
@@ -164,10 +133,10 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
 bool BodyProximity::closest_moved(uint32_t v, const Eigen::Vector3d& x, double bound_sq,
                                   SurfaceHit& hit) const {
   hit = SurfaceHit{};
-  if (cell_of_.empty() || bound_sq > radius_ * radius_) return surface_->empty();
+  if (cell_bound_.empty() || bound_sq > radius_ * radius_) return surface_->empty();
 
-  const uint32_t cell = cell_of_[v];
-  const double from_centre = (x - centre_of(cell)).norm();
+  const uint32_t cell = buckets_.cell_of(v);
+  const double from_centre = (x - buckets_.centre_of(cell)).norm();
   if (from_centre > half_diagonal_ + margin_) return false;
   if (list_end_[cell] == list_begin_[cell]) {
     // A far cell: nothing came within radius + reach of its centre.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/seat_surface_query.h"
+#include "geometry/vertex_buckets.h"
 
 namespace seat {
 
@@ -51,23 +52,21 @@ class BodyProximity {
                      SurfaceHit& hit) const;
 
  private:
-  Eigen::Vector3d centre_of(uint32_t cell) const;
   void settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d>& positions,
                    const uint32_t* first, const uint32_t* last, uint32_t& hint);
 
   const SeatSurface* surface_;
   double radius_, margin_;
-  double cell_size_ = 0, half_diagonal_ = 0;
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  int nx_ = 0, ny_ = 0, nz_ = 0;
+  VertexBuckets buckets_;  // the body's vertices by cell
+  double half_diagonal_ = 0;
 
   // Per vertex, kept small: these are the evaluation's largest arrays.
   std::vector<uint32_t> triangle_;
   std::vector<double> distance_;
   std::vector<uint8_t> inside_;
 
-  std::vector<uint32_t> cell_of_;     // per vertex
-  std::vector<double> cell_bound_;    // per cell: d_c, or a lower bound on it if far
+  std::vector<double> cell_bound_;    // per cell: d_c, or a lower bound on it if far; empty
+                                      // when nothing was settled
   std::vector<uint32_t> list_begin_;  // per cell: its triangles, list_[begin, end)
   std::vector<uint32_t> list_end_;
   std::vector<SeatSurface::Nearby> list_;

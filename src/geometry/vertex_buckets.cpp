@@ -1,50 +1,43 @@
 #include "geometry/vertex_buckets.h"
 
-#include <cmath>
+#include "geometry/box_tree.h"
 
 namespace seat {
-namespace {
 
-// Cells per axis at most: a body with a far outlier gets coarser cells, not
-// a grid the size of its bounding box.
-constexpr int64_t kMaxCellsPerAxis = 128;
-
-}  // namespace
-
-VertexBuckets::VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell) {
-  if (points.empty()) return;
-  Eigen::Vector3d lo = points[0], hi = points[0];
-  for (const Eigen::Vector3d& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double extent = (hi - lo).maxCoeff();
-  cell_ = std::max({cell, extent / static_cast<double>(kMaxCellsPerAxis - 1), 1e-9});
-  origin_ = lo;
-  for (int a = 0; a < 3; ++a) {
-    dims_[a] = std::min<int64_t>(kMaxCellsPerAxis,
-                                 static_cast<int64_t>(std::floor((hi[a] - lo[a]) / cell_)) + 1);
-  }
+VertexBuckets::VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell,
+                             double max_cells_per_axis) {
+  const size_t n = points.size();
+  if (n == 0) return;
+  Box3 box;
+  for (const Eigen::Vector3d& x : points) box.extend(x);
+  const Eigen::Vector3d extent = box.hi - box.lo;
+  cell_size_ = std::max(cell, extent.maxCoeff() / max_cells_per_axis);
+  origin_ = box.lo;
+  for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int64_t>(extent[a] / cell_size_) + 1;
   const size_t cells = static_cast<size_t>(dims_[0] * dims_[1] * dims_[2]);
-  std::vector<uint32_t> cell_of_point(points.size());
+
+  cell_of_.resize(n);
   start_.assign(cells + 1, 0);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const size_t c = static_cast<size_t>(
-        (cell_of(points[i].z(), 2) * dims_[1] + cell_of(points[i].y(), 1)) * dims_[0] +
-        cell_of(points[i].x(), 0));
-    cell_of_point[i] = static_cast<uint32_t>(c);
-    ++start_[c + 1];
+  for (size_t v = 0; v < n; ++v) {
+    const Eigen::Vector3d q = (points[v] - origin_) / cell_size_;
+    std::array<int64_t, 3> i{};
+    for (int a = 0; a < 3; ++a) i[a] = std::min<int64_t>(dims_[a] - 1, static_cast<int64_t>(q[a]));
+    cell_of_[v] = static_cast<uint32_t>((i[0] * dims_[1] + i[1]) * dims_[2] + i[2]);
+    ++start_[cell_of_[v] + 1];
   }
   for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-  ids_.resize(points.size());
+  members_.resize(n);
   std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (size_t i = 0; i < points.size(); ++i) ids_[fill[cell_of_point[i]]++] = static_cast<uint32_t>(i);
+  for (uint32_t v = 0; v < n; ++v) members_[fill[cell_of_[v]]++] = v;
 }
 
-int64_t VertexBuckets::cell_of(double x, int axis) const {
-  const double t = std::floor((x - origin_[axis]) / cell_);
-  if (!(t > 0)) return 0;
-  return std::min<int64_t>(dims_[axis] - 1, static_cast<int64_t>(std::min(t, 1e9)));
+Eigen::Vector3d VertexBuckets::centre_of(uint32_t cell) const {
+  const int64_t iz = cell % dims_[2];
+  const int64_t iy = (cell / dims_[2]) % dims_[1];
+  const int64_t ix = cell / dims_[2] / dims_[1];
+  return origin_ + cell_size_ * Eigen::Vector3d(static_cast<double>(ix) + 0.5,
+                                                static_cast<double>(iy) + 0.5,
+                                                static_cast<double>(iz) + 0.5);
 }
 
 }  // namespace seat

@@ -1,12 +1,13 @@
-// Points bucketed in a uniform grid of cells (counting sort by cell), so a
-// query visits only the points in the cells its sphere touches. The repair
-// pass (fit/penetration_repair.cpp) asked every face about every body vertex:
-// faces x vertices x passes, half of the fit's time.
+// Points bucketed into cubic cells by a counting sort: each cell's points in
+// ascending order, cells numbered with z fastest. Body proximity settles the
+// body cell by cell (geometry/body_proximity.h), and the repair pass
+// (fit/penetration_repair.cpp) asks which body vertices lie near a face.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -14,37 +15,49 @@ namespace seat {
 
 class VertexBuckets {
  public:
-  VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell);
+  // Cells of `cell` across, bigger where the points span more than
+  // max_cells_per_axis of them, so the dense cell array stays small.
+  VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell,
+                double max_cells_per_axis);
+
+  bool empty() const { return cell_of_.empty(); }
+  uint32_t cells() const { return static_cast<uint32_t>(start_.size() - 1); }
+  double cell_size() const { return cell_size_; }
+  uint32_t cell_of(size_t point) const { return cell_of_[point]; }
+  const uint32_t* begin(uint32_t cell) const { return members_.data() + start_[cell]; }
+  const uint32_t* end(uint32_t cell) const { return members_.data() + start_[cell + 1]; }
+  Eigen::Vector3d centre_of(uint32_t cell) const;
 
   // Calls visit(i) for every point i within radius of centre, and for some
   // points a little farther (the cells' corners): callers test the distance.
   template <class Visit>
   void for_each_near(const Eigen::Vector3d& centre, double radius, Visit&& visit) const {
-    if (ids_.empty()) return;
+    if (empty()) return;
     std::array<int64_t, 3> lo{}, hi{};
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max<int64_t>(0, cell_of(centre[a] - radius, a));
-      hi[a] = std::min<int64_t>(dims_[a] - 1, cell_of(centre[a] + radius, a));
-      if (lo[a] > hi[a]) return;
+      lo[a] = static_cast<int64_t>(std::floor((centre[a] - radius - origin_[a]) / cell_size_));
+      hi[a] = static_cast<int64_t>(std::floor((centre[a] + radius - origin_[a]) / cell_size_));
+      if (hi[a] < 0 || lo[a] >= dims_[a]) return;  // the sphere misses every cell
+      lo[a] = std::max<int64_t>(lo[a], 0);
+      hi[a] = std::min<int64_t>(hi[a], dims_[a] - 1);
     }
-    for (int64_t z = lo[2]; z <= hi[2]; ++z) {
+    for (int64_t x = lo[0]; x <= hi[0]; ++x) {
       for (int64_t y = lo[1]; y <= hi[1]; ++y) {
-        const size_t row = static_cast<size_t>((z * dims_[1] + y) * dims_[0]);
-        const uint32_t begin = start_[row + static_cast<size_t>(lo[0])];
-        const uint32_t end = start_[row + static_cast<size_t>(hi[0]) + 1];
-        for (uint32_t k = begin; k < end; ++k) visit(ids_[k]);
+        const size_t column = static_cast<size_t>((x * dims_[1] + y) * dims_[2]);
+        const uint32_t* first = members_.data() + start_[column + static_cast<size_t>(lo[2])];
+        const uint32_t* last = members_.data() + start_[column + static_cast<size_t>(hi[2]) + 1];
+        for (const uint32_t* p = first; p != last; ++p) visit(*p);
       }
     }
   }
 
  private:
-  int64_t cell_of(double x, int axis) const;
-
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  double cell_ = 1;
+  double cell_size_ = 0;
   std::array<int64_t, 3> dims_{};
-  std::vector<uint32_t> start_;  // per cell, x fastest; one past the last
-  std::vector<uint32_t> ids_;    // point indices, by cell, ascending within one
+  std::vector<uint32_t> cell_of_;  // per point
+  std::vector<uint32_t> start_{0};  // per cell, into members_; one past the last
+  std::vector<uint32_t> members_;   // point indices, by cell
 };
 
 }  // namespace seat
