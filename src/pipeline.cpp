@@ -150,10 +150,10 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
     metrics_seconds += seconds_since(t);
     return m;
   };
+  const SeatGrid fitted = build_fitted_grid(body, map, settings, softness, progress);
   // The last repair runs only where the metrics found a cut: it asks the
   // metrics' own question (geometry/body_proximity.h), so a seat they call
   // clear needs none, and most seats pay nothing for it.
-  const SeatGrid fitted = build_fitted_grid(body, map, settings, softness, progress);
   auto build_and_score = [&](bool armrests) {
     out.grid = build_grid(body, map, settings, softness, fitted, armrests);
     progress.report(SEAT_STAGE_FIT, 0.8);
