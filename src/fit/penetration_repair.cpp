@@ -219,37 +219,24 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
 
 namespace {
 
-// The repair's own view of the metrics' question (docs/metrics.md): the
-// deepest cut beyond the softness, and per face the push that clears it.
-double cuts_per_face(const PosedBody& body, const std::vector<double>& softness,
-                     const SeatGrid& g, std::vector<double>& push) {
+// The metrics' question (docs/metrics.md) through the metrics' own code.
+FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, const SeatGrid& g) {
   const SeatSurface surface(g);
   const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0);
-  push.assign(g.faces.size(), 0.0);
-  double deepest = 0;
-  for (size_t v = 0; v < body.positions.size(); ++v) {
-    if (!proximity.inside(v) || !proximity.found(v)) continue;
-    const double beyond = proximity.distance(v) - softness[v];
-    if (beyond <= 0) continue;
-    // Triangles 2 f and 2 f + 1 make face f (geometry/seat_surface_query.h).
-    const uint32_t f = proximity.triangle(v) / 2;
-    push[f] = std::max(push[f], beyond + kCutClearance);
-    deepest = std::max(deepest, beyond);
-  }
-  return deepest;
+  return cuts_by_face(proximity, softness, g.faces.size());
 }
 
 }  // namespace
 
 double clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
-                  const std::vector<uint8_t>* pinned) {
+                  const std::vector<uint8_t>* pinned, const FaceCuts* first) {
   const std::vector<Eigen::Vector3d> original = g.vertices;
   std::vector<Eigen::Vector3d> best = g.vertices;
   double best_cut = std::numeric_limits<double>::infinity();
-  std::vector<double> push;
   int stalled = 0;
   for (int pass = 0; pass < kCutPasses; ++pass) {
-    const double cut = cuts_per_face(body, softness, g, push);
+    const FaceCuts cuts = pass == 0 && first != nullptr ? *first : cuts_of(body, softness, g);
+    const double cut = cuts.deepest;
     if (cut < best_cut) {
       best_cut = cut;
       best = g.vertices;
@@ -265,8 +252,8 @@ double clear_cuts(const PosedBody& body, const std::vector<double>& softness, Se
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     for (uint32_t r = 0; r < g.rows; ++r) {
       for (uint32_t c = 0; c < g.cols; ++c) {
-        const double p = push[r * g.cols + c];
-        if (p > 0) push_corners_back(g, r, c, face_frame(g, r, c).normal, p, move);
+        const double p = cuts.per_face[r * g.cols + c];
+        if (p > 0) push_corners_back(g, r, c, face_frame(g, r, c).normal, p + kCutClearance, move);
       }
     }
     apply_moves(g, original, move, pinned);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "geometry/body_proximity.h"
 #include "fit/seat_grid.h"
 
 namespace seat {
@@ -29,9 +30,10 @@ int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullp
 // deeper than its softness and the face it lies behind; those faces move
 // back along their normals, the faces are made convex again, a few passes.
 // Keeps the passes' best grid (no vertex further than 6 cm from where it
-// started); returns the deepest cut left beyond the softness (m).
+// started); returns the deepest cut left beyond the softness (m). first:
+// the grid's cuts where the metrics already found them (saves a query).
 double clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
-                  const std::vector<uint8_t>* pinned);
+                  const std::vector<uint8_t>* pinned, const FaceCuts* first = nullptr);
 
 // The outermost ring of the grid's vertices, pinned.
 std::vector<uint8_t> outer_ring(const SeatGrid& grid);

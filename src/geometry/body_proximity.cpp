@@ -147,4 +147,19 @@ bool BodyProximity::closest_moved(uint32_t v, const Eigen::Vector3d& x, double b
   return true;
 }
 
+FaceCuts cuts_by_face(const BodyProximity& proximity, const std::vector<double>& softness,
+                      size_t faces) {
+  FaceCuts cuts;
+  cuts.per_face.assign(faces, 0.0);
+  for (size_t v = 0; v < proximity.size(); ++v) {
+    if (!proximity.inside(v) || !proximity.found(v)) continue;
+    const double beyond = proximity.distance(v) - softness[v];
+    if (beyond <= 0) continue;
+    double& face = cuts.per_face[proximity.triangle(v) / 2];
+    face = std::max(face, beyond);
+    cuts.deepest = std::max(cuts.deepest, beyond);
+  }
+  return cuts;
+}
+
 }  // namespace seat

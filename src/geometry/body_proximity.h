@@ -72,4 +72,18 @@ class BodyProximity {
   std::vector<SeatSurface::Nearby> list_;
 };
 
+// Where a grid seat cuts into the body, by face: per face f (triangles 2 f
+// and 2 f + 1, geometry/seat_surface_query.h), the deepest that an inside
+// vertex whose closest seat point was found on f lies beyond its softness (0
+// where none does), and the deepest over all faces. The metrics compute it
+// with the rest and the last repair (fit/penetration_repair.h) starts from
+// it, so both answer the same question the same way.
+struct FaceCuts {
+  std::vector<double> per_face;
+  double deepest = 0;
+};
+
+FaceCuts cuts_by_face(const BodyProximity& proximity, const std::vector<double>& softness,
+                      size_t faces);
+
 }  // namespace seat

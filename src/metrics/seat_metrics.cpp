@@ -92,6 +92,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
       measure_penetration(body.positions, softness, surface, proximity);
   m.penetrating_vertices = penetration.penetrating_vertices;
   m.penetration = penetration.penetration;
+  m.face_cuts = cuts_by_face(proximity, softness, grid.faces.size());
 
   ElasticBedSettings bed_settings;
   bed_settings.band = kBand;

@@ -9,6 +9,7 @@
 
 #include "body/posed_body.h"
 #include "fit/seat_grid.h"
+#include "geometry/body_proximity.h"
 #include "importance/importance_map.h"
 
 namespace seat {
@@ -35,6 +36,7 @@ struct SeatMetrics {
 
   uint64_t penetrating_vertices = 0;  // inside the seat deeper than their softness
   double penetration = 0;             // the deepest, beyond the softness, metres
+  FaceCuts face_cuts;                 // where: per face, within the band (for the repair)
 
   uint32_t contact_iterations = 0;
   double contact_load = 0;          // N, the force the seat carries
