@@ -123,6 +123,30 @@ static void check_result(const seat_result_t* r, outcome* out) {
     if (f[i].kind < SEAT_FACE_SUPPORT || f[i].kind > SEAT_FACE_GROUND) abort();
     if (f[i].plane < -1 || f[i].plane >= (int64_t)planes) abort();
   }
+  /* The faces outside the grid: indices into the grid's vertices and theirs. */
+  uint64_t nev = 0, neq = 0, nef = 0;
+  if (seat_result_copy_extra_vertices(r, NULL, 0, &nev) != SEAT_OK || nev % 3 != 0) abort();
+  if (seat_result_copy_extra_quads(r, NULL, 0, &neq) != SEAT_OK) abort();
+  if (seat_result_copy_extra_faces(r, NULL, 0, &nef) != SEAT_OK || neq != 4 * nef) abort();
+  double* ev = malloc(sizeof(double) * (nev + 1));
+  uint32_t* eq = malloc(sizeof(uint32_t) * (neq + 1));
+  seat_face_t* ef = malloc(sizeof(seat_face_t) * (nef + 1));
+  if (seat_result_copy_extra_vertices(r, ev, nev, &n) != SEAT_OK || n != nev) abort();
+  if (seat_result_copy_extra_quads(r, eq, neq, &n) != SEAT_OK || n != neq) abort();
+  if (seat_result_copy_extra_faces(r, ef, nef, &n) != SEAT_OK || n != nef) abort();
+  for (uint64_t i = 0; i < nev; ++i) {
+    if (!isfinite(ev[i])) abort();
+  }
+  for (uint64_t i = 0; i < neq; ++i) {
+    if (eq[i] >= (nv + nev) / 3) abort();
+  }
+  for (uint64_t i = 0; i < nef; ++i) {
+    if (ef[i].kind != SEAT_FACE_CONNECTOR && ef[i].kind != SEAT_FACE_ARMREST) abort();
+    if (ef[i].plane < -1 || ef[i].plane >= (int64_t)planes || ef[i].column != -1) abort();
+  }
+  free(ev);
+  free(eq);
+  free(ef);
   out->metrics.struct_size = sizeof out->metrics;
   if (seat_result_metrics(r, &out->metrics) != SEAT_OK) abort();
   const seat_metrics_t* m = &out->metrics;

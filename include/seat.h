@@ -60,7 +60,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 5
+#define SEAT_VERSION_MINOR 6
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -649,13 +649,15 @@ typedef struct seat_result seat_result_t;
 /* params.model */
 enum {
   SEAT_MODEL_ADVANCED = 0, /* the 3 x 7 grid (thesis 4.3) */
-  SEAT_MODEL_INITIAL = 1   /* one strip of free faces (thesis 4.2) */
+  SEAT_MODEL_INITIAL = 1   /* one strip of free faces (thesis 4.2): no rings; its
+                              armrests are faces outside the grid (since 0.6.0) */
 };
 
 /* params.flags */
 enum {
   SEAT_GENERATE_NO_ARMRESTS = 1,    /* never add armrests */
-  SEAT_GENERATE_NO_BORDER = 2,      /* no border or ground rings: the fitted grid only */
+  SEAT_GENERATE_NO_BORDER = 2,      /* no border or ground rings: the fitted grid only
+                                       (always so for SEAT_MODEL_INITIAL) */
   SEAT_GENERATE_NO_SPECIAL_CASES = 4, /* neither drop back rows nor merge crossed legs */
   SEAT_GENERATE_HEADREST = 8,       /* SEAT_MODEL_INITIAL only: add a headrest face */
   SEAT_GENERATE_FLOOR_HEIGHT = 16,  /* floor_height is given (else the body's lowest point) */
@@ -684,7 +686,8 @@ enum {
 /* seat_face_t.kind */
 enum {
   SEAT_FACE_SUPPORT = 0,   /* lies on a plane fitted to a body part */
-  SEAT_FACE_CONNECTOR = 1, /* joins supporting faces (the middle of the leg rows, bridges) */
+  SEAT_FACE_CONNECTOR = 1, /* joins supporting faces (the middle of the leg rows, bridges,
+                              the initial model's armrests to its seat face) */
   SEAT_FACE_ARMREST = 2,
   SEAT_FACE_BORDER = 3,    /* the extruded border ring */
   SEAT_FACE_GROUND = 4     /* the ring down to the floor rectangle */
@@ -839,6 +842,29 @@ enum {
 
 SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat_plane_t* dst,
                                                uint64_t capacity, uint64_t* written);
+
+/*
+ * Faces outside the grid (since 0.6.0). The initial model keeps its armrests
+ * apart from the strip, as the thesis does (4.2.4): each is a rectangle on
+ * its forearm's plane (SEAT_FACE_ARMREST, part SEAT_PART_ARMREST_*) joined to
+ * the seat face by one non-planar quad (SEAT_FACE_CONNECTOR, part
+ * SEAT_PART_NONE) that shares the seat face's side edge, so it stands where
+ * the advanced model's armrest columns could not (thesis figure 7.9). They
+ * are not part of the grid, which alone stays the manifold control mesh; the
+ * seat face's side edge is then used by three faces. Their vertices number on
+ * from the grid's: extra vertex i has the index (rows + 1) x (cols + 1) + i,
+ * and their quads (4 indices each, the normal facing the body) use those and
+ * grid vertices. One seat_face_t each, column -1. The metrics cover them like
+ * the grid's faces (the elastic bed excepted: it rests the body on the grid).
+ * The advanced model has none (0 written). dst NULL asks for the size.
+ */
+SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* result, double* dst,
+                                                       uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,
+                                                    uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result,
+                                                    seat_face_t* dst, uint64_t capacity,
+                                                    uint64_t* written);
 
 /* seat_metrics_t.validity bits: what makes a grid invalid. */
 enum {

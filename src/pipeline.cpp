@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include <array>
 #include <chrono>
 
 #include "body/body_stats.h"
@@ -7,6 +8,7 @@
 #include "fit/advanced_template.h"
 #include "fit/armrests.h"
 #include "fit/border_rings.h"
+#include "fit/detached_armrests.h"
 #include "fit/initial_template.h"
 #include "fit/penetration_repair.h"
 #include "fit/pose_screening.h"
@@ -59,12 +61,17 @@ SeatGrid build_fitted_grid(const PosedBody& body, const ImportanceMap& map,
 
 // Armrests and rings on the fitted grid: the geometry, before any scoring.
 // The progress reports between the steps keep a cancel within 50 ms.
+// The advanced model's armrests become grid columns (4.3.4); the initial
+// model's stay apart and are joined last, to the finished seat face (4.2.4).
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
                     const std::vector<double>& softness, SeatGrid grid, bool armrests) {
+  const bool detached = settings.model == SEAT_MODEL_INITIAL;
+  std::array<ArmrestFit, 2> fits;
   if (armrests) {
     for (int side : {-1, +1}) {
-      const ArmrestFit arm = fit_armrest(body, map.importance, softness, settings, grid, side);
-      if (arm.accepted) grid = add_armrest_columns(grid, arm, side);
+      ArmrestFit& arm = fits[side < 0 ? 0 : 1];
+      arm = fit_armrest(body, map.importance, softness, settings, grid, side);
+      if (arm.accepted && !detached) grid = add_armrest_columns(grid, arm, side);
     }
   }
   if (settings.border) {
@@ -73,6 +80,7 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
+  if (armrests && detached) attach_detached_armrests(body, softness, fits, grid);
   return grid;
 }
 

@@ -73,6 +73,14 @@ faces=$(faces_in_json "$work/generate.json")
 [ -n "$faces" ] && [ "$faces" -gt 0 ] || fail "generate --json: no grid"
 obj_faces=$(grep -c '^f ' "$work/seat.obj")
 [ "$obj_faces" -eq "$faces" ] || fail "seat.obj has $obj_faces faces, --json says rows x cols = $faces"
+# the initial model's armrests: faces outside the grid, in the OBJ after it
+"$seat" generate --pose forearms_on_armrests --model-variant initial --json -o "$work/initial.obj" \
+  > "$work/initial.json" || fail "generate --model-variant initial: exit $?"
+extra=$(sed -n 's/^ *"extra_faces": \([0-9]*\),*$/\1/p' "$work/initial.json")
+[ "$extra" = 4 ] || fail "initial model: $extra faces outside the grid, expected 4 (two armrests, two connectors)"
+obj_faces=$(grep -c '^f ' "$work/initial.obj")
+[ "$obj_faces" -eq $(($(faces_in_json "$work/initial.json") + 4)) ] || fail "initial.obj has $obj_faces faces"
+grep -q '^g armrest' "$work/initial.obj" || fail "initial.obj has no armrest group"
 set +e
 "$seat" generate --vertices 10 > /dev/null 2> "$work/err.txt"; code=$?
 set -e

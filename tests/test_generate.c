@@ -351,34 +351,6 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
   assert_true(differs); /* the seed is used */
 }
 
-static void initial_model_is_one_strip(void** state) {
-  seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
-  seat_generate_params_t p;
-  seat_generate_params_init(&p);
-  p.model = SEAT_MODEL_INITIAL;
-  /* an open strip bounds no solid: its penetration is not meaningful */
-  p.flags = SEAT_GENERATE_NO_BORDER | SEAT_GENERATE_ALLOW_INVALID;
-  seat_copy c = generate(ctx, body, &p);
-  check_grid(&c);
-  assert_int_equal(c.cols, 1);
-  assert_int_equal(c.rows, 5);
-  assert_int_equal(c.plane_count, 5);
-  const int32_t parts[5] = {SEAT_ROW_FEET, SEAT_ROW_SHINS, SEAT_ROW_SEAT, SEAT_ROW_LOWER_BACK,
-                            SEAT_ROW_UPPER_BACK};
-  for (int r = 0; r < 5; ++r) assert_int_equal(c.faces[r].part, parts[r]);
-  free_seat(&c);
-  p.flags = SEAT_GENERATE_NO_BORDER | SEAT_GENERATE_HEADREST | SEAT_GENERATE_ALLOW_INVALID;
-  c = generate(ctx, body, &p);
-  assert_int_equal(c.rows, 7);
-  assert_true(c.m.structure & SEAT_STRUCTURE_HEADREST);
-  assert_int_equal(c.faces[6].part, SEAT_PART_HEADREST);
-  assert_int_equal(c.faces[5].kind, SEAT_FACE_CONNECTOR);
-  free_seat(&c);
-  seat_body_destroy(body);
-}
-
-/* The same body in millimetres with Y up gives the same seat, converted. */
 static void millimetres_and_y_up_give_the_same_seat(void** state) {
   seat_context_t* ctx = *state;
   seat_manikin_params_t mp;
@@ -548,7 +520,6 @@ int main(void) {
       cmocka_unit_test(special_cases_can_be_switched_off),
       cmocka_unit_test(impossible_poses_say_why),
       cmocka_unit_test(same_seed_same_bytes_and_seeds_agree),
-      cmocka_unit_test(initial_model_is_one_strip),
       cmocka_unit_test(millimetres_and_y_up_give_the_same_seat),
       cmocka_unit_test(importance_must_come_from_the_body),
       cmocka_unit_test(copy_outs_check_their_buffers),

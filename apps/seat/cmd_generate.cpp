@@ -170,6 +170,7 @@ nlohmann::json params_json(const SeatOptions& o) {
           {"seed", o.seed},
           {"no_armrests", o.no_armrests},
           {"no_border", o.no_border},
+          {"headrest", o.headrest},
           {"allow_invalid", o.allow_invalid},
           {"no_optimize", o.no_optimize},
           {"smoothing_factor", p.smoothing_factor},
@@ -223,6 +224,7 @@ void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays
                                 {"faces", run.rows * run.cols},
                                 {"vertices", (run.rows + 1) * (run.cols + 1)},
                                 {"fitted_rows", m.rows},
+                                {"extra_faces", run.extra_faces},
                                 {"faces_by_kind", face_counts_json(run.faces)}}},
                               {"structure", structure_json(m.structure)},
                               {"metrics", metrics_json(m)},
@@ -271,8 +273,10 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
   std::printf("seat generate: %s (%llu vertices, %.1f kg); %s model, seed %llu\n",
               made.name.c_str(), (unsigned long long)body.stats.vertex_count, body.stats.mass_kg,
               o.seat.model_variant.c_str(), (unsigned long long)o.seat.seed);
-  std::printf("%-26s %u x %u faces, %u x %u vertices\n", "grid", run.rows, run.cols, run.rows + 1,
+  std::printf("%-26s %u x %u faces, %u x %u vertices", "grid", run.rows, run.cols, run.rows + 1,
               run.cols + 1);
+  if (run.extra_faces > 0) std::printf("; %u faces outside it (armrests)", run.extra_faces);
+  std::printf("\n");
   std::printf("%-26s %s\n", "structure", structure_words(m).c_str());
   std::printf("%-26s %.4g of %.4g\n", "total support (TS)", m.total_support, m.total_importance);
   std::printf("%-26s %.3f\n", "support fraction", m.support_fraction);

@@ -107,8 +107,9 @@ bool write_seat_obj(const std::string& path, const std::string& body_name, const
                "# %u x %u quads (rows from the feet to the upper back, columns from the person's\n"
                "# left to right), row-major; each quad's normal faces the body. The body's units\n"
                "# and axes. Face kinds: support, connector, armrest, border, ground.\n"
+               "# Then %u faces outside the grid (the initial model's armrests and connectors).\n"
                "mtllib %s\no seat\n",
-               body_name.c_str(), seat_version_string(), seat.rows, seat.cols,
+               body_name.c_str(), seat_version_string(), seat.rows, seat.cols, seat.extra_faces,
                file_name(mtl).c_str());
   for (size_t i = 0; i + 2 < seat.vertices.size(); i += 3) {
     std::fprintf(f, "v %.6f %.6f %.6f\n", seat.vertices[i], seat.vertices[i + 1],

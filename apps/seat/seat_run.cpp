@@ -37,6 +37,15 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->quads = copy_all<uint32_t>(result, seat_result_copy_quads);
   out->faces = copy_all<seat_face_t>(result, seat_result_copy_faces);
   out->planes = copy_all<seat_plane_t>(result, seat_result_copy_planes);
+  // The faces outside the grid (the initial model's armrests) follow the
+  // grid's in each array; their indices already count on from its vertices.
+  const std::vector<double> extra_vertices = copy_all<double>(result, seat_result_copy_extra_vertices);
+  const std::vector<uint32_t> extra_quads = copy_all<uint32_t>(result, seat_result_copy_extra_quads);
+  const std::vector<seat_face_t> extra_faces = copy_all<seat_face_t>(result, seat_result_copy_extra_faces);
+  out->vertices.insert(out->vertices.end(), extra_vertices.begin(), extra_vertices.end());
+  out->quads.insert(out->quads.end(), extra_quads.begin(), extra_quads.end());
+  out->faces.insert(out->faces.end(), extra_faces.begin(), extra_faces.end());
+  out->extra_faces = static_cast<uint32_t>(extra_faces.size());
   out->metrics.struct_size = sizeof out->metrics;
   seat_result_metrics(result, &out->metrics);
 }
@@ -67,6 +76,7 @@ void add_seat_options(CLI::App* c, SeatOptions& o) {
       ->check(CLI::IsMember({"advanced", "initial"}));
   c->add_flag("--no-armrests", o.no_armrests, "never add armrests");
   c->add_flag("--no-border", o.no_border, "no border or ground rings: the fitted grid only");
+  c->add_flag("--headrest", o.headrest, "initial model: a headrest face on its own, joined by a connector");
   c->add_flag("--allow-invalid", o.allow_invalid,
               "return a seat that cuts into the body or is invalid instead of failing");
 }
@@ -92,6 +102,7 @@ seat_generate_params_t generate_params(const SeatOptions& o) {
   p.model = o.model_variant == "initial" ? SEAT_MODEL_INITIAL : SEAT_MODEL_ADVANCED;
   if (o.no_armrests) p.flags |= SEAT_GENERATE_NO_ARMRESTS;
   if (o.no_border) p.flags |= SEAT_GENERATE_NO_BORDER;
+  if (o.headrest) p.flags |= SEAT_GENERATE_HEADREST;
   if (o.allow_invalid) p.flags |= SEAT_GENERATE_ALLOW_INVALID;
   if (o.no_optimize) p.flags |= SEAT_GENERATE_NO_OPTIMIZE;
   if (o.smoothing_factor > 0) p.smoothing_factor = o.smoothing_factor;

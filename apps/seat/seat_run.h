@@ -15,7 +15,7 @@ namespace seat_app {
 struct SeatOptions {
   uint64_t seed = 0;
   std::string model_variant = "advanced";
-  bool no_armrests = false, no_border = false, allow_invalid = false;
+  bool no_armrests = false, no_border = false, allow_invalid = false, headrest = false;
   // the mesh optimisation (docs/optimize.md); 0 keeps the library's default
   bool no_optimize = false;
   double smoothing_factor = 0, data_factor = 0;
@@ -46,9 +46,11 @@ struct SeatRun {
   double importance_ms = 0, generate_ms = 0, fit_ms = 0, metrics_ms = 0, optimize_ms = 0;
   seat_metrics_t metrics{};
   uint32_t rows = 0, cols = 0;
-  std::vector<double> vertices;  // (rows + 1) x (cols + 1) x 3, the body's units and axes
-  std::vector<uint32_t> quads;   // rows x cols x 4
+  // The grid's, then those of the faces outside it (seat.h), which number on.
+  std::vector<double> vertices;  // ((rows + 1) x (cols + 1) + extra) x 3, the body's units and axes
+  std::vector<uint32_t> quads;   // (rows x cols + extra_faces) x 4
   std::vector<seat_face_t> faces;
+  uint32_t extra_faces = 0;      // the last ones of faces and quads
   std::vector<seat_plane_t> planes;
   std::vector<double> importance;  // one a body vertex: what the fit weighed
 };

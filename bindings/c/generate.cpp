@@ -10,6 +10,7 @@
 #include "bindings/c/importance_handle.h"
 #include "bindings/c/struct_gate.h"
 #include "body/body_stats.h"
+#include "fit/detached_armrests.h"
 #include "fit/fit_settings.h"
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
@@ -20,6 +21,7 @@ using namespace seat;
 struct seat_result {
   GeneratedSeat seat;
   Frame frame;
+  ExtraFaces extra;  // the faces outside the grid, flattened once (no allocation in a copy-out)
 };
 
 namespace {
@@ -40,6 +42,19 @@ const ImportanceMap& importance_for(const seat_body_t* body, const seat_importan
   own = compute_importance_map(body->body, validate_importance_params(p, body->body));
   progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
   return own;
+}
+
+seat_status_t copy_faces_out(const std::vector<GridFace>& faces, seat_face_t* dst,
+                             uint64_t capacity, uint64_t* written) {
+  const seat_status_t status = capi::copy_out_size(faces.size(), dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    dst[i].kind = faces[i].kind;
+    dst[i].part = faces[i].part;
+    dst[i].plane = faces[i].plane;
+    dst[i].column = faces[i].column;
+  }
+  return SEAT_OK;
 }
 
 void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
@@ -137,6 +152,7 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
     auto made = std::make_unique<seat_result_t>();
     made->seat = generate_seat(body->body, map, settings, optimize, progress);
     made->frame = body->body.frame;
+    made->extra = extra_faces(made->seat.grid);
     *out = made.release();
   });
 }
@@ -179,16 +195,33 @@ SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint3
 SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_face_t* dst,
                                               uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const std::vector<GridFace>& faces = result->seat.grid.faces;
-  const seat_status_t status = capi::copy_out_size(faces.size(), dst, capacity, written);
+  return copy_faces_out(result->seat.grid.faces, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* result, double* dst,
+                                                       uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const Frame& f = result->frame;
+  return capi::copy_vectors(
+      result->extra.vertices,
+      [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,
+                                                    uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<std::array<uint32_t, 4>>& quads = result->extra.quads;
+  const seat_status_t status = capi::copy_out_size(4ull * quads.size(), dst, capacity, written);
   if (status != SEAT_OK || dst == nullptr) return status;
-  for (size_t i = 0; i < faces.size(); ++i) {
-    dst[i].kind = faces[i].kind;
-    dst[i].part = faces[i].part;
-    dst[i].plane = faces[i].plane;
-    dst[i].column = faces[i].column;
-  }
+  for (size_t i = 0; i < quads.size(); ++i) std::memcpy(dst + 4 * i, quads[i].data(), sizeof quads[i]);
   return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result,
+                                                    seat_face_t* dst, uint64_t capacity,
+                                                    uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  return copy_faces_out(result->extra.faces, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat_plane_t* dst,

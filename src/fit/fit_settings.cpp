@@ -99,7 +99,10 @@ FitSettings validate_generate_params(const seat_generate_params_t& p, const Pose
   }
   s.model = p.model;
   s.armrests = !(p.flags & SEAT_GENERATE_NO_ARMRESTS);
-  s.border = !(p.flags & SEAT_GENERATE_NO_BORDER);
+  // The rings are the advanced model's refinement (thesis 4.3.4); the
+  // initial model's strip stands on its own (figure 4.3), and rings round a
+  // one-column strip folded at every row cut into the body.
+  s.border = !(p.flags & SEAT_GENERATE_NO_BORDER) && s.model != SEAT_MODEL_INITIAL;
   s.special_cases = !(p.flags & SEAT_GENERATE_NO_SPECIAL_CASES);
   s.headrest = (p.flags & SEAT_GENERATE_HEADREST) != 0;
   s.allow_invalid = (p.flags & SEAT_GENERATE_ALLOW_INVALID) != 0;

@@ -16,6 +16,8 @@ namespace seat {
 namespace {
 
 constexpr double kFootprintMargin = 0.03;
+// The headrest's foot lies at least this far above the upper back's top (m).
+constexpr double kHeadrestGap = 0.03;
 
 // The strip's faces (figure 4.3) from the floor up, the roles each supports,
 // the template row whose direction it runs in, and its parent in the fitting
@@ -105,7 +107,9 @@ SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>
   g.vertices.assign(static_cast<size_t>(g.rows + 1) * 2, Eigen::Vector3d::Zero());
   // Vertex row k joins strip faces k - 1 and k; the headrest's connector row
   // joins the upper back's top to the headrest's foot.
-  auto place = [&](uint32_t k, int below, int above) {
+  // foot: where a face's lower edge may begin at the lowest, along its up
+  // axis (the headrest's, above the upper back's top).
+  auto place = [&](uint32_t k, int below, int above, double foot = -1e300) {
     for (int j = 0; j < 2; ++j) {
       const double offset = j == 0 ? -half : half;
       std::vector<PointConstraint> cs;
@@ -114,7 +118,8 @@ SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>
       for (int f : {below, above}) {
         if (f < 0) continue;
         const RowFrame& fr = fitted[f].frame;
-        const Eigen::Vector3d p = fr.centre + fr.side * offset + fr.up * (f == below ? fr.hi : fr.lo);
+        const double along = f == below ? fr.hi : std::max(fr.lo, foot);
+        const Eigen::Vector3d p = fr.centre + fr.side * offset + fr.up * along;
         cs.push_back({fitted[f].fit.plane.normal, fitted[f].fit.plane.centre, 1.0});
         cs.push_back({fr.side, p, 1.0});
         if (below < 0 || above < 0) cs.push_back({fr.up, p, 1.0});
@@ -128,7 +133,14 @@ SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>
     place(k, k == 0 ? -1 : static_cast<int>(k) - 1, k < main_rows ? static_cast<int>(k) : -1);
   }
   if (head) {
-    place(6, -1, 5);
+    // The headrest begins above the upper back's top, so its connector rises
+    // to it instead of folding back over the upper back (where the neck
+    // would have it start).
+    const RowFrame& fr = fitted[5].frame;
+    double top = -1e300;
+    for (uint32_t j = 0; j < 2; ++j)
+      top = std::max(top, (g.vertices[g.vertex_index(5, j)] - fr.centre).dot(fr.up));
+    place(6, -1, 5, top + kHeadrestGap);
     place(7, 5, -1);
   }
   for (uint32_t r = 0; r < g.rows; ++r) {

@@ -29,6 +29,17 @@ struct GridFace {
   int32_t column = -1;  // 0..2 inside the fitted grid
 };
 
+// A detached armrest of the initial model (thesis 4.2.4): a rectangle on its
+// forearm's plane and the non-planar connector face that joins its inner edge
+// to the seat face's side edge. Outside the grid; it names the grid's
+// vertices of that edge, so it follows them when the grid moves.
+struct DetachedArmrest {
+  std::array<uint32_t, 2> seat_edge{};     // grid vertex indices: front, back
+  std::array<Eigen::Vector3d, 4> corners;  // front-inner, back-inner, back-outer, front-outer
+  int32_t part = SEAT_PART_NONE;           // SEAT_PART_ARMREST_*
+  int32_t plane = -1;                      // into SeatGrid::planes
+};
+
 // rows x cols faces, (rows + 1) x (cols + 1) vertices, row-major. Row 0 is at
 // the feet (front); columns run from the person's left (-Y) to right (+Y).
 // Face (r, c) is the quad v(r, c), v(r + 1, c), v(r + 1, c + 1), v(r, c + 1),
@@ -38,6 +49,7 @@ struct SeatGrid {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<GridFace> faces;
   std::vector<FittedPlane> planes;
+  std::vector<DetachedArmrest> detached;  // the initial model's, added last
   uint32_t structure = 0;    // SEAT_STRUCTURE_* bits
   uint32_t fitted_rows = 0;  // template rows kept (7, fewer for a stool)
   double floor_z = 0;        // metres

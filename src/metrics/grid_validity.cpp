@@ -6,18 +6,41 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
+#include "fit/detached_armrests.h"
 #include "geometry/box_tree.h"
 #include "geometry/triangle_geometry.h"
 
 namespace seat {
 namespace {
 
-void count_short_edges(const SeatGrid& grid, double limit, GridValidity& out) {
+// The grid's vertices, then those of the faces outside it, which number on
+// from them (seat.h), and every quad: the grid's, then theirs.
+struct QuadMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<uint32_t, 4>> quads;
+  size_t grid_vertices = 0;
+};
+
+QuadMesh quad_mesh(const SeatGrid& grid) {
+  QuadMesh m;
+  m.vertices = grid.vertices;
+  m.grid_vertices = grid.vertices.size();
+  for (uint32_t r = 0; r < grid.rows; ++r)
+    for (uint32_t c = 0; c < grid.cols; ++c) m.quads.push_back(grid.quad(r, c));
+  const ExtraFaces extra = extra_faces(grid);
+  m.vertices.insert(m.vertices.end(), extra.vertices.begin(), extra.vertices.end());
+  m.quads.insert(m.quads.end(), extra.quads.begin(), extra.quads.end());
+  return m;
+}
+
+void count_short_edges(const SeatGrid& grid, const QuadMesh& mesh, double limit,
+                       GridValidity& out) {
   double shortest = std::numeric_limits<double>::infinity();
   auto edge = [&](uint32_t a, uint32_t b) {
-    const double length = (grid.vertices[a] - grid.vertices[b]).norm();
+    const double length = (mesh.vertices[a] - mesh.vertices[b]).norm();
     shortest = std::min(shortest, length);
     if (length < limit) ++out.short_edges;
   };
@@ -29,6 +52,18 @@ void count_short_edges(const SeatGrid& grid, double limit, GridValidity& out) {
   for (uint32_t r = 0; r < grid.rows; ++r)
     for (uint32_t c = 0; c <= grid.cols; ++c)
       edge(grid.vertex_index(r, c), grid.vertex_index(r + 1, c));
+  // The faces outside the grid: each of their edges once (the connector and
+  // its armrest share one), the grid's own skipped.
+  std::vector<std::pair<uint32_t, uint32_t>> extra;
+  for (size_t f = size_t{grid.rows} * grid.cols; f < mesh.quads.size(); ++f) {
+    for (int k = 0; k < 4; ++k) {
+      const uint32_t a = mesh.quads[f][k], b = mesh.quads[f][(k + 1) % 4];
+      if (std::max(a, b) >= mesh.grid_vertices) extra.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(extra.begin(), extra.end());
+  extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+  for (const auto& e : extra) edge(e.first, e.second);
   out.min_edge_length = std::isfinite(shortest) ? shortest : 0.0;
 }
 
@@ -58,12 +93,11 @@ bool share_vertex(const std::array<uint32_t, 4>& a, const std::array<uint32_t, 4
   return false;
 }
 
-bool faces_intersect(const SeatGrid& grid, const std::array<uint32_t, 4>& a,
+bool faces_intersect(const std::vector<Eigen::Vector3d>& v, const std::array<uint32_t, 4>& a,
                      const std::array<uint32_t, 4>& b, double tolerance) {
   // The same two triangles per quad as the surface queries use.
   const std::array<std::array<uint32_t, 3>, 2> ta = {{{a[0], a[1], a[2]}, {a[0], a[2], a[3]}}};
   const std::array<std::array<uint32_t, 3>, 2> tb = {{{b[0], b[1], b[2]}, {b[0], b[2], b[3]}}};
-  const auto& v = grid.vertices;
   for (const auto& x : ta)
     for (const auto& y : tb)
       if (triangles_intersect(v[x[0]], v[x[1]], v[x[2]], v[y[0]], v[y[1]], v[y[2]], tolerance))
@@ -71,18 +105,14 @@ bool faces_intersect(const SeatGrid& grid, const std::array<uint32_t, 4>& a,
   return false;
 }
 
-void count_self_intersections(const SeatGrid& grid, GridValidity& out) {
-  const uint32_t faces = grid.rows * grid.cols;
-  std::vector<std::array<uint32_t, 4>> quads(faces);
+void count_self_intersections(const QuadMesh& mesh, GridValidity& out) {
+  const std::vector<std::array<uint32_t, 4>>& quads = mesh.quads;
+  const uint32_t faces = static_cast<uint32_t>(quads.size());
   std::vector<Box3> boxes(faces);
   Box3 all;
-  for (uint32_t r = 0; r < grid.rows; ++r) {
-    for (uint32_t c = 0; c < grid.cols; ++c) {
-      const uint32_t f = r * grid.cols + c;
-      quads[f] = grid.quad(r, c);
-      for (uint32_t k : quads[f]) boxes[f].extend(grid.vertices[k]);
-      all.extend(boxes[f]);
-    }
+  for (uint32_t f = 0; f < faces; ++f) {
+    for (uint32_t k : quads[f]) boxes[f].extend(mesh.vertices[k]);
+    all.extend(boxes[f]);
   }
   if (faces == 0) return;
   // Plane distances below 1e-9 of the seat's size are rounding: a flat
@@ -104,7 +134,8 @@ void count_self_intersections(const SeatGrid& grid, GridValidity& out) {
       if (boxes[b].lo.x() > boxes[a].hi.x()) break;
       if (!boxes[a].overlaps(boxes[b]) || share_vertex(quads[a], quads[b])) continue;
       if (involved[a] && involved[b]) continue;  // nothing left to learn
-      if (faces_intersect(grid, quads[a], quads[b], tolerance)) involved[a] = involved[b] = 1;
+      if (faces_intersect(mesh.vertices, quads[a], quads[b], tolerance))
+        involved[a] = involved[b] = 1;
     }
   }
   for (uint8_t x : involved) out.self_intersecting_faces += x;
@@ -114,16 +145,14 @@ void count_self_intersections(const SeatGrid& grid, GridValidity& out) {
 
 GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
   GridValidity out;
-  count_short_edges(grid, min_edge_length, out);
-  for (uint32_t r = 0; r < grid.rows; ++r) {
-    for (uint32_t c = 0; c < grid.cols; ++c) {
-      const std::array<uint32_t, 4> qi = grid.quad(r, c);
-      const std::array<Eigen::Vector3d, 4> q = {grid.vertices[qi[0]], grid.vertices[qi[1]],
-                                                grid.vertices[qi[2]], grid.vertices[qi[3]]};
-      out.non_convex_faces += is_convex(q) ? 0 : 1;
-    }
+  const QuadMesh mesh = quad_mesh(grid);
+  count_short_edges(grid, mesh, min_edge_length, out);
+  for (const std::array<uint32_t, 4>& qi : mesh.quads) {
+    const std::array<Eigen::Vector3d, 4> q = {mesh.vertices[qi[0]], mesh.vertices[qi[1]],
+                                              mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
+    out.non_convex_faces += is_convex(q) ? 0 : 1;
   }
-  count_self_intersections(grid, out);
+  count_self_intersections(mesh, out);
   if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
   if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
   if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;

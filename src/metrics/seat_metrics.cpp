@@ -2,9 +2,11 @@
 // handed over consistent data, then runs each metric on it.
 #include "metrics/seat_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "fit/detached_armrests.h"
 #include "importance/support_candidates.h"
 #include "geometry/body_proximity.h"
 #include "metrics/elastic_bed.h"
@@ -39,6 +41,13 @@ void check_grid(const SeatGrid& grid) {
   for (size_t v = 0; v < grid.vertices.size(); ++v)
     if (!grid.vertices[v].allFinite())
       fail(SEAT_ERR_INTERNAL, "evaluate_seat: seat grid vertex %zu is not finite", v);
+  for (size_t i = 0; i < grid.detached.size(); ++i) {
+    const DetachedArmrest& a = grid.detached[i];
+    bool ok = a.plane >= 0 && static_cast<size_t>(a.plane) < grid.planes.size();
+    for (uint32_t v : a.seat_edge) ok = ok && v < grid.vertices.size();
+    for (const Eigen::Vector3d& c : a.corners) ok = ok && c.allFinite();
+    if (!ok) fail(SEAT_ERR_INTERNAL, "evaluate_seat: detached armrest %zu is malformed", i);
+  }
 }
 
 }  // namespace
@@ -71,6 +80,24 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   m.short_edges = validity.short_edges;
   m.min_edge_length = validity.min_edge_length;
 
+  // The faces outside the grid (the initial model's armrests) are open
+  // sheets measured on their own; a vertex they support or cut counts once.
+  const bool detached = !grid.detached.empty();
+  std::vector<uint8_t> sheet_supported(detached ? n : 0, 0), cut(detached ? n : 0, 0);
+  PenetrationMeasure sheet_penetration;
+  for (const DetachedArmrest& a : grid.detached) {
+    const SeatGrid sheet = detached_sheet(grid, a);
+    const SupportMeasure s = measure_total_support(body, map.importance, map.force, weight, sheet,
+                                                   settings.supporting_distance, softness);
+    for (size_t v = 0; v < n; ++v) sheet_supported[v] |= s.supported[v];
+    const SeatSurface sheet_surface(sheet);
+    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0);
+    const PenetrationMeasure p =
+        measure_penetration(body.positions, softness, sheet_surface, sheet_proximity, &cut);
+    sheet_penetration.penetrating_vertices += p.penetrating_vertices;
+    sheet_penetration.penetration = std::max(sheet_penetration.penetration, p.penetration);
+  }
+
   const SeatSurface surface(grid);
   const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
   // Zero-area triangles take no part in the distances, so the bounds would
@@ -80,7 +107,8 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   SupportMeasure support =
       measure_total_support(body, map.importance, map.force, weight, grid,
                             settings.supporting_distance, softness, bounds,
-                            surface.empty() ? nullptr : &proximity.triangles());
+                            surface.empty() ? nullptr : &proximity.triangles(),
+                            detached ? &sheet_supported : nullptr);
   m.supported_vertices = support.supported_vertices;
   m.supported = std::move(support.supported);
   m.total_support = support.total_support;
@@ -89,9 +117,9 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   m.supported_force_share = support.supported_force_share;
 
   const PenetrationMeasure penetration =
-      measure_penetration(body.positions, softness, surface, proximity);
-  m.penetrating_vertices = penetration.penetrating_vertices;
-  m.penetration = penetration.penetration;
+      measure_penetration(body.positions, softness, surface, proximity, detached ? &cut : nullptr);
+  m.penetrating_vertices = penetration.penetrating_vertices + sheet_penetration.penetrating_vertices;
+  m.penetration = std::max(penetration.penetration, sheet_penetration.penetration);
   m.face_cuts = cuts_by_face(proximity, softness, grid.faces.size());
 
   ElasticBedSettings bed_settings;

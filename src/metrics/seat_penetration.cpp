@@ -10,7 +10,8 @@ namespace seat {
 PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& softness,
                                        const SeatSurface& surface,
-                                       const BodyProximity& proximity) {
+                                       const BodyProximity& proximity,
+                                       std::vector<uint8_t>* cut) {
   PenetrationMeasure out;
   uint32_t hint = kNoTriangle;
   for (size_t v = 0; v < positions.size(); ++v) {
@@ -25,8 +26,12 @@ PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& posit
     }
     const double beyond = depth - softness[v];
     if (beyond <= 0) continue;
-    ++out.penetrating_vertices;
     out.penetration = std::max(out.penetration, beyond);
+    if (cut != nullptr) {
+      if ((*cut)[v]) continue;
+      (*cut)[v] = 1;
+    }
+    ++out.penetrating_vertices;
   }
   return out;
 }

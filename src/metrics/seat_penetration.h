@@ -18,9 +18,12 @@ struct PenetrationMeasure {
 
 // Depth: the distance to the closest seat point, from the proximity where it
 // found one, from an unbounded query for the (rare) vertices deeper inside.
+// cut (optional, per vertex): marks the penetrating vertices, and those it
+// already marks (cut by another surface) are not counted again.
 PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& softness,
                                        const SeatSurface& surface,
-                                       const BodyProximity& proximity);
+                                       const BodyProximity& proximity,
+                                       std::vector<uint8_t>* cut = nullptr);
 
 }  // namespace seat

@@ -58,7 +58,8 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
                                      const SeatGrid& grid, double supporting_distance,
                                      const std::vector<double>& softness,
                                      const std::vector<double>* distance_lower_bound,
-                                     const std::vector<uint32_t>* closest_triangle) {
+                                     const std::vector<uint32_t>* closest_triangle,
+                                     const std::vector<uint8_t>* supported_elsewhere) {
   const size_t n = body.positions.size();
   SupportMeasure out;
   out.supported.assign(n, 0);
@@ -141,8 +142,10 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
     const double excess = distance_lower_bound == nullptr
                               ? 0.0
                               : (*distance_lower_bound)[v] - std::max(supporting_distance, soft);
-    bool supported = false;
-    if (excess <= 0) {
+    bool supported = supported_elsewhere != nullptr && (*supported_elsewhere)[v] != 0;
+    if (supported) {
+      // counted below
+    } else if (excess <= 0) {
       const uint32_t t = closest_triangle ? (*closest_triangle)[v] : kNoSlab;
       const uint32_t first = t != kNoSlab && t / 2 < slab_of_face.size() ? slab_of_face[t / 2]
                                                                          : kNoSlab;

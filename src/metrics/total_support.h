@@ -28,12 +28,15 @@ struct SupportMeasure {
 // triangulated surface (both triangles of every face taking part), so a
 // vertex too far from every face to be supported is not tested; and
 // closest_triangle (2 f or 2 f + 1 for face f, or kNoTriangle), whose face
-// is tried first: the one that supports it, nearly always.
+// is tried first: the one that supports it, nearly always. supported_elsewhere
+// (per vertex): vertices other faces support (the faces outside the grid),
+// which count as supported here too, once.
 SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
                                      const std::vector<double>& softness,
                                      const std::vector<double>* distance_lower_bound = nullptr,
-                                     const std::vector<uint32_t>* closest_triangle = nullptr);
+                                     const std::vector<uint32_t>* closest_triangle = nullptr,
+                                     const std::vector<uint8_t>* supported_elsewhere = nullptr);
 
 }  // namespace seat

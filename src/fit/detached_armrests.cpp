@@ -1,0 +1,162 @@
+// The initial model's detached armrests (thesis 4.2.4; docs/template.md,
+// "The initial model").
+#include "fit/detached_armrests.h"
+
+#include <Eigen/Geometry>
+
+#include "geometry/body_proximity.h"
+#include "geometry/seat_surface_query.h"
+
+namespace seat {
+namespace {
+
+// How far behind the connector and the armrest a body vertex counts as cut
+// (m): the metrics' band, so the path the fit calls free is one the metrics
+// call clear.
+constexpr double kBand = 0.1;
+// The armrest drops by at most this (m), in a few passes, past its cut by the margin.
+constexpr double kMaxDrop = 0.03;
+constexpr int kDropPasses = 3;
+constexpr double kDropMargin = 0.002;
+
+// The sheet's vertex (row k, column j): k 0 the seat's edge, 1 the armrest's
+// inner edge, 2 its outer edge; j 0 and 1 front and back, or back and front
+// when that puts the armrest's normal on its plane's side (the body's).
+struct SheetLayout {
+  std::array<std::array<Eigen::Vector3d, 2>, 3> at;
+  std::array<std::array<int, 2>, 3> corner;  // index into corners, -1 for the seat's edge
+  bool back_first = false;
+};
+
+SheetLayout sheet_layout(const SeatGrid& g, const DetachedArmrest& a) {
+  SheetLayout s;
+  const std::array<std::array<int, 2>, 3> front_back = {{{-1, -1}, {0, 1}, {3, 2}}};
+  const Eigen::Vector3d& up = g.planes[a.plane].normal;
+  // Face (1, 0) of the front-first order: inner front, outer front, outer back, inner back.
+  const Eigen::Vector3d n =
+      (a.corners[2] - a.corners[0]).cross(a.corners[1] - a.corners[3]);
+  s.back_first = n.dot(up) < 0;
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 2; ++j) {
+      const int side = s.back_first ? 1 - j : j;  // 0 front, 1 back
+      s.corner[k][j] = front_back[k][side];
+      s.at[k][j] = k == 0 ? g.vertices[a.seat_edge[side]] : a.corners[front_back[k][side]];
+    }
+  }
+  return s;
+}
+
+// The seat face the armrests join: the support face of the seat row.
+bool seat_face(const SeatGrid& g, uint32_t& row, uint32_t& col) {
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    for (uint32_t c = 0; c < g.cols; ++c) {
+      const GridFace& f = g.face(r, c);
+      if (f.kind == SEAT_FACE_SUPPORT && f.part == SEAT_ROW_SEAT) {
+        row = r;
+        col = c;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+FaceCuts sheet_cuts(const PosedBody& body, const std::vector<double>& softness,
+                   const SeatGrid& sheet) {
+  const SeatSurface surface(sheet);
+  const BodyProximity proximity(surface, body.positions, kBand, 0.0);
+  return cuts_by_face(proximity, softness, sheet.faces.size());
+}
+
+// The forearm may sink into its rectangle a little deeper than its softness
+// where the RANSAC plane runs under a bulge: the rectangle drops along its
+// normal by the cut (plus a margin), at most kMaxDrop, as the last repair
+// moves the grid's faces. Whether the path to the seat face is then free is
+// the connector's own cut. Returns false when a cut stays.
+bool clear_armrest(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
+                   DetachedArmrest& a) {
+  double dropped = 0;
+  for (int pass = 0; pass < kDropPasses; ++pass) {
+    const FaceCuts cuts = sheet_cuts(body, softness, detached_sheet(g, a));
+    if (cuts.per_face[0] > 0) return false;  // the connector: the path is blocked
+    const double cut = cuts.per_face[1];
+    if (cut <= 0) return true;
+    dropped += cut + kDropMargin;
+    if (dropped > kMaxDrop) return false;
+    FittedPlane& plane = g.planes[a.plane];
+    const Eigen::Vector3d drop = plane.normal * (cut + kDropMargin);
+    for (Eigen::Vector3d& c : a.corners) c -= drop;
+    plane.centre -= drop;
+  }
+  return false;
+}
+
+}  // namespace
+
+SeatGrid detached_sheet(const SeatGrid& g, const DetachedArmrest& a) {
+  const SheetLayout s = sheet_layout(g, a);
+  SeatGrid sheet;
+  sheet.rows = 2;
+  sheet.cols = 1;
+  sheet.floor_z = g.floor_z;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 2; ++j) sheet.vertices.push_back(s.at[k][j]);
+  sheet.planes.push_back(g.planes[a.plane]);
+  GridFace connector;  // kind SEAT_FACE_CONNECTOR, part none
+  GridFace rest;
+  rest.kind = SEAT_FACE_ARMREST;
+  rest.part = a.part;
+  rest.plane = 0;
+  sheet.faces = {connector, rest};
+  return sheet;
+}
+
+ExtraFaces extra_faces(const SeatGrid& g) {
+  ExtraFaces out;
+  const uint32_t base = static_cast<uint32_t>(g.vertices.size());
+  for (const DetachedArmrest& a : g.detached) {
+    const uint32_t first = base + static_cast<uint32_t>(out.vertices.size());
+    for (const Eigen::Vector3d& c : a.corners) out.vertices.push_back(c);
+    const SheetLayout s = sheet_layout(g, a);
+    auto index = [&](int k, int j) {
+      return s.corner[k][j] < 0 ? a.seat_edge[s.back_first ? 1 - j : j]
+                                : first + static_cast<uint32_t>(s.corner[k][j]);
+    };
+    // Face (k, 0) of the sheet: v(k, 0), v(k + 1, 0), v(k + 1, 1), v(k, 1).
+    for (int k = 0; k < 2; ++k) out.quads.push_back({index(k, 0), index(k + 1, 0), index(k + 1, 1), index(k, 1)});
+    GridFace connector;
+    GridFace rest;
+    rest.kind = SEAT_FACE_ARMREST;
+    rest.part = a.part;
+    rest.plane = a.plane;
+    out.faces.push_back(connector);
+    out.faces.push_back(rest);
+  }
+  return out;
+}
+
+void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
+                              const std::array<ArmrestFit, 2>& fits, SeatGrid& g) {
+  uint32_t row = 0, col = 0;
+  if (!seat_face(g, row, col)) return;
+  for (int i = 0; i < 2; ++i) {
+    const ArmrestFit& fit = fits[i];
+    if (!fit.accepted) continue;
+    const bool left = i == 0;
+    DetachedArmrest a;
+    const uint32_t j = left ? col : col + 1;  // the seat face's vertex column on that side
+    a.seat_edge = {g.vertex_index(row, j), g.vertex_index(row + 1, j)};
+    a.corners = fit.corners;
+    a.part = left ? SEAT_PART_ARMREST_LEFT : SEAT_PART_ARMREST_RIGHT;
+    a.plane = static_cast<int32_t>(g.planes.size());
+    g.planes.push_back(fit.plane);
+    if (!clear_armrest(body, softness, g, a)) {
+      g.planes.pop_back();
+      continue;
+    }
+    g.detached.push_back(a);
+    g.structure |= left ? SEAT_STRUCTURE_ARMREST_LEFT : SEAT_STRUCTURE_ARMREST_RIGHT;
+  }
+}
+
+}  // namespace seat
