@@ -20,15 +20,6 @@ typedef struct {
   seat_metrics_t m;
 } seat_copy;
 
-static seat_body_t* manikin(seat_context_t* ctx, int32_t pose) {
-  seat_manikin_params_t p;
-  seat_manikin_params_init(&p);
-  p.pose = pose;
-  seat_body_t* body = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
-  return body;
-}
-
 static void* copy_block(size_t size) { return calloc(size > 0 ? size : 1, 1); }
 
 static seat_copy read_seat(const seat_result_t* r) {
@@ -73,7 +64,7 @@ static void free_seat(seat_copy* c) {
 }
 
 static seat_copy generate(seat_context_t* ctx, int32_t pose, uint32_t model, uint32_t flags) {
-  seat_body_t* body = manikin(ctx, pose);
+  seat_body_t* body = seat_test_manikin(ctx, pose);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
   p.model = model;
@@ -232,7 +223,7 @@ static void initial_model_rests_arms_the_advanced_cannot(void** state) {
 
 static void extra_copy_outs_check_their_buffers(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
   p.model = SEAT_MODEL_INITIAL;

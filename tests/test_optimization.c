@@ -17,15 +17,6 @@ typedef struct {
   seat_metrics_t m;
 } grid;
 
-static seat_body_t* manikin(seat_context_t* ctx, int32_t pose) {
-  seat_manikin_params_t p;
-  seat_manikin_params_init(&p);
-  p.pose = pose;
-  seat_body_t* body = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
-  return body;
-}
-
 static grid read_grid(const seat_result_t* r) {
   grid g;
   memset(&g, 0, sizeof g);
@@ -136,7 +127,7 @@ static void check_constraints(const grid* g, double floor_z, double min_edge, co
 
 static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   grid fitted = generate_fitted(ctx, body);
   grid optimised = generate(ctx, body, NULL);
   assert_int_equal(fitted.m.optimize_status, SEAT_OPTIMIZE_OFF);
@@ -175,7 +166,7 @@ static void every_seat_stays_valid_and_constrained(void** state) {
     double ve_change = 0;
     int seated = 0, applied = 0;
     for (int32_t pose = 0; pose < SEAT_POSE_COUNT; pose += step) {
-      seat_body_t* body = manikin(ctx, pose);
+      seat_body_t* body = seat_test_manikin(ctx, pose);
       seat_generate_params_t p;
       seat_generate_params_init(&p);
       p.data_factor = data_factors[k];
@@ -226,7 +217,7 @@ static double largest_move(const grid* a, const grid* b) {
 
 static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_RECLINED_110);
   grid fitted = generate_fitted(ctx, body);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
@@ -262,7 +253,7 @@ static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
 
 static void same_input_same_bytes(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_SLOUCHED);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_SLOUCHED);
   grid a = generate(ctx, body, NULL), b = generate(ctx, body, NULL);
   assert_int_equal(a.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
   assert_memory_equal(a.v, b.v, sizeof(double) * 3 * (a.rows + 1) * (a.cols + 1));
@@ -294,7 +285,7 @@ static int32_t log_report(void* user, int32_t stage, double fraction) {
 
 static void progress_reports_every_stage_in_order(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   report_log log;
   memset(&log, 0, sizeof log);
   log.cancel_at_stage = -1;
@@ -330,7 +321,7 @@ static void progress_reports_every_stage_in_order(void** state) {
 
 static void callback_cancels_any_stage(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   static const char* const expected[] = {
       "cancelled by the progress callback during the importance stage",
       "cancelled by the progress callback during the fit stage",
@@ -395,7 +386,7 @@ static double seconds_between(struct timespec a, struct timespec b) {
    request made between calls does not cancel the next one. */
 static void cancel_from_another_thread(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_RECLINED_110);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_RECLINED_110);
   cancel_job job;
   memset(&job, 0, sizeof job);
   job.ctx = ctx;
@@ -429,7 +420,7 @@ static void cancel_from_another_thread(void** state) {
 
 static void every_optimisation_params_error_has_its_message(void** state) {
   seat_context_t* ctx = *state;
-  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   seat_generate_params_t p;
   seat_result_t* r = NULL;
 #define REJECT(assign, status, fragment)                                         \

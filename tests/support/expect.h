@@ -33,6 +33,16 @@ static inline void expect_status_at(seat_context_t* ctx, seat_status_t got,
 #define expect_status(ctx, status, expected, fragment) \
   expect_status_at((ctx), (status), (expected), (fragment), __FILE__, __LINE__)
 
+/* The library's manikin in a pose, the default shape. */
+static inline seat_body_t* seat_test_manikin(seat_context_t* ctx, int32_t pose) {
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  p.pose = pose;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
+  return body;
+}
+
 /* cmocka group setup and teardown: one context in *state for every test. */
 static inline int seat_test_setup_ctx(void** state) {
   seat_context_t* ctx = NULL;
