@@ -278,7 +278,9 @@ typedef struct seat_body seat_body_t;
  *   joint_heads    J x 3, f32|f64, required: posed proximal joint positions.
  *   joint_tails    J x 3, f32|f64, required: posed distal joint positions.
  * units_per_metre  caller units in one metre (1000 for millimetres, 39.37 for
- *                  inches); 0 = 1 (metres). Must be finite and positive.
+ *                  inches); 0 = 1 (metres). Must lie within 1e-6 .. 1e9
+ *                  (from 1000 km to nanometres), so that every read-out, the
+ *                  volume in units^3 too, stays a finite number.
  * up_axis          the caller's up (SEAT_AXIS_*); 0 = +Z.
  * forward_axis     the direction the person faces, in the caller's axes;
  *                  0 = -X. Must be perpendicular to up_axis.

@@ -440,6 +440,11 @@ static void parameter_errors(void** state) {
   expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_ERR_INVALID_ARGUMENT,
                 "forward_axis -X is not perpendicular to up_axis +X");
   assert_null(body);
+  p.up_axis = 0;
+  p.units_per_metre = 2e9; /* the manikin's frame is checked like a body's */
+  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "units_per_metre 2e+09 is outside 1e-06-1e+09 (0 = metres)");
+  assert_null(body);
   expect_status(ctx, seat_manikin_create(ctx, NULL, NULL), SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
   seat_context_destroy(ctx);
 }

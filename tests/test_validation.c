@@ -389,6 +389,13 @@ static void axes_and_units_arguments(void** state) {
   expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT, "units_per_metre -1000 must be finite and positive");
   f->body.desc.units_per_metre = NAN;
   expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT, "units_per_metre nan");
+  /* a body 1e300 units tall would report its volume as infinity */
+  f->body.desc.units_per_metre = 1e300;
+  expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT,
+                  "units_per_metre 1e+300 is outside 1e-06-1e+09 (0 = metres)");
+  f->body.desc.units_per_metre = 1e-7;
+  expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT,
+                  "units_per_metre 1e-07 is outside 1e-06-1e+09 (0 = metres)");
   f->body.desc.units_per_metre = 1;
   f->body.desc.mass_kg = -70;
   expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT, "mass_kg -70 must be finite and positive");

@@ -47,10 +47,18 @@ Frame make_frame(int32_t up_axis, int32_t forward_axis, double units_per_metre) 
     fail(SEAT_ERR_INVALID_ARGUMENT, "forward_axis %d is not a SEAT_AXIS_* value",
          forward_axis);
   }
+  // The bounds keep every read-out finite and normal: a body's volume goes out
+  // in units^3, and 1e300 units per metre would report it as infinity.
+  constexpr double kFewestUnits = 1e-6, kMostUnits = 1e9;
   if (!std::isfinite(units_per_metre) || units_per_metre < 0.0) {
     fail(SEAT_ERR_INVALID_ARGUMENT,
          "units_per_metre %g must be finite and positive (0 = metres)",
          units_per_metre);
+  }
+  if (units_per_metre != 0.0 &&
+      (units_per_metre < kFewestUnits || units_per_metre > kMostUnits)) {
+    fail(SEAT_ERR_INVALID_ARGUMENT,
+         "units_per_metre %g is outside 1e-06-1e+09 (0 = metres)", units_per_metre);
   }
   Frame frame(up_axis, forward_axis, units_per_metre);
   const Eigen::Vector3d up = axis_vector(frame.up_axis());
