@@ -2,7 +2,10 @@
    stats struct, embedded in larger buffers whose struct_size, flags, reserved
    bytes and tails are fuzzed. Every outcome must be SEAT_OK or
    SEAT_ERR_INVALID_ARGUMENT with a message, the same twice, and the library
-   must never write past the stats struct_size the caller gave. */
+   must never write past the stats struct_size the caller gave. The name
+   lookups (status, role, stage) take any integer and answer from static
+   storage: a name for the values seat.h lists, the documented fallback
+   otherwise. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -40,6 +43,19 @@ typedef struct {
 static void fuzz_bytes(fuzz_producer* p, unsigned char* bytes, size_t n) {
   uint32_t pokes = fuzz_u32(p, 0, 4);
   for (uint32_t i = 0; i < pokes && n; ++i) bytes[fuzz_u32(p, 0, (uint32_t)n - 1)] = (unsigned char)fuzz_u32(p, 0, 255);
+}
+
+static void check_names(fuzz_producer* p) {
+  const int32_t any = (int32_t)fuzz_u32(p, 0, UINT32_MAX);
+  const char* stage = seat_stage_name(any);
+  if (stage == NULL || (strcmp(stage, "unknown") == 0) != (any < 0 || any > SEAT_STAGE_METRICS)) {
+    abort();
+  }
+  const char* role = seat_role_name(any);
+  if ((role == NULL) != (any < 0 || any >= SEAT_ROLE_COUNT)) abort();
+  if (role != NULL && role[0] == '\0') abort();
+  const char* status = seat_status_string((seat_status_t)any);
+  if (status == NULL || strncmp(status, "SEAT_", 5) != 0) abort();
 }
 
 static void run(fuzz_producer p, outcome* out) {
@@ -98,6 +114,7 @@ static void run(fuzz_producer p, outcome* out) {
     }
     seat_body_destroy(body);
   }
+  check_names(&p); /* last, so the corpus drives the structs as before */
   seat_context_destroy(ctx);
 }
 
