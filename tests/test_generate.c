@@ -6,17 +6,8 @@
 #include <stdlib.h>
 
 #include "support/expect.h"
+#include "support/seat_copy.h"
 #include "support/test_bodies.h"
-
-typedef struct {
-  uint32_t rows, cols;
-  double* vertices; /* (rows + 1)(cols + 1) x 3 */
-  uint32_t* quads;  /* rows cols x 4 */
-  seat_face_t* faces;
-  seat_plane_t* planes;
-  uint64_t plane_count;
-  seat_metrics_t m;
-} seat_copy;
 
 static seat_body_t* manikin(seat_context_t* ctx, int32_t pose, double female, double stature,
                             double mass, int32_t vertices) {
@@ -30,36 +21,6 @@ static seat_body_t* manikin(seat_context_t* ctx, int32_t pose, double female, do
   seat_body_t* body = NULL;
   expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
   return body;
-}
-
-static seat_copy read_seat(const seat_result_t* r) {
-  seat_copy c;
-  memset(&c, 0, sizeof c);
-  assert_int_equal(seat_result_grid_dims(r, &c.rows, &c.cols), SEAT_OK);
-  const uint64_t nv = 3ull * (c.rows + 1) * (c.cols + 1), nq = 4ull * c.rows * c.cols;
-  uint64_t n = 0;
-  assert_int_equal(seat_result_copy_vertices(r, NULL, 0, &n), SEAT_OK);
-  assert_int_equal(n, nv);
-  c.vertices = malloc(sizeof(double) * nv);
-  c.quads = malloc(sizeof(uint32_t) * nq);
-  c.faces = malloc(sizeof(seat_face_t) * c.rows * c.cols);
-  assert_int_equal(seat_result_copy_vertices(r, c.vertices, nv, &n), SEAT_OK);
-  assert_int_equal(seat_result_copy_quads(r, c.quads, nq, &n), SEAT_OK);
-  assert_int_equal(n, nq);
-  assert_int_equal(seat_result_copy_faces(r, c.faces, c.rows * c.cols, &n), SEAT_OK);
-  assert_int_equal(seat_result_copy_planes(r, NULL, 0, &c.plane_count), SEAT_OK);
-  c.planes = malloc(sizeof(seat_plane_t) * (c.plane_count + 1));
-  assert_int_equal(seat_result_copy_planes(r, c.planes, c.plane_count, &n), SEAT_OK);
-  c.m.struct_size = sizeof c.m;
-  assert_int_equal(seat_result_metrics(r, &c.m), SEAT_OK);
-  return c;
-}
-
-static void free_seat(seat_copy* c) {
-  free(c->vertices);
-  free(c->quads);
-  free(c->faces);
-  free(c->planes);
 }
 
 static seat_copy generate(seat_context_t* ctx, const seat_body_t* body,
