@@ -170,12 +170,9 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
     if (out.metrics.penetrating_vertices == 0) return;
     const std::vector<uint8_t> floor =
         settings.border ? outer_ring(out.grid) : std::vector<uint8_t>();
-    const std::vector<Eigen::Vector3d> before = out.grid.vertices;
-    clear_cuts(body, softness, out.grid, settings.border ? &floor : nullptr,
-               &out.metrics.face_cuts);
-    // A cut it cannot clear (deeper than a vertex may move) leaves the grid
-    // as it was, and so its metrics.
-    if (out.grid.vertices != before) out.metrics = evaluate(out.grid);
+    const bool moved = clear_cuts(body, softness, out.grid, settings.border ? &floor : nullptr,
+                                  &out.metrics.face_cuts);
+    if (moved) out.metrics = evaluate(out.grid);
   };
   build_and_score(settings.armrests);
   // An armrest that breaks the seat is rejected as one that cannot be joined

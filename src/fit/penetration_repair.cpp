@@ -228,7 +228,7 @@ FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, con
 
 }  // namespace
 
-double clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
+bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
                   const std::vector<uint8_t>* pinned, const FaceCuts* first) {
   const std::vector<Eigen::Vector3d> original = g.vertices;
   std::vector<Eigen::Vector3d> best = g.vertices;
@@ -260,7 +260,7 @@ double clear_cuts(const PosedBody& body, const std::vector<double>& softness, Se
     make_faces_convex(g, pinned);
   }
   g.vertices = best;
-  return best_cut;
+  return best != original;
 }
 
 }  // namespace seat

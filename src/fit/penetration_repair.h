@@ -30,9 +30,10 @@ int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullp
 // deeper than its softness and the face it lies behind; those faces move
 // back along their normals, the faces are made convex again, a few passes.
 // Keeps the passes' best grid (no vertex further than 6 cm from where it
-// started); returns the deepest cut left beyond the softness (m). first:
-// the grid's cuts where the metrics already found them (saves a query).
-double clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
+// started); returns whether that grid differs from the one handed in (a cut
+// deeper than a vertex may move leaves it as it was, and so its metrics).
+// first: the grid's cuts where the metrics already found them (saves a query).
+bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
                   const std::vector<uint8_t>* pinned, const FaceCuts* first = nullptr);
 
 // The outermost ring of the grid's vertices, pinned.
