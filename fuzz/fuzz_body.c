@@ -31,10 +31,9 @@ typedef struct {
 } fuzz_body;
 
 static const int32_t kParents[JOINTS] = {-1, 0, 0, 0, 2, 3, 4, 5, 1};
-static const int32_t kRoles[JOINTS] = {
-    SEAT_ROLE_PELVIS, SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
-    SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,     SEAT_ROLE_SHIN_R,
-    SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R,     SEAT_ROLE_HEAD};
+static const int32_t kRoles[JOINTS] = {SEAT_ROLE_PELVIS,  SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
+                                       SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,      SEAT_ROLE_SHIN_R,
+                                       SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R,      SEAT_ROLE_HEAD};
 
 static unsigned char* own(fuzz_body* b, int slot, seat_array_t* view, size_t bytes) {
   owned_array* a = &b->arrays[slot];
@@ -151,12 +150,24 @@ static void mutate_array_layout(fuzz_body* b, fuzz_producer* p) {
   owned_array* a = &b->arrays[fuzz_u32(p, 0, 8)];
   seat_array_t* v = a->view;
   switch (fuzz_u32(p, 0, 5)) {
-    case 0: v->scalar_type = (int32_t)fuzz_u32(p, 0, 6) - 1; break;
-    case 1: v->components = (int32_t)fuzz_u32(p, 0, 12) - 1; break;
-    case 2: v->count = fuzz_u32(p, 0, 300); break;
-    case 3: v->stride_bytes = fuzz_u32(p, 0, 64); break;
-    case 4: v->stride_bytes = fuzz_u64(p) | (1ull << 62); break;
-    default: v->data = v->data ? NULL : a->buffer; break;
+    case 0:
+      v->scalar_type = (int32_t)fuzz_u32(p, 0, 6) - 1;
+      break;
+    case 1:
+      v->components = (int32_t)fuzz_u32(p, 0, 12) - 1;
+      break;
+    case 2:
+      v->count = fuzz_u32(p, 0, 300);
+      break;
+    case 3:
+      v->stride_bytes = fuzz_u32(p, 0, 64);
+      break;
+    case 4:
+      v->stride_bytes = fuzz_u64(p) | (1ull << 62);
+      break;
+    default:
+      v->data = v->data ? NULL : a->buffer;
+      break;
   }
 }
 
@@ -223,11 +234,21 @@ static void mirror_and_or_flip(fuzz_body* b, fuzz_producer* p) {
 static void mutate(fuzz_body* b, fuzz_producer* p) {
   seat_body_desc_t* d = &b->desc;
   switch (fuzz_u32(p, 0, 9)) {
-    case 0: poke_scalar(&b->arrays[0], p); break;                    /* positions */
-    case 1: poke_scalar(&b->arrays[1], p); break;                    /* triangles */
-    case 2: poke_scalar(&b->arrays[2], p); break;                    /* weights */
-    case 3: poke_scalar(&b->arrays[3 + fuzz_u32(p, 0, 3)], p); break; /* skeleton */
-    case 4: mutate_array_layout(b, p); break;
+    case 0:
+      poke_scalar(&b->arrays[0], p);
+      break; /* positions */
+    case 1:
+      poke_scalar(&b->arrays[1], p);
+      break; /* triangles */
+    case 2:
+      poke_scalar(&b->arrays[2], p);
+      break; /* weights */
+    case 3:
+      poke_scalar(&b->arrays[3 + fuzz_u32(p, 0, 3)], p);
+      break; /* skeleton */
+    case 4:
+      mutate_array_layout(b, p);
+      break;
     case 5:
       d->units_per_metre = fuzz_u32(p, 0, 1) ? fuzz_f64(p) : 1000.0;
       d->mass_kg = fuzz_u32(p, 0, 3) ? d->mass_kg : fuzz_f64(p);
@@ -236,8 +257,12 @@ static void mutate(fuzz_body* b, fuzz_producer* p) {
       d->up_axis = (int32_t)fuzz_u32(p, 0, 8) - 1;
       d->forward_axis = (int32_t)fuzz_u32(p, 0, 8) - 1;
       break;
-    case 7: mirror_and_or_flip(b, p); break;
-    case 8: enable_influences(b, p); break;
+    case 7:
+      mirror_and_or_flip(b, p);
+      break;
+    case 8:
+      enable_influences(b, p);
+      break;
     default:
       d->normals.data = b->arrays[7].buffer;
       set_view(&d->normals, d->positions.count, SEAT_SCALAR_F64, 3);

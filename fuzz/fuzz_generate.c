@@ -34,9 +34,12 @@ static const seat_body_t* body_for(int32_t pose) {
 
 static double wild_length(fuzz_producer* p) {
   switch (fuzz_u32(p, 0, 3)) {
-    case 0: return fuzz_bits_f64(p);
-    case 1: return -fuzz_f64(p);
-    default: return 0.3 * fuzz_f64(p);
+    case 0:
+      return fuzz_bits_f64(p);
+    case 1:
+      return -fuzz_f64(p);
+    default:
+      return 0.3 * fuzz_f64(p);
   }
 }
 
@@ -53,10 +56,11 @@ static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
   for (uint32_t k = 0; k < soft; ++k) {
     gp->softness[fuzz_u32(p, 0, SEAT_ROLE_CAPACITY - 1)] = wild_length(p);
   }
-  double* fields[] = {&gp->skin_threshold,      &gp->importance_threshold, &gp->reference_penalty,
-                      &gp->angle_penalty,       &gp->inner_width_fraction, &gp->back_row_share};
+  double* fields[] = {&gp->skin_threshold, &gp->importance_threshold, &gp->reference_penalty,
+                      &gp->angle_penalty,  &gp->inner_width_fraction, &gp->back_row_share};
   for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i) {
-    if (fuzz_u32(p, 0, 4) == 0) *fields[i] = fuzz_u32(p, 0, 5) == 0 ? fuzz_bits_f64(p) : fuzz_f64(p);
+    if (fuzz_u32(p, 0, 4) == 0)
+      *fields[i] = fuzz_u32(p, 0, 5) == 0 ? fuzz_bits_f64(p) : fuzz_f64(p);
   }
   if (fuzz_u32(p, 0, 4) == 0) gp->reference_angle_deg = 200 * fuzz_f64(p);
   if (fuzz_u32(p, 0, 4) == 0) gp->parent_angle_deg = 200 * fuzz_f64(p);
@@ -104,7 +108,8 @@ static uint64_t fnv(uint64_t h, const void* data, size_t bytes) {
 static void check_result(const seat_result_t* r, outcome* out) {
   if (seat_result_grid_dims(r, &out->rows, &out->cols) != SEAT_OK) abort();
   if (out->rows == 0 || out->cols == 0) abort();
-  const uint64_t nv = 3ull * (out->rows + 1) * (out->cols + 1), nf = (uint64_t)out->rows * out->cols;
+  const uint64_t nv = 3ull * (out->rows + 1) * (out->cols + 1),
+                 nf = (uint64_t)out->rows * out->cols;
   double* v = malloc(sizeof(double) * nv);
   uint32_t* q = malloc(sizeof(uint32_t) * 4 * nf);
   seat_face_t* f = malloc(sizeof(seat_face_t) * nf);
@@ -156,7 +161,8 @@ static void check_result(const seat_result_t* r, outcome* out) {
   }
   out->metrics.fit_seconds = out->metrics.metrics_seconds = 0; /* wall times */
   out->metrics.optimize_seconds = 0;
-  out->checksum = fnv(fnv(1469598103934665603ull, v, sizeof(double) * nv), f, sizeof(seat_face_t) * nf);
+  out->checksum =
+      fnv(fnv(1469598103934665603ull, v, sizeof(double) * nv), f, sizeof(seat_face_t) * nf);
   free(v);
   free(q);
   free(f);

@@ -18,10 +18,9 @@
 enum { JOINTS = 9, MAX_RING = 12, MAX_STACKS = 8 };
 
 static const int32_t kParents[JOINTS] = {-1, 0, 0, 0, 2, 3, 4, 5, 1};
-static const int32_t kRoles[JOINTS] = {
-    SEAT_ROLE_PELVIS, SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
-    SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,     SEAT_ROLE_SHIN_R,
-    SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R,     SEAT_ROLE_HEAD};
+static const int32_t kRoles[JOINTS] = {SEAT_ROLE_PELVIS,  SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
+                                       SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,      SEAT_ROLE_SHIN_R,
+                                       SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R,      SEAT_ROLE_HEAD};
 
 typedef struct {
   uint32_t vertices, triangles;
@@ -115,10 +114,17 @@ static void build_params(seat_importance_params_t* ip, blob* b, fuzz_producer* p
   seat_importance_params_init(ip);
   ip->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 31) : fuzz_u32(p, 0, 3);
   switch (fuzz_u32(p, 0, 3)) {
-    case 0: ip->supported_roles = fuzz_u32(p, 0, UINT32_MAX); break;
-    case 1: ip->supported_roles = fuzz_u32(p, 0, 0x7FFFFF); break;
-    case 2: ip->supported_roles = SEAT_ROLES_NONE; break;
-    default: break;
+    case 0:
+      ip->supported_roles = fuzz_u32(p, 0, UINT32_MAX);
+      break;
+    case 1:
+      ip->supported_roles = fuzz_u32(p, 0, 0x7FFFFF);
+      break;
+    case 2:
+      ip->supported_roles = SEAT_ROLES_NONE;
+      break;
+    default:
+      break;
   }
   if (fuzz_u32(p, 0, 2) == 0) ip->friction_edges = fuzz_u32(p, 0, 70);
   if (fuzz_u32(p, 0, 2) == 0) ip->friction_mu = fuzz_f64(p) * 2.5;
@@ -178,17 +184,17 @@ static void check_map(const seat_importance_t* map, outcome* out) {
       !isfinite(s->loaded_area_m2) || !isfinite(s->friction_share)) {
     abort();
   }
-  if (!(s->force_residual_n <= 1e-6 * s->body_weight_n) || !(s->torque_residual_nm <= 1e-6)) abort();
+  if (!(s->force_residual_n <= 1e-6 * s->body_weight_n) || !(s->torque_residual_nm <= 1e-6))
+    abort();
   if (!(fabs(total - s->body_weight_n) <= 1e-6 * s->body_weight_n)) abort();
-  out->checksum = fnv(fnv(fnv(1469598103934665603ull, pressure, 8 * v), force, 24 * v),
-                      importance, 8 * v);
+  out->checksum =
+      fnv(fnv(fnv(1469598103934665603ull, pressure, 8 * v), force, 24 * v), importance, 8 * v);
   free(pressure);
   free(force);
   free(importance);
 }
 
-static void run_once(const seat_body_t* body, const seat_importance_params_t* ip,
-                     outcome* out) {
+static void run_once(const seat_body_t* body, const seat_importance_params_t* ip, outcome* out) {
   memset(out, 0, sizeof *out);
   seat_context_t* ctx = NULL;
   if (seat_context_create(NULL, &ctx) != SEAT_OK) abort();

@@ -75,7 +75,8 @@ static void run(fuzz_producer p, outcome* out) {
     pose_rotations[i] = components == 4 ? (i % 4 == 3) : (i % 9 == 0 || i % 9 == 4 || i % 9 == 8);
   }
   uint32_t pokes = fuzz_u32(&p, 0, 4);
-  for (uint32_t k = 0; k < pokes; ++k) pose_rotations[fuzz_u32(&p, 0, 9 * JOINTS - 1)] = fuzz_f64(&p);
+  for (uint32_t k = 0; k < pokes; ++k)
+    pose_rotations[fuzz_u32(&p, 0, 9 * JOINTS - 1)] = fuzz_f64(&p);
   seat_pose_t pose;
   seat_pose_init(&pose);
   pose.rotations = (seat_array_t){pose_rotations, JOINTS, 0, SEAT_SCALAR_F64, components};

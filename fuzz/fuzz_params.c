@@ -12,18 +12,18 @@
 #include "fuzz_producer.h"
 #include "seat.h"
 
-static const double kBox[8][3] = {{-0.25, -0.2, 0}, {0.25, -0.2, 0}, {0.25, 0.2, 0},
+static const double kBox[8][3] = {{-0.25, -0.2, 0}, {0.25, -0.2, 0},    {0.25, 0.2, 0},
                                   {-0.25, 0.2, 0},  {-0.25, -0.2, 1.2}, {0.25, -0.2, 1.2},
                                   {0.25, 0.2, 1.2}, {-0.25, 0.2, 1.2}};
 static const uint32_t kTris[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
                                       {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
                                       {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
 static const int32_t kParents[8] = {-1, 0, 0, 0, 2, 3, 4, 5};
-static const int32_t kRoles[8] = {SEAT_ROLE_PELVIS, SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
-                                  SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,     SEAT_ROLE_SHIN_R,
+static const int32_t kRoles[8] = {SEAT_ROLE_PELVIS,  SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
+                                  SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,      SEAT_ROLE_SHIN_R,
                                   SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R};
-static const double kHeads[8][3] = {{0, 0, 0.6},      {0, 0, 0.7},      {0, -0.1, 0.6},
-                                    {0, 0.1, 0.6},    {-0.2, -0.1, 0.5}, {-0.2, 0.1, 0.5},
+static const double kHeads[8][3] = {{0, 0, 0.6},       {0, 0, 0.7},       {0, -0.1, 0.6},
+                                    {0, 0.1, 0.6},     {-0.2, -0.1, 0.5}, {-0.2, 0.1, 0.5},
                                     {-0.2, -0.1, 0.1}, {-0.2, 0.1, 0.1}};
 static const float kWeights[8] = {1, 1, 1, 1, 1, 1, 1, 1};
 static const int32_t kJoints[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -42,7 +42,8 @@ typedef struct {
 
 static void fuzz_bytes(fuzz_producer* p, unsigned char* bytes, size_t n) {
   uint32_t pokes = fuzz_u32(p, 0, 4);
-  for (uint32_t i = 0; i < pokes && n; ++i) bytes[fuzz_u32(p, 0, (uint32_t)n - 1)] = (unsigned char)fuzz_u32(p, 0, 255);
+  for (uint32_t i = 0; i < pokes && n; ++i)
+    bytes[fuzz_u32(p, 0, (uint32_t)n - 1)] = (unsigned char)fuzz_u32(p, 0, 255);
 }
 
 static void check_names(fuzz_producer* p) {

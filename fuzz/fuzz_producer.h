@@ -42,14 +42,22 @@ static inline double fuzz_bits_f64(fuzz_producer* p) {
 /* Mostly ordinary values, sometimes the edge cases validation must catch. */
 static inline double fuzz_f64(fuzz_producer* p) {
   switch (fuzz_u32(p, 0, 15)) {
-    case 0: return 0.0 / 0.0;
-    case 1: return 1.0 / 0.0;
-    case 2: return -1.0 / 0.0;
-    case 3: return 0.0;
-    case 4: return -1.0;
-    case 5: return 1e300;
-    case 6: return fuzz_bits_f64(p);
-    default: return ((double)fuzz_u32(p, 0, 2000000) - 1000000.0) * 1e-6;
+    case 0:
+      return 0.0 / 0.0;
+    case 1:
+      return 1.0 / 0.0;
+    case 2:
+      return -1.0 / 0.0;
+    case 3:
+      return 0.0;
+    case 4:
+      return -1.0;
+    case 5:
+      return 1e300;
+    case 6:
+      return fuzz_bits_f64(p);
+    default:
+      return ((double)fuzz_u32(p, 0, 2000000) - 1000000.0) * 1e-6;
   }
 }
 

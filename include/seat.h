@@ -88,40 +88,40 @@ extern "C" {
 typedef int32_t seat_status_t;
 enum {
   SEAT_OK = 0,
-  SEAT_ERR_INVALID_ARGUMENT = 1,  /* NULL pointer, bad struct_size, non-zero
-                                     reserved bytes, unknown flag or enum value */
-  SEAT_ERR_INVALID_INPUT = 2,     /* input data that fits no more specific code */
+  SEAT_ERR_INVALID_ARGUMENT = 1, /* NULL pointer, bad struct_size, non-zero
+                                    reserved bytes, unknown flag or enum value */
+  SEAT_ERR_INVALID_INPUT = 2,    /* input data that fits no more specific code */
   SEAT_ERR_OUT_OF_MEMORY = 3,
   SEAT_ERR_CANCELLED = 4,
   SEAT_ERR_NO_CONVERGENCE = 5,
-  SEAT_ERR_INTERNAL = 6,          /* a library bug: please report the message */
-  SEAT_ERR_BUFFER_TOO_SMALL = 7,  /* a copy-out destination is too small */
-  SEAT_ERR_BAD_COUNT = 8,         /* an array count is zero, too large, or
-                                     disagrees with another array's count */
-  SEAT_ERR_SIZE_OVERFLOW = 9,     /* count x stride does not fit in memory */
-  SEAT_ERR_BAD_STRIDE = 10,       /* stride smaller than one element */
-  SEAT_ERR_BAD_ARRAY_TYPE = 11,   /* scalar type or component count not allowed
-                                     for this array */
-  SEAT_ERR_NOT_FINITE = 12,       /* NaN or infinity in a float array */
-  SEAT_ERR_ZERO_NORMAL = 13,      /* a given normal has zero length, or a
-                                     vertex has no triangle to compute one */
+  SEAT_ERR_INTERNAL = 6,            /* a library bug: please report the message */
+  SEAT_ERR_BUFFER_TOO_SMALL = 7,    /* a copy-out destination is too small */
+  SEAT_ERR_BAD_COUNT = 8,           /* an array count is zero, too large, or
+                                       disagrees with another array's count */
+  SEAT_ERR_SIZE_OVERFLOW = 9,       /* count x stride does not fit in memory */
+  SEAT_ERR_BAD_STRIDE = 10,         /* stride smaller than one element */
+  SEAT_ERR_BAD_ARRAY_TYPE = 11,     /* scalar type or component count not allowed
+                                       for this array */
+  SEAT_ERR_NOT_FINITE = 12,         /* NaN or infinity in a float array */
+  SEAT_ERR_ZERO_NORMAL = 13,        /* a given normal has zero length, or a
+                                       vertex has no triangle to compute one */
   SEAT_ERR_INDEX_OUT_OF_RANGE = 14, /* triangle vertex index or influence joint
                                        index outside its array */
-  SEAT_ERR_NEGATIVE_WEIGHT = 15,  /* a skinning weight below zero */
-  SEAT_ERR_ZERO_WEIGHT_SUM = 16,  /* a vertex's skinning weights sum to zero */
-  SEAT_ERR_BAD_PARENT = 17,       /* joint parent out of range or the joint itself */
-  SEAT_ERR_SKELETON_CYCLE = 18,   /* following parents never reaches a root */
-  SEAT_ERR_BAD_ROLE = 19,         /* a role value that is not a seat_role */
-  SEAT_ERR_MISSING_ROLE = 20,     /* a required role has no joint */
-  SEAT_ERR_BODY_SCALE = 21,       /* body size outside 0.5-2.6 m after units */
-  SEAT_ERR_MIRRORED = 22,         /* left-role joints lie on the body's right */
-  SEAT_ERR_INVERTED_MESH = 23,    /* triangles enclose a non-positive volume */
-  SEAT_ERR_OUT_OF_RANGE = 24,     /* a parameter outside its documented range */
-  SEAT_ERR_UNSUPPORTABLE = 25,    /* no support of the allowed kind can hold
-                                     the body in equilibrium */
-  SEAT_ERR_UNSUPPORTED_POSE = 26  /* the template model cannot seat this pose
-                                     (sideways, feet under the body, no seat
-                                     contact, ...): the message says why */
+  SEAT_ERR_NEGATIVE_WEIGHT = 15,    /* a skinning weight below zero */
+  SEAT_ERR_ZERO_WEIGHT_SUM = 16,    /* a vertex's skinning weights sum to zero */
+  SEAT_ERR_BAD_PARENT = 17,         /* joint parent out of range or the joint itself */
+  SEAT_ERR_SKELETON_CYCLE = 18,     /* following parents never reaches a root */
+  SEAT_ERR_BAD_ROLE = 19,           /* a role value that is not a seat_role */
+  SEAT_ERR_MISSING_ROLE = 20,       /* a required role has no joint */
+  SEAT_ERR_BODY_SCALE = 21,         /* body size outside 0.5-2.6 m after units */
+  SEAT_ERR_MIRRORED = 22,           /* left-role joints lie on the body's right */
+  SEAT_ERR_INVERTED_MESH = 23,      /* triangles enclose a non-positive volume */
+  SEAT_ERR_OUT_OF_RANGE = 24,       /* a parameter outside its documented range */
+  SEAT_ERR_UNSUPPORTABLE = 25,      /* no support of the allowed kind can hold
+                                       the body in equilibrium */
+  SEAT_ERR_UNSUPPORTED_POSE = 26    /* the template model cannot seat this pose
+                                       (sideways, feet under the body, no seat
+                                       contact, ...): the message says why */
 };
 
 /* The name of a status code ("SEAT_ERR_NOT_FINITE"); "SEAT_ERR_UNKNOWN" for a
@@ -145,8 +145,7 @@ typedef struct seat_context_desc_s {
 SEAT_API void seat_context_desc_init(seat_context_desc_t* desc);
 /* desc may be NULL for defaults. On failure *out is NULL; there is no context
    to carry a message, so the status is the whole answer. */
-SEAT_API seat_status_t seat_context_create(const seat_context_desc_t* desc,
-                                         seat_context_t** out);
+SEAT_API seat_status_t seat_context_create(const seat_context_desc_t* desc, seat_context_t** out);
 SEAT_API void seat_context_destroy(seat_context_t* ctx);
 /* The message of the last call that took ctx ("" after success). Owned by ctx.
    A NULL ctx gives a static message saying so. */
@@ -184,12 +183,7 @@ SEAT_API seat_status_t seat_context_set_progress(seat_context_t* ctx, seat_progr
 SEAT_API seat_status_t seat_context_request_cancel(seat_context_t* ctx);
 
 /* ---- strided typed arrays ------------------------------------------------- */
-enum {
-  SEAT_SCALAR_F32 = 1,
-  SEAT_SCALAR_F64 = 2,
-  SEAT_SCALAR_I32 = 3,
-  SEAT_SCALAR_U32 = 4
-};
+enum { SEAT_SCALAR_F32 = 1, SEAT_SCALAR_F64 = 2, SEAT_SCALAR_I32 = 3, SEAT_SCALAR_U32 = 4 };
 
 /* A view of count elements, each `components` scalars of `scalar_type`, the
    first at data and element i at data + i * stride_bytes. stride_bytes 0 means
@@ -312,13 +306,11 @@ typedef struct seat_body_desc_s {
 } seat_body_desc_t;
 
 /* The smallest struct_size seat_body_create accepts: the required arrays. */
-#define SEAT_BODY_DESC_MIN_SIZE \
-  ((uint32_t)(offsetof(seat_body_desc_t, units_per_metre)))
+#define SEAT_BODY_DESC_MIN_SIZE ((uint32_t)(offsetof(seat_body_desc_t, units_per_metre)))
 
 SEAT_API void seat_body_desc_init(seat_body_desc_t* desc);
-SEAT_API seat_status_t seat_body_create(seat_context_t* ctx,
-                                      const seat_body_desc_t* desc,
-                                      seat_body_t** out);
+SEAT_API seat_status_t seat_body_create(seat_context_t* ctx, const seat_body_desc_t* desc,
+                                        seat_body_t** out);
 SEAT_API void seat_body_destroy(seat_body_t* body);
 
 /* Statistics, in the caller's units and axes. */
@@ -328,12 +320,12 @@ typedef struct seat_body_stats_s {
   uint64_t vertex_count;
   uint64_t triangle_count;
   uint64_t degenerate_triangle_count;
-  double height;          /* extent along the up axis */
-  double size;            /* largest bounding-box extent (the scale check) */
-  double surface_area;    /* units^2 */
-  double volume;          /* enclosed, units^3 (divergence theorem) */
+  double height;            /* extent along the up axis */
+  double size;              /* largest bounding-box extent (the scale check) */
+  double surface_area;      /* units^2 */
+  double volume;            /* enclosed, units^3 (divergence theorem) */
   double centre_of_mass[3]; /* of the enclosed solid, uniform density */
-  double mass_kg;         /* desc.mass_kg, else volume x 1010 kg/m^3 */
+  double mass_kg;           /* desc.mass_kg, else volume x 1010 kg/m^3 */
   double bbox_min[3];
   double bbox_max[3];
   /* vertices whose largest summed skinning weight belongs to each role,
@@ -345,22 +337,18 @@ typedef struct seat_body_stats_s {
 
 /* Fills *stats up to stats->struct_size (which must cover at least up to
    mass_kg); bytes past the library's own struct are zeroed. */
-SEAT_API seat_status_t seat_body_stats(const seat_body_t* body,
-                                         seat_body_stats_t* stats);
+SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_t* stats);
 
 /* Copy-out of the body's arrays in the caller's units and axes (3 doubles a
    vertex, 3 indices a triangle). dst NULL asks for the size: *written gets
    the number of scalars needed. A capacity (in scalars) that is too small
    gives SEAT_ERR_BUFFER_TOO_SMALL and writes nothing. */
-SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body,
-                                              double* dst, uint64_t capacity,
-                                              uint64_t* written);
+SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body, double* dst,
+                                                uint64_t capacity, uint64_t* written);
 SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* dst,
-                                            uint64_t capacity,
-                                            uint64_t* written);
-SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body,
-                                              uint32_t* dst, uint64_t capacity,
-                                              uint64_t* written);
+                                              uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body, uint32_t* dst,
+                                                uint64_t capacity, uint64_t* written);
 
 /* One joint of a body's skeleton, in the caller's units and axes. */
 typedef struct seat_joint_s {
@@ -372,17 +360,16 @@ typedef struct seat_joint_s {
 
 /* Copies the skeleton: capacity and *written count joints. */
 SEAT_API seat_status_t seat_body_copy_joints(const seat_body_t* body, seat_joint_t* dst,
-                                           uint64_t capacity, uint64_t* written);
+                                             uint64_t capacity, uint64_t* written);
 
 /* Copies the skinning weights as `influences` (joint, weight) pairs a vertex,
    largest first, rows padded with joint -1 and weight 0; weights sum to 1.
    capacity and *written count rows (vertices). A vertex with more than
    `influences` non-zero weights gives SEAT_ERR_BUFFER_TOO_SMALL; the stats'
    max_influences says how many are enough. */
-SEAT_API seat_status_t seat_body_copy_influences(const seat_body_t* body,
-                                               uint32_t influences, int32_t* joints,
-                                               double* weights, uint64_t capacity,
-                                               uint64_t* written);
+SEAT_API seat_status_t seat_body_copy_influences(const seat_body_t* body, uint32_t influences,
+                                                 int32_t* joints, double* weights,
+                                                 uint64_t capacity, uint64_t* written);
 
 /* ---- posing a body given in its rest pose ---------------------------------- */
 
@@ -409,7 +396,7 @@ typedef struct seat_pose_s {
   uint32_t flags;       /* must be 0 */
   seat_array_t rotations;
   int32_t space;
-  int32_t reserved0;    /* must be zero */
+  int32_t reserved0; /* must be zero */
   double root_translation[3];
   uint8_t reserved[32]; /* must be zero */
 } seat_pose_t;
@@ -432,16 +419,16 @@ enum {
   SEAT_POSE_HANDS_ON_LAP = 7,
   SEAT_POSE_FOREARMS_ON_ARMRESTS = 8,
   SEAT_POSE_SLOUCHED = 9,
-  SEAT_POSE_CROSSED_LEGS = 10,               /* special (thesis 4.3.3) */
+  SEAT_POSE_CROSSED_LEGS = 10, /* special (thesis 4.3.3) */
   SEAT_POSE_ANKLE_ON_KNEE = 11,
   SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES = 12,
   SEAT_POSE_LEAN_FORWARD_NO_BACK = 13,
-  SEAT_POSE_SIDEWAYS = 14,                    /* challenge set (thesis 8.2.1) */
+  SEAT_POSE_SIDEWAYS = 14, /* challenge set (thesis 8.2.1) */
   SEAT_POSE_FEET_TUCKED_UNDER = 15,
   SEAT_POSE_HIGH_STOOL_DANGLING = 16,
   SEAT_POSE_HALF_STANDING_WALL = 17,
   SEAT_POSE_CHAISE_LYING_BACK = 18,
-  SEAT_POSE_STANDING = 19,                    /* the rest pose, for measuring */
+  SEAT_POSE_STANDING = 19, /* the rest pose, for measuring */
   SEAT_POSE_COUNT = 20
 };
 
@@ -491,8 +478,7 @@ typedef struct seat_manikin_params_s {
 
 SEAT_API void seat_manikin_params_init(seat_manikin_params_t* params);
 /* params may be NULL for the default manikin. */
-SEAT_API seat_status_t seat_manikin_create(seat_context_t* ctx,
-                                           const seat_manikin_params_t* params,
+SEAT_API seat_status_t seat_manikin_create(seat_context_t* ctx, const seat_manikin_params_t* params,
                                            seat_body_t** out);
 
 /* ---- the importance map: where the body wants support ---------------------
@@ -512,8 +498,8 @@ typedef struct seat_importance seat_importance_t;
 
 /* params.flags */
 enum {
-  SEAT_IMPORTANCE_FRICTIONLESS = 1, /* normal forces only (mu and K unused) */
-  SEAT_IMPORTANCE_FLOOR = 2,        /* the feet stand on a floor: see floor_band */
+  SEAT_IMPORTANCE_FRICTIONLESS = 1,  /* normal forces only (mu and K unused) */
+  SEAT_IMPORTANCE_FLOOR = 2,         /* the feet stand on a floor: see floor_band */
   SEAT_IMPORTANCE_FRONT_SUPPORT = 4, /* let the support push from the front too */
   SEAT_IMPORTANCE_THROUGH_BODY = 8   /* and where the body covers itself: see below */
 };
@@ -570,7 +556,7 @@ typedef struct seat_importance_params_s {
   double support_cone_deg;
   double floor_band;
   uint32_t max_iterations;
-  uint32_t reserved0;   /* must be zero */
+  uint32_t reserved0; /* must be zero */
   double role_stiffness[SEAT_ROLE_CAPACITY];
   seat_array_t importance;
   uint8_t reserved[32]; /* must be zero */
@@ -582,15 +568,14 @@ SEAT_API void seat_importance_params_init(seat_importance_params_t* params);
    SEAT_ERR_UNSUPPORTABLE when no vertex may be supported or the candidates
    cannot balance the body, SEAT_ERR_NO_CONVERGENCE at the iteration cap.
    The map does not refer to the body: either may be destroyed first. */
-SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx,
-                                               const seat_body_t* body,
+SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx, const seat_body_t* body,
                                                const seat_importance_params_t* params,
                                                seat_importance_t** out);
 SEAT_API void seat_importance_destroy(seat_importance_t* map);
 
 typedef struct seat_importance_summary_s {
-  uint32_t struct_size;        /* set by the caller */
-  uint32_t iterations;         /* Newton iterations of the dual solve */
+  uint32_t struct_size; /* set by the caller */
+  uint32_t iterations;  /* Newton iterations of the dual solve */
   uint64_t vertex_count;
   uint64_t candidate_vertices; /* vertices that may carry load */
   uint64_t loaded_vertices;    /* vertices with pressure > 0 */
@@ -604,7 +589,7 @@ typedef struct seat_importance_summary_s {
   double loaded_area_m2;       /* surface where the pressure is > 0 */
   double mean_pressure_pa;     /* total_normal_force_n / loaded_area_m2 */
   double peak_pressure_pa;
-  double friction_share;       /* |sum of tangential forces| / sum of |forces| */
+  double friction_share; /* |sum of tangential forces| / sum of |forces| */
   /* normal force (N) carried by each role, split by the vertices' stiffness
      shares; and the upward (against gravity) part of the force, which sums to
      body_weight_n. Indexed by SEAT_ROLE_*. */
@@ -620,16 +605,12 @@ SEAT_API seat_status_t seat_importance_summary(const seat_importance_t* map,
 /* Per-vertex copy-outs, as for the body: pressure (Pa, 1 a vertex), force (N,
    3 a vertex, caller's axes) and the importance the fitting uses (the
    pressure, or the host's importance; 1 a vertex). dst NULL asks for the size. */
-SEAT_API seat_status_t seat_importance_copy_pressure(const seat_importance_t* map,
-                                                     double* dst, uint64_t capacity,
-                                                     uint64_t* written);
-SEAT_API seat_status_t seat_importance_copy_forces(const seat_importance_t* map,
-                                                   double* dst, uint64_t capacity,
-                                                   uint64_t* written);
-SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map,
-                                                       double* dst, uint64_t capacity,
-                                                       uint64_t* written);
-
+SEAT_API seat_status_t seat_importance_copy_pressure(const seat_importance_t* map, double* dst,
+                                                     uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_importance_copy_forces(const seat_importance_t* map, double* dst,
+                                                   uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map, double* dst,
+                                                       uint64_t capacity, uint64_t* written);
 
 /* ---- the seat: the template model fitted to the body ----------------------
  *
@@ -657,16 +638,16 @@ enum {
 
 /* params.flags */
 enum {
-  SEAT_GENERATE_NO_ARMRESTS = 1,    /* never add armrests */
-  SEAT_GENERATE_NO_BORDER = 2,      /* no border or ground rings: the fitted grid only
-                                       (always so for SEAT_MODEL_INITIAL) */
+  SEAT_GENERATE_NO_ARMRESTS = 1,      /* never add armrests */
+  SEAT_GENERATE_NO_BORDER = 2,        /* no border or ground rings: the fitted grid only
+                                         (always so for SEAT_MODEL_INITIAL) */
   SEAT_GENERATE_NO_SPECIAL_CASES = 4, /* neither drop back rows nor merge crossed legs */
-  SEAT_GENERATE_HEADREST = 8,       /* SEAT_MODEL_INITIAL only: add a headrest face */
-  SEAT_GENERATE_FLOOR_HEIGHT = 16,  /* floor_height is given (else the body's lowest point) */
-  SEAT_GENERATE_ALLOW_INVALID = 32, /* return a seat that cuts into the body or is
-                                       invalid (flagged in the metrics) instead of
-                                       SEAT_ERR_UNSUPPORTED_POSE */
-  SEAT_GENERATE_NO_OPTIMIZE = 64    /* skip the mesh optimisation: the fitted grid */
+  SEAT_GENERATE_HEADREST = 8,         /* SEAT_MODEL_INITIAL only: add a headrest face */
+  SEAT_GENERATE_FLOOR_HEIGHT = 16,    /* floor_height is given (else the body's lowest point) */
+  SEAT_GENERATE_ALLOW_INVALID = 32,   /* return a seat that cuts into the body or is
+                                         invalid (flagged in the metrics) instead of
+                                         SEAT_ERR_UNSUPPORTED_POSE */
+  SEAT_GENERATE_NO_OPTIMIZE = 64      /* skip the mesh optimisation: the fitted grid */
 };
 
 /* Template rows, from the floor up (thesis 4.3.1). */
@@ -679,7 +660,7 @@ enum {
   SEAT_ROW_MIDDLE_BACK = 5,
   SEAT_ROW_UPPER_BACK = 6,
   SEAT_ROW_COUNT = 7,
-  SEAT_PART_ARMREST_LEFT = 7,  /* seat_face_t.part of armrest faces */
+  SEAT_PART_ARMREST_LEFT = 7, /* seat_face_t.part of armrest faces */
   SEAT_PART_ARMREST_RIGHT = 8,
   SEAT_PART_HEADREST = 9,
   SEAT_PART_NONE = -1
@@ -691,8 +672,8 @@ enum {
   SEAT_FACE_CONNECTOR = 1, /* joins supporting faces (the middle of the leg rows, bridges,
                               the initial model's armrests to its seat face) */
   SEAT_FACE_ARMREST = 2,
-  SEAT_FACE_BORDER = 3,    /* the extruded border ring */
-  SEAT_FACE_GROUND = 4     /* the ring down to the floor rectangle */
+  SEAT_FACE_BORDER = 3, /* the extruded border ring */
+  SEAT_FACE_GROUND = 4  /* the ring down to the floor rectangle */
 };
 
 /*
@@ -798,8 +779,7 @@ SEAT_API void seat_generate_params_init(seat_generate_params_t* params);
  */
 SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* body,
                                      const seat_importance_t* importance,
-                                     const seat_generate_params_t* params,
-                                     seat_result_t** out);
+                                     const seat_generate_params_t* params, seat_result_t** out);
 SEAT_API void seat_result_destroy(seat_result_t* result);
 
 /* The grid's size in faces; it has (rows + 1) x (cols + 1) vertices. */
@@ -813,9 +793,9 @@ SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint3
                                               uint64_t capacity, uint64_t* written);
 
 typedef struct seat_face_s {
-  int32_t kind;  /* SEAT_FACE_* */
-  int32_t part;  /* SEAT_ROW_* or SEAT_PART_* it supports; SEAT_PART_NONE */
-  int32_t plane; /* index into the planes, or -1 */
+  int32_t kind;   /* SEAT_FACE_* */
+  int32_t part;   /* SEAT_ROW_* or SEAT_PART_* it supports; SEAT_PART_NONE */
+  int32_t plane;  /* index into the planes, or -1 */
   int32_t column; /* 0 left, 1 middle, 2 right within the fitted grid; -1 outside it */
 } seat_face_t;
 
@@ -824,11 +804,11 @@ SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_
                                               uint64_t capacity, uint64_t* written);
 
 typedef struct seat_plane_s {
-  double centre[3];  /* caller's axes and units */
-  double normal[3];  /* unit, towards the body */
-  int32_t part;      /* SEAT_ROW_* or SEAT_PART_* */
-  int32_t column;    /* 0, 1, 2, or -1 for a whole-row plane */
-  int32_t method;    /* SEAT_FIT_* */
+  double centre[3]; /* caller's axes and units */
+  double normal[3]; /* unit, towards the body */
+  int32_t part;     /* SEAT_ROW_* or SEAT_PART_* */
+  int32_t column;   /* 0, 1, 2, or -1 for a whole-row plane */
+  int32_t method;   /* SEAT_FIT_* */
   int32_t reserved;
   double supported_weight; /* w_P of eq. 4.6: the importance it supports */
 } seat_plane_t;
@@ -838,8 +818,8 @@ enum {
   SEAT_FIT_PCA = 0,
   SEAT_FIT_RANSAC = 1,
   SEAT_FIT_FIXED_RANSAC = 2,
-  SEAT_FIT_SKELETON = 3  /* too little importance to fit to: the plane faces the
-                            part's support side (from its bone) and touches it */
+  SEAT_FIT_SKELETON = 3 /* too little importance to fit to: the plane faces the
+                           part's support side (from its bone) and touches it */
 };
 
 SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat_plane_t* dst,
@@ -864,9 +844,8 @@ SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* resu
                                                        uint64_t capacity, uint64_t* written);
 SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,
                                                     uint64_t capacity, uint64_t* written);
-SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result,
-                                                    seat_face_t* dst, uint64_t capacity,
-                                                    uint64_t* written);
+SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result, seat_face_t* dst,
+                                                    uint64_t capacity, uint64_t* written);
 
 /* seat_metrics_t.validity bits: what makes a grid invalid. */
 enum {
@@ -877,8 +856,8 @@ enum {
 
 /* seat_metrics_t.structure bits: which special cases shaped the seat. */
 enum {
-  SEAT_STRUCTURE_STOOL = 1,          /* back rows were dropped (forward leaning) */
-  SEAT_STRUCTURE_MERGED_FEET = 2,    /* crossed legs: one plane for the feet row */
+  SEAT_STRUCTURE_STOOL = 1,       /* back rows were dropped (forward leaning) */
+  SEAT_STRUCTURE_MERGED_FEET = 2, /* crossed legs: one plane for the feet row */
   SEAT_STRUCTURE_MERGED_SHINS = 4,
   SEAT_STRUCTURE_MERGED_THIGHS = 8,
   SEAT_STRUCTURE_ARMREST_LEFT = 16,
@@ -888,15 +867,15 @@ enum {
 
 /* seat_metrics_t.optimize_status: what became of the mesh optimisation. */
 enum {
-  SEAT_OPTIMIZE_OFF = 0,             /* SEAT_GENERATE_NO_OPTIMIZE */
-  SEAT_OPTIMIZE_APPLIED = 1,         /* the optimised grid is the result */
-  SEAT_OPTIMIZE_SKIPPED_BROKEN = 2,  /* the fitted seat cut into the body or was
-                                        invalid (SEAT_GENERATE_ALLOW_INVALID): not run */
-  SEAT_OPTIMIZE_REJECTED_CUT = 3,    /* the optimised grid cut into the body */
+  SEAT_OPTIMIZE_OFF = 0,              /* SEAT_GENERATE_NO_OPTIMIZE */
+  SEAT_OPTIMIZE_APPLIED = 1,          /* the optimised grid is the result */
+  SEAT_OPTIMIZE_SKIPPED_BROKEN = 2,   /* the fitted seat cut into the body or was
+                                         invalid (SEAT_GENERATE_ALLOW_INVALID): not run */
+  SEAT_OPTIMIZE_REJECTED_CUT = 3,     /* the optimised grid cut into the body */
   SEAT_OPTIMIZE_REJECTED_INVALID = 4, /* ... was not a valid grid */
-  SEAT_OPTIMIZE_REJECTED_SHARE = 5,  /* ... lost more than one point of the
-                                        supported share of body weight */
-  SEAT_OPTIMIZE_SOLVER_FAILED = 6    /* the solver found no step */
+  SEAT_OPTIMIZE_REJECTED_SHARE = 5,   /* ... lost more than one point of the
+                                         supported share of body weight */
+  SEAT_OPTIMIZE_SOLVER_FAILED = 6     /* the solver found no step */
 };
 
 /*
@@ -961,8 +940,8 @@ typedef struct seat_metrics_s {
   double contact_area_m2;
   double contact_mean_pressure_pa;
   double contact_peak_pressure_pa;
-  double contact_sink_m;       /* how far the body settled into the springs */
-  double fit_seconds;          /* wall time of the fit, not deterministic */
+  double contact_sink_m; /* how far the body settled into the springs */
+  double fit_seconds;    /* wall time of the fit, not deterministic */
   double metrics_seconds;
   /* 0.5.0 */
   uint32_t optimize_status;
@@ -977,8 +956,8 @@ typedef struct seat_metrics_s {
   double base_lift_m;
   double rectangle_deviation_m;
   uint32_t order_violations;
-  uint32_t reserved_0_5;    /* 0 */
-  double optimize_seconds;  /* wall time of the solve, not deterministic */
+  uint32_t reserved_0_5;   /* 0 */
+  double optimize_seconds; /* wall time of the solve, not deterministic */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

@@ -101,8 +101,8 @@ uint32_t judge_optimised(const SeatMetrics& fitted, const SeatMetrics& optimised
 }
 
 template <typename Evaluate>
-void optimise_seat(const OptimizeSettings& settings, const Progress& progress,
-                   Evaluate&& evaluate, GeneratedSeat& out) {
+void optimise_seat(const OptimizeSettings& settings, const Progress& progress, Evaluate&& evaluate,
+                   GeneratedSeat& out) {
   OptimizeReport& r = out.optimize;
   if (broken(out.metrics)) {
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;

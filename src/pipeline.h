@@ -38,8 +38,7 @@ struct GeneratedSeat {
 // including a fitted seat that would cut into the body or be invalid, and
 // SEAT_ERR_CANCELLED when progress says stop. optimize is used when
 // fit.optimize is set.
-GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map,
-                            const FitSettings& fit, const OptimizeSettings& optimize,
-                            const Progress& progress);
+GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap& map, const FitSettings& fit,
+                            const OptimizeSettings& optimize, const Progress& progress);
 
 }  // namespace seat

@@ -67,11 +67,11 @@ static void check_grid(const seat_copy* c) {
 
 static void check_valid(const seat_copy* c, const char* what) {
   if (c->m.validity != 0 || c->m.penetrating_vertices != 0) {
-    fail_msg("%s: validity 0x%x (%u self-intersecting, %u non-convex, %u short), %llu vertices "
-             "%.1f mm past their softness",
-             what, c->m.validity, c->m.self_intersecting_faces, c->m.non_convex_faces,
-             c->m.short_edges, (unsigned long long)c->m.penetrating_vertices,
-             1000 * c->m.penetration_m);
+    fail_msg(
+        "%s: validity 0x%x (%u self-intersecting, %u non-convex, %u short), %llu vertices "
+        "%.1f mm past their softness",
+        what, c->m.validity, c->m.self_intersecting_faces, c->m.non_convex_faces, c->m.short_edges,
+        (unsigned long long)c->m.penetrating_vertices, 1000 * c->m.penetration_m);
   }
 }
 
@@ -97,8 +97,9 @@ static void default_manikin_gets_a_valid_chair(void** state) {
   for (uint32_t r = 0; r < c.rows; ++r) {
     for (uint32_t k = 0; k < c.cols; ++k) {
       const seat_face_t* f = c.faces + r * c.cols + k;
-      const int ring = (r == 0 || k == 0 || r + 1 == c.rows || k + 1 == c.cols) ? 2
-                       : (r == 1 || k == 1 || r + 2 == c.rows || k + 2 == c.cols) ? 1 : 0;
+      const int ring = (r == 0 || k == 0 || r + 1 == c.rows || k + 1 == c.cols)   ? 2
+                       : (r == 1 || k == 1 || r + 2 == c.rows || k + 2 == c.cols) ? 1
+                                                                                  : 0;
       if (ring == 2) assert_int_equal(f->kind, SEAT_FACE_GROUND);
       if (ring == 1) assert_int_equal(f->kind, SEAT_FACE_BORDER);
       if (ring == 0) {
@@ -129,8 +130,8 @@ static void default_manikin_gets_a_valid_chair(void** state) {
 
 /* Five body shapes (sex 0 male .. 1 female, stature m, mass kg): the default
    manikin first. */
-static const double kShapes[5][3] = {{0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100},
-                                     {1, 1.50, 48}, {0, 1.70, 110}};
+static const double kShapes[5][3] = {
+    {0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100}, {1, 1.50, 48}, {0, 1.70, 110}};
 
 /* The regular and special poses, each in the five shapes (12k vertices), give
    valid seats; the forward-leaning ones are stools and crossed legs share a
@@ -144,14 +145,14 @@ static const struct {
     {SEAT_POSE_UPRIGHT, 0.6},
     {SEAT_POSE_RECLINED_100, 0.6},
     {SEAT_POSE_RECLINED_110, 0.6},
-    {SEAT_POSE_RECLINED_120, 0.55},  /* 55.7 % (1.95 m) */
+    {SEAT_POSE_RECLINED_120, 0.55}, /* 55.7 % (1.95 m) */
     {SEAT_POSE_LEGS_ON_FOOTREST, 0.65},
     {SEAT_POSE_ASYMMETRIC_LEGS, 0.6},
     {SEAT_POSE_ONE_LEG_STRETCHED, 0.65},
     {SEAT_POSE_HANDS_ON_LAP, 0.6},
     {SEAT_POSE_FOREARMS_ON_ARMRESTS, 0.7},
     {SEAT_POSE_SLOUCHED, 0.55},
-    {SEAT_POSE_CROSSED_LEGS, 0.5},   /* 51.0 % (110 kg), 51.1 % (1.75 m): the merged rows */
+    {SEAT_POSE_CROSSED_LEGS, 0.5}, /* 51.0 % (110 kg), 51.1 % (1.75 m): the merged rows */
     {SEAT_POSE_ANKLE_ON_KNEE, 0.65},
     {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, 0.5}, /* 53.9 % (110 kg) */
     {SEAT_POSE_LEAN_FORWARD_NO_BACK, 0.55},        /* 57.2 % (110 kg) */
@@ -160,8 +161,8 @@ static const struct {
 /* Both armrests in every shape: the female shapes' forearms lie partly over
    the seat's edge, and their armrests are trimmed to clear it. */
 static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
-  const int stool = pose == SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES ||
-                    pose == SEAT_POSE_LEAN_FORWARD_NO_BACK;
+  const int stool =
+      pose == SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES || pose == SEAT_POSE_LEAN_FORWARD_NO_BACK;
   assert_int_equal(!!(c->m.structure & SEAT_STRUCTURE_STOOL), stool);
   if (stool) assert_int_equal(c->m.rows, 4);
   /* The shins and feet always; the thighs too where they lie within
@@ -279,9 +280,8 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
   free_seat(&b);
   seat_body_destroy(body);
 
-  static const int32_t kPoses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_SLOUCHED,
-                                   SEAT_POSE_ASYMMETRIC_LEGS, SEAT_POSE_CROSSED_LEGS,
-                                   SEAT_POSE_ANKLE_ON_KNEE};
+  static const int32_t kPoses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_SLOUCHED, SEAT_POSE_ASYMMETRIC_LEGS,
+                                   SEAT_POSE_CROSSED_LEGS, SEAT_POSE_ANKLE_ON_KNEE};
   const int quick = seat_test_quick();
   const size_t poses = quick ? 2 : sizeof kPoses / sizeof kPoses[0];
   const uint64_t seeds = quick ? 3 : 5;
@@ -303,8 +303,8 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
     }
     const double spread = (hi - lo) / (sum / (double)seeds);
     if (!(spread < 0.02)) {
-      fail_msg("%s: TS spreads by %.1f %% over %llu seeds", seat_pose_name(kPoses[i]),
-               100 * spread, (unsigned long long)seeds);
+      fail_msg("%s: TS spreads by %.1f %% over %llu seeds", seat_pose_name(kPoses[i]), 100 * spread,
+               (unsigned long long)seeds);
     }
     free_seat(&first);
     seat_body_destroy(body);
@@ -332,8 +332,8 @@ static void millimetres_and_y_up_give_the_same_seat(void** state) {
   const uint64_t n = (uint64_t)(a.rows + 1) * (a.cols + 1);
   double worst = 0;
   for (uint64_t i = 1; i < n; ++i) {
-    const double* p0 = a.vertices, *p1 = a.vertices + 3 * i;
-    const double* q0 = b.vertices, *q1 = b.vertices + 3 * i;
+    const double *p0 = a.vertices, *p1 = a.vertices + 3 * i;
+    const double *q0 = b.vertices, *q1 = b.vertices + 3 * i;
     const double da = hypot(hypot(p1[0] - p0[0], p1[1] - p0[1]), p1[2] - p0[2]);
     const double db = hypot(hypot(q1[0] - q0[0], q1[1] - q0[1]), q1[2] - q0[2]) / 1000;
     worst = fmax(worst, fabs(da - db));
@@ -407,12 +407,12 @@ static void every_params_error_has_its_status_and_message(void** state) {
   seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
   seat_generate_params_t p;
   seat_result_t* r = NULL;
-#define REJECT(assign, status, fragment)                                         \
-  do {                                                                           \
-    seat_generate_params_init(&p);                                               \
-    assign;                                                                      \
+#define REJECT(assign, status, fragment)                                          \
+  do {                                                                            \
+    seat_generate_params_init(&p);                                                \
+    assign;                                                                       \
     expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), status, fragment); \
-    assert_null(r);                                                              \
+    assert_null(r);                                                               \
   } while (0)
   REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
   REJECT(p.flags = 1u << 7, SEAT_ERR_INVALID_ARGUMENT, "flags 0x80 has bits");
@@ -424,7 +424,8 @@ static void every_params_error_has_its_status_and_message(void** state) {
   REJECT(p.supporting_distance = NAN, SEAT_ERR_NOT_FINITE, "supporting_distance is not finite");
   REJECT(p.supporting_distance = -0.01, SEAT_ERR_OUT_OF_RANGE,
          "supporting_distance -0.01 is outside (0, ");
-  REJECT(p.softness[SEAT_ROLE_PELVIS] = -1, SEAT_ERR_OUT_OF_RANGE, "softness[1] -1 is outside (0, ");
+  REJECT(p.softness[SEAT_ROLE_PELVIS] = -1, SEAT_ERR_OUT_OF_RANGE,
+         "softness[1] -1 is outside (0, ");
   REJECT(p.softness[SEAT_ROLE_THIGH_L] = INFINITY, SEAT_ERR_NOT_FINITE,
          "softness[15] is not finite");
   REJECT(p.softness[28] = 0.01, SEAT_ERR_INVALID_ARGUMENT,

@@ -33,12 +33,16 @@ static seat_body_t* make_manikin(seat_context_t* ctx, int32_t pose, int32_t vert
 
 static double* copy_vectors(const seat_body_t* body, int normals, uint64_t* count) {
   uint64_t n = 0;
-  if (normals) seat_body_copy_normals(body, NULL, 0, &n);
-  else seat_body_copy_positions(body, NULL, 0, &n);
+  if (normals)
+    seat_body_copy_normals(body, NULL, 0, &n);
+  else
+    seat_body_copy_positions(body, NULL, 0, &n);
   double* v = malloc(sizeof(double) * n);
   assert_non_null(v);
-  if (normals) assert_int_equal(seat_body_copy_normals(body, v, n, &n), SEAT_OK);
-  else assert_int_equal(seat_body_copy_positions(body, v, n, &n), SEAT_OK);
+  if (normals)
+    assert_int_equal(seat_body_copy_normals(body, v, n, &n), SEAT_OK);
+  else
+    assert_int_equal(seat_body_copy_positions(body, v, n, &n), SEAT_OK);
   *count = n / 3;
   return v;
 }
@@ -204,8 +208,10 @@ static void covered_vertices_carry_nothing(void** state) {
     for (uint64_t i = 0; i < r.vertices; ++i) {
       const int bottom = r.normals[3 * i + 2] < -0.5;
       const int upper = r.positions[3 * i + 2] > 0.32;
-      const double want = !bottom ? 0.0 : through ? weight / (2 * area)
-                                         : upper ? 0.0 : weight / area;
+      const double want = !bottom   ? 0.0
+                          : through ? weight / (2 * area)
+                          : upper   ? 0.0
+                                    : weight / area;
       if (fabs(r.pressure[i] - want) > 1e-9 * weight / area) {
         fail_msg("%s: vertex %llu (%s %s) pressure %.12g, expected %.12g",
                  through ? "through the body" : "default", (unsigned long long)i,
@@ -233,10 +239,10 @@ static void self_covered_parts_lose_their_load(void** state) {
   map_result through = compute(ctx, body, &p);
   check_equilibrium(body, &covered);
   assert_true(covered.s.candidate_vertices < through.s.candidate_vertices);
-  const double arms_covered = role_load(&covered.s, SEAT_ROLE_FOREARM_L) +
-                              role_load(&covered.s, SEAT_ROLE_FOREARM_R);
-  const double arms_through = role_load(&through.s, SEAT_ROLE_FOREARM_L) +
-                              role_load(&through.s, SEAT_ROLE_FOREARM_R);
+  const double arms_covered =
+      role_load(&covered.s, SEAT_ROLE_FOREARM_L) + role_load(&covered.s, SEAT_ROLE_FOREARM_R);
+  const double arms_through =
+      role_load(&through.s, SEAT_ROLE_FOREARM_L) + role_load(&through.s, SEAT_ROLE_FOREARM_R);
   if (!(arms_covered < 0.75 * arms_through)) {
     fail_msg("forearms carry %.1f N, %.1f N seen through the body", arms_covered, arms_through);
   }
@@ -332,8 +338,8 @@ static void frictionless_map_satisfies_kkt(void** state) {
       }
       /* the force is the pressure along the support direction */
       const double* F = r.force + 3 * i;
-      const double along = -(F[0] * r.normals[3 * i] + F[1] * r.normals[3 * i + 1] +
-                             F[2] * r.normals[3 * i + 2]);
+      const double along =
+          -(F[0] * r.normals[3 * i] + F[1] * r.normals[3 * i + 1] + F[2] * r.normals[3 * i + 2]);
       const double norm = sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
       assert_true(fabs(along - norm) <= 1e-9 * norm);
     } else if (-r.normals[3 * i + 2] >= cone_cos && -r.normals[3 * i] <= 0.5) {
@@ -418,9 +424,8 @@ static void friction_map_satisfies_kkt(void** state) {
     const double* x = r.positions + 3 * i;
     const double m[3] = {-r.normals[3 * i], -r.normals[3 * i + 1], -r.normals[3 * i + 2]};
     const double c2 = 1 / (1 + mu * mu), g = 0.5 * k * area[i] * c2;
-    double M[3][3], B[3][6] = {{1, 0, 0, 0, x[2], -x[1]},
-                               {0, 1, 0, -x[2], 0, x[0]},
-                               {0, 0, 1, x[1], -x[0], 0}};
+    double M[3][3],
+        B[3][6] = {{1, 0, 0, 0, x[2], -x[1]}, {0, 1, 0, -x[2], 0, x[0]}, {0, 0, 1, x[1], -x[0], 0}};
     for (int a = 0; a < 3; ++a) {
       for (int b = 0; b < 3; ++b) {
         M[a][b] = g * ((1 - 0.5 * mu * mu) * m[a] * m[b] + (a == b ? 0.5 * mu * mu : 0));
@@ -468,7 +473,8 @@ static void friction_map_satisfies_kkt(void** state) {
     }
   }
   assert_true(checked > 1000);
-  if (worst > 1e-6 * peak_force) fail_msg("KKT force mismatch %g N (largest force %g N)", worst, peak_force);
+  if (worst > 1e-6 * peak_force)
+    fail_msg("KKT force mismatch %g N (largest force %g N)", worst, peak_force);
   free(tri);
   free(area);
   free_result(&r);
@@ -635,11 +641,12 @@ static seat_body_t* refine_by_midpoints(seat_context_t* ctx, const seat_body_t* 
         pos[3 * next + k] = 0.5 * (pos[3 * a + k] + pos[3 * b + k]);
         nrm[3 * next + k] = 0.5 * (nrm[3 * a + k] + nrm[3 * b + k]);
       }
-      for (uint32_t j = 0; j < J; ++j) dense[next * J + j] = 0.5 * (dense[a * J + j] + dense[b * J + j]);
+      for (uint32_t j = 0; j < J; ++j)
+        dense[next * J + j] = 0.5 * (dense[a * J + j] + dense[b * J + j]);
       ++next;
     }
-    const uint32_t quads[4][3] = {{c[0], m[0], m[2]}, {m[0], c[1], m[1]}, {m[2], m[1], c[2]},
-                                  {m[0], m[1], m[2]}};
+    const uint32_t quads[4][3] = {
+        {c[0], m[0], m[2]}, {m[0], c[1], m[1]}, {m[2], m[1], c[2]}, {m[0], m[1], m[2]}};
     memcpy(out_tri + 12 * t, quads, sizeof quads);
   }
   skeleton_arrays skeleton = copy_skeleton(body, J, NULL);
@@ -657,7 +664,13 @@ static seat_body_t* refine_by_midpoints(seat_context_t* ctx, const seat_body_t* 
   d.mass_kg = st.mass_kg;
   seat_body_t* fine = NULL;
   expect_status(ctx, seat_body_create(ctx, &d, &fine), SEAT_OK, NULL);
-  free(pos); free(nrm); free(tri); free(out_tri); free(dense); free(ij); free(iw);
+  free(pos);
+  free(nrm);
+  free(tri);
+  free(out_tri);
+  free(dense);
+  free(ij);
+  free(iw);
   free_skeleton(&skeleton);
   return fine;
 }
@@ -689,8 +702,7 @@ static void map_is_mesh_independent_on_one_surface(void** state) {
     const double mean = a.s.mean_pressure_pa / b.s.mean_pressure_pa - 1;
     const double area = a.s.loaded_area_m2 / b.s.loaded_area_m2 - 1;
     if (fabs(mean) > area_tolerance || fabs(area) > area_tolerance) {
-      fail_msg("mean pressure differs by %.2f %%, loaded area by %.2f %%", 100 * mean,
-               100 * area);
+      fail_msg("mean pressure differs by %.2f %%, loaded area by %.2f %%", 100 * mean, 100 * area);
     }
     /* the pressure at the original vertices, too, where no cover edge runs
        between them */
@@ -791,7 +803,12 @@ static void millimetres_and_y_up_give_the_same_field(void** state) {
   }
   seat_importance_destroy(map);
   seat_body_destroy(moved);
-  free(pressure); free(force); free(pos); free(tri); free(ij); free(iw);
+  free(pressure);
+  free(force);
+  free(pos);
+  free(tri);
+  free(ij);
+  free(iw);
   free_skeleton(&skeleton);
   free_result(&ref);
   seat_body_destroy(body);
@@ -809,8 +826,7 @@ static double back_load(const seat_importance_summary_t* s) {
    lets the backrest carry weight along it too (algorithms.md 6.2). */
 static void friction_raises_the_backrest_load_when_reclined(void** state) {
   seat_context_t* ctx = *state;
-  const int32_t poses[3] = {SEAT_POSE_RECLINED_100, SEAT_POSE_RECLINED_110,
-                            SEAT_POSE_RECLINED_120};
+  const int32_t poses[3] = {SEAT_POSE_RECLINED_100, SEAT_POSE_RECLINED_110, SEAT_POSE_RECLINED_120};
   for (int k = 0; k < 3; ++k) {
     seat_body_t* body = make_manikin(ctx, poses[k], 6000);
     seat_importance_params_t p;
@@ -819,8 +835,9 @@ static void friction_raises_the_backrest_load_when_reclined(void** state) {
     map_result smooth = compute(ctx, body, &p);
     map_result rough = compute(ctx, body, NULL);
     const double a = back_load(&smooth.s), b = back_load(&rough.s);
-    if (!(b > 1.2 * a)) fail_msg("%s: back %.1f N frictionless, %.1f N with friction",
-                                 seat_pose_name(poses[k]), a, b);
+    if (!(b > 1.2 * a))
+      fail_msg("%s: back %.1f N frictionless, %.1f N with friction", seat_pose_name(poses[k]), a,
+               b);
     free_result(&smooth);
     free_result(&rough);
     seat_body_destroy(body);
@@ -877,8 +894,10 @@ static void support_never_pushes_from_the_front(void** state) {
       front += fabs(r.force[3 * i]) + fabs(r.force[3 * i + 1]) + fabs(r.force[3 * i + 2]);
     }
     assert_true(front_vertices > 100);
-    if (allowed) assert_true(front > 0.01 * r.s.body_weight_n);
-    else assert_true(front == 0);
+    if (allowed)
+      assert_true(front > 0.01 * r.s.body_weight_n);
+    else
+      assert_true(front == 0);
     free_result(&r);
   }
   seat_body_destroy(body);
@@ -931,11 +950,14 @@ static void check_floor(seat_context_t* ctx, seat_body_t* body, uint32_t flags) 
     const double* F = r.force + 3 * v;
     const double sideways = sqrt(F[0] * F[0] + F[1] * F[1]);
     assert_true(F[2] >= 0);
-    if (flags & SEAT_IMPORTANCE_FRICTIONLESS) assert_true(sideways == 0);
-    else assert_true(sideways <= 0.5 * F[2] * (1 + 1e-9));
+    if (flags & SEAT_IMPORTANCE_FRICTIONLESS)
+      assert_true(sideways == 0);
+    else
+      assert_true(sideways <= 0.5 * F[2] * (1 + 1e-9));
     if (F[2] > 0) assert_true(r.positions[3 * v + 2] <= lowest + 0.02 + 1e-9);
   }
-  free(ij); free(iw);
+  free(ij);
+  free(iw);
   free_result(&r);
 }
 
@@ -986,7 +1008,9 @@ static void host_importance_replaces_the_pressure_as_weight(void** state) {
   assert_int_equal(seat_importance_copy_importance(map, got, plain.vertices, &n), SEAT_OK);
   assert_memory_equal(got, plain.pressure, sizeof(double) * plain.vertices);
   seat_importance_destroy(map);
-  free(mine); free(got); free(pressure);
+  free(mine);
+  free(got);
+  free(pressure);
   free_result(&plain);
   seat_body_destroy(body);
 }
@@ -1015,7 +1039,8 @@ static void copy_outs_and_summary_check_their_buffers(void** state) {
   seat_importance_summary_t* sb = (seat_importance_summary_t*)big;
   sb->struct_size = sizeof big;
   assert_int_equal(seat_importance_summary(map, sb), SEAT_OK);
-  for (size_t i = sizeof(seat_importance_summary_t); i < sizeof big; ++i) assert_int_equal(big[i], 0);
+  for (size_t i = sizeof(seat_importance_summary_t); i < sizeof big; ++i)
+    assert_int_equal(big[i], 0);
   assert_int_equal(sb->vertex_count, v);
   /* an older caller's smaller struct: only its bytes are written */
   unsigned char small[sizeof(seat_importance_summary_t)];
@@ -1101,10 +1126,10 @@ static void iteration_cap_gives_no_convergence(void** state) {
 static void every_params_error_has_its_status_and_message(void** state) {
   body_fixture* f = *state;
   seat_importance_params_t p;
-#define REJECT(assign, status, fragment)   \
-  do {                                     \
-    seat_importance_params_init(&p);       \
-    assign;                                \
+#define REJECT(assign, status, fragment)      \
+  do {                                        \
+    seat_importance_params_init(&p);          \
+    assign;                                   \
     expect_rejected(f, &p, status, fragment); \
   } while (0)
   REJECT(p.flags = 16, SEAT_ERR_INVALID_ARGUMENT, "flags 0x10 has bits");
@@ -1122,7 +1147,8 @@ static void every_params_error_has_its_status_and_message(void** state) {
   REJECT(p.support_cone_deg = INFINITY, SEAT_ERR_NOT_FINITE, "support_cone_deg is not finite");
   REJECT(p.floor_band = -1, SEAT_ERR_OUT_OF_RANGE, "floor_band -1 is outside (0, ");
   REJECT(p.floor_band = 10, SEAT_ERR_OUT_OF_RANGE, "floor_band 10 is outside (0, ");
-  REJECT(p.max_iterations = 20000, SEAT_ERR_OUT_OF_RANGE, "max_iterations 20000 is outside 1..10000");
+  REJECT(p.max_iterations = 20000, SEAT_ERR_OUT_OF_RANGE,
+         "max_iterations 20000 is outside 1..10000");
   REJECT(p.role_stiffness[SEAT_ROLE_PELVIS] = -1, SEAT_ERR_OUT_OF_RANGE,
          "role_stiffness[1] -1 is outside [1e-06, 1e+12] N/m^3");
   REJECT(p.role_stiffness[SEAT_ROLE_PELVIS] = 1e13, SEAT_ERR_OUT_OF_RANGE,
@@ -1162,11 +1188,13 @@ static void every_params_error_has_its_status_and_message(void** state) {
   memset(big, 0, sizeof big);
   seat_importance_params_init((seat_importance_params_t*)big);
   ((seat_importance_params_t*)big)->struct_size = sizeof big;
-  expect_status(f->ctx, seat_importance_compute(f->ctx, f->body, (seat_importance_params_t*)big, &map),
+  expect_status(f->ctx,
+                seat_importance_compute(f->ctx, f->body, (seat_importance_params_t*)big, &map),
                 SEAT_OK, NULL);
   seat_importance_destroy(map);
   big[sizeof big - 1] = 1;
-  expect_status(f->ctx, seat_importance_compute(f->ctx, f->body, (seat_importance_params_t*)big, &map),
+  expect_status(f->ctx,
+                seat_importance_compute(f->ctx, f->body, (seat_importance_params_t*)big, &map),
                 SEAT_ERR_INVALID_ARGUMENT, "of the unknown tail is not zero");
 }
 

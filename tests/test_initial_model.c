@@ -142,8 +142,8 @@ static void armrests_are_joined_to_the_seat_face(void** state) {
     assert_true(sign * n[1] < 0);
   }
   /* The forearms count towards the support: more than without armrests. */
-  seat_copy bare = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL,
-                            SEAT_GENERATE_NO_ARMRESTS);
+  seat_copy bare =
+      generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL, SEAT_GENERATE_NO_ARMRESTS);
   assert_int_equal(bare.extra_face_count, 0);
   assert_true(c.m.total_support > 1.05 * bare.m.total_support); /* 4.06e6 against 3.48e6 */
   assert_true(c.m.supported_weight_share > bare.m.supported_weight_share + 0.05);

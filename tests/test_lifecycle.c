@@ -40,8 +40,7 @@ static void body_create_null_arguments(void** state) {
   assert_int_equal(seat_body_create(NULL, &b.desc, &body), SEAT_OK);
   seat_body_destroy(body);
   assert_int_equal(seat_body_stats(NULL, NULL), SEAT_ERR_INVALID_ARGUMENT);
-  assert_int_equal(seat_body_copy_positions(NULL, NULL, 0, NULL),
-                   SEAT_ERR_INVALID_ARGUMENT);
+  assert_int_equal(seat_body_copy_positions(NULL, NULL, 0, NULL), SEAT_ERR_INVALID_ARGUMENT);
   tb_free(&b);
   seat_context_destroy(ctx);
 }
@@ -95,8 +94,7 @@ static void copy_out_size_query_and_capacity(void** state) {
   assert_int_equal(seat_body_copy_positions(body, NULL, 0, &needed), SEAT_OK);
   assert_int_equal(needed, 24);
   double small[23];
-  assert_int_equal(seat_body_copy_positions(body, small, 23, &needed),
-                   SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_body_copy_positions(body, small, 23, &needed), SEAT_ERR_BUFFER_TOO_SMALL);
   double out[24];
   assert_int_equal(seat_body_copy_positions(body, out, 24, &needed), SEAT_OK);
   for (int i = 0; i < 24; ++i) assert_float_equal(out[i], b.positions[i], 1e-15);

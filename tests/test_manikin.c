@@ -56,8 +56,8 @@ static arrays read_arrays(const seat_body_t* body) {
   assert_int_equal(seat_body_copy_triangles(body, a.triangles, 3 * t, &n), SEAT_OK);
   assert_int_equal(seat_body_copy_joints(body, a.joints, SEAT_ROLE_COUNT, &n), SEAT_OK);
   assert_int_equal(n, SEAT_ROLE_COUNT - 1);
-  assert_int_equal(seat_body_copy_influences(body, 4, a.influence_joints, a.influence_weights, v, &n),
-                   SEAT_OK);
+  assert_int_equal(
+      seat_body_copy_influences(body, 4, a.influence_joints, a.influence_weights, v, &n), SEAT_OK);
   return a;
 }
 
@@ -77,22 +77,25 @@ static const seat_joint_t* joint_with_role(const arrays* a, int32_t role) {
 }
 
 static void assert_sound_skin(const arrays* a, const char* what) {
-  mc_topology topo = mc_check_topology(a->stats.vertex_count, a->triangles, a->stats.triangle_count);
+  mc_topology topo =
+      mc_check_topology(a->stats.vertex_count, a->triangles, a->stats.triangle_count);
   if (!topo.closed_and_oriented) {
     fail_msg("%s: %llu boundary and %llu repeated directed edges", what,
              (unsigned long long)topo.boundary_edges, (unsigned long long)topo.repeated_edges);
   }
   if (topo.components != 1) fail_msg("%s: %llu pieces", what, (unsigned long long)topo.components);
-  uint64_t crossings = mc_count_self_intersections(a->positions, a->stats.vertex_count, a->triangles,
-                                                   a->stats.triangle_count);
-  if (crossings) fail_msg("%s: %llu self-intersecting triangle pairs", what, (unsigned long long)crossings);
+  uint64_t crossings = mc_count_self_intersections(a->positions, a->stats.vertex_count,
+                                                   a->triangles, a->stats.triangle_count);
+  if (crossings)
+    fail_msg("%s: %llu self-intersecting triangle pairs", what, (unsigned long long)crossings);
   assert_true(a->stats.volume > 0);
   assert_int_equal(a->stats.degenerate_triangle_count, 0);
   assert_true(a->stats.max_influences <= 4);
   for (uint64_t v = 0; v < a->stats.vertex_count; ++v) {
     double sum = 0;
     for (int k = 0; k < 4; ++k) sum += a->influence_weights[4 * v + k];
-    if (fabs(sum - 1.0) > 1e-9) fail_msg("%s: weights of vertex %llu sum to %.12f", what, (unsigned long long)v, sum);
+    if (fabs(sum - 1.0) > 1e-9)
+      fail_msg("%s: weights of vertex %llu sum to %.12f", what, (unsigned long long)v, sum);
   }
 }
 
@@ -110,7 +113,8 @@ static void default_manikin(void** state) {
     assert_true(a.joints[j].parent < j);
   }
   for (int32_t role = 1; role < SEAT_ROLE_COUNT; ++role) {
-    if (a.stats.role_vertex_count[role] == 0) fail_msg("no vertex is dominated by %s", seat_role_name(role));
+    if (a.stats.role_vertex_count[role] == 0)
+      fail_msg("no vertex is dominated by %s", seat_role_name(role));
   }
   /* upright sitting: hip centre at x = y = 0, feet on the floor, knees forward */
   const seat_joint_t* thigh = joint_with_role(&a, SEAT_ROLE_THIGH_L);
@@ -124,12 +128,13 @@ static void default_manikin(void** state) {
 
 static void stature_and_mass_within_two_percent(void** state) {
   (void)state;
-  static const double shapes[][3] = {{0, 1.75, 75}, {1, 1.62, 58}, {0, 2.05, 125},
+  static const double shapes[][3] = {{0, 1.75, 75}, {1, 1.62, 58},   {0, 2.05, 125},
                                      {1, 1.45, 42}, {0.5, 1.85, 95}, {0, 1.70, 148}};
   seat_context_t* ctx = NULL;
   assert_int_equal(seat_context_create(NULL, &ctx), SEAT_OK);
   for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; ++i) {
-    seat_manikin_params_t p = params(shapes[i][0], shapes[i][1], shapes[i][2], SEAT_POSE_STANDING, 8000);
+    seat_manikin_params_t p =
+        params(shapes[i][0], shapes[i][1], shapes[i][2], SEAT_POSE_STANDING, 8000);
     seat_body_t* body = make(ctx, &p);
     seat_body_stats_t s;
     s.struct_size = sizeof s;
@@ -150,8 +155,8 @@ static void stature_and_mass_within_two_percent(void** state) {
    self-intersections, and sound weights. */
 static void every_pose_shape_and_resolution_is_sound(void** state) {
   (void)state;
-  static const double shapes[5][3] = {{1, 1.45, 42}, {1, 1.63, 60}, {0.5, 1.72, 70}, {0, 1.78, 82},
-                                      {0, 2.05, 130}};
+  static const double shapes[5][3] = {
+      {1, 1.45, 42}, {1, 1.63, 60}, {0.5, 1.72, 70}, {0, 1.78, 82}, {0, 2.05, 130}};
   static const int32_t resolutions[3] = {3000, 6000, 12000};
   /* SEAT_TEST_QUICK (the Valgrind and sanitizer runs of .ci/run): one shape
      a pose, turning through the five, every resolution: each shape, pose and
@@ -163,11 +168,13 @@ static void every_pose_shape_and_resolution_is_sound(void** state) {
     for (int s = 0; s < 5; ++s) {
       if (one_shape && s != pose % 5) continue;
       for (int r = 0; r < 3; ++r) {
-        seat_manikin_params_t p = params(shapes[s][0], shapes[s][1], shapes[s][2], pose, resolutions[r]);
+        seat_manikin_params_t p =
+            params(shapes[s][0], shapes[s][1], shapes[s][2], pose, resolutions[r]);
         seat_body_t* body = make(ctx, &p);
         arrays a = read_arrays(body);
         char what[96];
-        snprintf(what, sizeof what, "%s, shape %d, %d vertices", seat_pose_name(pose), s, resolutions[r]);
+        snprintf(what, sizeof what, "%s, shape %d, %d vertices", seat_pose_name(pose), s,
+                 resolutions[r]);
         assert_sound_skin(&a, what);
         assert_true(a.stats.mass_kg == shapes[s][2]);
         free_arrays(&a);
@@ -225,7 +232,8 @@ static void shape_follows_mass_and_sex(void** state) {
   arrays l = read_arrays(bl), h = read_arrays(bh), f = read_arrays(bf);
   /* at one stature, more mass means broader and deeper, not taller */
   assert_true(half_breadth(&h, SEAT_ROLE_PELVIS) > 1.15 * half_breadth(&l, SEAT_ROLE_PELVIS));
-  assert_true(h.stats.bbox_max[0] - h.stats.bbox_min[0] > 1.1 * (l.stats.bbox_max[0] - l.stats.bbox_min[0]));
+  assert_true(h.stats.bbox_max[0] - h.stats.bbox_min[0] >
+              1.1 * (l.stats.bbox_max[0] - l.stats.bbox_min[0]));
   assert_true(fabs(h.stats.height - l.stats.height) < 0.02 * 1.75);
   /* the female tables: broader hips, narrower shoulders than the male ones */
   assert_true(half_breadth(&f, SEAT_ROLE_PELVIS) > 1.03 * half_breadth(&l, SEAT_ROLE_PELVIS));
@@ -249,7 +257,8 @@ static int skeleton_neighbours(const arrays* a, int32_t j, int32_t k) {
 
 static void skin_weights_are_smooth(void** state) {
   (void)state;
-  static const int32_t poses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_SLOUCHED, SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES,
+  static const int32_t poses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_SLOUCHED,
+                                  SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES,
                                   SEAT_POSE_CHAISE_LYING_BACK};
   for (size_t i = 0; i < 4; ++i) {
     seat_manikin_params_t p = params(0, 1.75, 75, poses[i], 12000);
@@ -266,8 +275,10 @@ static void skin_weights_are_smooth(void** state) {
         }
         double per_joint[SEAT_ROLE_COUNT] = {0};
         for (int k = 0; k < 4; ++k) {
-          if (a.influence_joints[4 * u + k] >= 0) per_joint[a.influence_joints[4 * u + k]] += a.influence_weights[4 * u + k];
-          if (a.influence_joints[4 * v + k] >= 0) per_joint[a.influence_joints[4 * v + k]] -= a.influence_weights[4 * v + k];
+          if (a.influence_joints[4 * u + k] >= 0)
+            per_joint[a.influence_joints[4 * u + k]] += a.influence_weights[4 * u + k];
+          if (a.influence_joints[4 * v + k] >= 0)
+            per_joint[a.influence_joints[4 * v + k]] -= a.influence_weights[4 * v + k];
         }
         double l1 = 0;
         for (int j = 0; j < SEAT_ROLE_COUNT; ++j) l1 += fabs(per_joint[j]);
@@ -293,7 +304,8 @@ static void same_params_give_same_bytes(void** state) {
   arrays x = read_arrays(a), y = read_arrays(b);
   assert_int_equal(x.stats.vertex_count, y.stats.vertex_count);
   assert_memory_equal(x.positions, y.positions, sizeof(double) * 3 * x.stats.vertex_count);
-  assert_memory_equal(x.influence_weights, y.influence_weights, sizeof(double) * 4 * x.stats.vertex_count);
+  assert_memory_equal(x.influence_weights, y.influence_weights,
+                      sizeof(double) * 4 * x.stats.vertex_count);
   free_arrays(&x);
   free_arrays(&y);
   seat_body_destroy(a);
@@ -391,7 +403,11 @@ static void parameter_errors(void** state) {
   seat_context_t* ctx = NULL;
   assert_int_equal(seat_context_create(NULL, &ctx), SEAT_OK);
   seat_body_t* body = (seat_body_t*)(uintptr_t)1;
-  struct { double female, stature, mass; int32_t pose, vertices; const char* message; } bad[] = {
+  struct {
+    double female, stature, mass;
+    int32_t pose, vertices;
+    const char* message;
+  } bad[] = {
       {0, 2.5, 75, 0, 12000, "stature_m 2.5 is outside 1.4-2.1"},
       {0, 0.3, 75, 0, 12000, "stature_m 0.3 is outside 1.4-2.1"},
       {0, 1.75, NAN, 0, 12000, "mass_kg nan is outside 40-150"},
@@ -406,7 +422,8 @@ static void parameter_errors(void** state) {
       {0, 1.75, 75, 0, 60000, "target_vertices 60000 is outside 3000-50000"},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
-    seat_manikin_params_t p = params(bad[i].female, bad[i].stature, bad[i].mass, bad[i].pose, bad[i].vertices);
+    seat_manikin_params_t p =
+        params(bad[i].female, bad[i].stature, bad[i].mass, bad[i].pose, bad[i].vertices);
     expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_ERR_OUT_OF_RANGE, bad[i].message);
     assert_null(body);
   }
@@ -445,7 +462,8 @@ static void parameter_errors(void** state) {
   expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_ERR_INVALID_ARGUMENT,
                 "units_per_metre 2e+09 is outside 1e-06-1e+09 (0 = metres)");
   assert_null(body);
-  expect_status(ctx, seat_manikin_create(ctx, NULL, NULL), SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
+  expect_status(ctx, seat_manikin_create(ctx, NULL, NULL), SEAT_ERR_INVALID_ARGUMENT,
+                "out is NULL");
   seat_context_destroy(ctx);
 }
 
@@ -466,14 +484,18 @@ static void copy_out_errors(void** state) {
   assert_int_equal(seat_body_copy_joints(NULL, few, 3, &n), SEAT_ERR_INVALID_ARGUMENT);
   assert_int_equal(seat_body_copy_influences(body, 4, NULL, NULL, 0, &n), SEAT_OK);
   assert_int_equal(n, s.vertex_count);
-  assert_int_equal(seat_body_copy_influences(body, 4, joints, weights, 1, &n), SEAT_ERR_BUFFER_TOO_SMALL);
-  assert_int_equal(seat_body_copy_influences(body, 4, joints, NULL, 1, &n), SEAT_ERR_INVALID_ARGUMENT);
-  assert_int_equal(seat_body_copy_influences(body, 0, joints, weights, 1, &n), SEAT_ERR_INVALID_ARGUMENT);
+  assert_int_equal(seat_body_copy_influences(body, 4, joints, weights, 1, &n),
+                   SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_body_copy_influences(body, 4, joints, NULL, 1, &n),
+                   SEAT_ERR_INVALID_ARGUMENT);
+  assert_int_equal(seat_body_copy_influences(body, 0, joints, weights, 1, &n),
+                   SEAT_ERR_INVALID_ARGUMENT);
   /* fewer influences a row than some vertex has */
   assert_true(s.max_influences > 1);
   int32_t* j1 = malloc(sizeof(int32_t) * s.vertex_count);
   double* w1 = malloc(sizeof(double) * s.vertex_count);
-  assert_int_equal(seat_body_copy_influences(body, 1, j1, w1, s.vertex_count, &n), SEAT_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(seat_body_copy_influences(body, 1, j1, w1, s.vertex_count, &n),
+                   SEAT_ERR_BUFFER_TOO_SMALL);
   free(j1);
   free(w1);
   seat_body_destroy(body);

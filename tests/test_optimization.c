@@ -96,7 +96,8 @@ static void check_constraints(const grid* g, double floor_z, double min_edge, co
     for (uint32_t c = 0; c <= C; ++c) {
       const int outer = r == 0 || r == R || c == 0 || c == C;
       const double z = vtx(g, r, c)[2];
-      if (outer && fabs(z - base) > 1e-9) fail_msg("%s: base vertex (%u, %u) off its height", what, r, c);
+      if (outer && fabs(z - base) > 1e-9)
+        fail_msg("%s: base vertex (%u, %u) off its height", what, r, c);
       if (!outer && z < lowest_rest) lowest_rest = z;
       if (r < R && edge(vtx(g, r, c), vtx(g, r + 1, c)) < min_edge - 1e-9) {
         fail_msg("%s: edge (%u, %u)-(%u, %u) shorter than %g", what, r, c, r + 1, c, min_edge);
@@ -423,12 +424,12 @@ static void every_optimisation_params_error_has_its_message(void** state) {
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   seat_generate_params_t p;
   seat_result_t* r = NULL;
-#define REJECT(assign, status, fragment)                                         \
-  do {                                                                           \
-    seat_generate_params_init(&p);                                               \
-    assign;                                                                      \
+#define REJECT(assign, status, fragment)                                          \
+  do {                                                                            \
+    seat_generate_params_init(&p);                                                \
+    assign;                                                                       \
     expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), status, fragment); \
-    assert_null(r);                                                              \
+    assert_null(r);                                                               \
   } while (0)
   REJECT(p.smoothing_factor = -1, SEAT_ERR_OUT_OF_RANGE,
          "smoothing_factor -1 is outside [0, 1e+06]");

@@ -77,7 +77,8 @@ static seat_body_t* pose_with(fixture* f, const void* rotations, int32_t type, i
   return out;
 }
 
-static void assert_positions_close(const seat_body_t* a, const double* expected, uint64_t n, double tol) {
+static void assert_positions_close(const seat_body_t* a, const double* expected, uint64_t n,
+                                   double tol) {
   uint64_t m = 0;
   double* p = copy_positions(a, &m);
   assert_int_equal(m, n);
@@ -118,7 +119,8 @@ static void local_rotation_bends_the_knee(void** state) {
   seat_joint_t joints[J];
   uint64_t n = 0;
   assert_int_equal(seat_body_copy_joints(posed, joints, J, &n), SEAT_OK);
-  const seat_joint_t *shin = &joints[SEAT_ROLE_SHIN_L - 1], *rest = &f->joints[SEAT_ROLE_SHIN_L - 1];
+  const seat_joint_t *shin = &joints[SEAT_ROLE_SHIN_L - 1],
+                     *rest = &f->joints[SEAT_ROLE_SHIN_L - 1];
   double length = fabs(rest->tail[2] - rest->head[2]);
   /* R_y(90) takes straight down (0, 0, -1) to (-1, 0, 0): forward */
   assert_float_equal(shin->tail[0], shin->head[0] - length, 1e-9);
@@ -127,7 +129,8 @@ static void local_rotation_bends_the_knee(void** state) {
   const seat_joint_t* foot = &joints[SEAT_ROLE_FOOT_L - 1];
   assert_float_equal(foot->head[0], shin->tail[0], 1e-9);
   for (int c = 0; c < 3; ++c) {
-    assert_float_equal(joints[SEAT_ROLE_SHIN_R - 1].tail[c], f->joints[SEAT_ROLE_SHIN_R - 1].tail[c], 1e-12);
+    assert_float_equal(joints[SEAT_ROLE_SHIN_R - 1].tail[c],
+                       f->joints[SEAT_ROLE_SHIN_R - 1].tail[c], 1e-12);
   }
   /* vertices carried (almost) by the shin alone moved rigidly with it */
   uint64_t vertices = f->vertices;
@@ -226,7 +229,8 @@ static void pose_errors(void** state) {
   seat_pose_init(&pose);
   pose.rotations = (seat_array_t){q, J, 0, SEAT_SCALAR_F64, 4};
   seat_body_t* out = (seat_body_t*)(uintptr_t)1;
-  expect_status(f->ctx, seat_body_pose(f->ctx, NULL, &pose, &out), SEAT_ERR_INVALID_ARGUMENT, "rest is NULL");
+  expect_status(f->ctx, seat_body_pose(f->ctx, NULL, &pose, &out), SEAT_ERR_INVALID_ARGUMENT,
+                "rest is NULL");
   assert_null(out);
   expect_status(f->ctx, seat_body_pose(f->ctx, f->rest, NULL, &out), SEAT_ERR_INVALID_ARGUMENT,
                 "seat_pose_t is NULL");

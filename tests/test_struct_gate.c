@@ -38,12 +38,12 @@ static void too_small_struct_is_rejected(void** state) {
   fixture* f = *state;
   seat_body_t* body = NULL;
   f->body.desc.struct_size = SEAT_BODY_DESC_MIN_SIZE - 8;
-  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body),
-                SEAT_ERR_INVALID_ARGUMENT, "seat_body_desc_t.struct_size");
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_body_desc_t.struct_size");
   assert_null(body);
   f->body.desc.struct_size = 0;
-  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body),
-                SEAT_ERR_INVALID_ARGUMENT, "smaller than the smallest supported");
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "smaller than the smallest supported");
 }
 
 static void older_struct_gets_defaults_for_missing_fields(void** state) {
@@ -60,8 +60,8 @@ static void older_struct_gets_defaults_for_missing_fields(void** state) {
   seat_body_stats_t s;
   s.struct_size = sizeof s;
   assert_int_equal(seat_body_stats(body, &s), SEAT_OK);
-  assert_float_equal(s.height, 1.2, 1e-12);             /* metres, not mm */
-  assert_float_equal(s.mass_kg, 0.24 * 1010.0, 1e-9);  /* mass_kg unseen */
+  assert_float_equal(s.height, 1.2, 1e-12);           /* metres, not mm */
+  assert_float_equal(s.mass_kg, 0.24 * 1010.0, 1e-9); /* mass_kg unseen */
   seat_body_destroy(body);
 }
 
@@ -88,8 +88,8 @@ static void larger_struct_with_nonzero_tail_is_rejected(void** state) {
   char expected[128];
   snprintf(expected, sizeof expected, "byte %u of the unknown tail is not zero",
            (unsigned)(sizeof(seat_body_desc_t) + 5));
-  expect_status(f->ctx, seat_body_create(f->ctx, &n.desc, &body),
-                SEAT_ERR_INVALID_ARGUMENT, expected);
+  expect_status(f->ctx, seat_body_create(f->ctx, &n.desc, &body), SEAT_ERR_INVALID_ARGUMENT,
+                expected);
   assert_null(body);
 }
 
@@ -97,12 +97,12 @@ static void nonzero_reserved_and_flags_are_rejected(void** state) {
   fixture* f = *state;
   seat_body_t* body = NULL;
   f->body.desc.reserved[3] = 7;
-  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body),
-                SEAT_ERR_INVALID_ARGUMENT, "seat_body_desc_t.reserved[3] is not zero");
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_body_desc_t.reserved[3] is not zero");
   f->body.desc.reserved[3] = 0;
   f->body.desc.flags = 4;
-  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body),
-                SEAT_ERR_INVALID_ARGUMENT, "seat_body_desc_t.flags 0x4");
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_body_desc_t.flags 0x4");
   assert_null(body);
 }
 
@@ -162,14 +162,11 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(desc_init_sets_size_and_defaults),
       cmocka_unit_test_setup_teardown(too_small_struct_is_rejected, setup, teardown),
-      cmocka_unit_test_setup_teardown(older_struct_gets_defaults_for_missing_fields,
-                                      setup, teardown),
-      cmocka_unit_test_setup_teardown(larger_struct_with_zero_tail_is_accepted, setup,
+      cmocka_unit_test_setup_teardown(older_struct_gets_defaults_for_missing_fields, setup,
                                       teardown),
-      cmocka_unit_test_setup_teardown(larger_struct_with_nonzero_tail_is_rejected, setup,
-                                      teardown),
-      cmocka_unit_test_setup_teardown(nonzero_reserved_and_flags_are_rejected, setup,
-                                      teardown),
+      cmocka_unit_test_setup_teardown(larger_struct_with_zero_tail_is_accepted, setup, teardown),
+      cmocka_unit_test_setup_teardown(larger_struct_with_nonzero_tail_is_rejected, setup, teardown),
+      cmocka_unit_test_setup_teardown(nonzero_reserved_and_flags_are_rejected, setup, teardown),
       cmocka_unit_test(context_desc_gate),
       cmocka_unit_test_setup_teardown(stats_gate, setup, teardown),
   };

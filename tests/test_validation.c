@@ -12,12 +12,12 @@
 #include "support/box_fixture.h"
 
 /* Creates the body and checks status, message and that no handle is left. */
-#define expect_rejected(f, status, fragment)                                   \
-  do {                                                                         \
-    seat_body_t* body_ = (seat_body_t*)(uintptr_t)1;                           \
-    expect_status((f)->ctx, seat_body_create((f)->ctx, &(f)->body.desc, &body_), \
-                  (status), (fragment));                                       \
-    assert_null(body_);                                                        \
+#define expect_rejected(f, status, fragment)                                               \
+  do {                                                                                     \
+    seat_body_t* body_ = (seat_body_t*)(uintptr_t)1;                                       \
+    expect_status((f)->ctx, seat_body_create((f)->ctx, &(f)->body.desc, &body_), (status), \
+                  (fragment));                                                             \
+    assert_null(body_);                                                                    \
   } while (0)
 
 static void the_unbroken_body_is_accepted(void** state) {
@@ -267,8 +267,9 @@ static void joint_parents(void** state) {
   f->body.parents[2] = 0;
   /* 4 (shin_l) -> 2 (thigh_l) -> 6 (foot_l) -> 4 */
   f->body.parents[2] = 6;
-  expect_rejected(f, SEAT_ERR_SKELETON_CYCLE,
-                  "joint_parents: joint 2 is on a cycle (2 -> 6 -> 4 -> 2) that never reaches a root");
+  expect_rejected(
+      f, SEAT_ERR_SKELETON_CYCLE,
+      "joint_parents: joint 2 is on a cycle (2 -> 6 -> 4 -> 2) that never reaches a root");
   f->body.parents[2] = 0;
   f->body.parents[0] = 1; /* the root's parent is its child: no root at all */
   expect_rejected(f, SEAT_ERR_SKELETON_CYCLE, "joint 0 is on a cycle (0 -> 1 -> 0)");
@@ -281,10 +282,12 @@ static void joint_roles(void** state) {
   f->body.roles[3] = -1;
   expect_rejected(f, SEAT_ERR_BAD_ROLE, "joint_roles[3] = -1");
   f->body.roles[3] = SEAT_ROLE_THIGH_R;
-  static const struct { int joint; const char* name; } required[] = {
-      {TB_PELVIS, "pelvis"},   {TB_THIGH_L, "thigh_l"}, {TB_THIGH_R, "thigh_r"},
-      {TB_SHIN_L, "shin_l"},   {TB_SHIN_R, "shin_r"},   {TB_FOOT_L, "foot_l"},
-      {TB_FOOT_R, "foot_r"}};
+  static const struct {
+    int joint;
+    const char* name;
+  } required[] = {{TB_PELVIS, "pelvis"}, {TB_THIGH_L, "thigh_l"}, {TB_THIGH_R, "thigh_r"},
+                  {TB_SHIN_L, "shin_l"}, {TB_SHIN_R, "shin_r"},   {TB_FOOT_L, "foot_l"},
+                  {TB_FOOT_R, "foot_r"}};
   for (size_t i = 0; i < sizeof required / sizeof required[0]; ++i) {
     int32_t keep = f->body.roles[required[i].joint];
     f->body.roles[required[i].joint] = SEAT_ROLE_OTHER;
@@ -386,7 +389,8 @@ static void axes_and_units_arguments(void** state) {
   expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT, "up_axis -3 is not a SEAT_AXIS_* value");
   f->body.desc.up_axis = SEAT_AXIS_POS_Z;
   f->body.desc.units_per_metre = -1000;
-  expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT, "units_per_metre -1000 must be finite and positive");
+  expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT,
+                  "units_per_metre -1000 must be finite and positive");
   f->body.desc.units_per_metre = NAN;
   expect_rejected(f, SEAT_ERR_INVALID_ARGUMENT, "units_per_metre nan");
   /* a body 1e300 units tall would report its volume as infinity */

@@ -533,7 +533,8 @@ seat_body_desc_t ModelBody::desc(bool with_normals) const {
   seat_body_desc_init(&d);
   const size_t v = positions.size() / 3, j = parents.size();
   d.positions = seat_array_view(positions.data(), v, SEAT_SCALAR_F64, 3);
-  if (with_normals) d.normals = seat_array_view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
+  if (with_normals)
+    d.normals = seat_array_view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
   d.triangles = seat_array_view(triangles.data(), triangles.size() / 3, SEAT_SCALAR_U32, 3);
   d.skin_weights = seat_array_view(influence_weights.data(), v, SEAT_SCALAR_F64, influences);
   d.skin_joints = seat_array_view(influence_joints.data(), v, SEAT_SCALAR_I32, influences);

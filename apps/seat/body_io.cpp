@@ -42,13 +42,20 @@ using Vec3 = std::array<double, 3>;
 
 Vec3 axis_vector(int32_t axis, const Vec3& fallback) {
   switch (axis) {
-    case SEAT_AXIS_POS_X: return {1, 0, 0};
-    case SEAT_AXIS_NEG_X: return {-1, 0, 0};
-    case SEAT_AXIS_POS_Y: return {0, 1, 0};
-    case SEAT_AXIS_NEG_Y: return {0, -1, 0};
-    case SEAT_AXIS_POS_Z: return {0, 0, 1};
-    case SEAT_AXIS_NEG_Z: return {0, 0, -1};
-    default: return fallback;
+    case SEAT_AXIS_POS_X:
+      return {1, 0, 0};
+    case SEAT_AXIS_NEG_X:
+      return {-1, 0, 0};
+    case SEAT_AXIS_POS_Y:
+      return {0, 1, 0};
+    case SEAT_AXIS_NEG_Y:
+      return {0, -1, 0};
+    case SEAT_AXIS_POS_Z:
+      return {0, 0, 1};
+    case SEAT_AXIS_NEG_Z:
+      return {0, 0, -1};
+    default:
+      return fallback;
   }
 }
 
@@ -63,7 +70,8 @@ struct SeatAxes {
 SeatAxes seat_axes(const BodyFrame& f) {
   const Vec3 up = axis_vector(f.up_axis, {0, 0, 1});
   const Vec3 forward = axis_vector(f.forward_axis, {-1, 0, 0});
-  const Vec3 left = {up[1] * forward[2] - up[2] * forward[1], up[2] * forward[0] - up[0] * forward[2],
+  const Vec3 left = {up[1] * forward[2] - up[2] * forward[1],
+                     up[2] * forward[0] - up[0] * forward[2],
                      up[0] * forward[1] - up[1] * forward[0]};
   return {{-forward[0], -forward[1], -forward[2]},
           {-left[0], -left[1], -left[2]},
@@ -135,7 +143,8 @@ std::vector<std::pair<int32_t, long>> fixture_weight_row(const BodyArrays& b, si
     const double w = b.influence_weights[v * b.influences + k];
     if (joint >= 0 && w > 0) row.push_back({joint, w});
   }
-  std::stable_sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  std::stable_sort(row.begin(), row.end(),
+                   [](const auto& x, const auto& y) { return x.second > y.second; });
   if (row.size() > kFixtureInfluences) row.resize(kFixtureInfluences);
   double sum = 0;
   for (const auto& r : row) sum += r.second;
@@ -181,7 +190,8 @@ double below_horizontal(const double* a, const double* b) {
 
 // The angle between a -> b and b -> c: 0 for a straight limb.
 double flexion(const double* a, const double* b, const double* c) {
-  const Vec3 u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+  const Vec3 u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+             w = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
   const double nu = std::sqrt(dot(u, u.data())), nw = std::sqrt(dot(w, w.data()));
   if (!(nu > 0 && nw > 0)) return 0;
   return degrees(std::acos(std::clamp(dot(u, w.data()) / (nu * nw), -1.0, 1.0)));
@@ -199,18 +209,18 @@ nlohmann::json fixture_metrics(const BodyArrays& b) {
   if (!thigh_l || !thigh_r || !shin_l || !shin_r || !foot_l || !foot_r) return nullptr;
   double hipc[3];
   for (int i = 0; i < 3; ++i) hipc[i] = 0.5 * (thigh_l->head[i] + thigh_r->head[i]);
-  nlohmann::json m = {
-      {"hipc_z", hipc[2]},
-      {"knee_z", 0.5 * (shin_l->head[2] + shin_r->head[2])},
-      {"ankle_z", 0.5 * (foot_l->head[2] + foot_r->head[2])},
-      {"thighL", below_horizontal(thigh_l->head, shin_l->head)},
-      {"thighR", below_horizontal(thigh_r->head, shin_r->head)},
-      {"kneeL", flexion(thigh_l->head, shin_l->head, foot_l->head)},
-      {"kneeR", flexion(thigh_r->head, shin_r->head, foot_r->head)},
-      {"trunk", nullptr}};
+  nlohmann::json m = {{"hipc_z", hipc[2]},
+                      {"knee_z", 0.5 * (shin_l->head[2] + shin_r->head[2])},
+                      {"ankle_z", 0.5 * (foot_l->head[2] + foot_r->head[2])},
+                      {"thighL", below_horizontal(thigh_l->head, shin_l->head)},
+                      {"thighR", below_horizontal(thigh_r->head, shin_r->head)},
+                      {"kneeL", flexion(thigh_l->head, shin_l->head, foot_l->head)},
+                      {"kneeR", flexion(thigh_r->head, shin_r->head, foot_r->head)},
+                      {"trunk", nullptr}};
   if (neck) {
     // + = towards the knees, which lie at -X
-    m["trunk"] = degrees(std::atan2(-(neck->head[0] - hipc[0]), neck->head[2] - hipc[2])) + 0.0;  // no -0
+    m["trunk"] =
+        degrees(std::atan2(-(neck->head[0] - hipc[0]), neck->head[2] - hipc[2])) + 0.0;  // no -0
   }
   return m;
 }
@@ -239,14 +249,15 @@ nlohmann::json joints_json(const BodyArrays& b, const FixtureSource& source) {
 // The elements of an array, one a line (the format's greppable layout).
 void write_rows(std::ostream& out, const nlohmann::json& rows) {
   out << "[\n";
-  for (size_t i = 0; i < rows.size(); ++i) out << rows[i].dump() << (i + 1 < rows.size() ? ",\n" : "\n");
+  for (size_t i = 0; i < rows.size(); ++i)
+    out << rows[i].dump() << (i + 1 < rows.size() ? ",\n" : "\n");
   out << "]";
 }
 
 bool write_skeleton(const std::string& path, const std::string& name, const FixtureSource& source,
                     const BodyArrays& b) {
-  const nlohmann::json body = source.description.empty() ? nlohmann::json(nullptr)
-                                                         : nlohmann::json(source.description);
+  const nlohmann::json body =
+      source.description.empty() ? nlohmann::json(nullptr) : nlohmann::json(source.description);
   const std::vector<std::pair<const char*, nlohmann::json>> fields = {
       {"units", "m"},
       {"frame", kSeatFrame},
@@ -264,7 +275,8 @@ bool write_skeleton(const std::string& path, const std::string& name, const Fixt
   const nlohmann::json weights = weights_json(b);
   std::ofstream out(path);
   out << "{\n";
-  for (const auto& [key, value] : fields) out << nlohmann::json(key).dump() << ": " << value.dump() << ",\n";
+  for (const auto& [key, value] : fields)
+    out << nlohmann::json(key).dump() << ": " << value.dump() << ",\n";
   out << "\"joints\": ";
   write_rows(out, joints_json(b, source));
   out << ",\n\"weights\": {\n\"joint_indices\": ";
@@ -316,12 +328,13 @@ std::vector<uint8_t> role_colours(const BodyArrays& b) {
 }  // namespace
 
 bool write_ply(const std::string& path, const BodyArrays& b, std::string* error) {
-  return write_coloured_ply(path, b, role_colours(b), "colour = role of the dominant joint", nullptr,
-                            error);
+  return write_coloured_ply(path, b, role_colours(b), "colour = role of the dominant joint",
+                            nullptr, error);
 }
 
-bool write_coloured_ply(const std::string& path, const BodyArrays& b, const std::vector<uint8_t>& rgb,
-                        const std::string& comment, const PlyScalar* scalar, std::string* error) {
+bool write_coloured_ply(const std::string& path, const BodyArrays& b,
+                        const std::vector<uint8_t>& rgb, const std::string& comment,
+                        const PlyScalar* scalar, std::string* error) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) {
     *error = "cannot write " + path;
@@ -346,7 +359,8 @@ bool write_coloured_ply(const std::string& path, const BodyArrays& b, const std:
     std::fputc('\n', f);
   }
   for (size_t t = 0; t < faces; ++t) {
-    std::fprintf(f, "3 %u %u %u\n", b.triangles[3 * t], b.triangles[3 * t + 1], b.triangles[3 * t + 2]);
+    std::fprintf(f, "3 %u %u %u\n", b.triangles[3 * t], b.triangles[3 * t + 1],
+                 b.triangles[3 * t + 2]);
   }
   if (std::fclose(f) != 0) {
     *error = "cannot write " + path;
@@ -364,7 +378,8 @@ bool write_picture(const std::string& path, const std::string& title, const Body
   mesh.triangle_count = b.triangles.size() / 3;
   std::vector<RenderSegment> bones;
   for (const seat_joint_t& j : b.joints) {
-    RenderSegment s{{j.head[0], j.head[1], j.head[2]}, {j.tail[0], j.tail[1], j.tail[2]}, {200, 30, 30}};
+    RenderSegment s{
+        {j.head[0], j.head[1], j.head[2]}, {j.tail[0], j.tail[1], j.tail[2]}, {200, 30, 30}};
     bones.push_back(s);
   }
   RenderOptions options;

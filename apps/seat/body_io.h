@@ -15,8 +15,8 @@ struct BodyArrays {
   std::vector<uint32_t> triangles;         // T x 3
   std::vector<seat_joint_t> joints;
   uint32_t influences = 0;
-  std::vector<int32_t> influence_joints;   // V x influences
-  std::vector<double> influence_weights;   // V x influences
+  std::vector<int32_t> influence_joints;  // V x influences
+  std::vector<double> influence_weights;  // V x influences
   seat_body_stats_t stats{};
 };
 
@@ -66,8 +66,9 @@ struct PlyScalar {
 
 // write_ply with the caller's colours (V x 3) and header comment, and an
 // optional scalar per vertex (nullptr for none).
-bool write_coloured_ply(const std::string& path, const BodyArrays& body, const std::vector<uint8_t>& rgb,
-                        const std::string& comment, const PlyScalar* scalar, std::string* error);
+bool write_coloured_ply(const std::string& path, const BodyArrays& body,
+                        const std::vector<uint8_t>& rgb, const std::string& comment,
+                        const PlyScalar* scalar, std::string* error);
 
 // Front and side views with the skeleton in red.
 bool write_picture(const std::string& path, const std::string& title, const BodyArrays& body,

@@ -169,7 +169,8 @@ int make_model_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody* o
     std::fprintf(stderr, "seat: %s\n", e.what());
     return 1;
   }
-  for (const std::string& note : model.notes) std::fprintf(stderr, "seat: note: %s\n", note.c_str());
+  for (const std::string& note : model.notes)
+    std::fprintf(stderr, "seat: note: %s\n", note.c_str());
   seat_body_desc_t desc = model.desc(!o.no_normals);
   desc.mass_kg = o.mass_kg;
   seat_body_t* body = nullptr;
@@ -195,8 +196,8 @@ int make_one_body(seat_context_t* ctx, const BodySourceOptions& o, const std::st
     return 2;
   }
   if (paths.size() > 1) {
-    std::fprintf(stderr, "seat: %s takes one body (seat bench-%s takes several)\n",
-                 command.c_str(), command.c_str());
+    std::fprintf(stderr, "seat: %s takes one body (seat bench-%s takes several)\n", command.c_str(),
+                 command.c_str());
     return 2;
   }
   if (!o.model.empty()) return make_model_body(ctx, o, out);

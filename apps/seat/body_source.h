@@ -38,11 +38,11 @@ using BodyHandle = std::unique_ptr<seat_body_t, BodyDeleter>;
 struct MadeBody {
   std::string name;  // the pose, "CLIP.bvh:FRAME" or the fixture's name
   BodyHandle body;
-  double create_ms = 0;       // median over the repeats
-  double fixture_volume = 0;  // as the fixture's JSON states it; 0 for the manikin
-  BodyFrame frame;            // the units and axes the body was created in
+  double create_ms = 0;                  // median over the repeats
+  double fixture_volume = 0;             // as the fixture's JSON states it; 0 for the manikin
+  BodyFrame frame;                       // the units and axes the body was created in
   std::vector<std::string> joint_names;  // a model's bone names; empty for the others
-  std::string description;    // where the body came from, for files written about it
+  std::string description;               // where the body came from, for files written about it
 };
 
 // The fixture files the options name (positional paths, then --input). Returns

@@ -56,7 +56,8 @@ Measurement measure(int vertices, int repeat, int pose) {
     seat_body_t* body = nullptr;
     const auto t0 = std::chrono::steady_clock::now();
     const seat_status_t status = seat_manikin_create(nullptr, &p, &body);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     if (status != SEAT_OK) return m;
     seat_body_stats_t s;
     s.struct_size = sizeof s;
@@ -117,9 +118,11 @@ int run_bench(const BenchOptions& o) {
 
 void add_bench_manikin_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* c = app.add_subcommand("bench-manikin", "time and memory of manikin generation per resolution");
+  CLI::App* c =
+      app.add_subcommand("bench-manikin", "time and memory of manikin generation per resolution");
   c->add_option("--resolutions", o->resolutions, "target vertex counts");
-  c->add_option("--repeat", o->repeat, "runs per resolution (median reported)")->check(CLI::Range(1, 100));
+  c->add_option("--repeat", o->repeat, "runs per resolution (median reported)")
+      ->check(CLI::Range(1, 100));
   c->add_option("--pose", o->pose, "pose number");
   c->callback([o] { throw CLI::RuntimeError(run_bench(*o)); });
 }

@@ -148,12 +148,8 @@ void print_json(const BenchGenerateOptions& o, const std::vector<BenchRow>& rows
   nlohmann::json out_rows = nlohmann::json::array();
   for (const BenchRow& row : rows) out_rows.push_back(row_json(row));
   const nlohmann::json out = {
-      {"seat_version", seat_version_string()},
-      {"machine", machine_json()},
-      {"repeat", o.repeat},
-      {"model", o.seat.model_variant},
-      {"seed", o.seat.seed},
-      {"rows", out_rows}};
+      {"seat_version", seat_version_string()}, {"machine", machine_json()}, {"repeat", o.repeat},
+      {"model", o.seat.model_variant},         {"seed", o.seat.seed},       {"rows", out_rows}};
   std::printf("%s\n", out.dump(2).c_str());
 }
 

@@ -44,9 +44,10 @@ void print_table(const std::vector<BodyRow>& rows) {
               "height", "volume", "fixture", "mass", "pelvis", "create_ms");
   for (const BodyRow& r : rows) {
     std::printf("%-26s %7llu %7llu %4llu %7.3f %9.5f %9.5f %7.2f %7llu %9.3f\n", r.name.c_str(),
-                (unsigned long long)r.stats.vertex_count, (unsigned long long)r.stats.triangle_count,
-                (unsigned long long)r.stats.degenerate_triangle_count, r.stats.height, r.stats.volume,
-                r.fixture_volume, r.stats.mass_kg,
+                (unsigned long long)r.stats.vertex_count,
+                (unsigned long long)r.stats.triangle_count,
+                (unsigned long long)r.stats.degenerate_triangle_count, r.stats.height,
+                r.stats.volume, r.fixture_volume, r.stats.mass_kg,
                 (unsigned long long)r.stats.role_vertex_count[SEAT_ROLE_PELVIS], r.create_ms);
   }
 }
@@ -56,24 +57,26 @@ void print_json(const std::vector<BodyRow>& rows) {
   for (const BodyRow& r : rows) {
     const seat_body_stats_t& s = r.stats;
     nlohmann::json roles;
-    for (int32_t role = 0; seat_role_name(role); ++role) roles[seat_role_name(role)] = s.role_vertex_count[role];
-    out.push_back({{"name", r.name},
-                   {"vertices", s.vertex_count},
-                   {"triangles", s.triangle_count},
-                   {"degenerate_triangles", s.degenerate_triangle_count},
-                   {"joints", s.joint_count},
-                   {"height", s.height},
-                   {"size", s.size},
-                   {"surface_area", s.surface_area},
-                   {"volume", s.volume},
-                   {"fixture_volume_m3", r.fixture_volume},
-                   {"mass_kg", s.mass_kg},
-                   {"centre_of_mass", {s.centre_of_mass[0], s.centre_of_mass[1], s.centre_of_mass[2]}},
-                   {"bbox_min", {s.bbox_min[0], s.bbox_min[1], s.bbox_min[2]}},
-                   {"bbox_max", {s.bbox_max[0], s.bbox_max[1], s.bbox_max[2]}},
-                   {"max_influences", s.max_influences},
-                   {"role_vertex_count", roles},
-                   {"create_ms", r.create_ms}});
+    for (int32_t role = 0; seat_role_name(role); ++role)
+      roles[seat_role_name(role)] = s.role_vertex_count[role];
+    out.push_back(
+        {{"name", r.name},
+         {"vertices", s.vertex_count},
+         {"triangles", s.triangle_count},
+         {"degenerate_triangles", s.degenerate_triangle_count},
+         {"joints", s.joint_count},
+         {"height", s.height},
+         {"size", s.size},
+         {"surface_area", s.surface_area},
+         {"volume", s.volume},
+         {"fixture_volume_m3", r.fixture_volume},
+         {"mass_kg", s.mass_kg},
+         {"centre_of_mass", {s.centre_of_mass[0], s.centre_of_mass[1], s.centre_of_mass[2]}},
+         {"bbox_min", {s.bbox_min[0], s.bbox_min[1], s.bbox_min[2]}},
+         {"bbox_max", {s.bbox_max[0], s.bbox_max[1], s.bbox_max[2]}},
+         {"max_influences", s.max_influences},
+         {"role_vertex_count", roles},
+         {"create_ms", r.create_ms}});
   }
   std::printf("%s\n", out.dump(2).c_str());
 }
@@ -125,7 +128,8 @@ bool write_outputs(const BodyOptions& o, const std::string& name, const BodyArra
   std::string error;
   if (!o.out.empty()) {
     std::string stem = o.out;
-    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".obj") == 0) stem.resize(stem.size() - 4);
+    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".obj") == 0)
+      stem.resize(stem.size() - 4);
     const std::string base = stem.substr(stem.find_last_of('/') + 1);
     if (!write_fixture(stem, base, b, &error) || !write_ply(stem + ".ply", b, &error)) {
       std::fprintf(stderr, "seat: %s\n", error.c_str());
@@ -165,7 +169,8 @@ int run_one(const BodyOptions& o) {
 
 int run(const BodyOptions& o) {
   if (o.list_poses) {
-    for (int32_t p = 0; seat_pose_name(p) != nullptr; ++p) std::printf("%2d %s\n", p, seat_pose_name(p));
+    for (int32_t p = 0; seat_pose_name(p) != nullptr; ++p)
+      std::printf("%2d %s\n", p, seat_pose_name(p));
     return 0;
   }
   std::vector<std::string> paths;
@@ -187,8 +192,9 @@ void add_body_command(CLI::App& app) {
   c->add_flag("--list-poses", o->list_poses, "list the pose library");
   c->add_option("--repeat", o->repeat, "fixtures: time seat_body_create over N runs (median)")
       ->check(CLI::Range(1, 1000));
-  c->add_flag("--check-volume", o->check_volume,
-              "fixtures: fail when a volume differs from the fixture's volume_m3 by more than 1e-4");
+  c->add_flag(
+      "--check-volume", o->check_volume,
+      "fixtures: fail when a volume differs from the fixture's volume_m3 by more than 1e-4");
   c->callback([o] { throw CLI::RuntimeError(run(*o)); });
 }
 

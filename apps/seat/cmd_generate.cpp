@@ -166,16 +166,11 @@ nlohmann::json optimize_json(const seat_metrics_t& m) {
 
 nlohmann::json params_json(const SeatOptions& o) {
   const seat_generate_params_t p = generate_params(o);
-  return {{"model", o.model_variant},
-          {"seed", o.seed},
-          {"no_armrests", o.no_armrests},
-          {"no_border", o.no_border},
-          {"headrest", o.headrest},
-          {"allow_invalid", o.allow_invalid},
-          {"no_optimize", o.no_optimize},
-          {"smoothing_factor", p.smoothing_factor},
-          {"data_factor", p.data_factor},
-          {"optimize_iterations", p.optimize_iterations}};
+  return {{"model", o.model_variant},     {"seed", o.seed},
+          {"no_armrests", o.no_armrests}, {"no_border", o.no_border},
+          {"headrest", o.headrest},       {"allow_invalid", o.allow_invalid},
+          {"no_optimize", o.no_optimize}, {"smoothing_factor", p.smoothing_factor},
+          {"data_factor", p.data_factor}, {"optimize_iterations", p.optimize_iterations}};
 }
 
 nlohmann::json planes_json(const std::vector<seat_plane_t>& planes) {

@@ -75,7 +75,8 @@ int run_pose_check(const PoseCheckOptions& o) {
       }
       const double d = deviation(ctx, rest, rest_f, posed);
       const bool ok = d <= o.tolerance;
-      std::printf("%-26s largest vertex deviation %.3g m %s\n", posed.name.c_str(), d, ok ? "ok" : "TOO LARGE");
+      std::printf("%-26s largest vertex deviation %.3g m %s\n", posed.name.c_str(), d,
+                  ok ? "ok" : "TOO LARGE");
       failures += ok ? 0 : 1;
     }
     seat_body_destroy(rest);
@@ -91,7 +92,8 @@ int run_pose_check(const PoseCheckOptions& o) {
 
 void add_pose_check_command(CLI::App& app) {
   auto o = std::make_shared<PoseCheckOptions>();
-  CLI::App* c = app.add_subcommand("pose-check", "pose a rest fixture like posed fixtures and compare");
+  CLI::App* c =
+      app.add_subcommand("pose-check", "pose a rest fixture like posed fixtures and compare");
   c->add_option("rest", o->rest, "the rest fixture (BODY_rest)")->required();
   c->add_option("posed", o->posed, "posed fixtures of the same body")->required();
   c->add_option("--tolerance", o->tolerance, "largest allowed deviation in metres (default 1e-5)");

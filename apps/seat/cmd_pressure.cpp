@@ -1,6 +1,7 @@
 // seat pressure: the importance map (support pressure) of one body.
 //   seat pressure [body options of seat body] [--frictionless] [--mu X]
-//                 [--edges K] [--floor] [--front-support] [--through-body] [--cone DEG] [--roles LIST]
+//                 [--edges K] [--floor] [--front-support] [--through-body] [--cone DEG] [--roles
+//                 LIST]
 //                 [--repeat N] [--json] [-o OUT.ply] [--png OUT.png]
 // seat bench-pressure: issue 4's plausibility and speed table over the pose
 // library and fixture bodies (goal: 5 ms for a 12k-vertex body on one core).
@@ -156,7 +157,8 @@ std::string picture_title(const std::string& name, const seat_importance_summary
 }
 
 // The PLY and the picture are in seat's frame, whatever frame a --model body came in.
-bool write_pressure_outputs(const PressureOptions& o, const MadeBody& made, const PressureResult& r) {
+bool write_pressure_outputs(const PressureOptions& o, const MadeBody& made,
+                            const PressureResult& r) {
   if (o.out.empty() && o.png.empty()) return true;
   BodyArrays b = read_body(made.body.get());
   body_to_seat_frame(made.frame, b);
@@ -253,7 +255,8 @@ int bench_fixtures(seat_context_t* ctx, const std::vector<std::string>& paths,
 
 void print_bench_header(const BenchPressureOptions& o, const seat_importance_params_t& params) {
   std::printf(
-      "seat %s pressure benchmark: %s; median of %d runs of seat_importance_compute after one untimed, one thread\n",
+      "seat %s pressure benchmark: %s; median of %d runs of seat_importance_compute after one "
+      "untimed, one thread\n",
       seat_version_string(), params_text(params).c_str(), o.repeat);
   std::printf("machine: %s; build: %s\n", cpu_model().c_str(), build_type().c_str());
   std::printf("%-28s %6s %4s %8s %9s %9s %8s %6s %6s %-12s", "body", "verts", "iter", "time_ms",

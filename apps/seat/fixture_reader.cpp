@@ -25,8 +25,8 @@ std::string strip_extension(const std::string& path) {
 }
 
 // "f a//a b//b c//c" (also "f a b c" and "f a/t/n ..."): the vertex indices.
-void read_face(const std::string& file, size_t line, const char* text,
-               size_t vertices, std::vector<uint32_t>& out) {
+void read_face(const std::string& file, size_t line, const char* text, size_t vertices,
+               std::vector<uint32_t>& out) {
   const char* p = text;
   for (int corner = 0; corner < 3; ++corner) {
     char* end = nullptr;
@@ -54,7 +54,8 @@ void read_obj(const std::string& file, FixtureBody& body) {
       if (std::sscanf(line.c_str() + 2, "%lf %lf %lf", &x, &y, &z) != 3) bad(file, number, "bad v");
       body.positions.insert(body.positions.end(), {x, y, z});
     } else if (line.rfind("vn ", 0) == 0) {
-      if (std::sscanf(line.c_str() + 3, "%lf %lf %lf", &x, &y, &z) != 3) bad(file, number, "bad vn");
+      if (std::sscanf(line.c_str() + 3, "%lf %lf %lf", &x, &y, &z) != 3)
+        bad(file, number, "bad vn");
       body.normals.insert(body.normals.end(), {x, y, z});
     } else if (line.rfind("f ", 0) == 0) {
       read_face(file, number, line.c_str() + 2, body.positions.size() / 3, body.triangles);
@@ -147,11 +148,13 @@ seat_body_desc_t FixtureBody::desc(bool with_normals) const {
   seat_body_desc_init(&d);
   const size_t v = positions.size() / 3, j = parents.size();
   d.positions = seat_array_view(positions.data(), v, SEAT_SCALAR_F64, 3);
-  if (with_normals) d.normals = seat_array_view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
+  if (with_normals)
+    d.normals = seat_array_view(normals.data(), normals.size() / 3, SEAT_SCALAR_F64, 3);
   d.triangles = seat_array_view(triangles.data(), triangles.size() / 3, SEAT_SCALAR_U32, 3);
-  d.skin_weights = seat_array_view(weights.data(), weights.size() / kInfluences, SEAT_SCALAR_F32, kInfluences);
+  d.skin_weights =
+      seat_array_view(weights.data(), weights.size() / kInfluences, SEAT_SCALAR_F32, kInfluences);
   d.skin_joints = seat_array_view(weight_joints.data(), weight_joints.size() / kInfluences,
-                       SEAT_SCALAR_I32, kInfluences);
+                                  SEAT_SCALAR_I32, kInfluences);
   d.joint_parents = seat_array_view(parents.data(), j, SEAT_SCALAR_I32, 1);
   d.joint_roles = seat_array_view(roles.data(), j, SEAT_SCALAR_I32, 1);
   d.joint_heads = seat_array_view(heads.data(), j, SEAT_SCALAR_F64, 3);

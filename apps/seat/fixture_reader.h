@@ -13,11 +13,11 @@ namespace seat_app {
 
 struct FixtureBody {
   std::string name;
-  std::vector<double> positions;  // V x 3
-  std::vector<double> normals;    // V x 3 (the OBJ's vn)
+  std::vector<double> positions;    // V x 3
+  std::vector<double> normals;      // V x 3 (the OBJ's vn)
   std::vector<uint32_t> triangles;  // T x 3, 0-based
   static constexpr int kInfluences = 4;
-  std::vector<float> weights;       // V x 4, zero-padded
+  std::vector<float> weights;          // V x 4, zero-padded
   std::vector<int32_t> weight_joints;  // V x 4, -1-padded
   std::vector<int32_t> parents, roles;
   std::vector<double> heads, tails;  // J x 3

@@ -124,7 +124,8 @@ bool compute_pressure(seat_context_t* ctx, const seat_body_t* body,
     const auto t1 = std::chrono::steady_clock::now();
     if (!check(status, ctx, name)) return false;
     map.reset(raw);
-    if (runs == 1 || r > 0) times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (runs == 1 || r > 0)
+      times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   out->compute_ms = median(times);
   out->summary.struct_size = sizeof out->summary;

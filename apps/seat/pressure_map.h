@@ -38,7 +38,8 @@ struct PressureResult {
 };
 
 // Computes the map `repeat` times (after one untimed warm-up run when
-// repeat > 1), timing each seat_importance_compute, and keeps the last. False after printing "seat: NAME: STATUS: message".
+// repeat > 1), timing each seat_importance_compute, and keeps the last. False after printing "seat:
+// NAME: STATUS: message".
 bool compute_pressure(seat_context_t* ctx, const seat_body_t* body,
                       const seat_importance_params_t& params, int repeat, const std::string& name,
                       PressureResult* out);

@@ -320,7 +320,8 @@ void fill_triangle(Canvas& canvas, const Rect& clip, const ScreenPoint& p0, cons
       const size_t i = canvas.index(x, y);
       if (depth < canvas.depth[i]) {
         canvas.depth[i] = depth;
-        canvas.put(x, y, colour_at(colours, w0 * inverse_area, w1 * inverse_area, w2 * inverse_area));
+        canvas.put(x, y,
+                   colour_at(colours, w0 * inverse_area, w1 * inverse_area, w2 * inverse_area));
       }
     }
   }

@@ -29,7 +29,8 @@ std::vector<double> role_directions(const std::vector<PosedJoint>& joints) {
 }  // namespace
 
 std::vector<double> bvh_bone_directions(const std::string& path, int frame,
-                                        const std::string& role_table, const std::string& role_map) {
+                                        const std::string& role_table,
+                                        const std::string& role_map) {
   BvhClip clip = read_bvh(path);
   assign_roles(clip, role_table, role_map);
   return role_directions(pose_frame(clip, frame, guess_metres_per_unit(clip)));

@@ -39,9 +39,12 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->planes = copy_all<seat_plane_t>(result, seat_result_copy_planes);
   // The faces outside the grid (the initial model's armrests) follow the
   // grid's in each array; their indices already count on from its vertices.
-  const std::vector<double> extra_vertices = copy_all<double>(result, seat_result_copy_extra_vertices);
-  const std::vector<uint32_t> extra_quads = copy_all<uint32_t>(result, seat_result_copy_extra_quads);
-  const std::vector<seat_face_t> extra_faces = copy_all<seat_face_t>(result, seat_result_copy_extra_faces);
+  const std::vector<double> extra_vertices =
+      copy_all<double>(result, seat_result_copy_extra_vertices);
+  const std::vector<uint32_t> extra_quads =
+      copy_all<uint32_t>(result, seat_result_copy_extra_quads);
+  const std::vector<seat_face_t> extra_faces =
+      copy_all<seat_face_t>(result, seat_result_copy_extra_faces);
   out->vertices.insert(out->vertices.end(), extra_vertices.begin(), extra_vertices.end());
   out->quads.insert(out->quads.end(), extra_quads.begin(), extra_quads.end());
   out->faces.insert(out->faces.end(), extra_faces.begin(), extra_faces.end());
@@ -76,7 +79,8 @@ void add_seat_options(CLI::App* c, SeatOptions& o) {
       ->check(CLI::IsMember({"advanced", "initial"}));
   c->add_flag("--no-armrests", o.no_armrests, "never add armrests");
   c->add_flag("--no-border", o.no_border, "no border or ground rings: the fitted grid only");
-  c->add_flag("--headrest", o.headrest, "initial model: a headrest face on its own, joined by a connector");
+  c->add_flag("--headrest", o.headrest,
+              "initial model: a headrest face on its own, joined by a connector");
   c->add_flag("--allow-invalid", o.allow_invalid,
               "return a seat that cuts into the body or is invalid instead of failing");
 }

@@ -50,7 +50,7 @@ struct SeatRun {
   std::vector<double> vertices;  // ((rows + 1) x (cols + 1) + extra) x 3, the body's units and axes
   std::vector<uint32_t> quads;   // (rows x cols + extra_faces) x 4
   std::vector<seat_face_t> faces;
-  uint32_t extra_faces = 0;      // the last ones of faces and quads
+  uint32_t extra_faces = 0;  // the last ones of faces and quads
   std::vector<seat_plane_t> planes;
   std::vector<double> importance;  // one a body vertex: what the fit weighed
 };

@@ -51,14 +51,12 @@ SEAT_API void seat_body_desc_init(seat_body_desc_t* desc) {
   desc->forward_axis = SEAT_AXIS_NEG_X;
 }
 
-SEAT_API seat_status_t seat_body_create(seat_context_t* ctx,
-                                        const seat_body_desc_t* desc,
+SEAT_API seat_status_t seat_body_create(seat_context_t* ctx, const seat_body_desc_t* desc,
                                         seat_body_t** out) {
   if (out != nullptr) *out = nullptr;
   return capi::guarded(ctx, [&] {
     if (out == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
-    const seat_body_desc_t d =
-        capi::gate_struct(desc, SEAT_BODY_DESC_MIN_SIZE, "seat_body_desc_t");
+    const seat_body_desc_t d = capi::gate_struct(desc, SEAT_BODY_DESC_MIN_SIZE, "seat_body_desc_t");
     capi::check_flags_zero(d.flags, "seat_body_desc_t");
     capi::check_reserved_zero(d.reserved, "seat_body_desc_t");
     auto made = std::make_unique<seat_body_t>();
@@ -69,8 +67,7 @@ SEAT_API seat_status_t seat_body_create(seat_context_t* ctx,
 
 SEAT_API void seat_body_destroy(seat_body_t* body) { delete body; }
 
-SEAT_API seat_status_t seat_body_stats(const seat_body_t* body,
-                                       seat_body_stats_t* stats) {
+SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_t* stats) {
   if (body == nullptr || stats == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const uint32_t size = stats->struct_size;
   constexpr uint32_t min_size = offsetof(seat_body_stats_t, bbox_min);
@@ -108,32 +105,29 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body,
   return SEAT_OK;
 }
 
-SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body,
-                                                double* dst, uint64_t capacity,
-                                                uint64_t* written) {
+SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body, double* dst,
+                                                uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const Frame& f = body->body.frame;
-  return capi::copy_vectors(body->body.positions,
-                            [&](const Eigen::Vector3d& p) { return f.point_out(p); }, dst,
-                            capacity, written);
+  return capi::copy_vectors(
+      body->body.positions, [&](const Eigen::Vector3d& p) { return f.point_out(p); }, dst, capacity,
+      written);
 }
 
 SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* dst,
                                               uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const Frame& f = body->body.frame;
-  return capi::copy_vectors(body->body.normals,
-                            [&](const Eigen::Vector3d& n) { return f.direction_out(n); },
-                            dst, capacity, written);
+  return capi::copy_vectors(
+      body->body.normals, [&](const Eigen::Vector3d& n) { return f.direction_out(n); }, dst,
+      capacity, written);
 }
 
-SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body,
-                                                uint32_t* dst, uint64_t capacity,
-                                                uint64_t* written) {
+SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body, uint32_t* dst,
+                                                uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const auto& triangles = body->body.triangles;
-  const seat_status_t status =
-      capi::copy_out_size(3 * triangles.size(), dst, capacity, written);
+  const seat_status_t status = capi::copy_out_size(3 * triangles.size(), dst, capacity, written);
   if (status != SEAT_OK || dst == nullptr) return status;
   std::memcpy(dst, triangles.data(), triangles.size() * sizeof triangles[0]);
   return SEAT_OK;
@@ -158,10 +152,9 @@ SEAT_API seat_status_t seat_body_copy_joints(const seat_body_t* body, seat_joint
   return SEAT_OK;
 }
 
-SEAT_API seat_status_t seat_body_copy_influences(const seat_body_t* body,
-                                                 uint32_t influences, int32_t* joints,
-                                                 double* weights, uint64_t capacity,
-                                                 uint64_t* written) {
+SEAT_API seat_status_t seat_body_copy_influences(const seat_body_t* body, uint32_t influences,
+                                                 int32_t* joints, double* weights,
+                                                 uint64_t capacity, uint64_t* written) {
   if (body == nullptr || influences == 0 || (joints == nullptr) != (weights == nullptr)) {
     return SEAT_ERR_INVALID_ARGUMENT;
   }
@@ -170,11 +163,13 @@ SEAT_API seat_status_t seat_body_copy_influences(const seat_body_t* body,
   const seat_status_t status = capi::copy_out_size(vertices, joints, capacity, written);
   if (status != SEAT_OK || joints == nullptr) return status;
   for (size_t v = 0; v < vertices; ++v) {
-    if (b.influence_begin[v + 1] - b.influence_begin[v] > influences) return SEAT_ERR_BUFFER_TOO_SMALL;
+    if (b.influence_begin[v + 1] - b.influence_begin[v] > influences)
+      return SEAT_ERR_BUFFER_TOO_SMALL;
   }
   std::vector<Influence> row;
   for (size_t v = 0; v < vertices; ++v) {
-    row.assign(b.influences.begin() + b.influence_begin[v], b.influences.begin() + b.influence_begin[v + 1]);
+    row.assign(b.influences.begin() + b.influence_begin[v],
+               b.influences.begin() + b.influence_begin[v + 1]);
     // Largest first; equal weights by joint index, so the order is deterministic.
     std::sort(row.begin(), row.end(), [](const Influence& x, const Influence& y) {
       return x.weight != y.weight ? x.weight > y.weight : x.joint < y.joint;

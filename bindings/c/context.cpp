@@ -15,8 +15,7 @@ SEAT_API void seat_context_desc_init(seat_context_desc_t* desc) {
   desc->struct_size = sizeof *desc;
 }
 
-SEAT_API seat_status_t seat_context_create(const seat_context_desc_t* desc,
-                                           seat_context_t** out) {
+SEAT_API seat_status_t seat_context_create(const seat_context_desc_t* desc, seat_context_t** out) {
   if (out == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   *out = nullptr;
   seat_context_t* made = nullptr;

@@ -21,8 +21,8 @@ inline seat_status_t copy_out_size(uint64_t needed, const void* dst, uint64_t ca
   return capacity < needed ? SEAT_ERR_BUFFER_TOO_SMALL : SEAT_OK;
 }
 
-inline seat_status_t copy_scalars(const std::vector<double>& values, double* dst,
-                                  uint64_t capacity, uint64_t* written) {
+inline seat_status_t copy_scalars(const std::vector<double>& values, double* dst, uint64_t capacity,
+                                  uint64_t* written) {
   const seat_status_t status = copy_out_size(values.size(), dst, capacity, written);
   if (status != SEAT_OK || dst == nullptr) return status;
   std::memcpy(dst, values.data(), values.size() * sizeof(double));

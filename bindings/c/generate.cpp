@@ -128,8 +128,7 @@ SEAT_API void seat_generate_params_init(seat_generate_params_t* params) {
 
 SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* body,
                                      const seat_importance_t* importance,
-                                     const seat_generate_params_t* params,
-                                     seat_result_t** out) {
+                                     const seat_generate_params_t* params, seat_result_t** out) {
   if (out != nullptr) *out = nullptr;
   return capi::guarded(ctx, [&] {
     if (out == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
@@ -203,8 +202,8 @@ SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* resu
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const Frame& f = result->frame;
   return capi::copy_vectors(
-      result->extra.vertices,
-      [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst, capacity, written);
+      result->extra.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
+      capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,
@@ -213,13 +212,13 @@ SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result,
   const std::vector<std::array<uint32_t, 4>>& quads = result->extra.quads;
   const seat_status_t status = capi::copy_out_size(4ull * quads.size(), dst, capacity, written);
   if (status != SEAT_OK || dst == nullptr) return status;
-  for (size_t i = 0; i < quads.size(); ++i) std::memcpy(dst + 4 * i, quads[i].data(), sizeof quads[i]);
+  for (size_t i = 0; i < quads.size(); ++i)
+    std::memcpy(dst + 4 * i, quads[i].data(), sizeof quads[i]);
   return SEAT_OK;
 }
 
-SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result,
-                                                    seat_face_t* dst, uint64_t capacity,
-                                                    uint64_t* written) {
+SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result, seat_face_t* dst,
+                                                    uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   return copy_faces_out(result->extra.faces, dst, capacity, written);
 }

@@ -15,12 +15,10 @@ using namespace seat;
 
 namespace {
 
-constexpr uint32_t kKnownFlags =
-    SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR | SEAT_IMPORTANCE_FRONT_SUPPORT |
-    SEAT_IMPORTANCE_THROUGH_BODY;
+constexpr uint32_t kKnownFlags = SEAT_IMPORTANCE_FRICTIONLESS | SEAT_IMPORTANCE_FLOOR |
+                                 SEAT_IMPORTANCE_FRONT_SUPPORT | SEAT_IMPORTANCE_THROUGH_BODY;
 
-void fill_summary(const ImportanceSummary& s, uint64_t vertices,
-                  seat_importance_summary_t& out) {
+void fill_summary(const ImportanceSummary& s, uint64_t vertices, seat_importance_summary_t& out) {
   out.iterations = s.iterations;
   out.vertex_count = vertices;
   out.candidate_vertices = s.candidate_vertices;
@@ -70,8 +68,7 @@ SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx, const seat_b
       p = capi::gate_struct(params, sizeof(uint32_t), "seat_importance_params_t");
       if (p.flags & ~kKnownFlags) {
         fail(SEAT_ERR_INVALID_ARGUMENT,
-             "seat_importance_params_t.flags 0x%x has bits this version does not know",
-             p.flags);
+             "seat_importance_params_t.flags 0x%x has bits this version does not know", p.flags);
       }
       if (p.reserved0 != 0) {
         fail(SEAT_ERR_INVALID_ARGUMENT, "seat_importance_params_t.reserved0 is not zero");
@@ -106,16 +103,14 @@ SEAT_API seat_status_t seat_importance_summary(const seat_importance_t* map,
   return SEAT_OK;
 }
 
-SEAT_API seat_status_t seat_importance_copy_pressure(const seat_importance_t* map,
-                                                     double* dst, uint64_t capacity,
-                                                     uint64_t* written) {
+SEAT_API seat_status_t seat_importance_copy_pressure(const seat_importance_t* map, double* dst,
+                                                     uint64_t capacity, uint64_t* written) {
   if (map == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   return capi::copy_scalars(map->map.pressure, dst, capacity, written);
 }
 
-SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map,
-                                                       double* dst, uint64_t capacity,
-                                                       uint64_t* written) {
+SEAT_API seat_status_t seat_importance_copy_importance(const seat_importance_t* map, double* dst,
+                                                       uint64_t capacity, uint64_t* written) {
   if (map == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   return capi::copy_scalars(map->map.importance, dst, capacity, written);
 }
@@ -124,9 +119,9 @@ SEAT_API seat_status_t seat_importance_copy_forces(const seat_importance_t* map,
                                                    uint64_t capacity, uint64_t* written) {
   if (map == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const Frame& f = map->frame;
-  return capi::copy_vectors(map->map.force,
-                            [&](const Eigen::Vector3d& v) { return f.direction_out(v); }, dst,
-                            capacity, written);
+  return capi::copy_vectors(
+      map->map.force, [&](const Eigen::Vector3d& v) { return f.direction_out(v); }, dst, capacity,
+      written);
 }
 
 }  // extern "C"

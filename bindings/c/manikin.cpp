@@ -30,8 +30,7 @@ SEAT_API void seat_manikin_params_init(seat_manikin_params_t* params) {
   params->forward_axis = SEAT_AXIS_NEG_X;
 }
 
-SEAT_API seat_status_t seat_manikin_create(seat_context_t* ctx,
-                                           const seat_manikin_params_t* params,
+SEAT_API seat_status_t seat_manikin_create(seat_context_t* ctx, const seat_manikin_params_t* params,
                                            seat_body_t** out) {
   if (out != nullptr) *out = nullptr;
   return capi::guarded(ctx, [&] {

@@ -26,7 +26,8 @@ SEAT_API seat_status_t seat_body_pose(seat_context_t* ctx, const seat_body_t* re
   return capi::guarded(ctx, [&] {
     if (out == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
     if (rest == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "rest is NULL");
-    const seat_pose_t p = capi::gate_struct(pose, offsetof(seat_pose_t, root_translation), "seat_pose_t");
+    const seat_pose_t p =
+        capi::gate_struct(pose, offsetof(seat_pose_t, root_translation), "seat_pose_t");
     capi::check_flags_zero(p.flags, "seat_pose_t");
     capi::check_reserved_zero(p.reserved, "seat_pose_t");
     if (p.reserved0 != 0) fail(SEAT_ERR_INVALID_ARGUMENT, "seat_pose_t.reserved0 is not zero");
@@ -46,10 +47,10 @@ SEAT_API seat_status_t seat_body_pose(seat_context_t* ctx, const seat_body_t* re
     const Eigen::Vector3d translation = body.frame.point_in(
         Eigen::Vector3d(p.root_translation[0], p.root_translation[1], p.root_translation[2]));
     auto made = std::make_unique<seat_body_t>();
-    made->body = pose_body(body,
-                           rotations,
-                           p.space == SEAT_ROTATION_WORLD ? RotationSpace::kWorld : RotationSpace::kLocal,
-                           translation);
+    made->body =
+        pose_body(body, rotations,
+                  p.space == SEAT_ROTATION_WORLD ? RotationSpace::kWorld : RotationSpace::kLocal,
+                  translation);
     *out = made.release();
   });
 }

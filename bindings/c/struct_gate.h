@@ -49,8 +49,8 @@ void check_reserved_zero(const uint8_t (&reserved)[N], const char* type_name) {
 
 inline void check_flags_zero(uint32_t flags, const char* type_name) {
   if (flags != 0) {
-    fail(SEAT_ERR_INVALID_ARGUMENT, "%s.flags 0x%x has bits this version does not know",
-         type_name, flags);
+    fail(SEAT_ERR_INVALID_ARGUMENT, "%s.flags 0x%x has bits this version does not know", type_name,
+         flags);
   }
 }
 

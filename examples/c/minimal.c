@@ -7,24 +7,23 @@
 #include "seat.h"
 
 static const double positions[8][3] = {
-    {-0.225, -0.20, 0.00}, {0.225, -0.20, 0.00}, {0.225, 0.20, 0.00},
-    {-0.225, 0.20, 0.00},  {-0.225, -0.20, 1.30}, {0.225, -0.20, 1.30},
-    {0.225, 0.20, 1.30},   {-0.225, 0.20, 1.30}};
-static const uint32_t triangles[12][3] = {
-    {0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-    {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+    {-0.225, -0.20, 0.00}, {0.225, -0.20, 0.00}, {0.225, 0.20, 0.00}, {-0.225, 0.20, 0.00},
+    {-0.225, -0.20, 1.30}, {0.225, -0.20, 1.30}, {0.225, 0.20, 1.30}, {-0.225, 0.20, 1.30}};
+static const uint32_t triangles[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
+                                          {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
+                                          {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
 
 enum { JOINTS = 8 };
 static const int32_t parents[JOINTS] = {-1, 0, 0, 0, 2, 3, 4, 5};
-static const int32_t roles[JOINTS] = {
-    SEAT_ROLE_PELVIS, SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R,
-    SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R,      SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R};
+static const int32_t roles[JOINTS] = {SEAT_ROLE_PELVIS,  SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
+                                      SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,      SEAT_ROLE_SHIN_R,
+                                      SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R};
 /* The person faces -X; the left side is -Y. */
-static const double heads[JOINTS][3] = {
-    {0, 0, 0.55},     {0, 0, 0.65},    {0, -0.09, 0.55}, {0, 0.09, 0.55},
-    {-0.2, -0.09, 0.5}, {-0.2, 0.09, 0.5}, {-0.2, -0.09, 0.08}, {-0.2, 0.09, 0.08}};
+static const double heads[JOINTS][3] = {{0, 0, 0.55},        {0, 0, 0.65},       {0, -0.09, 0.55},
+                                        {0, 0.09, 0.55},     {-0.2, -0.09, 0.5}, {-0.2, 0.09, 0.5},
+                                        {-0.2, -0.09, 0.08}, {-0.2, 0.09, 0.08}};
 static const double tails[JOINTS][3] = {
-    {0, 0, 0.65},      {0, 0, 1.1},        {-0.2, -0.09, 0.5}, {-0.2, 0.09, 0.5},
+    {0, 0, 0.65},        {0, 0, 1.1},        {-0.2, -0.09, 0.5},  {-0.2, 0.09, 0.5},
     {-0.2, -0.09, 0.08}, {-0.2, 0.09, 0.08}, {-0.22, -0.09, 0.0}, {-0.22, 0.09, 0.0}};
 
 static seat_array_t view(const void* data, uint64_t count, int32_t type, int32_t n) {
@@ -79,8 +78,8 @@ int main(void) {
   printf("surface area    %.4f m^2\n", s.surface_area);
   printf("volume          %.5f m^3\n", s.volume);
   printf("mass            %.2f kg\n", s.mass_kg);
-  printf("centre of mass  (%.4f, %.4f, %.4f) m\n", s.centre_of_mass[0],
-         s.centre_of_mass[1], s.centre_of_mass[2]);
+  printf("centre of mass  (%.4f, %.4f, %.4f) m\n", s.centre_of_mass[0], s.centre_of_mass[1],
+         s.centre_of_mass[2]);
   printf("pelvis vertices %llu\n", (unsigned long long)s.role_vertex_count[SEAT_ROLE_PELVIS]);
 
   seat_body_destroy(body);

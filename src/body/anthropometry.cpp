@@ -54,9 +54,8 @@ Anthropometry make_anthropometry(double female, double stature, double mass) {
   a.head_half_height = 0.065;
   a.buttock_radius = blend(0.046, 0.050, t);
   // de Leva 1996, table 4 (male / female).
-  a.mass_fraction = {blend(0.0694, 0.0668, t), blend(0.4346, 0.4257, t),
-                     blend(0.0271, 0.0255, t), blend(0.0162, 0.0138, t),
-                     blend(0.0061, 0.0056, t), blend(0.1416, 0.1478, t),
+  a.mass_fraction = {blend(0.0694, 0.0668, t), blend(0.4346, 0.4257, t), blend(0.0271, 0.0255, t),
+                     blend(0.0162, 0.0138, t), blend(0.0061, 0.0056, t), blend(0.1416, 0.1478, t),
                      blend(0.0433, 0.0481, t), blend(0.0137, 0.0129, t)};
   return a;
 }

@@ -16,16 +16,16 @@ struct Anthropometry {
   double female = 0.0;    // 0 = male table, 1 = female table, between = blend
 
   // Heights above the floor, as fractions of stature (standing).
-  double hip_joint_height;      // greater trochanter level, 0.530
-  double knee_height;           // 0.285
-  double ankle_height;          // 0.039
-  double shoulder_height;       // acromion, 0.818
-  double chin_height;           // 0.870
+  double hip_joint_height;  // greater trochanter level, 0.530
+  double knee_height;       // 0.285
+  double ankle_height;      // 0.039
+  double shoulder_height;   // acromion, 0.818
+  double chin_height;       // 0.870
   // Lengths as fractions of stature.
-  double upper_arm_length;      // 0.186
-  double forearm_length;        // 0.146
-  double hand_length;           // 0.108
-  double foot_length;           // 0.152
+  double upper_arm_length;  // 0.186
+  double forearm_length;    // 0.146
+  double hand_length;       // 0.108
+  double foot_length;       // 0.152
   // Half breadths (y) and half depths (x), fractions of stature, at the
   // reference BMI; the manikin scales them to reach the requested mass.
   double hip_joint_half_spacing;  // half distance of the hip joint centres

@@ -39,13 +39,14 @@ std::vector<JointMotion> move_joints(const PosedBody& rest, const std::vector<Ma
     const Joint& joint = rest.joints[j];
     const int32_t p = joint.parent;
     const Matrix3d parent_world = p < 0 ? Matrix3d::Identity() : motion[p].world;
-    motion[j].world = space == RotationSpace::kLocal ? Matrix3d(parent_world * rotations[j]) : rotations[j];
-    motion[j].head = p < 0 ? Vector3d(joint.head + translation)
-                           : Vector3d(motion[p].head + parent_world * (joint.head - rest.joints[p].head));
+    motion[j].world =
+        space == RotationSpace::kLocal ? Matrix3d(parent_world * rotations[j]) : rotations[j];
+    motion[j].head =
+        p < 0 ? Vector3d(joint.head + translation)
+              : Vector3d(motion[p].head + parent_world * (joint.head - rest.joints[p].head));
   }
   return motion;
 }
-
 
 }  // namespace
 
@@ -74,27 +75,37 @@ PosedBody pose_body(const PosedBody& rest, const std::vector<Matrix3d>& rotation
   std::vector<double> influence_weights;
   int32_t width = 1;
   for (size_t v = 0; v + 1 < rest.influence_begin.size(); ++v) {
-    width = std::max<int32_t>(width, static_cast<int32_t>(rest.influence_begin[v + 1] - rest.influence_begin[v]));
+    width = std::max<int32_t>(
+        width, static_cast<int32_t>(rest.influence_begin[v + 1] - rest.influence_begin[v]));
   }
   for (size_t v = 0; v + 1 < rest.influence_begin.size(); ++v) {
     const uint64_t begin = rest.influence_begin[v], n = rest.influence_begin[v + 1] - begin;
     for (int32_t k = 0; k < width; ++k) {
-      influence_joints.push_back(k < static_cast<int64_t>(n) ? static_cast<int32_t>(rest.influences[begin + k].joint) : -1);
-      influence_weights.push_back(k < static_cast<int64_t>(n) ? rest.influences[begin + k].weight : 0.0);
+      influence_joints.push_back(k < static_cast<int64_t>(n)
+                                     ? static_cast<int32_t>(rest.influences[begin + k].joint)
+                                     : -1);
+      influence_weights.push_back(k < static_cast<int64_t>(n) ? rest.influences[begin + k].weight
+                                                              : 0.0);
     }
   }
   // The posed arrays go through the validation every body goes through (in
   // the internal frame); the caller's frame is carried over afterwards.
   BodyInput in;
   const uint64_t vc = positions.size(), jc = heads.size();
-  in.positions = internal_view("positions", positions.data(), vc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
-  in.triangles = internal_view("triangles", rest.triangles.data(), rest.triangles.size(), 0, SEAT_SCALAR_U32, 3);
-  in.skin_weights = internal_view("skin_weights", influence_weights.data(), vc, 0, SEAT_SCALAR_F64, width);
-  in.skin_joints = internal_view("skin_joints", influence_joints.data(), vc, 0, SEAT_SCALAR_I32, width);
+  in.positions =
+      internal_view("positions", positions.data(), vc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
+  in.triangles = internal_view("triangles", rest.triangles.data(), rest.triangles.size(), 0,
+                               SEAT_SCALAR_U32, 3);
+  in.skin_weights =
+      internal_view("skin_weights", influence_weights.data(), vc, 0, SEAT_SCALAR_F64, width);
+  in.skin_joints =
+      internal_view("skin_joints", influence_joints.data(), vc, 0, SEAT_SCALAR_I32, width);
   in.joint_parents = internal_view("joint_parents", parents.data(), jc, 0, SEAT_SCALAR_I32, 1);
   in.joint_roles = internal_view("joint_roles", roles.data(), jc, 0, SEAT_SCALAR_I32, 1);
-  in.joint_heads = internal_view("joint_heads", heads.data(), jc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
-  in.joint_tails = internal_view("joint_tails", tails.data(), jc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
+  in.joint_heads =
+      internal_view("joint_heads", heads.data(), jc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
+  in.joint_tails =
+      internal_view("joint_tails", tails.data(), jc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
   in.mass_kg = rest.stats.mass_kg;
   PosedBody posed = validate_body(in);
   posed.frame = rest.frame;

@@ -52,7 +52,8 @@ std::vector<Vector3d> read_bone_directions(ArrayView view) {
   if (!view.given()) return rows;
   check_layout(view, {kFloatTypes, 3, 3, SEAT_ROLE_COUNT, SEAT_ROLE_COUNT});
   check_finite(view);
-  for (uint64_t r = 0; r < view.count; ++r) rows.emplace_back(view.f64(r, 0), view.f64(r, 1), view.f64(r, 2));
+  for (uint64_t r = 0; r < view.count; ++r)
+    rows.emplace_back(view.f64(r, 0), view.f64(r, 1), view.f64(r, 2));
   return rows;
 }
 
@@ -63,8 +64,8 @@ std::array<double, kGroupCount> fit_group_scales(const Anthropometry& a) {
   scale.fill(1.0);
   const Anthropometry::MassFractions& f = a.mass_fraction;
   // Limb groups hold both sides.
-  const double fraction[kGroupCount] = {f.head_neck, f.trunk, 2 * f.upper_arm, 2 * f.forearm,
-                                        2 * f.hand, 2 * f.thigh, 2 * f.shank, 2 * f.foot};
+  const double fraction[kGroupCount] = {f.head_neck, f.trunk,     2 * f.upper_arm, 2 * f.forearm,
+                                        2 * f.hand,  2 * f.thigh, 2 * f.shank,     2 * f.foot};
   const double total = a.mass / kBodyDensity;
   for (int iteration = 0; iteration < 6; ++iteration) {
     const ManikinModel model = build_manikin_model(a, scale);
@@ -74,7 +75,6 @@ std::array<double, kGroupCount> fit_group_scales(const Anthropometry& a) {
   }
   return scale;
 }
-
 
 struct Calibrated {
   ManikinModel model;
@@ -96,7 +96,8 @@ Calibrated calibrate(const Anthropometry& a, int target_vertices, SurfaceWorkspa
   const std::vector<Eigen::Quaterniond> rest(joints, Eigen::Quaterniond::Identity());
   auto standing = [&](double spacing) {
     const ManikinModel model = build_manikin_model(a, scale);
-    return measure_manikin_surface(model, forward_kinematics(rest_skeleton(model), rest), spacing, work);
+    return measure_manikin_surface(model, forward_kinematics(rest_skeleton(model), rest), spacing,
+                                   work);
   };
   // The vertex count grows as area / spacing^2, and the area about linearly
   // with the radius scale.
@@ -118,7 +119,8 @@ std::vector<Eigen::Quaterniond> local_rotations(const ManikinModel& model, const
                                                 const ManikinInput& in, const Frame& frame) {
   std::vector<Eigen::Quaterniond> local = pose_rotations(model, r.pose);
   if (in.joint_rotations.given()) {
-    const std::vector<Eigen::Matrix3d> rotations = read_rotations(in.joint_rotations, SEAT_ROLE_COUNT, frame);
+    const std::vector<Eigen::Matrix3d> rotations =
+        read_rotations(in.joint_rotations, SEAT_ROLE_COUNT, frame);
     for (int32_t role = 1; role < SEAT_ROLE_COUNT; ++role) {
       local[joint_of_role(model, role)] = Eigen::Quaterniond(rotations[role]);
     }
@@ -128,7 +130,8 @@ std::vector<Eigen::Quaterniond> local_rotations(const ManikinModel& model, const
     std::vector<Vector3d> aim(model.joints.size(), Vector3d::Zero());
     for (size_t role = 1; role < directions.size(); ++role) {
       const Vector3d& d = directions[role];
-      if (d.squaredNorm() > 0) aim[joint_of_role(model, static_cast<int32_t>(role))] = frame.direction_in(d);
+      if (d.squaredNorm() > 0)
+        aim[joint_of_role(model, static_cast<int32_t>(role))] = frame.direction_in(d);
     }
     aim_bones(rest_skeleton(model), aim, local);
   }
@@ -149,7 +152,6 @@ void place(ManikinMesh& mesh, SkeletonPosed& pose, const ManikinModel& model) {
   }
 }
 
-
 // The generated arrays go through the same validation as any host's body.
 PosedBody to_body(const ManikinMesh& mesh, const SkeletonPosed& pose, const ManikinModel& model,
                   double mass) {
@@ -164,14 +166,20 @@ PosedBody to_body(const ManikinMesh& mesh, const SkeletonPosed& pose, const Mani
   }
   BodyInput in;
   const uint64_t v = mesh.positions.size(), j = parents.size();
-  in.positions = internal_view("positions", mesh.positions.data(), v, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
-  in.triangles = internal_view("triangles", mesh.triangles.data(), mesh.triangles.size(), 0, SEAT_SCALAR_U32, 3);
-  in.skin_weights = internal_view("skin_weights", weights.data(), v, 0, SEAT_SCALAR_F32, ManikinMesh::kInfluences);
-  in.skin_joints = internal_view("skin_joints", mesh.joints.data(), v, 0, SEAT_SCALAR_I32, ManikinMesh::kInfluences);
+  in.positions =
+      internal_view("positions", mesh.positions.data(), v, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
+  in.triangles = internal_view("triangles", mesh.triangles.data(), mesh.triangles.size(), 0,
+                               SEAT_SCALAR_U32, 3);
+  in.skin_weights = internal_view("skin_weights", weights.data(), v, 0, SEAT_SCALAR_F32,
+                                  ManikinMesh::kInfluences);
+  in.skin_joints = internal_view("skin_joints", mesh.joints.data(), v, 0, SEAT_SCALAR_I32,
+                                 ManikinMesh::kInfluences);
   in.joint_parents = internal_view("joint_parents", parents.data(), j, 0, SEAT_SCALAR_I32, 1);
   in.joint_roles = internal_view("joint_roles", roles.data(), j, 0, SEAT_SCALAR_I32, 1);
-  in.joint_heads = internal_view("joint_heads", pose.head.data(), j, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
-  in.joint_tails = internal_view("joint_tails", pose.tail.data(), j, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
+  in.joint_heads =
+      internal_view("joint_heads", pose.head.data(), j, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
+  in.joint_tails =
+      internal_view("joint_tails", pose.tail.data(), j, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
   in.mass_kg = mass;
   return validate_body(in);
 }

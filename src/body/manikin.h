@@ -11,13 +11,13 @@
 namespace seat {
 
 struct ManikinInput {
-  double female = 0;         // 0 = male .. 1 = female
-  double stature_m = 0;      // 0 = 1.75
-  double mass_kg = 0;        // 0 = 75
-  int32_t pose = 0;          // SEAT_POSE_*
+  double female = 0;            // 0 = male .. 1 = female
+  double stature_m = 0;         // 0 = 1.75
+  double mass_kg = 0;           // 0 = 75
+  int32_t pose = 0;             // SEAT_POSE_*
   int32_t target_vertices = 0;  // 0 = 12000
-  ArrayView joint_rotations;  // optional, SEAT_ROLE_COUNT x 4
-  ArrayView bone_directions;  // optional, SEAT_ROLE_COUNT x 3
+  ArrayView joint_rotations;    // optional, SEAT_ROLE_COUNT x 4
+  ArrayView bone_directions;    // optional, SEAT_ROLE_COUNT x 3
   double units_per_metre = 0;
   int32_t up_axis = 0, forward_axis = 0;
 };

@@ -27,8 +27,8 @@ struct SkeletonBuilder {
     const int lower = add(SEAT_ROLE_SPINE_LOWER, pelvis, joints[pelvis].tail, {0, 0, 0.66 * h});
     const int middle = add(SEAT_ROLE_SPINE_MIDDLE, lower, joints[lower].tail, {0, 0, 0.74 * h});
     const int upper = add(SEAT_ROLE_SPINE_UPPER, middle, joints[middle].tail, {0, 0, 0.80 * h});
-    const int neck = add(SEAT_ROLE_NECK, upper, joints[upper].tail,
-                         {0, 0, (a.chin_height - 0.01) * h});
+    const int neck =
+        add(SEAT_ROLE_NECK, upper, joints[upper].tail, {0, 0, (a.chin_height - 0.01) * h});
     add(SEAT_ROLE_HEAD, neck, joints[neck].tail, {0, 0, h});
     for (int side = 0; side < 2; ++side) add_arm(side, upper);
     for (int side = 0; side < 2; ++side) add_leg(side, pelvis);
@@ -36,7 +36,7 @@ struct SkeletonBuilder {
 
   void add_arm(int side, int upper) {
     const double h = a.stature, sign = side ? 1.0 : -1.0;  // left is -Y
-    const int32_t offset = side;  // _r roles follow _l roles
+    const int32_t offset = side;                           // _r roles follow _l roles
     const Vector3d base(0, 0, 0.79 * h);
     const Vector3d shoulder(0, sign * a.shoulder_half_spacing * h, 0.80 * h);
     const int clavicle = add(SEAT_ROLE_CLAVICLE_L + offset, upper, base, shoulder);
@@ -77,8 +77,8 @@ struct CapsuleBuilder {
     const double s = scale[group] * a.stature;
     Vector3d axis = q - p;
     Vector3d depth = depth_hint - depth_hint.dot(axis) / std::max(axis.squaredNorm(), 1e-30) * axis;
-    model.capsules.push_back({joint_of_role(model, role), group, p, q, depth.normalized(),
-                              ad * s, aw * s, bd * s, bw * s});
+    model.capsules.push_back({joint_of_role(model, role), group, p, q, depth.normalized(), ad * s,
+                              aw * s, bd * s, bw * s});
   }
 
   void build() {
@@ -93,12 +93,14 @@ struct CapsuleBuilder {
       add(SEAT_ROLE_PELVIS, kTrunk, c, c + Vector3d(0, 0, 0.02 * h), x, a.buttock_radius,
           a.buttock_radius, a.buttock_radius, a.buttock_radius);
     }
-    add(SEAT_ROLE_SPINE_LOWER, kTrunk, {-0.005 * h, 0, hip + 0.04 * h}, {-0.002 * h, 0, 0.68 * h}, x,
-        a.waist_half_depth, a.waist_half_breadth, a.chest_half_depth * 0.95, a.chest_half_breadth * 0.95);
+    add(SEAT_ROLE_SPINE_LOWER, kTrunk, {-0.005 * h, 0, hip + 0.04 * h}, {-0.002 * h, 0, 0.68 * h},
+        x, a.waist_half_depth, a.waist_half_breadth, a.chest_half_depth * 0.95,
+        a.chest_half_breadth * 0.95);
     add(SEAT_ROLE_SPINE_MIDDLE, kTrunk, {0, 0, 0.68 * h}, {0.005 * h, 0, 0.75 * h}, x,
         a.chest_half_depth, a.chest_half_breadth, a.chest_half_depth * 0.92, a.chest_half_breadth);
     add(SEAT_ROLE_SPINE_UPPER, kTrunk, {0.005 * h, 0, 0.75 * h}, {0.01 * h, 0, 0.785 * h}, x,
-        a.chest_half_depth * 0.9, a.chest_half_breadth, a.chest_half_depth * 0.75, a.chest_half_breadth * 0.85);
+        a.chest_half_depth * 0.9, a.chest_half_breadth, a.chest_half_depth * 0.75,
+        a.chest_half_breadth * 0.85);
     for (int side = 0; side < 2; ++side) add_limbs(side);
     add_head();
   }
@@ -123,9 +125,11 @@ struct CapsuleBuilder {
     const RestJoint& thigh = joint(SEAT_ROLE_THIGH_L + side);
     const RestJoint& shin = joint(SEAT_ROLE_SHIN_L + side);
     const RestJoint& foot = joint(SEAT_ROLE_FOOT_L + side);
-    add(SEAT_ROLE_THIGH_L + side, kThigh, thigh.head + Vector3d(0.005 * a.stature, 0, 0.01 * a.stature),
-        thigh.tail, x, a.thigh_radius, a.thigh_radius * 0.95, a.knee_radius, a.knee_radius);
-    const Vector3d calf = shin.head + 0.3 * (shin.tail - shin.head) + Vector3d(0.006 * a.stature, 0, 0);
+    add(SEAT_ROLE_THIGH_L + side, kThigh,
+        thigh.head + Vector3d(0.005 * a.stature, 0, 0.01 * a.stature), thigh.tail, x,
+        a.thigh_radius, a.thigh_radius * 0.95, a.knee_radius, a.knee_radius);
+    const Vector3d calf =
+        shin.head + 0.3 * (shin.tail - shin.head) + Vector3d(0.006 * a.stature, 0, 0);
     add(SEAT_ROLE_SHIN_L + side, kShank, shin.head, calf, x, a.knee_radius, a.knee_radius,
         a.calf_radius, a.calf_radius * 0.95);
     add(SEAT_ROLE_SHIN_L + side, kShank, calf, shin.tail, x, a.calf_radius, a.calf_radius * 0.95,
@@ -144,8 +148,9 @@ struct CapsuleBuilder {
     const double h = a.stature, s = scale[kHeadNeck] * h;
     const Vector3d x = Vector3d::UnitX();
     const RestJoint& neck = model.joints[joint_of_role(model, SEAT_ROLE_NECK)];
-    add(SEAT_ROLE_NECK, kHeadNeck, neck.head + Vector3d(0, 0, -0.01 * h), neck.tail + Vector3d(0, 0, 0.01 * h),
-        x, a.neck_radius, a.neck_radius, a.neck_radius * 0.95, a.neck_radius * 0.95);
+    add(SEAT_ROLE_NECK, kHeadNeck, neck.head + Vector3d(0, 0, -0.01 * h),
+        neck.tail + Vector3d(0, 0, 0.01 * h), x, a.neck_radius, a.neck_radius, a.neck_radius * 0.95,
+        a.neck_radius * 0.95);
     // A vertical capsule whose caps (semi-axis = half breadth) end at the
     // chin and at the stature.
     const double half_height = a.head_half_height * s, cap = a.head_half_breadth * s;
@@ -161,7 +166,8 @@ struct CapsuleBuilder {
 std::vector<RestJoint> in_role_order(const std::vector<RestJoint>& built) {
   std::vector<int> order(built.size());
   for (size_t j = 0; j < built.size(); ++j) order[j] = static_cast<int>(j);
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return built[x].role < built[y].role; });
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return built[x].role < built[y].role; });
   std::vector<int> position(built.size());
   for (size_t k = 0; k < order.size(); ++k) position[order[k]] = static_cast<int>(k);
   std::vector<RestJoint> sorted;
@@ -197,8 +203,9 @@ double capsule_volume(const Capsule& c) {
   // plus two half-ellipsoid caps.
   const double length = (c.b - c.a).norm();
   const double ad = c.a_depth, aw = c.a_width, bd = c.b_depth, bw = c.b_width;
-  const double frustum = M_PI * length * (ad * aw + 0.5 * (ad * (bw - aw) + aw * (bd - ad)) +
-                                          (bd - ad) * (bw - aw) / 3.0);
+  const double frustum =
+      M_PI * length *
+      (ad * aw + 0.5 * (ad * (bw - aw) + aw * (bd - ad)) + (bd - ad) * (bw - aw) / 3.0);
   const double caps = 2.0 / 3.0 * M_PI * (ad * aw * std::min(ad, aw) + bd * bw * std::min(bd, bw));
   return frustum + caps;
 }

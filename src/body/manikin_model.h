@@ -16,7 +16,17 @@
 namespace seat {
 
 // de Leva mass groups, one scale factor each.
-enum MassGroup { kHeadNeck, kTrunk, kUpperArm, kForearm, kHand, kThigh, kShank, kFoot, kGroupCount };
+enum MassGroup {
+  kHeadNeck,
+  kTrunk,
+  kUpperArm,
+  kForearm,
+  kHand,
+  kThigh,
+  kShank,
+  kFoot,
+  kGroupCount
+};
 
 struct RestJoint {
   int32_t role;

@@ -143,7 +143,8 @@ void skin_weights(const ManikinModel& model, const std::vector<PosedCapsule>& ca
     // Only the nearest joint and its skeleton neighbours (parent, children)
     // may share the vertex: the other shin, inches away across the gap, is
     // no part of it.
-    const size_t own = static_cast<size_t>(std::min_element(nearest.begin(), nearest.end()) - nearest.begin());
+    const size_t own =
+        static_cast<size_t>(std::min_element(nearest.begin(), nearest.end()) - nearest.begin());
     for (size_t j = 0; j < joints; ++j) {
       const bool neighbour = j == own || model.joints[j].parent == static_cast<int32_t>(own) ||
                              model.joints[own].parent == static_cast<int32_t>(j);
@@ -175,7 +176,8 @@ void skin_weights(const ManikinModel& model, const std::vector<PosedCapsule>& ca
       }
     }
     double kept = 0;
-    for (int slot = 0; slot < ManikinMesh::kInfluences; ++slot) kept += best[slot] >= 0 ? w[slot] : 0;
+    for (int slot = 0; slot < ManikinMesh::kInfluences; ++slot)
+      kept += best[slot] >= 0 ? w[slot] : 0;
     for (int slot = 0; slot < ManikinMesh::kInfluences; ++slot) {
       mesh.weights[v][slot] = best[slot] >= 0 ? w[slot] / kept : 0.0;
     }
@@ -203,7 +205,8 @@ void keep_largest_piece(TriangleSoup& soup, SurfaceWorkspace& work) {
   std::vector<uint32_t>& size = work.piece_size;
   size.assign(n, 0);
   for (size_t v = 0; v < n; ++v) ++size[find_root(parent, static_cast<uint32_t>(v))];
-  const uint32_t largest = static_cast<uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  const uint32_t largest =
+      static_cast<uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
   if (size[largest] == n) return;  // one piece: the usual case
   std::vector<uint32_t>& renumber = work.renumber;
   renumber.assign(n, UINT32_MAX);
@@ -216,7 +219,8 @@ void keep_largest_piece(TriangleSoup& soup, SurfaceWorkspace& work) {
   soup.vertices.resize(kept);
   size_t t_kept = 0;
   for (const auto& t : soup.triangles) {
-    if (renumber[t[0]] != UINT32_MAX) soup.triangles[t_kept++] = {renumber[t[0]], renumber[t[1]], renumber[t[2]]};
+    if (renumber[t[0]] != UINT32_MAX)
+      soup.triangles[t_kept++] = {renumber[t[0]], renumber[t[1]], renumber[t[2]]};
   }
   soup.triangles.resize(t_kept);
 }
@@ -224,8 +228,8 @@ void keep_largest_piece(TriangleSoup& soup, SurfaceWorkspace& work) {
 }  // namespace
 
 // Samples the field and polygonises it into work.soup (one piece).
-void polygonise(const ManikinModel& model, const std::vector<PosedCapsule>& capsules, double spacing,
-                SurfaceWorkspace& work) {
+void polygonise(const ManikinModel& model, const std::vector<PosedCapsule>& capsules,
+                double spacing, SurfaceWorkspace& work) {
   const GridSpec grid = grid_around(capsules, spacing);
   sample_field(capsules, grid, model.blend_radius, work);
   marching_tetrahedra(grid, work.samples, work.edge_vertices, work.soup);
@@ -238,8 +242,8 @@ SurfaceMeasure measure_manikin_surface(const ManikinModel& model, const Skeleton
   return {work.soup.vertices.size(), enclosed_volume(work.soup.vertices, work.soup.triangles)};
 }
 
-ManikinMesh build_manikin_mesh(const ManikinModel& model, const SkeletonPosed& pose,
-                               double spacing, Weights weights, SurfaceWorkspace& work) {
+ManikinMesh build_manikin_mesh(const ManikinModel& model, const SkeletonPosed& pose, double spacing,
+                               Weights weights, SurfaceWorkspace& work) {
   const std::vector<PosedCapsule> capsules = pose_capsules(model, pose);
   polygonise(model, capsules, spacing, work);
   // The mesh takes the soup's arrays: no later pass of this body needs them.

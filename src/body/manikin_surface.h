@@ -19,7 +19,7 @@ struct ManikinMesh {
   static constexpr int kInfluences = 4;
   std::vector<std::array<int32_t, kInfluences>> joints;  // -1 = unused
   std::vector<std::array<double, kInfluences>> weights;  // sum 1
-  double spacing = 0;  // grid spacing used
+  double spacing = 0;                                    // grid spacing used
 };
 
 // Scratch arrays reused by every polygonisation of one manikin: allocating
@@ -42,7 +42,7 @@ SurfaceMeasure measure_manikin_surface(const ManikinModel& model, const Skeleton
 // Polygonises the posed model with grid spacing `spacing` (metres). Without
 // weights (for calibration passes) the joints and weights stay empty.
 enum class Weights { kWith, kWithout };
-ManikinMesh build_manikin_mesh(const ManikinModel& model, const SkeletonPosed& pose,
-                               double spacing, Weights weights, SurfaceWorkspace& work);
+ManikinMesh build_manikin_mesh(const ManikinModel& model, const SkeletonPosed& pose, double spacing,
+                               Weights weights, SurfaceWorkspace& work);
 
 }  // namespace seat

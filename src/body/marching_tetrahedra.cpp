@@ -23,7 +23,8 @@ class Polygonizer {
   void run() {
     build_cases();
     for (int c = 0; c < 8; ++c) {
-      corner_offset_[c] = (c & 1) + (c >> 1 & 1) * int64_t(grid_.nx) + (c >> 2 & 1) * int64_t(grid_.nx) * grid_.ny;
+      corner_offset_[c] =
+          (c & 1) + (c >> 1 & 1) * int64_t(grid_.nx) + (c >> 2 & 1) * int64_t(grid_.nx) * grid_.ny;
     }
     const std::vector<std::pair<int, int>> extent = inside_extents();
     const size_t layer_slots = static_cast<size_t>(grid_.nx) * grid_.ny * 7;
@@ -31,8 +32,9 @@ class Polygonizer {
       // Slab k uses slices k and k + 1; slice k + 1 takes the place of k - 1,
       // whose edges no later slab can reach.
       if (k >= 1) {
-        std::fill_n(edge_vertices_.begin() + static_cast<std::ptrdiff_t>(((k + 1) % 2) * layer_slots),
-                    layer_slots, UINT32_MAX);
+        std::fill_n(
+            edge_vertices_.begin() + static_cast<std::ptrdiff_t>(((k + 1) % 2) * layer_slots),
+            layer_slots, UINT32_MAX);
       }
       for (int j = 0; j + 1 < grid_.ny; ++j) {
         // Only cubes next to an inside sample can hold surface: the union of
@@ -56,7 +58,8 @@ class Polygonizer {
     return (static_cast<int64_t>(k) * grid_.ny + j) * grid_.nx + i;
   }
   Eigen::Vector3d position(int64_t id) const {
-    const int64_t i = id % grid_.nx, j = (id / grid_.nx) % grid_.ny, k = id / (grid_.nx * int64_t(grid_.ny));
+    const int64_t i = id % grid_.nx, j = (id / grid_.nx) % grid_.ny,
+                  k = id / (grid_.nx * int64_t(grid_.ny));
     return grid_.origin + grid_.spacing * Eigen::Vector3d(double(i), double(j), double(k));
   }
   bool inside(int64_t id) const { return samples_[id] < 0.0f; }
@@ -64,7 +67,8 @@ class Polygonizer {
   // For each sample row (j, k), the first and last i of an inside sample
   // (nx, -1 when there is none).
   std::vector<std::pair<int, int>> inside_extents() const {
-    std::vector<std::pair<int, int>> extent(static_cast<size_t>(grid_.ny) * grid_.nz, {grid_.nx, -1});
+    std::vector<std::pair<int, int>> extent(static_cast<size_t>(grid_.ny) * grid_.nz,
+                                            {grid_.nx, -1});
     for (int k = 0; k < grid_.nz; ++k) {
       for (int j = 0; j < grid_.ny; ++j) {
         const int64_t row = index(0, j, k);
@@ -170,7 +174,7 @@ class Polygonizer {
   }
 
   void tetrahedron(int64_t base, int t) {
-    const int (&corners)[4] = kTetrahedra[t];
+    const int(&corners)[4] = kTetrahedra[t];
     int64_t v[4];
     int mask = 0;
     for (int c = 0; c < 4; ++c) {

@@ -11,8 +11,8 @@ bool is_degenerate(const std::vector<Eigen::Vector3d>& positions,
   const Eigen::Vector3d& a = positions[t[0]];
   const Eigen::Vector3d& b = positions[t[1]];
   const Eigen::Vector3d& c = positions[t[2]];
-  const double longest = std::max({(b - a).squaredNorm(), (c - a).squaredNorm(),
-                                   (c - b).squaredNorm()});
+  const double longest =
+      std::max({(b - a).squaredNorm(), (c - a).squaredNorm(), (c - b).squaredNorm()});
   return (b - a).cross(c - a).norm() <= 1e-12 * longest;
 }
 
@@ -54,8 +54,7 @@ MeshIntegrals integrate_mesh(const std::vector<Eigen::Vector3d>& positions,
   out.area = 0.5 * twice_area;
   out.volume = six_volume / 6.0;
   out.centre_of_mass =
-      six_volume != 0.0 ? Eigen::Vector3d(origin + moment / (4.0 * six_volume))
-                        : origin;
+      six_volume != 0.0 ? Eigen::Vector3d(origin + moment / (4.0 * six_volume)) : origin;
   return out;
 }
 

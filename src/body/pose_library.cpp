@@ -32,7 +32,7 @@ struct ArmSpec {
 };
 
 struct PoseSpec {
-  double pelvis_pitch = 0;  // degrees, + = reclined (trunk leans towards +X)
+  double pelvis_pitch = 0;            // degrees, + = reclined (trunk leans towards +X)
   double spine_pitch[3] = {0, 0, 0};  // lower, middle, upper; - = flexed forward
   double neck_pitch = 0, head_pitch = 0;
   LegSpec leg[2];
@@ -58,8 +58,10 @@ PoseSpec spec_for(int32_t id) {
   switch (id) {
     // Reclined: the upper arms lie along the trunk and the hands on the
     // thighs, so no arm hangs through where a backrest will be.
-    case SEAT_POSE_RECLINED_100: return symmetric(10, seated_leg(88, 12), resting_arm(18, 60));
-    case SEAT_POSE_RECLINED_110: return symmetric(20, seated_leg(84, 18), resting_arm(28, 65));
+    case SEAT_POSE_RECLINED_100:
+      return symmetric(10, seated_leg(88, 12), resting_arm(18, 60));
+    case SEAT_POSE_RECLINED_110:
+      return symmetric(20, seated_leg(84, 18), resting_arm(28, 65));
     case SEAT_POSE_RECLINED_120: {
       PoseSpec p = symmetric(30, seated_leg(80, 25), resting_arm(38, 70));
       p.neck_pitch = -8;
@@ -87,7 +89,8 @@ PoseSpec spec_for(int32_t id) {
       PoseSpec p = symmetric(2, seated_leg(), {22, 6, 82, -18});
       return p;
     }
-    case SEAT_POSE_FOREARMS_ON_ARMRESTS: return symmetric(3, seated_leg(), {12, 22, 90, 4});
+    case SEAT_POSE_FOREARMS_ON_ARMRESTS:
+      return symmetric(3, seated_leg(), {12, 22, 90, 4});
     case SEAT_POSE_SLOUCHED: {
       PoseSpec p = symmetric(30, seated_leg(75, 42), {18, 8, 75, -10});
       p.spine_pitch[0] = p.spine_pitch[1] = -9;
@@ -107,7 +110,7 @@ PoseSpec spec_for(int32_t id) {
     }
     case SEAT_POSE_ANKLE_ON_KNEE: {
       PoseSpec p = symmetric(3, seated_leg(90, 8), resting_arm(20, 70));
-      p.thigh_dir[1] = limb(95, 42, 1);  // right thigh out to the side
+      p.thigh_dir[1] = limb(95, 42, 1);                           // right thigh out to the side
       p.shin_dir[1] = Vector3d(-0.35, -0.93, 0.10).normalized();  // across, over the left knee
       p.leg[1].foot = Vector3d(-0.25, -0.35, 0.90).normalized();
       return p;
@@ -147,7 +150,8 @@ PoseSpec spec_for(int32_t id) {
       p.leg[1].foot = limb(50, 4, 1);
       return p;
     }
-    case SEAT_POSE_HALF_STANDING_WALL: return symmetric(12, {28, 5, 22, 3, Vector3d::Zero()}, resting_arm(5, 15));
+    case SEAT_POSE_HALF_STANDING_WALL:
+      return symmetric(12, {28, 5, 22, 3, Vector3d::Zero()}, resting_arm(5, 15));
     case SEAT_POSE_CHAISE_LYING_BACK: {
       PoseSpec p = symmetric(55, {96, 4, 84, 3, Vector3d::Zero()}, {52, 14, 80, 0});
       p.spine_pitch[0] = p.spine_pitch[1] = p.spine_pitch[2] = -5;
@@ -157,7 +161,8 @@ PoseSpec spec_for(int32_t id) {
       p.leg[1].foot = limb(160, 4, 1);
       return p;
     }
-    default: return symmetric(0, seated_leg(), resting_arm());  // upright
+    default:
+      return symmetric(0, seated_leg(), resting_arm());  // upright
   }
 }
 
@@ -174,24 +179,40 @@ void set_aim(const ManikinModel& m, std::vector<Vector3d>& aim, int32_t role, co
 const std::vector<NamedPose>& named_poses() {
   static const std::vector<NamedPose> poses = {
       {SEAT_POSE_UPRIGHT, "upright", kRegularPose, "upright sitting, thighs level, shins vertical"},
-      {SEAT_POSE_RECLINED_100, "reclined_100", kRegularPose, "backrest reclined: trunk-thigh angle about 100 degrees"},
-      {SEAT_POSE_RECLINED_110, "reclined_110", kRegularPose, "backrest reclined: trunk-thigh angle about 110 degrees"},
-      {SEAT_POSE_RECLINED_120, "reclined_120", kRegularPose, "backrest reclined: trunk-thigh angle about 120 degrees"},
-      {SEAT_POSE_LEGS_ON_FOOTREST, "legs_on_footrest", kRegularPose, "legs lifted, calves near level on a footrest"},
-      {SEAT_POSE_ASYMMETRIC_LEGS, "asymmetric_legs", kRegularPose, "left foot drawn back, right foot forward"},
-      {SEAT_POSE_ONE_LEG_STRETCHED, "one_leg_stretched", kRegularPose, "right leg stretched out, heel on the floor"},
-      {SEAT_POSE_HANDS_ON_LAP, "hands_on_lap", kRegularPose, "upright, hands resting on the thighs"},
-      {SEAT_POSE_FOREARMS_ON_ARMRESTS, "forearms_on_armrests", kRegularPose, "upright, forearms level beside the body"},
-      {SEAT_POSE_SLOUCHED, "slouched", kRegularPose, "pelvis slid forward and tilted back, back rounded"},
+      {SEAT_POSE_RECLINED_100, "reclined_100", kRegularPose,
+       "backrest reclined: trunk-thigh angle about 100 degrees"},
+      {SEAT_POSE_RECLINED_110, "reclined_110", kRegularPose,
+       "backrest reclined: trunk-thigh angle about 110 degrees"},
+      {SEAT_POSE_RECLINED_120, "reclined_120", kRegularPose,
+       "backrest reclined: trunk-thigh angle about 120 degrees"},
+      {SEAT_POSE_LEGS_ON_FOOTREST, "legs_on_footrest", kRegularPose,
+       "legs lifted, calves near level on a footrest"},
+      {SEAT_POSE_ASYMMETRIC_LEGS, "asymmetric_legs", kRegularPose,
+       "left foot drawn back, right foot forward"},
+      {SEAT_POSE_ONE_LEG_STRETCHED, "one_leg_stretched", kRegularPose,
+       "right leg stretched out, heel on the floor"},
+      {SEAT_POSE_HANDS_ON_LAP, "hands_on_lap", kRegularPose,
+       "upright, hands resting on the thighs"},
+      {SEAT_POSE_FOREARMS_ON_ARMRESTS, "forearms_on_armrests", kRegularPose,
+       "upright, forearms level beside the body"},
+      {SEAT_POSE_SLOUCHED, "slouched", kRegularPose,
+       "pelvis slid forward and tilted back, back rounded"},
       {SEAT_POSE_CROSSED_LEGS, "crossed_legs", kSpecialPose, "right knee crossed over the left"},
-      {SEAT_POSE_ANKLE_ON_KNEE, "ankle_on_knee", kSpecialPose, "right ankle resting on the left knee"},
-      {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, "lean_forward_elbows_on_knees", kSpecialPose, "trunk forward, elbows on the knees"},
-      {SEAT_POSE_LEAN_FORWARD_NO_BACK, "lean_forward_no_back", kSpecialPose, "trunk forward, no back contact"},
+      {SEAT_POSE_ANKLE_ON_KNEE, "ankle_on_knee", kSpecialPose,
+       "right ankle resting on the left knee"},
+      {SEAT_POSE_LEAN_FORWARD_ELBOWS_ON_KNEES, "lean_forward_elbows_on_knees", kSpecialPose,
+       "trunk forward, elbows on the knees"},
+      {SEAT_POSE_LEAN_FORWARD_NO_BACK, "lean_forward_no_back", kSpecialPose,
+       "trunk forward, no back contact"},
       {SEAT_POSE_SIDEWAYS, "sideways", kChallengePose, "sitting sideways, both legs to the left"},
-      {SEAT_POSE_FEET_TUCKED_UNDER, "feet_tucked_under", kChallengePose, "kneeling on the seat, feet under the buttocks"},
-      {SEAT_POSE_HIGH_STOOL_DANGLING, "high_stool_dangling", kChallengePose, "on a high stool, legs dangling"},
-      {SEAT_POSE_HALF_STANDING_WALL, "half_standing_wall", kChallengePose, "half standing, leaning back against a wall"},
-      {SEAT_POSE_CHAISE_LYING_BACK, "chaise_lying_back", kChallengePose, "lying back on a chaise longue"},
+      {SEAT_POSE_FEET_TUCKED_UNDER, "feet_tucked_under", kChallengePose,
+       "kneeling on the seat, feet under the buttocks"},
+      {SEAT_POSE_HIGH_STOOL_DANGLING, "high_stool_dangling", kChallengePose,
+       "on a high stool, legs dangling"},
+      {SEAT_POSE_HALF_STANDING_WALL, "half_standing_wall", kChallengePose,
+       "half standing, leaning back against a wall"},
+      {SEAT_POSE_CHAISE_LYING_BACK, "chaise_lying_back", kChallengePose,
+       "lying back on a chaise longue"},
       {SEAT_POSE_STANDING, "standing", kRestPose, "the standing rest pose the body is measured in"},
   };
   return poses;
@@ -209,20 +230,24 @@ std::vector<Eigen::Quaterniond> pose_rotations(const ManikinModel& m, int32_t id
   if (id == SEAT_POSE_STANDING) return local;
   const PoseSpec s = spec_for(id);
   local[joint_of_role(m, SEAT_ROLE_PELVIS)] = pitch(s.pelvis_pitch);
-  for (int i = 0; i < 3; ++i) local[joint_of_role(m, SEAT_ROLE_SPINE_LOWER + i)] = pitch(s.spine_pitch[i]);
+  for (int i = 0; i < 3; ++i)
+    local[joint_of_role(m, SEAT_ROLE_SPINE_LOWER + i)] = pitch(s.spine_pitch[i]);
   local[joint_of_role(m, SEAT_ROLE_NECK)] = pitch(s.neck_pitch);
   local[joint_of_role(m, SEAT_ROLE_HEAD)] = pitch(s.head_pitch);
   std::vector<Vector3d> aim(m.joints.size(), Vector3d::Zero());
   for (int side = 0; side < 2; ++side) {
     const LegSpec& leg = s.leg[side];
     const ArmSpec& arm = s.arm[side];
-    const Vector3d thigh = s.thigh_dir[side].squaredNorm() > 0 ? s.thigh_dir[side]
-                                                               : limb(leg.thigh_pitch, leg.thigh_out, side);
-    const Vector3d shin = s.shin_dir[side].squaredNorm() > 0 ? s.shin_dir[side]
-                                                             : limb(leg.shin_pitch, leg.shin_out, side);
+    const Vector3d thigh = s.thigh_dir[side].squaredNorm() > 0
+                               ? s.thigh_dir[side]
+                               : limb(leg.thigh_pitch, leg.thigh_out, side);
+    const Vector3d shin = s.shin_dir[side].squaredNorm() > 0
+                              ? s.shin_dir[side]
+                              : limb(leg.shin_pitch, leg.shin_out, side);
     set_aim(m, aim, SEAT_ROLE_THIGH_L + side, thigh);
     set_aim(m, aim, SEAT_ROLE_SHIN_L + side, shin);
-    set_aim(m, aim, SEAT_ROLE_FOOT_L + side, leg.foot.squaredNorm() > 0 ? leg.foot : flat_foot(side));
+    set_aim(m, aim, SEAT_ROLE_FOOT_L + side,
+            leg.foot.squaredNorm() > 0 ? leg.foot : flat_foot(side));
     set_aim(m, aim, SEAT_ROLE_UPPER_ARM_L + side, limb(arm.upper_pitch, arm.upper_out, side));
     set_aim(m, aim, SEAT_ROLE_FOREARM_L + side, limb(arm.fore_pitch, arm.fore_out, side));
   }

@@ -20,7 +20,8 @@ Eigen::Matrix3d row_rotation(const ArrayView& v, uint64_t r) {
   Eigen::Matrix3d m;
   for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = v.f64(r, i);
   // Tolerant enough for matrices printed with 6 decimals.
-  const double orthogonality = (m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double orthogonality =
+      (m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (orthogonality > 1e-4 || m.determinant() <= 0) {
     fail(SEAT_ERR_OUT_OF_RANGE,
          "%s[%" PRIu64 "] is not a rotation matrix (|R^T R - I| = %g, det = %g)", v.name, r,

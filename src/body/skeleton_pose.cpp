@@ -13,8 +13,9 @@ SkeletonPosed forward_kinematics(const SkeletonRest& rest,
     const int32_t p = rest.parent[j];
     const Eigen::Matrix3d parent_world = p < 0 ? Eigen::Matrix3d::Identity() : posed.world[p];
     posed.world[j] = parent_world * local[j].normalized().toRotationMatrix();
-    posed.head[j] = p < 0 ? rest.head[j]
-                          : Eigen::Vector3d(posed.head[p] + parent_world * (rest.head[j] - rest.head[p]));
+    posed.head[j] =
+        p < 0 ? rest.head[j]
+              : Eigen::Vector3d(posed.head[p] + parent_world * (rest.head[j] - rest.head[p]));
     posed.tail[j] = posed.head[j] + posed.world[j] * (rest.tail[j] - rest.head[j]);
   }
   return posed;

@@ -97,8 +97,8 @@ void read_triangles(const BodyInput& in, PosedBody& body) {
       const int64_t index = in.triangles.integer(t, c);
       if (index < 0 || index >= vertices) {
         fail(SEAT_ERR_INDEX_OUT_OF_RANGE,
-             "triangles[%" PRIu64 "][%d] = %" PRId64
-             " is out of range: positions has %" PRId64 " vertices",
+             "triangles[%" PRIu64 "][%d] = %" PRId64 " is out of range: positions has %" PRId64
+             " vertices",
              t, c, index, vertices);
       }
       body.triangles[t][c] = static_cast<uint32_t>(index);
@@ -122,8 +122,7 @@ void check_parents_reach_a_root(const std::vector<Joint>& joints) {
         if (k == j) break;
       }
       fail(SEAT_ERR_SKELETON_CYCLE,
-           "joint_parents: joint %d is on a cycle (%s) that never reaches a root",
-           j, path.c_str());
+           "joint_parents: joint %d is on a cycle (%s) that never reaches a root", j, path.c_str());
     }
     for (j = static_cast<int32_t>(start); j >= 0 && state[j] == 1; j = joints[j].parent) {
       state[j] = 2;
@@ -143,13 +142,14 @@ void read_skeleton(const BodyInput& in, PosedBody& body) {
            j, parent, count - 1);
     }
     if (parent == j) {
-      fail(SEAT_ERR_BAD_PARENT, "joint_parents[%" PRId64 "] = %" PRId64
-           " is the joint itself", j, parent);
+      fail(SEAT_ERR_BAD_PARENT, "joint_parents[%" PRId64 "] = %" PRId64 " is the joint itself", j,
+           parent);
     }
     const int64_t role = in.joint_roles.integer(j, 0);
     if (!is_role(static_cast<int32_t>(role))) {
-      fail(SEAT_ERR_BAD_ROLE, "joint_roles[%" PRId64 "] = %" PRId64
-           " is not a SEAT_ROLE_* value (0..%d)", j, role, SEAT_ROLE_COUNT - 1);
+      fail(SEAT_ERR_BAD_ROLE,
+           "joint_roles[%" PRId64 "] = %" PRId64 " is not a SEAT_ROLE_* value (0..%d)", j, role,
+           SEAT_ROLE_COUNT - 1);
     }
     body.joints[j].parent = static_cast<int32_t>(parent);
     body.joints[j].role = static_cast<int32_t>(role);
@@ -164,12 +164,11 @@ void read_skeleton(const BodyInput& in, PosedBody& body) {
 }
 
 // One influence of a row: its weight and, in the influence layout, its joint.
-void add_influence(const BodyInput& in, bool dense, uint64_t v, int c,
-                   PosedBody& body, double& row_sum) {
+void add_influence(const BodyInput& in, bool dense, uint64_t v, int c, PosedBody& body,
+                   double& row_sum) {
   const double w = in.skin_weights.f64(v, c);
   if (w < 0.0) {
-    fail(SEAT_ERR_NEGATIVE_WEIGHT, "skin_weights[%" PRIu64 "][%d] = %g is negative",
-         v, c, w);
+    fail(SEAT_ERR_NEGATIVE_WEIGHT, "skin_weights[%" PRIu64 "][%d] = %g is negative", v, c, w);
   }
   if (w == 0.0) return;  // padding: its joint index is not read
   int64_t joint = c;
@@ -211,8 +210,7 @@ void read_weights(const BodyInput& in, bool dense, PosedBody& body) {
 bool has_role(const std::vector<Joint>& joints, int32_t role) {
   for (const Joint& joint : joints) {
     const bool spine = joint.role == SEAT_ROLE_SPINE_LOWER ||
-                       joint.role == SEAT_ROLE_SPINE_MIDDLE ||
-                       joint.role == SEAT_ROLE_SPINE_UPPER;
+                       joint.role == SEAT_ROLE_SPINE_MIDDLE || joint.role == SEAT_ROLE_SPINE_UPPER;
     if (joint.role == role || (role == kAnySpine && spine)) return true;
   }
   return false;
@@ -227,13 +225,15 @@ void check_required_roles(const std::vector<Joint>& joints) {
            "joint_roles: no joint has a spine role (spine_lower, spine_middle or "
            "spine_upper)");
     }
-    fail(SEAT_ERR_MISSING_ROLE, "joint_roles: no joint has the required role %s",
-         role_name(role));
+    fail(SEAT_ERR_MISSING_ROLE, "joint_roles: no joint has the required role %s", role_name(role));
   }
 }
 
 std::string unit_suggestions(double caller_size, double given_units) {
-  struct Unit { const char* name; double per_metre; };
+  struct Unit {
+    const char* name;
+    double per_metre;
+  };
   static const Unit units[] = {{"metres", 1.0},
                                {"millimetres", 1000.0},
                                {"centimetres", 100.0},
@@ -284,8 +284,7 @@ void check_handedness(const PosedBody& body) {
                                      {SEAT_ROLE_UPPER_ARM_L, SEAT_ROLE_UPPER_ARM_R}};
   double left_minus_right = 0;
   for (const auto& pair : pairs) {
-    const double difference = mean_head_y(body.joints, pair[0]) -
-                              mean_head_y(body.joints, pair[1]);
+    const double difference = mean_head_y(body.joints, pair[0]) - mean_head_y(body.joints, pair[1]);
     if (!std::isnan(difference)) left_minus_right += difference;
   }
   if (left_minus_right < 0.0) return;
@@ -313,7 +312,8 @@ void compute_normals(PosedBody& body) {
     if (!(length > 0.0)) {
       fail(SEAT_ERR_ZERO_NORMAL,
            "positions[%zu] is in no triangle with an area, so its normal cannot "
-           "be computed: remove the vertex or pass normals", v);
+           "be computed: remove the vertex or pass normals",
+           v);
     }
     body.normals[v] /= length;
   }
@@ -326,8 +326,8 @@ PosedBody validate_body(const BodyInput& input) {
   PosedBody body;
   body.frame = make_frame(in.up_axis, in.forward_axis, in.units_per_metre);
   if (!std::isfinite(in.mass_kg) || in.mass_kg < 0.0) {
-    fail(SEAT_ERR_INVALID_ARGUMENT,
-         "mass_kg %g must be finite and positive (0 = from the volume)", in.mass_kg);
+    fail(SEAT_ERR_INVALID_ARGUMENT, "mass_kg %g must be finite and positive (0 = from the volume)",
+         in.mass_kg);
   }
   const Layouts layouts = check_layouts(in);
 

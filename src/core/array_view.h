@@ -53,9 +53,7 @@ struct ArrayView {
   const unsigned char* element(uint64_t i, int c) const {
     return data + i * stride + static_cast<uint64_t>(c) * scalar_bytes();
   }
-  uint64_t scalar_bytes() const {
-    return scalar_type == SEAT_SCALAR_F64 ? 8u : 4u;
-  }
+  uint64_t scalar_bytes() const { return scalar_type == SEAT_SCALAR_F64 ? 8u : 4u; }
 };
 
 ArrayView make_view(const char* name, const seat_array_t& array);
@@ -80,8 +78,7 @@ struct ArrayRule {
 void check_layout(ArrayView& view, const ArrayRule& rule);
 
 // Checks that the array has exactly `expected` elements, like `other`.
-void check_count_matches(const ArrayView& view, uint64_t expected,
-                         const char* other);
+void check_count_matches(const ArrayView& view, uint64_t expected, const char* other);
 
 // Throws SEAT_ERR_NOT_FINITE naming the first NaN or infinity.
 void check_finite(const ArrayView& view);

@@ -10,12 +10,18 @@ namespace seat {
 
 Eigen::Vector3d axis_vector(int32_t axis) {
   switch (axis) {
-    case SEAT_AXIS_POS_X: return Eigen::Vector3d::UnitX();
-    case SEAT_AXIS_NEG_X: return -Eigen::Vector3d::UnitX();
-    case SEAT_AXIS_POS_Y: return Eigen::Vector3d::UnitY();
-    case SEAT_AXIS_NEG_Y: return -Eigen::Vector3d::UnitY();
-    case SEAT_AXIS_POS_Z: return Eigen::Vector3d::UnitZ();
-    default: return -Eigen::Vector3d::UnitZ();
+    case SEAT_AXIS_POS_X:
+      return Eigen::Vector3d::UnitX();
+    case SEAT_AXIS_NEG_X:
+      return -Eigen::Vector3d::UnitX();
+    case SEAT_AXIS_POS_Y:
+      return Eigen::Vector3d::UnitY();
+    case SEAT_AXIS_NEG_Y:
+      return -Eigen::Vector3d::UnitY();
+    case SEAT_AXIS_POS_Z:
+      return Eigen::Vector3d::UnitZ();
+    default:
+      return -Eigen::Vector3d::UnitZ();
   }
 }
 
@@ -44,28 +50,24 @@ Frame make_frame(int32_t up_axis, int32_t forward_axis, double units_per_metre) 
     fail(SEAT_ERR_INVALID_ARGUMENT, "up_axis %d is not a SEAT_AXIS_* value", up_axis);
   }
   if (forward_axis < SEAT_AXIS_DEFAULT || forward_axis > SEAT_AXIS_NEG_Z) {
-    fail(SEAT_ERR_INVALID_ARGUMENT, "forward_axis %d is not a SEAT_AXIS_* value",
-         forward_axis);
+    fail(SEAT_ERR_INVALID_ARGUMENT, "forward_axis %d is not a SEAT_AXIS_* value", forward_axis);
   }
   // The bounds keep every read-out finite and normal: a body's volume goes out
   // in units^3, and 1e300 units per metre would report it as infinity.
   constexpr double kFewestUnits = 1e-6, kMostUnits = 1e9;
   if (!std::isfinite(units_per_metre) || units_per_metre < 0.0) {
-    fail(SEAT_ERR_INVALID_ARGUMENT,
-         "units_per_metre %g must be finite and positive (0 = metres)",
+    fail(SEAT_ERR_INVALID_ARGUMENT, "units_per_metre %g must be finite and positive (0 = metres)",
          units_per_metre);
   }
-  if (units_per_metre != 0.0 &&
-      (units_per_metre < kFewestUnits || units_per_metre > kMostUnits)) {
-    fail(SEAT_ERR_INVALID_ARGUMENT,
-         "units_per_metre %g is outside 1e-06-1e+09 (0 = metres)", units_per_metre);
+  if (units_per_metre != 0.0 && (units_per_metre < kFewestUnits || units_per_metre > kMostUnits)) {
+    fail(SEAT_ERR_INVALID_ARGUMENT, "units_per_metre %g is outside 1e-06-1e+09 (0 = metres)",
+         units_per_metre);
   }
   Frame frame(up_axis, forward_axis, units_per_metre);
   const Eigen::Vector3d up = axis_vector(frame.up_axis());
   const Eigen::Vector3d forward = axis_vector(frame.forward_axis());
   if (up.dot(forward) != 0.0) {
-    fail(SEAT_ERR_INVALID_ARGUMENT,
-         "forward_axis %s is not perpendicular to up_axis %s",
+    fail(SEAT_ERR_INVALID_ARGUMENT, "forward_axis %s is not perpendicular to up_axis %s",
          axis_name(frame.forward_axis()), axis_name(frame.up_axis()));
   }
   return frame;

@@ -54,9 +54,13 @@ class Builder {
   SeatGrid build();
 
  private:
-  Eigen::Vector3d row_direction(int row, int side) const { return seat::row_direction(body_, row, side); }
+  Eigen::Vector3d row_direction(int row, int side) const {
+    return seat::row_direction(body_, row, side);
+  }
   Eigen::Vector3d lateral(int row) const { return lateral_axis(body_, row); }
-  Eigen::Vector3d support_normal(int row, int side) const { return seat::support_normal(body_, row, side); }
+  Eigen::Vector3d support_normal(int row, int side) const {
+    return seat::support_normal(body_, row, side);
+  }
   Selection select(uint32_t mask, const Eigen::Vector3d& support) const {
     return select_relevant(index_, mask, support, total_importance_);
   }
@@ -105,8 +109,8 @@ class Builder {
 SegmentPoints Builder::points_for(const std::vector<uint32_t>& relevant, uint32_t collision_mask,
                                   const Eigen::Vector3d& up, const Eigen::Vector3d& side,
                                   int row) const {
-  return make_segment_points(index_, relevant, collision_vertices(index_, collision_mask), up,
-                             side, kFootprintMargin, row == SEAT_ROW_FEET ? 0.0 : kFootprintTrim);
+  return make_segment_points(index_, relevant, collision_vertices(index_, collision_mask), up, side,
+                             kFootprintMargin, row == SEAT_ROW_FEET ? 0.0 : kFootprintTrim);
 }
 
 namespace {
@@ -125,7 +129,8 @@ struct LegRowBounds {
   int count = 0;
   double distance2(const Eigen::Vector3d& x) const {
     const Eigen::Vector3d d = tail - head;
-    const double t = d.squaredNorm() > 0 ? std::clamp((x - head).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double t =
+        d.squaredNorm() > 0 ? std::clamp((x - head).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
     return (x - (head + t * d)).squaredNorm();
   }
   bool keeps(const Eigen::Vector3d& x) const {
@@ -193,8 +198,8 @@ void Builder::keep_collision_between_joints(SegmentPoints& pts, int row, int sid
   pts.collision_softness.resize(kept);
 }
 
-PlaneFit Builder::fit_segment(const SegmentPoints& points, const PlaneContext& context,
-                              bool weak, const Eigen::Vector3d& support) {
+PlaneFit Builder::fit_segment(const SegmentPoints& points, const PlaneContext& context, bool weak,
+                              const Eigen::Vector3d& support) {
   if (weak) return fit_plane_along(points, support, controls_);
   return fit_plane_ransac(points, context, controls_, random_);
 }
@@ -208,8 +213,13 @@ void Builder::fit_leg_row(int row, int side) {
   const std::vector<uint32_t>& ids = sel.ids;
   if (ids.empty()) {
     fail(SEAT_ERR_UNSUPPORTED_POSE, "the %s %s has no vertices to fit the %s row to",
-         side < 0 ? "left" : "right", row == 0 ? "foot" : row == 1 ? "shin" : "thigh",
-         row == 0 ? "feet" : row == 1 ? "shins" : "thighs");
+         side < 0 ? "left" : "right",
+         row == 0   ? "foot"
+         : row == 1 ? "shin"
+                    : "thigh",
+         row == 0   ? "feet"
+         : row == 1 ? "shins"
+                    : "thighs");
   }
   const Eigen::Vector3d dir = row_direction(row, side);
   const Eigen::Vector3d lat = lateral(row);
@@ -362,11 +372,22 @@ void Builder::end_rows_at_joints(int row, int side, RowFrame& f) const {
   const Eigen::Vector3d knee = joint(SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R);
   const Eigen::Vector3d hip = joint(SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R);
   switch (row) {
-    case SEAT_ROW_FEET: f.hi = along(ankle); break;
-    case SEAT_ROW_SHINS: f.lo = along(ankle); f.hi = along(knee); break;
-    case SEAT_ROW_THIGHS: f.lo = along(knee); f.hi = along(hip); break;
-    case SEAT_ROW_SEAT: f.lo = std::min(along(hip), f.hi - 0.05); break;
-    default: break;
+    case SEAT_ROW_FEET:
+      f.hi = along(ankle);
+      break;
+    case SEAT_ROW_SHINS:
+      f.lo = along(ankle);
+      f.hi = along(knee);
+      break;
+    case SEAT_ROW_THIGHS:
+      f.lo = along(knee);
+      f.hi = along(hip);
+      break;
+    case SEAT_ROW_SEAT:
+      f.lo = std::min(along(hip), f.hi - 0.05);
+      break;
+    default:
+      break;
   }
 }
 
@@ -375,8 +396,8 @@ void Builder::set_upper_lines(int row, const RowFrame& f) {
   // past the part's own edge: a seat wider than the hips is sat beside by the
   // hands hanging there (docs/template.md).
   const double inner = f.width * s_.inner_width_fraction;
-  const double outer =
-      std::min(inner + s_.border_width, std::max(inner + kMinOuterWidth, 0.5 * f.width + kEdgeMargin));
+  const double outer = std::min(inner + s_.border_width,
+                                std::max(inner + kMinOuterWidth, 0.5 * f.width + kEdgeMargin));
   const std::array<double, 4> offsets = {-outer, -inner, inner, outer};
   for (int j = 0; j < 4; ++j) {
     ColumnLine& l = lines_[row][j];
@@ -473,8 +494,8 @@ void Builder::fit_upper_outer(int row, int side) {
     guard.previous_normal = previous.fit.plane.normal;
     guard.width = s_.border_width;
   }
-  seg.fit = fit_plane_fixed(pts, vertex(row, j_inner), vertex(row + 1, j_inner), ctx, guard,
-                            controls_);
+  seg.fit =
+      fit_plane_fixed(pts, vertex(row, j_inner), vertex(row + 1, j_inner), ctx, guard, controls_);
   if (!seg.fit.found) {
     seg.fit = seg_[row][1].fit;
     seg.fit.method = SEAT_FIT_FIXED_RANSAC;

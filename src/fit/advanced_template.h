@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "body/posed_body.h"
-#include "fit/fit_settings.h"
 #include "fit/body_directions.h"
+#include "fit/fit_settings.h"
 #include "fit/seat_grid.h"
 
 namespace seat {

@@ -103,7 +103,8 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
                        const SeatGrid& grid, int side) {
   ArmrestFit out;
   const int32_t forearm = side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R;
-  const uint32_t arm = bit(forearm) | bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
+  const uint32_t arm = bit(forearm) |
+                       bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
                        bit(side < 0 ? SEAT_ROLE_HAND_L : SEAT_ROLE_HAND_R);
   const FitInputs in = make_fit_inputs(body, importance, softness, s);
   const BodyIndex& index = in.index;
@@ -155,7 +156,8 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   std::array<Eigen::Vector3d, 4> corner;
   const double sa[4] = {-1, 1, 1, -1}, sb[4] = {-1, -1, 1, 1};
   for (int i = 0; i < 4; ++i) {
-    const Point2 p = rect.centre + rect.axis * (sa[i] * rect.half_a) + across * (sb[i] * rect.half_b);
+    const Point2 p =
+        rect.centre + rect.axis * (sa[i] * rect.half_a) + across * (sb[i] * rect.half_b);
     corner[i] = fit.plane.centre + u * p.x() + v * p.y();
   }
   // Front = smaller x; inner = nearer the body's middle (y towards 0).
@@ -223,7 +225,8 @@ SeatGrid add_armrest_columns(const SeatGrid& g, const ArmrestFit& a, int side) {
   out.rows = g.rows;
   out.cols = g.cols + 2;
   out.planes = g.planes;
-  out.structure = g.structure | (side < 0 ? SEAT_STRUCTURE_ARMREST_LEFT : SEAT_STRUCTURE_ARMREST_RIGHT);
+  out.structure =
+      g.structure | (side < 0 ? SEAT_STRUCTURE_ARMREST_LEFT : SEAT_STRUCTURE_ARMREST_RIGHT);
   out.fitted_rows = g.fitted_rows;
   out.floor_z = g.floor_z;
   const uint32_t shift = side < 0 ? 2 : 0;
@@ -231,7 +234,8 @@ SeatGrid add_armrest_columns(const SeatGrid& g, const ArmrestFit& a, int side) {
   out.vertices.assign(static_cast<size_t>(out.rows + 1) * (out.cols + 1), Eigen::Vector3d::Zero());
   out.faces.assign(static_cast<size_t>(out.rows) * out.cols, GridFace{});
   for (uint32_t k = 0; k <= g.rows; ++k) {
-    for (uint32_t j = 0; j <= g.cols; ++j) out.vertices[out.vertex_index(k, j + shift)] = g.vertex(k, j);
+    for (uint32_t j = 0; j <= g.cols; ++j)
+      out.vertices[out.vertex_index(k, j + shift)] = g.vertex(k, j);
   }
   for (uint32_t r = 0; r < g.rows; ++r) {
     for (uint32_t c = 0; c < g.cols; ++c) out.faces[r * out.cols + c + shift] = g.face(r, c);

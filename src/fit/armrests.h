@@ -16,7 +16,7 @@ namespace seat {
 
 struct ArmrestFit {
   bool accepted = false;
-  std::string reason;  // why not, for the docs and the CLI
+  std::string reason;                      // why not, for the docs and the CLI
   std::array<Eigen::Vector3d, 4> corners;  // front-inner, back-inner, back-outer, front-outer
   FittedPlane plane;
 };

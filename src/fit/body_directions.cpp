@@ -61,8 +61,9 @@ Eigen::Vector3d row_direction(const PosedBody& b, int row, int side) {
     case SEAT_ROW_THIGHS:
       return first_nonzero({leg(SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R), Eigen::Vector3d::UnitX()});
     case SEAT_ROW_SEAT:
-      return first_nonzero({-bone_direction(b, SEAT_ROLE_THIGH_L) - bone_direction(b, SEAT_ROLE_THIGH_R),
-                            Eigen::Vector3d::UnitX()});
+      return first_nonzero(
+          {-bone_direction(b, SEAT_ROLE_THIGH_L) - bone_direction(b, SEAT_ROLE_THIGH_R),
+           Eigen::Vector3d::UnitX()});
     case SEAT_ROW_LOWER_BACK:
       return first_nonzero({bone_direction(b, SEAT_ROLE_SPINE_LOWER),
                             bone_direction(b, SEAT_ROLE_SPINE_MIDDLE),
@@ -82,7 +83,8 @@ Eigen::Vector3d lateral_axis(const PosedBody& b, int row) {
   const Eigen::Vector3d hips = joint_head(b, SEAT_ROLE_THIGH_R) - joint_head(b, SEAT_ROLE_THIGH_L);
   const Eigen::Vector3d shoulders =
       joint_head(b, SEAT_ROLE_UPPER_ARM_R) - joint_head(b, SEAT_ROLE_UPPER_ARM_L);
-  if (row >= SEAT_ROW_MIDDLE_BACK) return first_nonzero({shoulders, hips, Eigen::Vector3d::UnitY()});
+  if (row >= SEAT_ROW_MIDDLE_BACK)
+    return first_nonzero({shoulders, hips, Eigen::Vector3d::UnitY()});
   return first_nonzero({hips, shoulders, Eigen::Vector3d::UnitY()});
 }
 
@@ -119,6 +121,5 @@ RowFrame make_frame(const Plane& plane, const Eigen::Vector3d& direction,
   f.hi = uhi;
   return f;
 }
-
 
 }  // namespace seat

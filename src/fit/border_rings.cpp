@@ -2,8 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace seat {
@@ -21,7 +21,8 @@ SeatGrid grown(const SeatGrid& g) {
   out.vertices.assign(static_cast<size_t>(out.rows + 1) * (out.cols + 1), Eigen::Vector3d::Zero());
   out.faces.assign(static_cast<size_t>(out.rows) * out.cols, GridFace{});
   for (uint32_t k = 0; k <= g.rows; ++k) {
-    for (uint32_t j = 0; j <= g.cols; ++j) out.vertices[out.vertex_index(k + 1, j + 1)] = g.vertex(k, j);
+    for (uint32_t j = 0; j <= g.cols; ++j)
+      out.vertices[out.vertex_index(k + 1, j + 1)] = g.vertex(k, j);
   }
   for (uint32_t r = 0; r < g.rows; ++r) {
     for (uint32_t c = 0; c < g.cols; ++c) out.faces[(r + 1) * out.cols + c + 1] = g.face(r, c);
@@ -45,7 +46,8 @@ void mark_ring(SeatGrid& g, int32_t kind) {
 Eigen::Vector3d boundary_normal(const SeatGrid& g, uint32_t k, uint32_t j) {
   const uint32_t r = std::min(k, g.rows - 1), c = std::min(j, g.cols - 1);
   const std::array<uint32_t, 4> q = g.quad(r, c);
-  const Eigen::Vector3d n = (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
+  const Eigen::Vector3d n =
+      (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
   return n.norm() > 1e-12 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
 }
 
@@ -76,8 +78,8 @@ std::vector<double> spread(const std::vector<double>& target, double lo, double 
     count.push_back(1);
     while (value.size() > 1 && value[value.size() - 2] > value.back()) {
       const double w = weight[weight.size() - 2] + weight.back();
-      const double v = (value[value.size() - 2] * weight[weight.size() - 2] +
-                        value.back() * weight.back()) / w;
+      const double v =
+          (value[value.size() - 2] * weight[weight.size() - 2] + value.back() * weight.back()) / w;
       const size_t c = count[count.size() - 2] + count.back();
       value.pop_back();
       weight.pop_back();
@@ -126,7 +128,8 @@ SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
       const uint32_t oj = static_cast<uint32_t>(static_cast<int>(j) + 1 + dj);
       if (dk != 0) out.vertices[out.vertex_index(ok, j + 1)] = v + along_row * width;
       if (dj != 0) out.vertices[out.vertex_index(k + 1, oj)] = v + along_col * width;
-      if (dk != 0 && dj != 0) out.vertices[out.vertex_index(ok, oj)] = v + (along_row + along_col) * width;
+      if (dk != 0 && dj != 0)
+        out.vertices[out.vertex_index(ok, oj)] = v + (along_row + along_col) * width;
     }
   }
   // The ring never dips below the floor (the feet's plate lies on it).

@@ -63,7 +63,7 @@ bool seat_face(const SeatGrid& g, uint32_t& row, uint32_t& col) {
 }
 
 FaceCuts sheet_cuts(const PosedBody& body, const std::vector<double>& softness,
-                   const SeatGrid& sheet) {
+                    const SeatGrid& sheet) {
   const SeatSurface surface(sheet);
   const BodyProximity proximity(surface, body.positions, kBand, 0.0);
   return cuts_by_face(proximity, softness, sheet.faces.size());

@@ -36,8 +36,8 @@ void resolve_softness(const seat_generate_params_t& p, const PosedBody& body, Fi
     check_finite_value(field, t);
     if (r >= SEAT_ROLE_COUNT) {
       if (t != 0) {
-        fail(SEAT_ERR_INVALID_ARGUMENT, "%s is %g but role %d does not exist; it must be 0",
-             field, t, r);
+        fail(SEAT_ERR_INVALID_ARGUMENT, "%s is %g but role %d does not exist; it must be 0", field,
+             t, r);
       }
       continue;
     }
@@ -58,13 +58,12 @@ double resolve_floor(const seat_generate_params_t& p, const PosedBody& body) {
   // Up is a signed axis: a caller's height h is internal z = h (the frame maps
   // the up axis onto +Z exactly).
   if (z > body.stats.bbox_min.z() + 1e-9) {
-    fail(SEAT_ERR_OUT_OF_RANGE,
-         "floor_height %g is above the body's lowest point %g (body units)", p.floor_height,
-         body.frame.length_out(body.stats.bbox_min.z()));
+    fail(SEAT_ERR_OUT_OF_RANGE, "floor_height %g is above the body's lowest point %g (body units)",
+         p.floor_height, body.frame.length_out(body.stats.bbox_min.z()));
   }
   if (z < body.stats.bbox_min.z() - body.stats.size) {
-    fail(SEAT_ERR_OUT_OF_RANGE, "floor_height %g is more than the body's size below its lowest point",
-         p.floor_height);
+    fail(SEAT_ERR_OUT_OF_RANGE,
+         "floor_height %g is more than the body's size below its lowest point", p.floor_height);
   }
   return z;
 }
@@ -118,8 +117,8 @@ FitSettings validate_generate_params(const seat_generate_params_t& p, const Pose
     }
     s.ransac_iterations = p.ransac_iterations;
   }
-  s.supporting_distance =
-      resolve_length("supporting_distance", p.supporting_distance, kDefaultSupportingDistance, body);
+  s.supporting_distance = resolve_length("supporting_distance", p.supporting_distance,
+                                         kDefaultSupportingDistance, body);
   resolve_softness(p, body, s);
   s.skin_threshold = resolve_in_range("skin_threshold", p.skin_threshold, kDefaultSkinThreshold,
                                       0.0, 1.0, true, false);
@@ -131,14 +130,13 @@ FitSettings validate_generate_params(const seat_generate_params_t& p, const Pose
   s.reference_angle =
       resolve_angle("reference_angle_deg", p.reference_angle_deg, kDefaultReferenceAngleDeg);
   s.parent_angle = resolve_angle("parent_angle_deg", p.parent_angle_deg, kDefaultParentAngleDeg);
-  s.inner_width_fraction =
-      resolve_in_range("inner_width_fraction", p.inner_width_fraction,
-                       kDefaultInnerWidthFraction, 0.0, 0.5, true, true);
+  s.inner_width_fraction = resolve_in_range("inner_width_fraction", p.inner_width_fraction,
+                                            kDefaultInnerWidthFraction, 0.0, 0.5, true, true);
   s.border_width = resolve_length("border_width", p.border_width, kDefaultBorderWidth, body);
   s.crossed_legs_distance = resolve_length("crossed_legs_distance", p.crossed_legs_distance,
                                            kDefaultCrossedLegsDistance, body);
-  s.back_row_share = resolve_in_range("back_row_share", p.back_row_share, kDefaultBackRowShare,
-                                      0.0, 1.0, false, true);
+  s.back_row_share = resolve_in_range("back_row_share", p.back_row_share, kDefaultBackRowShare, 0.0,
+                                      1.0, false, true);
   s.min_edge_length =
       resolve_length("min_edge_length", p.min_edge_length, kDefaultMinEdgeLength, body);
   s.floor_z = resolve_floor(p, body);

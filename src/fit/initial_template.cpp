@@ -41,8 +41,8 @@ std::vector<StripFace> strip_faces(bool headrest) {
       {SEAT_ROW_UPPER_BACK, row_roles(SEAT_ROW_UPPER_BACK, 0), SEAT_ROW_UPPER_BACK, 3},
   };
   if (headrest) {
-    f.push_back({SEAT_PART_HEADREST, bit(SEAT_ROLE_NECK) | bit(SEAT_ROLE_HEAD),
-                 SEAT_ROW_UPPER_BACK, -1});
+    f.push_back(
+        {SEAT_PART_HEADREST, bit(SEAT_ROLE_NECK) | bit(SEAT_ROLE_HEAD), SEAT_ROW_UPPER_BACK, -1});
   }
   return f;
 }
@@ -162,7 +162,8 @@ SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>
     g.faces.push_back(face);
   }
   for (const Eigen::Vector3d& v : g.vertices) {
-    if (!v.allFinite()) fail(SEAT_ERR_INTERNAL, "the initial template produced a non-finite vertex");
+    if (!v.allFinite())
+      fail(SEAT_ERR_INTERNAL, "the initial template produced a non-finite vertex");
   }
   return g;
 }

@@ -51,7 +51,8 @@ FaceFrame face_frame(const SeatGrid& g, uint32_t r, uint32_t c) {
   f.centre = Eigen::Vector3d::Zero();
   for (uint32_t i : q) f.centre += g.vertices[i] / 4.0;
   f.normal = (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
-  f.normal = f.normal.norm() > 1e-12 ? Eigen::Vector3d(f.normal.normalized()) : Eigen::Vector3d::UnitZ();
+  f.normal =
+      f.normal.norm() > 1e-12 ? Eigen::Vector3d(f.normal.normalized()) : Eigen::Vector3d::UnitZ();
   f.axis_u = f.normal.unitOrthogonal();
   f.axis_v = f.normal.cross(f.axis_u);
   for (int i = 0; i < 4; ++i) {
@@ -229,7 +230,7 @@ FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, con
 }  // namespace
 
 bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
-                  const std::vector<uint8_t>* pinned, const FaceCuts* first) {
+                const std::vector<uint8_t>* pinned, const FaceCuts* first) {
   const std::vector<Eigen::Vector3d> original = g.vertices;
   std::vector<Eigen::Vector3d> best = g.vertices;
   double best_cut = std::numeric_limits<double>::infinity();

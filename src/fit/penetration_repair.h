@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "body/posed_body.h"
-#include "geometry/body_proximity.h"
 #include "fit/seat_grid.h"
+#include "geometry/body_proximity.h"
 
 namespace seat {
 
@@ -34,7 +34,7 @@ int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullp
 // deeper than a vertex may move leaves it as it was, and so its metrics).
 // first: the grid's cuts where the metrics already found them (saves a query).
 bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
-                  const std::vector<uint8_t>* pinned, const FaceCuts* first = nullptr);
+                const std::vector<uint8_t>* pinned, const FaceCuts* first = nullptr);
 
 // The outermost ring of the grid's vertices, pinned.
 std::vector<uint8_t> outer_ring(const SeatGrid& grid);

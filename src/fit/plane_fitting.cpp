@@ -204,9 +204,8 @@ void refine_on_support(const SegmentPoints& points, const PlaneContext& ctx, con
 // The plane of a normal through a point, scored: eq. 4.5 moves it until it
 // touches the collision vertices, so with any collision vertices its place
 // follows from the normal alone.
-PlaneFit plane_of_normal(const SegmentPoints& points, const PlaneContext& ctx,
-                         const FitControls& c, const Eigen::Vector3d& normal,
-                         const Eigen::Vector3d& through) {
+PlaneFit plane_of_normal(const SegmentPoints& points, const PlaneContext& ctx, const FitControls& c,
+                         const Eigen::Vector3d& normal, const Eigen::Vector3d& through) {
   PlaneFit fit;
   fit.method = SEAT_FIT_RANSAC;
   fit.found = true;

@@ -18,9 +18,9 @@ namespace seat {
 
 // A segment's vertices, copied out contiguously for the inner loops.
 struct SegmentPoints {
-  std::vector<Eigen::Vector3d> relevant;  // V^R (eq. 4.1)
-  std::vector<double> weight;             // w^r of each relevant vertex
-  std::vector<double> relevant_softness;  // t^s of each relevant vertex
+  std::vector<Eigen::Vector3d> relevant;   // V^R (eq. 4.1)
+  std::vector<double> weight;              // w^r of each relevant vertex
+  std::vector<double> relevant_softness;   // t^s of each relevant vertex
   std::vector<Eigen::Vector3d> collision;  // V^C (eq. 4.2)
   std::vector<double> collision_softness;
   Eigen::Vector3d reference = Eigen::Vector3d::UnitZ();  // eq. 4.3, towards the body
@@ -30,8 +30,8 @@ struct SegmentPoints {
 struct FitControls {
   uint32_t iterations = 300;
   double supporting_distance = 0.02;
-  double reference_penalty = 1.0;  // lambda^r
-  double angle_penalty = 1.0;      // lambda^a
+  double reference_penalty = 1.0;              // lambda^r
+  double angle_penalty = 1.0;                  // lambda^a
   double reference_angle = 0.785398163397448;  // eq. 4.7's pi/4
   double parent_angle = 0.523598775598299;     // eq. 4.8's pi/6 and 4.10's m^alpha
 };
@@ -40,7 +40,7 @@ struct FitControls {
 struct PlaneContext {
   bool has_parent = false;  // eq. 4.8 / 4.10 and the "between the centres" test
   Plane parent;
-  bool has_side = false;    // eq. 4.10 instead of 4.8
+  bool has_side = false;  // eq. 4.10 instead of 4.8
   Eigen::Vector3d side = Eigen::Vector3d::UnitY();
 };
 
@@ -71,11 +71,11 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& conte
 // The degeneration test of eq. 4.11 needs the previous segment's geometry.
 struct DegenerationGuard {
   bool active = false;
-  Eigen::Vector3d v0;        // the previous segment's locked vertex next to v1
-  Eigen::Vector3d d0;        // that segment's row line direction at v0 (outwards)
+  Eigen::Vector3d v0;  // the previous segment's locked vertex next to v1
+  Eigen::Vector3d d0;  // that segment's row line direction at v0 (outwards)
   Eigen::Vector3d previous_normal;
-  Plane previous;            // the plane the candidate meets along its lower edge
-  double width = 0.13;       // the border width
+  Plane previous;       // the plane the candidate meets along its lower edge
+  double width = 0.13;  // the border width
 };
 
 // Planes through the locked vertices a, b and each relevant vertex in turn

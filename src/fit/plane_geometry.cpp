@@ -1,7 +1,7 @@
 #include "fit/plane_geometry.h"
 
-#include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace seat {

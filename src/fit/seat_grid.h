@@ -16,10 +16,10 @@ namespace seat {
 struct FittedPlane {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, towards the body
-  int32_t part = SEAT_PART_NONE;  // SEAT_ROW_* or SEAT_PART_*
-  int32_t column = -1;            // 0, 1, 2; -1 for a whole-row plane
-  int32_t method = SEAT_FIT_PCA;  // SEAT_FIT_*
-  double supported_weight = 0;    // w_P, eq. 4.6
+  int32_t part = SEAT_PART_NONE;                      // SEAT_ROW_* or SEAT_PART_*
+  int32_t column = -1;                                // 0, 1, 2; -1 for a whole-row plane
+  int32_t method = SEAT_FIT_PCA;                      // SEAT_FIT_*
+  double supported_weight = 0;                        // w_P, eq. 4.6
 };
 
 struct GridFace {
@@ -50,9 +50,9 @@ struct SeatGrid {
   std::vector<GridFace> faces;
   std::vector<FittedPlane> planes;
   std::vector<DetachedArmrest> detached;  // the initial model's, added last
-  uint32_t structure = 0;    // SEAT_STRUCTURE_* bits
-  uint32_t fitted_rows = 0;  // template rows kept (7, fewer for a stool)
-  double floor_z = 0;        // metres
+  uint32_t structure = 0;                 // SEAT_STRUCTURE_* bits
+  uint32_t fitted_rows = 0;               // template rows kept (7, fewer for a stool)
+  double floor_z = 0;                     // metres
 
   uint32_t vertex_index(uint32_t r, uint32_t c) const { return r * (cols + 1) + c; }
   const Eigen::Vector3d& vertex(uint32_t r, uint32_t c) const {

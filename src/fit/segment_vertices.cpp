@@ -67,9 +67,9 @@ Eigen::Vector3d reference_normal(const BodyIndex& index, const std::vector<uint3
 }
 
 SegmentPoints make_segment_points(const BodyIndex& index, const std::vector<uint32_t>& relevant,
-                                  const std::vector<uint32_t>& collision,
-                                  const Eigen::Vector3d& up, const Eigen::Vector3d& side,
-                                  double margin, double trim_fraction) {
+                                  const std::vector<uint32_t>& collision, const Eigen::Vector3d& up,
+                                  const Eigen::Vector3d& side, double margin,
+                                  double trim_fraction) {
   SegmentPoints p;
   const PosedBody& body = *index.body;
   double ulo = std::numeric_limits<double>::infinity(), uhi = -ulo, slo = ulo, shi = -ulo;

@@ -57,9 +57,9 @@ std::vector<uint32_t> collision_vertices(const BodyIndex& index, uint32_t mask);
 // over the relevant vertices' footprint (their extent along up, trimmed at the
 // ends, and along side plus margin): the plane is infinite, but the face is not.
 SegmentPoints make_segment_points(const BodyIndex& index, const std::vector<uint32_t>& relevant,
-                                  const std::vector<uint32_t>& collision,
-                                  const Eigen::Vector3d& up, const Eigen::Vector3d& side,
-                                  double margin, double trim = kFootprintTrim);
+                                  const std::vector<uint32_t>& collision, const Eigen::Vector3d& up,
+                                  const Eigen::Vector3d& side, double margin,
+                                  double trim = kFootprintTrim);
 
 // Eq. 4.3, weighted by importance: minus the mean normal of the relevant
 // vertices (the plane's normal faces the body, the body's normals face away

@@ -48,8 +48,7 @@ class BodyProximity {
   // v's position after the body moved, from v's cell's list (v's own closest
   // triangle, on that list, tried first). Returns false, answering nothing,
   // when x has left the reach the list was made for.
-  bool closest_moved(uint32_t v, const Eigen::Vector3d& x, double bound_sq,
-                     SurfaceHit& hit) const;
+  bool closest_moved(uint32_t v, const Eigen::Vector3d& x, double bound_sq, SurfaceHit& hit) const;
 
  private:
   void settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d>& positions,

@@ -17,9 +17,8 @@ BoxTree::BoxTree(const std::vector<Box3>& boxes) {
   build(boxes, centres, 0, static_cast<uint32_t>(boxes.size()));
 }
 
-int32_t BoxTree::build(const std::vector<Box3>& boxes,
-                       const std::vector<Eigen::Vector3d>& centres, uint32_t begin,
-                       uint32_t end) {
+int32_t BoxTree::build(const std::vector<Box3>& boxes, const std::vector<Eigen::Vector3d>& centres,
+                       uint32_t begin, uint32_t end) {
   const int32_t index = static_cast<int32_t>(nodes_.size());
   nodes_.emplace_back();
   Box3 box, spread;

@@ -79,7 +79,7 @@ class BoxTree {
 
   struct Node {
     Box3 box;
-    uint32_t begin = 0, end = 0;     // items_[begin, end) for a leaf
+    uint32_t begin = 0, end = 0;    // items_[begin, end) for a leaf
     int32_t left = -1, right = -1;  // children; -1 for a leaf
   };
 

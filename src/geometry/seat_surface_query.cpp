@@ -13,8 +13,7 @@
 namespace seat {
 namespace {
 
-double corner_angle(const Eigen::Vector3d& at, const Eigen::Vector3d& p,
-                    const Eigen::Vector3d& q) {
+double corner_angle(const Eigen::Vector3d& at, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
   const Eigen::Vector3d u = p - at, v = q - at;
   return std::atan2(u.cross(v).norm(), u.dot(v));
 }
@@ -46,8 +45,8 @@ SeatSurface::SeatSurface(const SeatGrid& grid) : vertices_(grid.vertices) {
     const Eigen::Vector3d& c = vertices_[tri[2]];
     frames_.emplace_back(a, b, c);
     const Eigen::Vector3d n = (b - a).cross(c - a);
-    const double size = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(),
-                                  (a - c).squaredNorm()});
+    const double size =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     // Zero-area triangles (collapsed grid edges) have no side; their
     // neighbours cover every point they could be closest for.
     if (!(n.norm() > 1e-14 * size)) {
@@ -123,9 +122,8 @@ void SeatSurface::build_pseudo_normals() {
     const auto& tri = triangles_[t];
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d& at = vertices_[tri[k]];
-      vertex_normals_[tri[k]] += corner_angle(at, vertices_[tri[(k + 1) % 3]],
-                                              vertices_[tri[(k + 2) % 3]]) *
-                                 normals_[t];
+      vertex_normals_[tri[k]] +=
+          corner_angle(at, vertices_[tri[(k + 1) % 3]], vertices_[tri[(k + 2) % 3]]) * normals_[t];
     }
   }
 }
@@ -166,8 +164,7 @@ SurfaceHit SeatSurface::closest(const Eigen::Vector3d& p, double bound_sq, uint3
     consider(p, b.triangle, best, rejected);
   }
   if (!best.found()) best.squared_distance = std::numeric_limits<double>::infinity();
-  if (lower_bound_sq)
-    *lower_bound_sq = best.found() ? best.squared_distance : rejected;
+  if (lower_bound_sq) *lower_bound_sq = best.found() ? best.squared_distance : rejected;
   return best;
 }
 
@@ -294,9 +291,8 @@ bool SeatSurface::ray_crosses(uint32_t t, const Eigen::Vector3d& p) const {
   // Barycentric weights: each vertex gets its opposite edge's value.
   const double sum = e0 + e1 + e2;
   if (sum == 0) return false;
-  const double z = (e1 * vertices_[tri[0]].z() + e2 * vertices_[tri[1]].z() +
-                    e0 * vertices_[tri[2]].z()) /
-                   sum;
+  const double z =
+      (e1 * vertices_[tri[0]].z() + e2 * vertices_[tri[1]].z() + e0 * vertices_[tri[2]].z()) / sum;
   return z > p.z();
 }
 
@@ -338,7 +334,9 @@ int SeatSurface::side_of(const Eigen::Vector3d& p, const SurfaceHit& hit) const 
   const auto& tri = triangles_[t];
   Eigen::Vector3d n;
   switch (hit.feature) {
-    case TriangleFeature::kFace: n = normals_[t]; break;
+    case TriangleFeature::kFace:
+      n = normals_[t];
+      break;
     case TriangleFeature::kEdgeAB:
     case TriangleFeature::kEdgeBC:
     case TriangleFeature::kEdgeCA: {

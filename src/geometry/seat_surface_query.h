@@ -103,8 +103,8 @@ class SeatSurface {
   void consider(const Eigen::Vector3d& p, uint32_t t, SurfaceHit& best, double& rejected) const;
   // Squared lower bound on p's distance to b's triangle: its plane, its box.
   static inline double bound_sq_of(const Bound& b, const Eigen::Vector3d& p) {
-    const double plane = b.normal.x() * p.x() + b.normal.y() * p.y() + b.normal.z() * p.z() -
-                         b.offset;
+    const double plane =
+        b.normal.x() * p.x() + b.normal.y() * p.y() + b.normal.z() * p.z() - b.offset;
     const double gx = std::max(std::max(b.lo.x() - p.x(), p.x() - b.hi.x()), 0.0);
     const double gy = std::max(std::max(b.lo.y() - p.y(), p.y() - b.hi.y()), 0.0);
     const double gz = std::max(std::max(b.lo.z() - p.z(), p.z() - b.hi.z()), 0.0);

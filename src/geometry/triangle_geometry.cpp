@@ -46,8 +46,7 @@ bool on_segment_2d(const Vector2d& a, const Vector2d& b, const Vector2d& p) {
 }
 
 // Closed segments: touching and collinear overlap count.
-bool segments_meet_2d(const Vector2d& a, const Vector2d& b, const Vector2d& c,
-                      const Vector2d& d) {
+bool segments_meet_2d(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
   const int o1 = sign(orient2(a, b, c)), o2 = sign(orient2(a, b, d));
   const int o3 = sign(orient2(c, d, a)), o4 = sign(orient2(c, d, b));
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
@@ -188,10 +187,10 @@ bool triangles_intersect(const Vector3d& a0, const Vector3d& a1, const Vector3d&
   const Vector3d na = (a1 - a0).cross(a2 - a0), nb = (b1 - b0).cross(b2 - b0);
   const double la = na.norm(), lb = nb.norm();
   // Area relative to the squared size: below 1e-14 the normal is noise.
-  const double size_a = std::max({(a1 - a0).squaredNorm(), (a2 - a1).squaredNorm(),
-                                  (a0 - a2).squaredNorm()});
-  const double size_b = std::max({(b1 - b0).squaredNorm(), (b2 - b1).squaredNorm(),
-                                  (b0 - b2).squaredNorm()});
+  const double size_a =
+      std::max({(a1 - a0).squaredNorm(), (a2 - a1).squaredNorm(), (a0 - a2).squaredNorm()});
+  const double size_b =
+      std::max({(b1 - b0).squaredNorm(), (b2 - b1).squaredNorm(), (b0 - b2).squaredNorm()});
   if (!(la > 1e-14 * size_a) || !(lb > 1e-14 * size_b)) return false;
   const Vector3d ua = na / la, ub = nb / lb;
   double db[3], da[3];

@@ -53,7 +53,6 @@ struct TriangleFrame {
 // triangles never intersect: their quad is flagged as non-convex anyway.
 bool triangles_intersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
                          const Eigen::Vector3d& a2, const Eigen::Vector3d& b0,
-                         const Eigen::Vector3d& b1, const Eigen::Vector3d& b2,
-                         double tolerance);
+                         const Eigen::Vector3d& b1, const Eigen::Vector3d& b2, double tolerance);
 
 }  // namespace seat

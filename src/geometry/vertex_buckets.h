@@ -17,8 +17,7 @@ class VertexBuckets {
  public:
   // Cells of `cell` across, bigger where the points span more than
   // max_cells_per_axis of them, so the dense cell array stays small.
-  VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell,
-                double max_cells_per_axis);
+  VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell, double max_cells_per_axis);
 
   bool empty() const { return cell_of_.empty(); }
   uint32_t cells() const { return static_cast<uint32_t>(start_.size() - 1); }
@@ -55,7 +54,7 @@ class VertexBuckets {
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double cell_size_ = 0;
   std::array<int64_t, 3> dims_{};
-  std::vector<uint32_t> cell_of_;  // per point
+  std::vector<uint32_t> cell_of_;   // per point
   std::vector<uint32_t> start_{0};  // per cell, into members_; one past the last
   std::vector<uint32_t> members_;   // point indices, by cell
 };

@@ -44,9 +44,9 @@ struct PointActivation {
 // Inlined by hand-hint: these two run K N times per pass and the compiler
 // otherwise keeps activation_of out of line.
 #if defined(__GNUC__)
-#define SEAT_HOT_INLINE inline __attribute__((always_inline))
+#  define SEAT_HOT_INLINE inline __attribute__((always_inline))
 #else
-#define SEAT_HOT_INLINE inline
+#  define SEAT_HOT_INLINE inline
 #endif
 
 SEAT_HOT_INLINE PointActivation activation_of(const SupportPoint& p, const Vector6d& l) {
@@ -71,11 +71,11 @@ struct Linearisation {
 // needs only m, q = r x m and r: those go into a few running sums.
 struct HessianSums {
   Eigen::Matrix3d mm = Eigen::Matrix3d::Zero(), qm = Eigen::Matrix3d::Zero(),
-                  qq = Eigen::Matrix3d::Zero();  // sum alpha m m^T, q m^T, q q^T
-  double iso = 0;                                // sum beta
-  Eigen::Vector3d iso_r = Eigen::Vector3d::Zero();      // sum beta r
-  Eigen::Matrix3d iso_rr = Eigen::Matrix3d::Zero();     // sum beta r r^T
-  double iso_r2 = 0;                                    // sum beta |r|^2
+                  qq = Eigen::Matrix3d::Zero();      // sum alpha m m^T, q m^T, q q^T
+  double iso = 0;                                    // sum beta
+  Eigen::Vector3d iso_r = Eigen::Vector3d::Zero();   // sum beta r
+  Eigen::Matrix3d iso_rr = Eigen::Matrix3d::Zero();  // sum beta r r^T
+  double iso_r2 = 0;                                 // sum beta |r|^2
 
   void add_full(const SupportPoint& p, double alpha, double beta) {
     const Eigen::Vector3d q = p.lever.cross(p.direction);
@@ -100,8 +100,7 @@ struct HessianSums {
 };
 
 // The weights of a point's fully-active moment (see HessianSums).
-void full_moment_weights(const FrictionPyramid& f, double weight, double& alpha,
-                         double& beta) {
+void full_moment_weights(const FrictionPyramid& f, double weight, double& alpha, double& beta) {
   const double g = 0.5 * weight * f.scale * f.scale * f.edges;
   const double mu2 = f.mu * f.mu;
   alpha = g * (1.0 - 0.5 * mu2);
@@ -135,8 +134,8 @@ Eigen::Matrix<double, 6, 3> basis_generators(const SupportPoint& p) {
 
 // With `record`, each point's force and largest activation go into it, so
 // the accepted pass leaves the solution's forces behind at no extra cost.
-Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
-                        const Vector6d& l, std::vector<PointForce>* record) {
+Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active, const Vector6d& l,
+                        std::vector<PointForce>* record) {
   const FrictionPyramid& f = problem.pyramid;
   const auto& points = *problem.points;
   const double mu2 = f.mu * f.mu;
@@ -174,7 +173,7 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
       const double g = half_w * f.scale * f.scale;
       const double k = f.edges;
       Eigen::Matrix3d delta;
-      delta << active - k, m_c, m_s,  //
+      delta << active - k, m_c, m_s,        //
           m_c, m_cc - 0.5 * k * mu2, m_cs,  //
           m_s, m_cs, m_ss - 0.5 * k * mu2;
       if (f.edges < 3) delta << active - k, 0, 0, 0, 0, 0, 0, 0, 0;
@@ -188,8 +187,7 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active,
     penalty += 0.5 * half_w * squares;
     // beta_j = (w/2) s_j and the point's force sum_j beta_j e_j in world axes.
     const Eigen::Vector3d point_force =
-        (half_w * f.scale) *
-        (sigma0 * p.direction + sigma1 * p.tangent1 + sigma2 * p.tangent2);
+        (half_w * f.scale) * (sigma0 * p.direction + sigma1 * p.tangent1 + sigma2 * p.tangent2);
     force += point_force;
     torque += p.lever.cross(point_force);
     if (record) (*record)[i] = {point_force, largest};
@@ -290,8 +288,7 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
     // generators are active; the line search then bounds it.
     const double trace = lin.hessian.trace();
     const double ridge = trace > 0 ? 1e-13 * trace : 1.0;
-    const Vector6d step =
-        (lin.hessian + ridge * Matrix6d::Identity()).ldlt().solve(lin.residual);
+    const Vector6d step = (lin.hessian + ridge * Matrix6d::Identity()).ldlt().solve(lin.residual);
     const double slope = lin.residual.dot(step);
     // Near the optimum the gain a step promises falls below the rounding of
     // the dual value itself; there the Newton step is taken as it is while it

@@ -25,10 +25,10 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct FrictionPyramid {
-  int edges = 1;       // 1: frictionless, a single generator along m
+  int edges = 1;  // 1: frictionless, a single generator along m
   double mu = 0;
   std::vector<double> mu_cos, mu_sin;  // mu cos(phi_j), mu sin(phi_j)
-  double scale = 1;    // 1 / sqrt(1 + mu^2)
+  double scale = 1;                    // 1 / sqrt(1 + mu^2)
 };
 
 FrictionPyramid make_pyramid(bool frictionless, int edges, double mu);

@@ -60,8 +60,7 @@ double loaded_area(const PosedBody& body, const std::vector<double>& activation,
     // A corner that cannot be supported ends the load half-way along its edges.
     for (int c = 0; c < 3; ++c) s[c] = candidate[t[c]] ? activation[t[c]] : -largest;
     const Eigen::Vector3d& a = body.positions[t[0]];
-    const double area =
-        0.5 * (body.positions[t[1]] - a).cross(body.positions[t[2]] - a).norm();
+    const double area = 0.5 * (body.positions[t[1]] - a).cross(body.positions[t[2]] - a).norm();
     total += positive_area(s, area);
   }
   return total;
@@ -84,8 +83,7 @@ void add_role_loads(const PosedBody& body, const ImportanceSettings& s, size_t v
 
 ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSettings& s) {
   const SupportCandidates candidates = select_support_candidates(body, s);
-  const DualProblem problem =
-      make_problem(candidates, s, body.stats.mass_kg * kGravity);
+  const DualProblem problem = make_problem(candidates, s, body.stats.mass_kg * kGravity);
   const DualSolution solution = solve_equilibrium_dual(problem, s.max_iterations);
 
   const size_t n = body.positions.size();

@@ -32,11 +32,11 @@ struct ImportanceSummary {
 };
 
 struct ImportanceMap {
-  std::vector<double> pressure;            // Pa, every vertex
-  std::vector<Eigen::Vector3d> force;      // N, internal axes
-  std::vector<double> importance;          // what the fitting weighs by
-  std::vector<double> vertex_area;         // m^2, every vertex
-  std::vector<double> vertex_stiffness;    // N/m^3, every vertex (0: not supportable)
+  std::vector<double> pressure;          // Pa, every vertex
+  std::vector<Eigen::Vector3d> force;    // N, internal axes
+  std::vector<double> importance;        // what the fitting weighs by
+  std::vector<double> vertex_area;       // m^2, every vertex
+  std::vector<double> vertex_stiffness;  // N/m^3, every vertex (0: not supportable)
   ImportanceSummary summary;
 };
 

@@ -39,8 +39,8 @@ void resolve_stiffness(const seat_importance_params_t& p, ImportanceSettings& s)
     check_finite_value(field, k);
     if (r >= SEAT_ROLE_COUNT) {
       if (k != 0) {
-        fail(SEAT_ERR_INVALID_ARGUMENT, "%s is %g but role %d does not exist; it must be 0",
-             field, k, r);
+        fail(SEAT_ERR_INVALID_ARGUMENT, "%s is %g but role %d does not exist; it must be 0", field,
+             k, r);
       }
       continue;
     }
@@ -65,8 +65,9 @@ void resolve_host_importance(const seat_array_t& array, const PosedBody& body,
   double sum = 0;
   for (uint64_t i = 0; i < vertices; ++i) {
     const double v = view.f64(i, 0);
-    if (v < 0) fail(SEAT_ERR_OUT_OF_RANGE, "importance[%llu] %g is negative",
-                    static_cast<unsigned long long>(i), v);
+    if (v < 0)
+      fail(SEAT_ERR_OUT_OF_RANGE, "importance[%llu] %g is negative",
+           static_cast<unsigned long long>(i), v);
     s.host_importance[i] = v;
     sum += v;
   }
@@ -102,8 +103,7 @@ ImportanceSettings validate_importance_params(const seat_importance_params_t& p,
   s.support_cone_cos = std::cos(cone_deg * kPi / 180.0);
   if (p.floor_band != 0) {
     const double metres = p.floor_band / body.frame.units_per_metre();
-    check_range("floor_band", p.floor_band, 0.0, body.frame.length_out(body.stats.size),
-                true);
+    check_range("floor_band", p.floor_band, 0.0, body.frame.length_out(body.stats.size), true);
     s.floor_band = metres;
   }
   if (p.max_iterations != 0) {

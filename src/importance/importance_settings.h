@@ -28,12 +28,12 @@ struct ImportanceSettings {
   double friction_mu = kDefaultFrictionMu;
   double support_cone_cos = 0;  // cos(support_cone_deg)
   bool floor = false;
-  bool front_support = false;  // may the support push the person backwards?
-  bool through_body = false;   // may it push where the body covers itself?
+  bool front_support = false;                   // may the support push the person backwards?
+  bool through_body = false;                    // may it push where the body covers itself?
   double floor_band = kDefaultFloorBandMetres;  // metres
   uint32_t max_iterations = kDefaultMaxIterations;
   std::array<double, SEAT_ROLE_COUNT> stiffness{};  // N/m^3, 0 for unsupported roles
-  std::vector<double> host_importance;  // empty: the fitting uses the pressure
+  std::vector<double> host_importance;              // empty: the fitting uses the pressure
 };
 
 // The shim has already gated struct_size, flags and reserved bytes.

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace seat {
 namespace {
 
@@ -154,8 +153,8 @@ class TriangleGrid {
       const auto& tri = body_.triangles[t];
       Eigen::Vector3d n = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
       if (n.norm() > 0) n.normalize();
-      screen_[t] = {static_cast<float>(n.x()), static_cast<float>(n.y()),
-                    static_cast<float>(n.z()), static_cast<float>(n.dot(x[tri[0]]))};
+      screen_[t] = {static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()),
+                    static_cast<float>(n.dot(x[tri[0]]))};
       const uint8_t role = role_[tri[0]];
       triangle_role_[t] = role;
       for_cells(box_of(t), [&](size_t c) {

@@ -25,8 +25,8 @@ bool is_foot_role(int32_t role) {
 
 // Skinning-weighted stiffness of the supported roles (0 where every role of
 // the vertex is switched off), and the weight share that belongs to the feet.
-void vertex_stiffness_and_foot_share(const PosedBody& body, const ImportanceSettings& s,
-                                     size_t v, double& stiffness, double& foot_share) {
+void vertex_stiffness_and_foot_share(const PosedBody& body, const ImportanceSettings& s, size_t v,
+                                     double& stiffness, double& foot_share) {
   stiffness = 0;
   foot_share = 0;
   for (uint64_t k = body.influence_begin[v]; k < body.influence_begin[v + 1]; ++k) {
@@ -57,8 +57,8 @@ std::vector<double> cover_shares(const PosedBody& body, const SupportCandidates&
   std::vector<double> share;
   share.reserve(out.points.size());
   for (const SupportPoint& p : out.points) {
-    share.push_back(std::clamp((distance[p.vertex] - kCoverFull) / (kCoverReach - kCoverFull),
-                               0.0, 1.0));
+    share.push_back(
+        std::clamp((distance[p.vertex] - kCoverFull) / (kCoverReach - kCoverFull), 0.0, 1.0));
   }
   return share;
 }
@@ -84,15 +84,13 @@ std::vector<double> vertex_areas(const PosedBody& body) {
   std::vector<double> area(body.positions.size(), 0.0);
   for (const auto& t : body.triangles) {
     const Eigen::Vector3d& a = body.positions[t[0]];
-    const double third =
-        (body.positions[t[1]] - a).cross(body.positions[t[2]] - a).norm() / 6.0;
+    const double third = (body.positions[t[1]] - a).cross(body.positions[t[2]] - a).norm() / 6.0;
     for (uint32_t v : t) area[v] += third;
   }
   return area;
 }
 
-SupportCandidates select_support_candidates(const PosedBody& body,
-                                            const ImportanceSettings& s) {
+SupportCandidates select_support_candidates(const PosedBody& body, const ImportanceSettings& s) {
   SupportCandidates out;
   out.vertex_area = vertex_areas(body);
   const size_t n = body.positions.size();

@@ -15,10 +15,10 @@ namespace seat {
 
 struct SupportPoint {
   uint32_t vertex;
-  Eigen::Vector3d lever;      // x - centre of mass, metres
-  Eigen::Vector3d direction;  // unit support direction m, into the body
+  Eigen::Vector3d lever;               // x - centre of mass, metres
+  Eigen::Vector3d direction;           // unit support direction m, into the body
   Eigen::Vector3d tangent1, tangent2;  // with m, a right-handed orthonormal basis
-  double area;       // m^2 of surface that presses along m
+  double area;                         // m^2 of surface that presses along m
   double stiffness;  // N/m^3, the skinning-weighted stiffness of the supported roles
 };
 

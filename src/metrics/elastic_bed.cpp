@@ -53,7 +53,7 @@ struct Spring {
 };
 
 struct Pose {
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // of the centre of mass
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // of the centre of mass
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // about it
 };
 
@@ -123,8 +123,8 @@ struct Track {
   std::vector<double> signed_low;  // lower bound on the signed distance
   std::vector<double> clear;       // lower bound on the unsigned distance
   std::vector<uint8_t> inside;
-  std::vector<double> lever;       // |x - c|, which a rigid motion keeps
-  Pose pose;                       // where these hold
+  std::vector<double> lever;  // |x - c|, which a rigid motion keeps
+  Pose pose;                  // where these hold
 };
 
 Track start_track(const BedInput& in) {
@@ -140,7 +140,7 @@ Track start_track(const BedInput& in) {
     t.inside[v] = in.proximity.inside(v);
     t.clear[v] = d;
     // An inside vertex the proximity did not reach is deeper than the band.
-    t.signed_low[v] = !t.inside[v] ? d
+    t.signed_low[v] = !t.inside[v]            ? d
                       : in.proximity.found(v) ? -d
                                               : -std::numeric_limits<double>::infinity();
   }
@@ -203,8 +203,8 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
     const double moved = (x - last).norm();
     track.signed_low[v] -= moved;
     track.clear[v] -= moved;
-    const bool kept = in.surface.closed() && track.clear[v] > 1e-9 &&
-                      (x.z() < floor_z) == (last.z() < floor_z);
+    const bool kept =
+        in.surface.closed() && track.clear[v] > 1e-9 && (x.z() < floor_z) == (last.z() < floor_z);
     if (!kept) track.clear[v] = std::min(track.clear[v], 0.0);
     if (track.signed_low[v] > later) continue;
     const double reach = std::max(later, -track.signed_low[v]);
@@ -221,8 +221,9 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
   if (!far.empty()) {
     const BodyProximity local(in.surface, far_positions, far_reach, 0.0);
     for (size_t k = 0; k < far.size(); ++k) {
-      const SurfaceHit hit = local.found(k) ? in.surface.closest_on(far_positions[k], local.triangle(k))
-                                            : SurfaceHit{};
+      const SurfaceHit hit = local.found(k)
+                                 ? in.surface.closest_on(far_positions[k], local.triangle(k))
+                                 : SurfaceHit{};
       settle(far[k].vertex, far_positions[k], hit, far[k].reach, far[k].kept);
     }
   }
@@ -235,8 +236,8 @@ double penetration(const Spring& sp, const Vector6d& xi) {
 }
 
 struct Linearisation {
-  double u = 0;       // U(xi)
-  double scale = 0;   // the size of U's terms, for its rounding
+  double u = 0;      // U(xi)
+  double scale = 0;  // the size of U's terms, for its rounding
   Vector6d g = Vector6d::Zero();
   Matrix6d h = Matrix6d::Zero();
 };
@@ -409,8 +410,9 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
   if (surface.empty() || positions.empty() || !(weight > 0)) return out;
   if (proximity.size() != positions.size() || proximity.radius() < settings.band ||
       proximity.radius() < settings.later_band)
-    fail(SEAT_ERR_INTERNAL, "elastic bed: proximity of %zu vertices within %g m for %zu within %g m",
-         proximity.size(), proximity.radius(), positions.size(), settings.band);
+    fail(SEAT_ERR_INTERNAL,
+         "elastic bed: proximity of %zu vertices within %g m for %zu within %g m", proximity.size(),
+         proximity.radius(), positions.size(), settings.band);
   const BedInput in{positions, stiffness, area, centre_of_mass, surface, proximity, settings};
   Pose pose;
   size_t expected = 0;

@@ -32,11 +32,11 @@ struct ElasticBedSettings {
   // by millimetres; only vertices that may lie inside the seat or this close
   // to it there are measured again.
   double later_band = 0.01;
-  double default_stiffness = 2.5e5;  // N/m^3, where a vertex has none
-  uint32_t passes = 3;               // linearisations (re-measured distances)
+  double default_stiffness = 2.5e5;     // N/m^3, where a vertex has none
+  uint32_t passes = 3;                  // linearisations (re-measured distances)
   uint32_t max_newton_iterations = 50;  // per pass
-  double max_translation = 0.2;      // metres: beyond, the body is not held
-  double max_rotation = 0.5;         // radians: likewise
+  double max_translation = 0.2;         // metres: beyond, the body is not held
+  double max_rotation = 0.5;            // radians: likewise
   // Re-measure the springs at the final pose and report the imbalance there
   // (one more distance pass; for docs/metrics.md's figures, not the ABI).
   bool measure_final_residual = false;
@@ -45,12 +45,12 @@ struct ElasticBedSettings {
 struct ElasticBedResult {
   uint32_t iterations = 0;  // Newton iterations over all passes
   uint32_t passes = 0;
-  bool held = false;        // the last pass reached force and torque balance
-  bool ran_away = false;    // stopped at max_translation / max_rotation
-  uint64_t springs = 0;     // springs the last pass measured
-  double load = 0;          // N, sum of p_i A_i
-  double weight_share = 0;  // vertical part of the seat's force / M g
-  double area = 0;          // m^2, sum of A_i where p_i > 0
+  bool held = false;         // the last pass reached force and torque balance
+  bool ran_away = false;     // stopped at max_translation / max_rotation
+  uint64_t springs = 0;      // springs the last pass measured
+  double load = 0;           // N, sum of p_i A_i
+  double weight_share = 0;   // vertical part of the seat's force / M g
+  double area = 0;           // m^2, sum of A_i where p_i > 0
   double mean_pressure = 0;  // Pa
   double peak_pressure = 0;  // Pa
   double sink = 0;           // m, the centre of mass's descent

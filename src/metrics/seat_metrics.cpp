@@ -7,12 +7,12 @@
 
 #include "core/error.h"
 #include "fit/detached_armrests.h"
-#include "importance/support_candidates.h"
 #include "geometry/body_proximity.h"
+#include "geometry/seat_surface_query.h"
+#include "importance/support_candidates.h"
 #include "metrics/elastic_bed.h"
 #include "metrics/grid_validity.h"
 #include "metrics/seat_penetration.h"
-#include "geometry/seat_surface_query.h"
 #include "metrics/total_support.h"
 
 namespace seat {
@@ -104,11 +104,9 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   // not cover their faces.
   const std::vector<double>* bounds =
       surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
-  SupportMeasure support =
-      measure_total_support(body, map.importance, map.force, weight, grid,
-                            settings.supporting_distance, softness, bounds,
-                            surface.empty() ? nullptr : &proximity.triangles(),
-                            detached ? &sheet_supported : nullptr);
+  SupportMeasure support = measure_total_support(
+      body, map.importance, map.force, weight, grid, settings.supporting_distance, softness, bounds,
+      surface.empty() ? nullptr : &proximity.triangles(), detached ? &sheet_supported : nullptr);
   m.supported_vertices = support.supported_vertices;
   m.supported = std::move(support.supported);
   m.total_support = support.total_support;
@@ -118,15 +116,16 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 
   const PenetrationMeasure penetration =
       measure_penetration(body.positions, softness, surface, proximity, detached ? &cut : nullptr);
-  m.penetrating_vertices = penetration.penetrating_vertices + sheet_penetration.penetrating_vertices;
+  m.penetrating_vertices =
+      penetration.penetrating_vertices + sheet_penetration.penetrating_vertices;
   m.penetration = std::max(penetration.penetration, sheet_penetration.penetration);
   m.face_cuts = cuts_by_face(proximity, softness, grid.faces.size());
 
   ElasticBedSettings bed_settings;
   bed_settings.band = kBand;
-  const ElasticBedResult bed = settle_on_elastic_bed(body.positions, stiffness, area,
-                                                     body.stats.centre_of_mass, weight, surface,
-                                                     proximity, bed_settings);
+  const ElasticBedResult bed =
+      settle_on_elastic_bed(body.positions, stiffness, area, body.stats.centre_of_mass, weight,
+                            surface, proximity, bed_settings);
   m.contact_iterations = bed.iterations;
   m.contact_load = bed.load;
   m.contact_weight_share = bed.weight_share;

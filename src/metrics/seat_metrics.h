@@ -39,9 +39,9 @@ struct SeatMetrics {
   FaceCuts face_cuts;                 // where: per face, within the band (for the repair)
 
   uint32_t contact_iterations = 0;
-  double contact_load = 0;          // N, the force the seat carries
-  double contact_weight_share = 0;  // its vertical part / M g
-  double contact_area = 0;          // m^2
+  double contact_load = 0;           // N, the force the seat carries
+  double contact_weight_share = 0;   // its vertical part / M g
+  double contact_area = 0;           // m^2
   double contact_mean_pressure = 0;  // Pa
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs

@@ -9,8 +9,7 @@ namespace seat {
 
 PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& softness,
-                                       const SeatSurface& surface,
-                                       const BodyProximity& proximity,
+                                       const SeatSurface& surface, const BodyProximity& proximity,
                                        std::vector<uint8_t>* cut) {
   PenetrationMeasure out;
   uint32_t hint = kNoTriangle;

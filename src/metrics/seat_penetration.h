@@ -22,8 +22,7 @@ struct PenetrationMeasure {
 // already marks (cut by another surface) are not counted again.
 PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& softness,
-                                       const SeatSurface& surface,
-                                       const BodyProximity& proximity,
+                                       const SeatSurface& surface, const BodyProximity& proximity,
                                        std::vector<uint8_t>* cut = nullptr);
 
 }  // namespace seat

@@ -43,8 +43,8 @@ bool inside_polygon(const std::array<Eigen::Vector2d, 4>& c, const Eigen::Vector
   bool inside = false;
   for (int i = 0, j = 3; i < 4; j = i++) {
     if ((c[i].y() > p.y()) != (c[j].y() > p.y())) {
-      const double x = c[i].x() + (c[j].x() - c[i].x()) * (p.y() - c[i].y()) /
-                                      (c[j].y() - c[i].y());
+      const double x =
+          c[i].x() + (c[j].x() - c[i].x()) * (p.y() - c[i].y()) / (c[j].y() - c[i].y());
       if (p.x() < x) inside = !inside;
     }
   }
@@ -81,8 +81,8 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
       bool ok = false;
       if (face.plane >= 0) {
         if (static_cast<size_t>(face.plane) >= grid.planes.size())
-          fail(SEAT_ERR_INTERNAL, "seat grid face (%u, %u) names plane %d of %zu", r, c,
-               face.plane, grid.planes.size());
+          fail(SEAT_ERR_INTERNAL, "seat grid face (%u, %u) names plane %d of %zu", r, c, face.plane,
+               grid.planes.size());
         const FittedPlane& plane = grid.planes[face.plane];
         const double length = plane.normal.norm();
         if (length > 0) {
@@ -147,8 +147,8 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
       // counted below
     } else if (excess <= 0) {
       const uint32_t t = closest_triangle ? (*closest_triangle)[v] : kNoSlab;
-      const uint32_t first = t != kNoSlab && t / 2 < slab_of_face.size() ? slab_of_face[t / 2]
-                                                                         : kNoSlab;
+      const uint32_t first =
+          t != kNoSlab && t / 2 < slab_of_face.size() ? slab_of_face[t / 2] : kNoSlab;
       supported = (first != kNoSlab && supports(first)) || tree.any_containing(x, supports);
     } else {
       for (size_t k = 0; k < warped.size() && slabs[warped[k]].off_plane >= excess && !supported;

@@ -44,8 +44,8 @@ EnergyTerms energy_terms(const SeatGrid& g, const SeatGrid& original, const Opti
       const std::array<uint32_t, 4> q = g.quad(r, c);
       double sum = 0, max_term = 0;
       for (int k = 0; k < 4; ++k) {
-        const double alpha = corner_angle(g.vertices[q[(k + 3) % 4]], g.vertices[q[k]],
-                                          g.vertices[q[(k + 1) % 4]]);
+        const double alpha =
+            corner_angle(g.vertices[q[(k + 3) % 4]], g.vertices[q[k]], g.vertices[q[(k + 1) % 4]]);
         sum += alpha;
         max_term += (alpha - kPi) * (alpha - kPi);
       }
@@ -55,7 +55,8 @@ EnergyTerms energy_terms(const SeatGrid& g, const SeatGrid& original, const Opti
       if (plane < 0) continue;
       const FittedPlane& p = g.planes[static_cast<size_t>(plane)];
       for (uint32_t v : q) {
-        const Eigen::Vector3d& through = s.plane_distance_from_start ? original.vertices[v] : p.centre;
+        const Eigen::Vector3d& through =
+            s.plane_distance_from_start ? original.vertices[v] : p.centre;
         const double d = (g.vertices[v] - through).dot(p.normal);
         out.plane_distance += s.plane_distance * w.importance[v] * d * d;
       }

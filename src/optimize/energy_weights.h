@@ -22,10 +22,10 @@ constexpr double kOuterLoopLaplacianWeight = 0.01;
 constexpr double kOuterRingRegularWeight = 3.0;
 
 struct EnergyWeights {
-  std::vector<double> importance;      // w_i of eq. 5.4 and 5.5, per vertex
-  std::vector<double> laplacian;       // w_j of eq. 5.2, per vertex
-  std::vector<double> regular_angle;   // w_j^1 of eq. 5.3, per face
-  std::vector<double> max_angle;       // w_j^2 of eq. 5.3, per face
+  std::vector<double> importance;     // w_i of eq. 5.4 and 5.5, per vertex
+  std::vector<double> laplacian;      // w_j of eq. 5.2, per vertex
+  std::vector<double> regular_angle;  // w_j^1 of eq. 5.3, per face
+  std::vector<double> max_angle;      // w_j^2 of eq. 5.3, per face
 };
 
 EnergyWeights energy_weights(const SeatGrid& grid);

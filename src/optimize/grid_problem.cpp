@@ -87,7 +87,8 @@ class ParameterisedCost final : public ceres::CostFunction {
       if (jac[x.rect] != nullptr) {
         for (int i = 0; i < m; ++i)
           for (int q = 0; q < 4; ++q)
-            for (int a = 0; a < 3; ++a) jac[x.rect][i * 4 + q] += J[i * 3 + a] * f.d_rect[a * 4 + q];
+            for (int a = 0; a < 3; ++a)
+              jac[x.rect][i * 4 + q] += J[i * 3 + a] * f.d_rect[a * 4 + q];
       }
       if (jac[x.height] != nullptr) {
         for (int i = 0; i < m; ++i) jac[x.height][i] += J[i * 3 + 2];
@@ -137,10 +138,12 @@ GridProblem::~GridProblem() = default;
 void GridProblem::add_term(std::unique_ptr<ceres::CostFunction> cost,
                            const std::vector<uint32_t>& vertices) {
   bool all_free = true;
-  for (uint32_t v : vertices) all_free = all_free && parameters_.source(v).role == VertexSource::kFree;
+  for (uint32_t v : vertices)
+    all_free = all_free && parameters_.source(v).role == VertexSource::kFree;
   Term term;
   if (all_free) {
-    for (uint32_t v : vertices) term.blocks.push_back(static_cast<int>(parameters_.source(v).index));
+    for (uint32_t v : vertices)
+      term.blocks.push_back(static_cast<int>(parameters_.source(v).index));
     term.cost = cost.release();
   } else {
     term.cost = new ParameterisedCost(std::move(cost), vertices, parameters_, term.blocks);
@@ -201,7 +204,8 @@ void GridProblem::add_penalties(const OptimizeSettings& s) {
       for (uint32_t c = 0; c <= g.cols; ++c) {
         const uint32_t v = g.vertex_index(r, c);
         if (c < g.cols) add_term(min_edge_cost(derivatives_, limit, scale), {v, v + 1});
-        if (r < g.rows) add_term(min_edge_cost(derivatives_, limit, scale), {v, g.vertex_index(r + 1, c)});
+        if (r < g.rows)
+          add_term(min_edge_cost(derivatives_, limit, scale), {v, g.vertex_index(r + 1, c)});
       }
     }
   }
@@ -262,7 +266,8 @@ double GridProblem::energy(std::vector<double>* gradient) const {
     for (size_t k = 0; k < t.blocks.size(); ++k) {
       const ParameterBlock& b = blocks[t.blocks[k]];
       for (int i = 0; i < m; ++i)
-        for (int q = 0; q < b.size; ++q) (*gradient)[b.offset + q] += 2 * r[i] * jac[k][i * b.size + q];
+        for (int q = 0; q < b.size; ++q)
+          (*gradient)[b.offset + q] += 2 * r[i] * jac[k][i * b.size + q];
     }
   }
   return total;

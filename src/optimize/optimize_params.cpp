@@ -19,8 +19,8 @@ OptimizeSettings validate_optimize_params(const seat_generate_params_t& p, const
   s.f_s = resolve_factor("smoothing_factor", p.smoothing_factor, kDefaultSmoothingFactor);
   s.f_d = resolve_factor("data_factor", p.data_factor, kDefaultDataFactor);
   s.laplacian = kDefaultLaplacianFactor * resolve_factor("laplacian_factor", p.laplacian_factor, 1);
-  s.regular_angle =
-      kDefaultRegularAngleFactor * resolve_factor("regular_angle_factor", p.regular_angle_factor, 1);
+  s.regular_angle = kDefaultRegularAngleFactor *
+                    resolve_factor("regular_angle_factor", p.regular_angle_factor, 1);
   s.max_angle = kDefaultMaxAngleFactor * resolve_factor("max_angle_factor", p.max_angle_factor, 1);
   s.vertex_distance = kDefaultVertexDistanceFactor *
                       resolve_factor("vertex_distance_factor", p.vertex_distance_factor, 1);

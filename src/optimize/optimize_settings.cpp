@@ -32,8 +32,7 @@ void validate_optimize_settings(const OptimizeSettings& s) {
     fail(SEAT_ERR_INVALID_ARGUMENT, "optimize.max_iterations is 0; it must be at least 1");
   }
   if (s.max_iterations > 100000) {
-    fail(SEAT_ERR_INVALID_ARGUMENT, "optimize.max_iterations %u is above 100000",
-         s.max_iterations);
+    fail(SEAT_ERR_INVALID_ARGUMENT, "optimize.max_iterations %u is above 100000", s.max_iterations);
   }
 }
 

@@ -34,12 +34,13 @@ void check_grid(const SeatGrid& g) {
   }
   const size_t vertices = static_cast<size_t>(g.rows + 1) * (g.cols + 1);
   if (g.vertices.size() != vertices || g.faces.size() != static_cast<size_t>(g.rows) * g.cols) {
-    fail(SEAT_ERR_INVALID_ARGUMENT, "grid has %zu vertices and %zu faces; %u x %u needs %zu and %zu",
-         g.vertices.size(), g.faces.size(), g.rows, g.cols, vertices,
-         static_cast<size_t>(g.rows) * g.cols);
+    fail(SEAT_ERR_INVALID_ARGUMENT,
+         "grid has %zu vertices and %zu faces; %u x %u needs %zu and %zu", g.vertices.size(),
+         g.faces.size(), g.rows, g.cols, vertices, static_cast<size_t>(g.rows) * g.cols);
   }
   for (size_t v = 0; v < g.vertices.size(); ++v) {
-    if (!g.vertices[v].allFinite()) fail(SEAT_ERR_INVALID_ARGUMENT, "grid vertex %zu is not finite", v);
+    if (!g.vertices[v].allFinite())
+      fail(SEAT_ERR_INVALID_ARGUMENT, "grid vertex %zu is not finite", v);
   }
   if (!std::isfinite(g.floor_z)) fail(SEAT_ERR_INVALID_ARGUMENT, "grid floor_z is not finite");
   for (size_t p = 0; p < g.planes.size(); ++p) {
@@ -215,8 +216,8 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
     return out;
   };
   if (s.progress && !s.progress(0.0)) return keep_input(OptimizeOutcome::kCancelled);
-  GridProblem problem(grid, s, s.automatic_derivatives ? Derivatives::kAutomatic
-                                                       : Derivatives::kAnalytic);
+  GridProblem problem(grid, s,
+                      s.automatic_derivatives ? Derivatives::kAutomatic : Derivatives::kAnalytic);
   out.has_base = problem.parameters().has_base();
   // Nothing to minimise (every factor and limit 0): Ceres is not asked.
   if (problem.problem().NumResidualBlocks() == 0) {
@@ -233,10 +234,11 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   // counts as a successful step: the iterations run are one fewer.
   out.iterations =
       summary.iterations.empty() ? 0 : static_cast<uint32_t>(summary.iterations.size() - 1);
-  if (summary.termination_type == ceres::USER_FAILURE) return keep_input(OptimizeOutcome::kCancelled);
+  if (summary.termination_type == ceres::USER_FAILURE)
+    return keep_input(OptimizeOutcome::kCancelled);
   if (summary.termination_type == ceres::FAILURE) return keep_input(OptimizeOutcome::kSolverFailed);
   out.outcome = summary.termination_type == ceres::NO_CONVERGENCE ? OptimizeOutcome::kIterationLimit
-                                                                   : OptimizeOutcome::kConverged;
+                                                                  : OptimizeOutcome::kConverged;
   SeatGrid solved = problem.grid();
   // As the solve's penalty had it: a start below the minimum lowers it.
   const double minimum = std::min(grid.floor_z + s.min_base_height, grid.vertex(0, 0).z());

@@ -18,10 +18,10 @@ namespace seat {
 // figures are checks that read 0; the minimal edge length and the base's top
 // are penalties, so theirs are what the penalties left.
 struct ConstraintViolations {
-  double min_edge_shortfall = 0;  // m: min_edge_length minus the shortest edge, when positive
-  uint32_t short_edges = 0;       // grid edges shorter than min_edge_length
-  uint32_t order_violations = 0;  // floor-side vertices not strictly between their neighbours
-  double rectangle_deviation = 0;  // m: farthest a floor-loop vertex is off its side or height
+  double min_edge_shortfall = 0;     // m: min_edge_length minus the shortest edge, when positive
+  uint32_t short_edges = 0;          // grid edges shorter than min_edge_length
+  uint32_t order_violations = 0;     // floor-side vertices not strictly between their neighbours
+  double rectangle_deviation = 0;    // m: farthest a floor-loop vertex is off its side or height
   double base_height_violation = 0;  // m: base above the rest's lowest point or below its minimum
   // m: the most a vertex was lifted after the solve to close what the base's
   // penalties left (the base below its minimum, a vertex below the base).

@@ -36,7 +36,8 @@ std::vector<PoseSeat> library_seats() {
     gp.flags |= SEAT_GENERATE_NO_OPTIMIZE;  // test_optimize runs the optimisation itself
     s.fit = seat::validate_generate_params(gp, s.body);
     try {
-      s.seat = seat::generate_seat(s.body, s.map, s.fit, seat::OptimizeSettings{}, seat::Progress{});
+      s.seat =
+          seat::generate_seat(s.body, s.map, s.fit, seat::OptimizeSettings{}, seat::Progress{});
     } catch (const seat::Error& e) {
       if (e.status() == SEAT_ERR_UNSUPPORTED_POSE) continue;
       throw;

@@ -73,8 +73,10 @@ SeatGrid random_grid(std::mt19937_64& rng, uint32_t rows, uint32_t cols) {
     for (uint32_t c = 0; c < cols; ++c) {
       seat::GridFace f;
       const uint32_t ring = std::min({r, c, rows - 1 - r, cols - 1 - c});
-      f.kind = ring == 0 ? SEAT_FACE_GROUND : ring == 1 ? SEAT_FACE_BORDER
-               : (r + c) % 3 == 0 ? SEAT_FACE_CONNECTOR : SEAT_FACE_SUPPORT;
+      f.kind = ring == 0          ? SEAT_FACE_GROUND
+               : ring == 1        ? SEAT_FACE_BORDER
+               : (r + c) % 3 == 0 ? SEAT_FACE_CONNECTOR
+                                  : SEAT_FACE_SUPPORT;
       if (f.kind == SEAT_FACE_SUPPORT) {
         seat::FittedPlane p;
         p.centre = g.vertex(r, c) + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
@@ -158,7 +160,8 @@ void test_derivative_timing(void**) {
     }
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-            .count() / repeats;
+            .count() /
+        repeats;
     std::printf("%s: residuals + Jacobian (%d x %d, %zu non-zeros) in %.1f us\n",
                 d == seat::Derivatives::kAnalytic ? "analytic" : "autodiff", jacobian.num_rows,
                 jacobian.num_cols, jacobian.values.size(), us);
@@ -239,9 +242,8 @@ void test_raising_smoothing_lowers_visual_error(void**) {
       s.f_s = f_s;
       s.max_iterations = 200;  // converged, so that only fS decides
       const OptimizeResult r = seat::refine_grid(grid, s);
-      std::printf("%s: fS %5.2f VE %8.3f (%u iterations, kept %.3f)\n",
-                  (*g_seats)[k].name.c_str(), f_s, r.visual_error_after, r.iterations,
-                  r.kept_share);
+      std::printf("%s: fS %5.2f VE %8.3f (%u iterations, kept %.3f)\n", (*g_seats)[k].name.c_str(),
+                  f_s, r.visual_error_after, r.iterations, r.kept_share);
       if (r.kept_share < 1.0) continue;
       assert_true(r.visual_error_after <= previous * (1 + 1e-6));
       previous = r.visual_error_after;
@@ -374,8 +376,8 @@ double solve_ms(const SeatGrid& grid, const OptimizeSettings& s, OptimizeResult&
   for (int rep = 0; rep < 3; ++rep) {
     const auto start = std::chrono::steady_clock::now();
     out = seat::refine_grid(grid, s);
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[1];
@@ -386,9 +388,9 @@ double solve_ms(const SeatGrid& grid, const OptimizeSettings& s, OptimizeResult&
 // or turns the grid invalid. The times are printed, not asserted: the
 // machine may be shared.
 void test_pose_library_figures(void**) {
-  std::printf("\n%-22s %5s %4s %8s %8s %7s %6s %6s %4s %4s %7s %7s %8s %8s\n", "pose", "grid",
-              "it", "VE0", "VE1", "dVE%", "wt0%", "wt1%", "pen0", "pen1", "fit_mm", "all_mm",
-              "ms", "ms_ad");
+  std::printf("\n%-22s %5s %4s %8s %8s %7s %6s %6s %4s %4s %7s %7s %8s %8s\n", "pose", "grid", "it",
+              "VE0", "VE1", "dVE%", "wt0%", "wt1%", "pen0", "pen1", "fit_mm", "all_mm", "ms",
+              "ms_ad");
   double ratio_sum = 0, ms_sum = 0, ms_ad_sum = 0, ms_max = 0, worst_drop = 0;
   for (const auto& p : *g_seats) {
     OptimizeSettings s;
@@ -415,13 +417,14 @@ void test_pose_library_figures(void**) {
         if (!ring) fitted_moved = std::max(fitted_moved, d);
       }
     }
-    std::printf("%-22s %2ux%-2u %4u %8.2f %8.2f %7.1f %6.1f %6.1f %4llu %4llu %7.1f %7.1f %8.2f %8.2f\n",
-                p.name.c_str(), r.grid.rows, r.grid.cols, r.iterations, r.visual_error_before,
-                r.visual_error_after, 100 * (r.visual_error_after / r.visual_error_before - 1),
-                100 * m0.supported_weight_share, 100 * m1.supported_weight_share,
-                static_cast<unsigned long long>(m0.penetrating_vertices),
-                static_cast<unsigned long long>(m1.penetrating_vertices), 1000 * fitted_moved,
-                1000 * all_moved, ms, ms_ad);
+    std::printf(
+        "%-22s %2ux%-2u %4u %8.2f %8.2f %7.1f %6.1f %6.1f %4llu %4llu %7.1f %7.1f %8.2f %8.2f\n",
+        p.name.c_str(), r.grid.rows, r.grid.cols, r.iterations, r.visual_error_before,
+        r.visual_error_after, 100 * (r.visual_error_after / r.visual_error_before - 1),
+        100 * m0.supported_weight_share, 100 * m1.supported_weight_share,
+        static_cast<unsigned long long>(m0.penetrating_vertices),
+        static_cast<unsigned long long>(m1.penetrating_vertices), 1000 * fitted_moved,
+        1000 * all_moved, ms, ms_ad);
     assert_true(drop <= 1.0);
     assert_true(m1.penetrating_vertices <= m0.penetrating_vertices);
     assert_int_equal(m1.validity & ~m0.validity, 0);
@@ -432,10 +435,10 @@ void test_pose_library_figures(void**) {
     assert_true(apart < 1e-6);
   }
   const double n = static_cast<double>(g_seats->size());
-  std::printf("%zu poses: mean VE change %.1f%%, worst weight-share drop %.2f points, solve ms "
-              "mean %.2f, max %.2f (autodiff mean %.2f)\n",
-              g_seats->size(), 100 * (ratio_sum / n - 1), worst_drop, ms_sum / n, ms_max,
-              ms_ad_sum / n);
+  std::printf(
+      "%zu poses: mean VE change %.1f%%, worst weight-share drop %.2f points, solve ms "
+      "mean %.2f, max %.2f (autodiff mean %.2f)\n",
+      g_seats->size(), 100 * (ratio_sum / n - 1), worst_drop, ms_sum / n, ms_max, ms_ad_sum / n);
   assert_true(ratio_sum / n <= 0.95);
 }
 

@@ -16,13 +16,12 @@
 
 /* Asserts that `status` is `expected` and that the context's last error
    contains `fragment` (NULL: the message must be empty after success). */
-static inline void expect_status_at(seat_context_t* ctx, seat_status_t got,
-                                    seat_status_t expected, const char* fragment,
-                                    const char* file, int line) {
+static inline void expect_status_at(seat_context_t* ctx, seat_status_t got, seat_status_t expected,
+                                    const char* fragment, const char* file, int line) {
   const char* msg = seat_context_last_error(ctx);
   if (got != expected) {
-    fail_msg("%s:%d: status %s (%d), expected %s; message: %s", file, line,
-             seat_status_string(got), got, seat_status_string(expected), msg);
+    fail_msg("%s:%d: status %s (%d), expected %s; message: %s", file, line, seat_status_string(got),
+             got, seat_status_string(expected), msg);
   }
   if (fragment == NULL) {
     if (msg[0] != '\0') fail_msg("%s:%d: message \"%s\" should be empty", file, line, msg);

@@ -13,7 +13,10 @@ static int contains(const uint64_t* sorted, uint64_t n, uint64_t key) {
   uint64_t lo = 0, hi = n;
   while (lo < hi) {
     uint64_t mid = lo + (hi - lo) / 2;
-    if (sorted[mid] < key) lo = mid + 1; else hi = mid;
+    if (sorted[mid] < key)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   return lo < n && sorted[lo] == key;
 }
@@ -23,7 +26,8 @@ static uint32_t find_root(uint32_t* parent, uint32_t v) {
   return v;
 }
 
-static uint64_t count_components(uint64_t vertex_count, const uint32_t* t, uint64_t triangle_count) {
+static uint64_t count_components(uint64_t vertex_count, const uint32_t* t,
+                                 uint64_t triangle_count) {
   uint32_t* parent = malloc(sizeof(uint32_t) * (vertex_count ? vertex_count : 1));
   for (uint64_t v = 0; v < vertex_count; ++v) parent[v] = (uint32_t)v;
   for (uint64_t i = 0; i < 3 * triangle_count; i += 3) {
@@ -62,9 +66,14 @@ mc_topology mc_check_topology(uint64_t vertex_count, const uint32_t* t, uint64_t
 
 /* ---- self-intersections */
 
-typedef struct { double v[3]; } vec3;
+typedef struct {
+  double v[3];
+} vec3;
 
-static vec3 sub(vec3 a, vec3 b) { vec3 r = {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]}}; return r; }
+static vec3 sub(vec3 a, vec3 b) {
+  vec3 r = {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]}};
+  return r;
+}
 static vec3 cross(vec3 a, vec3 b) {
   vec3 r = {{a.v[1] * b.v[2] - a.v[2] * b.v[1], a.v[2] * b.v[0] - a.v[0] * b.v[2],
              a.v[0] * b.v[1] - a.v[1] * b.v[0]}};
@@ -72,7 +81,10 @@ static vec3 cross(vec3 a, vec3 b) {
 }
 static double dot(vec3 a, vec3 b) { return a.v[0] * b.v[0] + a.v[1] * b.v[1] + a.v[2] * b.v[2]; }
 
-static vec3 point(const double* p, uint32_t i) { vec3 r = {{p[3 * i], p[3 * i + 1], p[3 * i + 2]}}; return r; }
+static vec3 point(const double* p, uint32_t i) {
+  vec3 r = {{p[3 * i], p[3 * i + 1], p[3 * i + 2]}};
+  return r;
+}
 
 /* Does segment pq cross triangle abc (Moller-Trumbore, strictly inside)? */
 static int segment_hits(vec3 p, vec3 q, vec3 a, vec3 b, vec3 c) {
@@ -93,15 +105,19 @@ static int segment_hits(vec3 p, vec3 q, vec3 a, vec3 b, vec3 c) {
 
 static int triangles_cross(const double* pos, const uint32_t* s, const uint32_t* o) {
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) if (s[i] == o[j]) return 0; /* neighbours */
+    for (int j = 0; j < 3; ++j)
+      if (s[i] == o[j]) return 0; /* neighbours */
   }
   vec3 a = point(pos, s[0]), b = point(pos, s[1]), c = point(pos, s[2]);
   vec3 x = point(pos, o[0]), y = point(pos, o[1]), z = point(pos, o[2]);
-  return segment_hits(a, b, x, y, z) || segment_hits(b, c, x, y, z) || segment_hits(c, a, x, y, z) ||
-         segment_hits(x, y, a, b, c) || segment_hits(y, z, a, b, c) || segment_hits(z, x, a, b, c);
+  return segment_hits(a, b, x, y, z) || segment_hits(b, c, x, y, z) ||
+         segment_hits(c, a, x, y, z) || segment_hits(x, y, a, b, c) ||
+         segment_hits(y, z, a, b, c) || segment_hits(z, x, a, b, c);
 }
 
-typedef struct { double lo[3], hi[3]; } box;
+typedef struct {
+  double lo[3], hi[3];
+} box;
 
 static box triangle_box(const double* pos, const uint32_t* t) {
   box b;
@@ -131,10 +147,10 @@ static void cell_range(const grid* g, const box* b, int range[6]) {
 }
 
 /* Calls visit(k) for every cell k the box touches. */
-#define FOR_CELLS(g, range, k)                                              \
-  for (int z_ = (range)[2]; z_ <= (range)[5]; ++z_)                         \
-    for (int y_ = (range)[1]; y_ <= (range)[4]; ++y_)                       \
-      for (int x_ = (range)[0]; x_ <= (range)[3]; ++x_)                     \
+#define FOR_CELLS(g, range, k)                                                               \
+  for (int z_ = (range)[2]; z_ <= (range)[5]; ++z_)                                          \
+    for (int y_ = (range)[1]; y_ <= (range)[4]; ++y_)                                        \
+      for (int x_ = (range)[0]; x_ <= (range)[3]; ++x_)                                      \
         for (uint64_t k = ((uint64_t)z_ * (g)->dims[1] + y_) * (g)->dims[0] + x_, once_ = 1; \
              once_; once_ = 0)
 
@@ -174,7 +190,7 @@ uint64_t mc_count_self_intersections(const double* pos, uint64_t vertex_count, c
   int range[6];
   for (uint64_t i = 0; i < triangle_count; ++i) {
     cell_range(&g, &boxes[i], range);
-    FOR_CELLS(&g, range, k) ++start[k + 1];
+    FOR_CELLS(&g, range, k)++ start[k + 1];
   }
   for (uint64_t k = 0; k < cells; ++k) start[k + 1] += start[k];
   uint64_t* entries = malloc(sizeof(uint64_t) * (start[cells] ? start[cells] : 1));

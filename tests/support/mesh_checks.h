@@ -9,11 +9,11 @@
 
 typedef struct mc_topology {
   int closed_and_oriented; /* every directed edge has exactly one reverse */
-  uint64_t boundary_edges;  /* directed edges without a reverse */
-  uint64_t repeated_edges;  /* directed edges used twice (non-manifold or flipped) */
-  uint64_t edges;           /* undirected */
-  int64_t euler;            /* V - E + F */
-  uint64_t components;      /* connected pieces (through shared vertices) */
+  uint64_t boundary_edges; /* directed edges without a reverse */
+  uint64_t repeated_edges; /* directed edges used twice (non-manifold or flipped) */
+  uint64_t edges;          /* undirected */
+  int64_t euler;           /* V - E + F */
+  uint64_t components;     /* connected pieces (through shared vertices) */
 } mc_topology;
 
 mc_topology mc_check_topology(uint64_t vertex_count, const uint32_t* triangles,

@@ -51,8 +51,7 @@ static inline seat_copy read_seat(const seat_result_t* r) {
   c.extra_faces = seat_copy_block(sizeof(seat_face_t) * c.extra_face_count);
   assert_int_equal(seat_result_copy_extra_quads(r, c.extra_quads, 4 * c.extra_face_count, &n),
                    SEAT_OK);
-  assert_int_equal(seat_result_copy_extra_faces(r, c.extra_faces, c.extra_face_count, &n),
-                   SEAT_OK);
+  assert_int_equal(seat_result_copy_extra_faces(r, c.extra_faces, c.extra_face_count, &n), SEAT_OK);
   assert_int_equal(seat_result_copy_planes(r, NULL, 0, &c.plane_count), SEAT_OK);
   c.planes = seat_copy_block(sizeof(seat_plane_t) * c.plane_count);
   assert_int_equal(seat_result_copy_planes(r, c.planes, c.plane_count, &n), SEAT_OK);

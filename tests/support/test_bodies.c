@@ -31,9 +31,9 @@ static void make_skeleton(tb_body* b) {
   double w = hi[1] - lo[1], d = hi[0] - lo[0], h = hi[2] - lo[2];
   static const int32_t parents[TB_JOINTS] = {-1, 0, 0, 0, 2, 3, 4, 5, 1};
   static const int32_t roles[TB_JOINTS] = {
-      SEAT_ROLE_PELVIS, SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
-      SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,     SEAT_ROLE_SHIN_R,
-      SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R,     SEAT_ROLE_OTHER};
+      SEAT_ROLE_PELVIS,  SEAT_ROLE_SPINE_LOWER, SEAT_ROLE_THIGH_L,
+      SEAT_ROLE_THIGH_R, SEAT_ROLE_SHIN_L,      SEAT_ROLE_SHIN_R,
+      SEAT_ROLE_FOOT_L,  SEAT_ROLE_FOOT_R,      SEAT_ROLE_OTHER};
   memcpy(b->parents, parents, sizeof parents);
   memcpy(b->roles, roles, sizeof roles);
   set3(b->heads + 3 * TB_PELVIS, cx, cy, cz);
@@ -55,8 +55,7 @@ static void make_skeleton(tb_body* b) {
   for (uint32_t i = 0; i < b->vertex_count; ++i) b->weights[i * TB_JOINTS] = 1.0;
 }
 
-static seat_array_t array(const void* data, uint64_t count, int32_t type,
-                          int32_t components) {
+static seat_array_t array(const void* data, uint64_t count, int32_t type, int32_t components) {
   seat_array_t a;
   memset(&a, 0, sizeof a);
   a.data = data;
@@ -89,9 +88,9 @@ static void finish(tb_body* b) {
 }
 
 void tb_make_box(tb_body* b, double sx, double sy, double sz) {
-  static const uint32_t faces[12][3] = {
-      {0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-      {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  static const uint32_t faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
+                                        {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
+                                        {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   memset(b, 0, sizeof *b);
   b->vertex_count = 8;
   b->triangle_count = 12;
@@ -109,8 +108,8 @@ void tb_make_box(tb_body* b, double sx, double sy, double sz) {
 
 /* One face of the tiled box: the grid spans corner + u * s + v * t for s, t in
    [0, 1], wound so that u x v points outward. */
-static void tile_face(tb_body* b, const double corner[3], const double u[3],
-                      const double v[3], int n, uint32_t* next_vertex, uint32_t** tri) {
+static void tile_face(tb_body* b, const double corner[3], const double u[3], const double v[3],
+                      int n, uint32_t* next_vertex, uint32_t** tri) {
   const uint32_t base = *next_vertex;
   for (int i = 0; i <= n; ++i) {
     for (int j = 0; j <= n; ++j) {
@@ -122,8 +121,12 @@ static void tile_face(tb_body* b, const double corner[3], const double u[3],
     for (int j = 0; j < n; ++j) {
       uint32_t a = base + (uint32_t)(i * (n + 1) + j), c = a + (uint32_t)(n + 1);
       uint32_t* t = *tri;
-      t[0] = a; t[1] = c; t[2] = c + 1;
-      t[3] = a; t[4] = c + 1; t[5] = a + 1;
+      t[0] = a;
+      t[1] = c;
+      t[2] = c + 1;
+      t[3] = a;
+      t[4] = c + 1;
+      t[5] = a + 1;
       *tri += 6;
     }
   }
@@ -138,12 +141,9 @@ void tb_make_tiled_box(tb_body* b, double sx, double sy, double sz, int n) {
   const double x0 = -0.5 * sx, y0 = -0.5 * sy;
   /* corner, u, v with u x v outward: bottom, top, -X, +X, -Y, +Y */
   const double faces[6][3][3] = {
-      {{x0, y0, 0}, {0, sy, 0}, {sx, 0, 0}},
-      {{x0, y0, sz}, {sx, 0, 0}, {0, sy, 0}},
-      {{x0, y0, 0}, {0, 0, sz}, {0, sy, 0}},
-      {{-x0, y0, 0}, {0, sy, 0}, {0, 0, sz}},
-      {{x0, y0, 0}, {sx, 0, 0}, {0, 0, sz}},
-      {{x0, -y0, 0}, {0, 0, sz}, {sx, 0, 0}}};
+      {{x0, y0, 0}, {0, sy, 0}, {sx, 0, 0}}, {{x0, y0, sz}, {sx, 0, 0}, {0, sy, 0}},
+      {{x0, y0, 0}, {0, 0, sz}, {0, sy, 0}}, {{-x0, y0, 0}, {0, sy, 0}, {0, 0, sz}},
+      {{x0, y0, 0}, {sx, 0, 0}, {0, 0, sz}}, {{x0, -y0, 0}, {0, 0, sz}, {sx, 0, 0}}};
   uint32_t next = 0;
   uint32_t* tri = b->triangles;
   for (int f = 0; f < 6; ++f) tile_face(b, faces[f][0], faces[f][1], faces[f][2], n, &next, &tri);
@@ -157,7 +157,7 @@ void tb_make_sphere(tb_body* b, double r, int stacks, int slices) {
   b->triangle_count = (uint32_t)(2 * slices * (stacks - 1));
   b->positions = tb_alloc(sizeof(double) * 3 * b->vertex_count);
   b->triangles = tb_alloc(sizeof(uint32_t) * 3 * b->triangle_count);
-  set3(b->positions, 0, 0, 0);                               /* south pole */
+  set3(b->positions, 0, 0, 0);                                 /* south pole */
   set3(b->positions + 3 * (b->vertex_count - 1), 0, 0, 2 * r); /* north pole */
   for (int s = 1; s < stacks; ++s) {
     double theta = pi * s / stacks; /* from the south pole */
@@ -173,17 +173,29 @@ void tb_make_sphere(tb_body* b, double r, int stacks, int slices) {
   for (int k = 0; k < slices; ++k) {
     uint32_t k1 = (uint32_t)((k + 1) % slices);
     /* seen from outside (below), counter-clockwise */
-    t[0] = 0; t[1] = 1 + k1; t[2] = 1 + (uint32_t)k; t += 3;
+    t[0] = 0;
+    t[1] = 1 + k1;
+    t[2] = 1 + (uint32_t)k;
+    t += 3;
     uint32_t top = (uint32_t)(1 + (stacks - 2) * slices);
-    t[0] = north; t[1] = top + (uint32_t)k; t[2] = top + k1; t += 3;
+    t[0] = north;
+    t[1] = top + (uint32_t)k;
+    t[2] = top + k1;
+    t += 3;
   }
   for (int s = 1; s < stacks - 1; ++s) {
     for (int k = 0; k < slices; ++k) {
       uint32_t k1 = (uint32_t)((k + 1) % slices);
       uint32_t a = (uint32_t)(1 + (s - 1) * slices + k), b2 = (uint32_t)(1 + (s - 1) * slices) + k1;
       uint32_t c = a + (uint32_t)slices, d = b2 + (uint32_t)slices;
-      t[0] = a; t[1] = b2; t[2] = d; t += 3;
-      t[0] = a; t[1] = d; t[2] = c; t += 3;
+      t[0] = a;
+      t[1] = b2;
+      t[2] = d;
+      t += 3;
+      t[0] = a;
+      t[1] = d;
+      t[2] = c;
+      t += 3;
     }
   }
   finish(b);
@@ -192,12 +204,24 @@ void tb_make_sphere(tb_body* b, double r, int stacks, int slices) {
 void tb_axis(int32_t axis, double out[3]) {
   out[0] = out[1] = out[2] = 0;
   switch (axis) {
-    case SEAT_AXIS_POS_X: out[0] = 1; break;
-    case SEAT_AXIS_NEG_X: out[0] = -1; break;
-    case SEAT_AXIS_POS_Y: out[1] = 1; break;
-    case SEAT_AXIS_NEG_Y: out[1] = -1; break;
-    case SEAT_AXIS_POS_Z: out[2] = 1; break;
-    default: out[2] = -1; break;
+    case SEAT_AXIS_POS_X:
+      out[0] = 1;
+      break;
+    case SEAT_AXIS_NEG_X:
+      out[0] = -1;
+      break;
+    case SEAT_AXIS_POS_Y:
+      out[1] = 1;
+      break;
+    case SEAT_AXIS_NEG_Y:
+      out[1] = -1;
+      break;
+    case SEAT_AXIS_POS_Z:
+      out[2] = 1;
+      break;
+    default:
+      out[2] = -1;
+      break;
   }
 }
 

@@ -11,8 +11,16 @@
 #include "seat.h"
 
 enum {
-  TB_PELVIS = 0, TB_SPINE, TB_THIGH_L, TB_THIGH_R, TB_SHIN_L, TB_SHIN_R,
-  TB_FOOT_L, TB_FOOT_R, TB_OTHER, TB_JOINTS
+  TB_PELVIS = 0,
+  TB_SPINE,
+  TB_THIGH_L,
+  TB_THIGH_R,
+  TB_SHIN_L,
+  TB_SHIN_R,
+  TB_FOOT_L,
+  TB_FOOT_R,
+  TB_OTHER,
+  TB_JOINTS
 };
 
 typedef struct tb_body {
@@ -41,8 +49,7 @@ void tb_make_sphere(tb_body* b, double r, int stacks, int slices);
 void tb_update_desc(tb_body* b);
 /* Re-expresses every position, normal and joint in a caller frame with the
    given up/forward axes and units, and sets the desc fields to match. */
-void tb_to_frame(tb_body* b, int32_t up_axis, int32_t forward_axis,
-                 double units_per_metre);
+void tb_to_frame(tb_body* b, int32_t up_axis, int32_t forward_axis, double units_per_metre);
 /* Reverses the winding of every triangle. */
 void tb_flip_winding(tb_body* b);
 void tb_free(tb_body* b);
