@@ -117,6 +117,9 @@ static_library('seat_header_cxx', 'tests/support/header_cxx.cpp', include_direct
 test('symbols', find_program('sh'),
   args: [files('tests/check_symbols.sh'), seat_shared, files('docs/symbols.txt')],
   suite: 'scripts')
+python3 = find_program('python3')
+test('layers', python3, args: [files('scripts/check_layers.py'), meson.current_source_dir()],
+  suite: 'scripts')
 
 # The internal tests link the core's objects (tests/internal/CMakeLists.txt).
 test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',

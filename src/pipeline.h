@@ -8,7 +8,7 @@
 #include "body/posed_body.h"
 #include "core/progress.h"
 #include "fit/fit_settings.h"
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 #include "importance/importance_map.h"
 #include "metrics/seat_metrics.h"
 #include "optimize/refine_grid.h"

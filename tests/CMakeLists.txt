@@ -24,6 +24,13 @@ add_test(NAME symbols
           ${PROJECT_SOURCE_DIR}/docs/symbols.txt)
 set_tests_properties(symbols PROPERTIES LABELS script)
 
+# The folders depend on each other one way only (docs/architecture.md,
+# "Layers"), and no function in src/ runs over 80 lines unless a data table.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                             ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS script)
+
 # seat.h must compile cleanly in C++ hosts with strict warnings too.
 add_library(seat_header_cxx OBJECT support/header_cxx.cpp)
 target_include_directories(seat_header_cxx PRIVATE ${PROJECT_SOURCE_DIR}/include)

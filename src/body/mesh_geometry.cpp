@@ -69,4 +69,15 @@ std::vector<Eigen::Vector3d> area_weighted_normal_sums(
   return sums;
 }
 
+std::vector<double> vertex_areas(const std::vector<Eigen::Vector3d>& positions,
+                                 const Triangles& triangles) {
+  std::vector<double> area(positions.size(), 0.0);
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d& a = positions[t[0]];
+    const double third = (positions[t[1]] - a).cross(positions[t[2]] - a).norm() / 6.0;
+    for (uint32_t v : t) area[v] += third;
+  }
+  return area;
+}
+
 }  // namespace seat

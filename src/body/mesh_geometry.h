@@ -37,4 +37,8 @@ MeshIntegrals integrate_mesh(const std::vector<Eigen::Vector3d>& positions,
 std::vector<Eigen::Vector3d> area_weighted_normal_sums(
     const std::vector<Eigen::Vector3d>& positions, const Triangles& triangles);
 
+// Vertex areas: a third of each incident triangle (degenerate ones add 0).
+std::vector<double> vertex_areas(const std::vector<Eigen::Vector3d>& positions,
+                                 const Triangles& triangles);
+
 }  // namespace seat

@@ -13,7 +13,7 @@
 #include "body/posed_body.h"
 #include "fit/body_directions.h"
 #include "fit/fit_settings.h"
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 

@@ -5,7 +5,7 @@
 // stays a convex quad.
 #pragma once
 
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 

@@ -11,7 +11,7 @@
 
 #include "body/posed_body.h"
 #include "fit/armrests.h"
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 
@@ -20,21 +20,5 @@ namespace seat {
 // cut the body beyond the softness; sets the structure bits of those joined.
 void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
                               const std::array<ArmrestFit, 2>& fits, SeatGrid& grid);
-
-// The connector and the armrest as an open 2 x 1 grid (row 0 the connector
-// from the seat's edge to the armrest's inner edge, row 1 the armrest, each
-// normal towards the body) at the grid's current vertices: the metrics
-// measure it as they do the grid.
-SeatGrid detached_sheet(const SeatGrid& grid, const DetachedArmrest& armrest);
-
-// The faces outside the grid as seat.h hands them out: the armrests'
-// corners numbered on from the grid's vertices, and per armrest its
-// connector quad, then its own.
-struct ExtraFaces {
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<uint32_t, 4>> quads;
-  std::vector<GridFace> faces;
-};
-ExtraFaces extra_faces(const SeatGrid& grid);
 
 }  // namespace seat

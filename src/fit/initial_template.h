@@ -11,7 +11,7 @@
 
 #include "body/posed_body.h"
 #include "fit/fit_settings.h"
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 

@@ -9,6 +9,7 @@
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
 #include "geometry/vertex_buckets.h"
+#include "grid/grid_surface.h"
 
 namespace seat {
 namespace {
@@ -182,16 +183,6 @@ int make_faces_convex(SeatGrid& g, const std::vector<uint8_t>* pinned) {
   return left;
 }
 
-std::vector<uint8_t> outer_ring(const SeatGrid& g) {
-  std::vector<uint8_t> pinned(g.vertices.size(), 0);
-  for (uint32_t k = 0; k <= g.rows; ++k) {
-    for (uint32_t j = 0; j <= g.cols; ++j) {
-      if (k == 0 || j == 0 || k == g.rows || j == g.cols) pinned[g.vertex_index(k, j)] = 1;
-    }
-  }
-  return pinned;
-}
-
 double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& softness,
                               SeatGrid& g, const std::vector<uint8_t>* pinned) {
   double left = 0;
@@ -222,7 +213,7 @@ namespace {
 
 // The metrics' question (docs/metrics.md) through the metrics' own code.
 FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, const SeatGrid& g) {
-  const SeatSurface surface(g);
+  const SeatSurface surface(grid_surface(g));
   const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0);
   return cuts_by_face(proximity, softness, g.faces.size());
 }

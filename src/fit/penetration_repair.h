@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "body/posed_body.h"
-#include "fit/seat_grid.h"
 #include "geometry/body_proximity.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 
@@ -35,8 +35,5 @@ int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullp
 // first: the grid's cuts where the metrics already found them (saves a query).
 bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
                 const std::vector<uint8_t>* pinned, const FaceCuts* first = nullptr);
-
-// The outermost ring of the grid's vertices, pinned.
-std::vector<uint8_t> outer_ring(const SeatGrid& grid);
 
 }  // namespace seat

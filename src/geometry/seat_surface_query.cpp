@@ -20,19 +20,15 @@ double corner_angle(const Eigen::Vector3d& at, const Eigen::Vector3d& p, const E
 
 }  // namespace
 
-SeatSurface::SeatSurface(const SeatGrid& grid) : vertices_(grid.vertices) {
-  const uint32_t faces = grid.rows * grid.cols;
-  triangles_.reserve(2 * faces);
-  for (uint32_t r = 0; r < grid.rows; ++r) {
-    for (uint32_t c = 0; c < grid.cols; ++c) {
-      const std::array<uint32_t, 4> q = grid.quad(r, c);
-      // Triangles 2 f and 2 f + 1 of face f = r cols + c, both keeping the
-      // quad's orientation, so their normals face the body too.
-      triangles_.push_back({q[0], q[1], q[2]});
-      triangles_.push_back({q[0], q[2], q[3]});
-    }
+SeatSurface::SeatSurface(QuadSurface surface) : vertices_(std::move(surface.vertices)) {
+  triangles_.reserve(2 * surface.quads.size());
+  for (const std::array<uint32_t, 4>& q : surface.quads) {
+    // Triangles 2 f and 2 f + 1 of quad f, both keeping the quad's
+    // orientation, so their normals face the body too.
+    triangles_.push_back({q[0], q[1], q[2]});
+    triangles_.push_back({q[0], q[2], q[3]});
   }
-  for (const GridFace& f : grid.faces) closed_ = closed_ || f.kind == SEAT_FACE_GROUND;
+  closed_ = surface.closed;
 
   normals_.assign(triangles_.size(), Eigen::Vector3d::Zero());
   offsets_.assign(triangles_.size(), 0.0);
@@ -67,13 +63,8 @@ SeatSurface::SeatSurface(const SeatGrid& grid) : vertices_(grid.vertices) {
     bounds_.push_back(bound);
   }
 
-  if (grid.rows > 0 && grid.cols > 0) {
-    for (uint32_t c = 0; c < grid.cols; ++c) boundary_.push_back(grid.vertex_index(0, c));
-    for (uint32_t r = 0; r < grid.rows; ++r) boundary_.push_back(grid.vertex_index(r, grid.cols));
-    for (uint32_t c = grid.cols; c > 0; --c) boundary_.push_back(grid.vertex_index(grid.rows, c));
-    for (uint32_t r = grid.rows; r > 0; --r) boundary_.push_back(grid.vertex_index(r, 0));
-  }
-  floor_z_ = grid.floor_z;
+  boundary_ = std::move(surface.boundary);
+  floor_z_ = surface.floor_z;
   if (!boundary_.empty()) {
     floor_z_ = std::numeric_limits<double>::infinity();
     for (uint32_t v : boundary_) floor_z_ = std::min(floor_z_, vertices_[v].z());

@@ -1,7 +1,7 @@
 // The seat surface as the penetration and elastic-bed metrics see it
-// (docs/metrics.md, "The seat's solid"): each grid quad split into two
-// triangles along its v(r, c)-v(r + 1, c + 1) diagonal, with closest-point
-// queries and the inside test of the solid under the surface.
+// (docs/metrics.md, "The seat's solid"): each quad split into two triangles
+// along its corner 0-2 diagonal (a grid face's v(r, c)-v(r + 1, c + 1)), with
+// closest-point queries and the inside test of the solid under the surface.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +11,6 @@
 #include <limits>
 #include <vector>
 
-#include "fit/seat_grid.h"
 #include "geometry/triangle_geometry.h"
 
 namespace seat {
@@ -31,13 +30,23 @@ struct SurfaceHit {
 // defeat a box tree (their boxes hold most of the body). What keeps the cost
 // linear in the body is BodyProximity, which asks once per cell of the body,
 // not once per vertex.
+// A quad surface as the queries take it: geometry knows meshes, not the
+// stages that make them (grid/grid_surface.h turns a seat grid into one).
+struct QuadSurface {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<uint32_t, 4>> quads;  // each towards the body by the right-hand rule
+  std::vector<uint32_t> boundary;              // the boundary loop; empty for none
+  bool closed = false;  // with the floor polygon (its boundary loop) it bounds a solid
+  double floor_z = 0;   // the floor's height when there is no boundary loop
+};
+
 class SeatSurface {
  public:
-  explicit SeatSurface(const SeatGrid& grid);
+  explicit SeatSurface(QuadSurface surface);
 
-  // Closed: the grid has a ground ring, so with the floor polygon (its
+  // Closed: a grid with a ground ring, so with the floor polygon (its
   // boundary loop, which the ring puts on one plane) it bounds a solid.
-  // Open: the fitted grid only.
+  // Open: the fitted grid only, or a sheet.
   bool closed() const { return closed_; }
   // No triangle with an area: nothing to measure against.
   bool empty() const { return bounds_.empty(); }
@@ -125,7 +134,7 @@ class SeatSurface {
   bool closed_ = false;
   bool degenerate_ = false;
   double floor_z_ = 0;
-  std::vector<uint32_t> boundary_;  // the grid's boundary loop
+  std::vector<uint32_t> boundary_;  // the surface's boundary loop
 
   // Baerentzen & Aanaes angle-weighted pseudo-normals, which give the
   // correct side at edges and vertices where a face normal does not.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "body/mesh_geometry.h"
 #include "core/error.h"
 #include "importance/self_cover.h"
 
@@ -80,19 +81,9 @@ void soften_covered_points(const PosedBody& body, SupportCandidates& out) {
 
 }  // namespace
 
-std::vector<double> vertex_areas(const PosedBody& body) {
-  std::vector<double> area(body.positions.size(), 0.0);
-  for (const auto& t : body.triangles) {
-    const Eigen::Vector3d& a = body.positions[t[0]];
-    const double third = (body.positions[t[1]] - a).cross(body.positions[t[2]] - a).norm() / 6.0;
-    for (uint32_t v : t) area[v] += third;
-  }
-  return area;
-}
-
 SupportCandidates select_support_candidates(const PosedBody& body, const ImportanceSettings& s) {
   SupportCandidates out;
-  out.vertex_area = vertex_areas(body);
+  out.vertex_area = vertex_areas(body.positions, body.triangles);
   const size_t n = body.positions.size();
   out.vertex_stiffness.assign(n, 0.0);
 

@@ -29,9 +29,6 @@ struct SupportCandidates {
   uint64_t supportable_vertices = 0;     // vertices of supported roles, facing or not
 };
 
-// Vertex areas: a third of each incident triangle (degenerate ones add 0).
-std::vector<double> vertex_areas(const PosedBody& body);
-
 // Throws SEAT_ERR_UNSUPPORTABLE when no vertex qualifies, with the reason.
 SupportCandidates select_support_candidates(const PosedBody& body,
                                             const ImportanceSettings& settings);

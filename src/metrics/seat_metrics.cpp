@@ -5,13 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "body/mesh_geometry.h"
 #include "core/error.h"
-#include "fit/detached_armrests.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
-#include "importance/support_candidates.h"
+#include "grid/extra_faces.h"
+#include "grid/grid_surface.h"
+#include "grid/grid_validity.h"
 #include "metrics/elastic_bed.h"
-#include "metrics/grid_validity.h"
 #include "metrics/seat_penetration.h"
 #include "metrics/total_support.h"
 
@@ -64,7 +65,8 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 
   const std::vector<double> softness =
       settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
-  const std::vector<double> area = map.vertex_area.empty() ? vertex_areas(body) : map.vertex_area;
+  const std::vector<double> area =
+      map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles) : map.vertex_area;
   const std::vector<double> stiffness =
       map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
   // The map's M g; a map without one (built by hand) falls back to the
@@ -90,7 +92,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
     const SupportMeasure s = measure_total_support(body, map.importance, map.force, weight, sheet,
                                                    settings.supporting_distance, softness);
     for (size_t v = 0; v < n; ++v) sheet_supported[v] |= s.supported[v];
-    const SeatSurface sheet_surface(sheet);
+    const SeatSurface sheet_surface(grid_surface(sheet));
     const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0);
     const PenetrationMeasure p =
         measure_penetration(body.positions, softness, sheet_surface, sheet_proximity, &cut);
@@ -98,7 +100,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
     sheet_penetration.penetration = std::max(sheet_penetration.penetration, p.penetration);
   }
 
-  const SeatSurface surface(grid);
+  const SeatSurface surface(grid_surface(grid));
   const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
   // Zero-area triangles take no part in the distances, so the bounds would
   // not cover their faces.

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "body/posed_body.h"
-#include "fit/seat_grid.h"
 #include "geometry/body_proximity.h"
+#include "grid/seat_grid.h"
 #include "importance/importance_map.h"
 
 namespace seat {

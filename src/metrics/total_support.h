@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 #include "importance/importance_map.h"
 
 namespace seat {

@@ -3,7 +3,7 @@
 // weights and per-term factors but without the global factors.
 #pragma once
 
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 #include "optimize/optimize_settings.h"
 
 namespace seat {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 

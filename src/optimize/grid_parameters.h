@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 
 namespace seat {
 

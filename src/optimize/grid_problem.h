@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "fit/seat_grid.h"
+#include "grid/seat_grid.h"
 #include "optimize/energy_terms.h"
 #include "optimize/energy_weights.h"
 #include "optimize/grid_parameters.h"

@@ -11,7 +11,7 @@
 #include <ceres/solver.h>
 
 #include "core/error.h"
-#include "metrics/grid_validity.h"
+#include "grid/grid_validity.h"
 #include "optimize/grid_parameters.h"
 #include "optimize/grid_problem.h"
 

@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
-#include "fit/seat_grid.h"
-#include "metrics/grid_validity.h"
+#include "grid/grid_validity.h"
+#include "grid/seat_grid.h"
 #include "optimize/energy_report.h"
 #include "optimize/optimize_settings.h"
 

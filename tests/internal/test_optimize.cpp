@@ -17,7 +17,7 @@
 #include <ceres/problem.h>
 
 #include "core/error.h"
-#include "metrics/grid_validity.h"
+#include "grid/grid_validity.h"
 #include "optimize/grid_problem.h"
 #include "optimize/refine_grid.h"
 #include "pose_seats.h"

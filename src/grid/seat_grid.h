@@ -65,4 +65,8 @@ struct SeatGrid {
   const GridFace& face(uint32_t r, uint32_t c) const { return faces[r * cols + c]; }
 };
 
+// The outermost ring of the grid's vertices, pinned (1) or free (0): the
+// ground ring's, which no later stage may move.
+std::vector<uint8_t> outer_ring(const SeatGrid& grid);
+
 }  // namespace seat

@@ -1,5 +1,5 @@
 // The grid's validity (docs/metrics.md, "Validity").
-#include "metrics/grid_validity.h"
+#include "grid/grid_validity.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "fit/detached_armrests.h"
 #include "geometry/box_tree.h"
 #include "geometry/triangle_geometry.h"
+#include "grid/extra_faces.h"
 
 namespace seat {
 namespace {
