@@ -25,8 +25,8 @@ LAYERS = {
     "subdivide": ["core", "body", "geometry", "grid"],
     "metrics": ["core", "body", "importance", "geometry", "grid"],
 }
-# src/pipeline.* orchestrates every stage; bindings/c may read all of src/.
-PIPELINE = sorted(LAYERS)
+# src/pipeline orchestrates every stage; bindings/c may read all of src/.
+LAYERS["pipeline"] = sorted(LAYERS)
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 
 
@@ -43,21 +43,19 @@ def allowed_src(folder, target):
     if target == "seat.h":
         return True
     top = target.split("/")[0] if "/" in target else None
-    if folder is None:
-        return top in PIPELINE or target == "pipeline.h"
-    return top == folder or top in LAYERS[folder]
+    return folder is not None and (top == folder or top in LAYERS[folder])
 
 
 def check_src(root, rel, errors):
     parts = rel.split("/")
     folder = parts[1] if len(parts) > 2 else None
-    if folder is not None and folder not in LAYERS:
-        errors.append(f"{rel}: folder src/{folder} is not in the layer table (scripts/check_layers.py)")
+    if folder not in LAYERS:
+        where = f"folder src/{folder}" if folder else "a file directly in src/"
+        errors.append(f"{rel}: {where} is not in the layer table (scripts/check_layers.py)")
         return
     for number, target in quoted_includes(os.path.join(root, rel)):
         if not allowed_src(folder, target):
-            where = f"src/{folder}" if folder else "src/pipeline"
-            may = ", ".join(LAYERS[folder]) if folder else "every stage"
+            where, may = f"src/{folder}", ", ".join(LAYERS[folder])
             errors.append(f"{rel}:{number}: includes \"{target}\": {where} may include only "
                           f"its own folder, seat.h and {may or 'nothing else'}")
 

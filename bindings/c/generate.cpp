@@ -14,7 +14,7 @@
 #include "grid/extra_faces.h"
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
-#include "pipeline.h"
+#include "pipeline/generate_seat.h"
 
 using namespace seat;
 
@@ -26,22 +26,31 @@ struct seat_result {
 
 namespace {
 
-// The map the caller gave, or the default one computed here.
-const ImportanceMap& importance_for(const seat_body_t* body, const seat_importance_t* given,
-                                    const Progress& progress, ImportanceMap& own) {
-  if (given != nullptr) {
-    if (given->body_fingerprint != body_fingerprint(body->body)) {
-      fail(SEAT_ERR_INVALID_ARGUMENT,
-           "importance was computed on a different body (or another pose of it)");
-    }
-    return given->map;
+// The map the caller gave, checked to be this body's, or nullptr for the
+// pipeline's default one.
+const ImportanceMap* host_map(const seat_body_t* body, const seat_importance_t* given) {
+  if (given == nullptr) return nullptr;
+  if (given->body_fingerprint != body_fingerprint(body->body)) {
+    fail(SEAT_ERR_INVALID_ARGUMENT,
+         "importance was computed on a different body (or another pose of it)");
   }
-  seat_importance_params_t p;
-  seat_importance_params_init(&p);
-  progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
-  own = compute_importance_map(body->body, validate_importance_params(p, body->body));
-  progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
-  return own;
+  return &given->map;
+}
+
+// One settings struct per stage, each checked against the body; the
+// importance map's (its defaults) only when the pipeline computes the map.
+SeatSettings seat_settings(const seat_generate_params_t& p, const PosedBody& body,
+                           bool default_map) {
+  SeatSettings s;
+  s.fit = validate_generate_params(p, body);
+  s.optimize = validate_optimize_params(p, body, s.fit.min_edge_length);
+  s.metrics = metrics_settings_for(body, s.fit);
+  if (default_map) {
+    seat_importance_params_t ip;
+    seat_importance_params_init(&ip);
+    s.importance = validate_importance_params(ip, body);
+  }
+  return s;
 }
 
 seat_status_t copy_faces_out(const std::vector<GridFace>& faces, seat_face_t* dst,
@@ -142,14 +151,11 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
         fail(SEAT_ERR_INVALID_ARGUMENT, "seat_generate_params_t.reserved_0_5 is not zero");
       }
     }
-    const FitSettings settings = validate_generate_params(p, body->body);
-    const OptimizeSettings optimize =
-        validate_optimize_params(p, body->body, settings.min_edge_length);
+    const SeatSettings settings = seat_settings(p, body->body, importance == nullptr);
+    const ImportanceMap* given = host_map(body, importance);
     const Progress progress = capi::start_progress(ctx);
-    ImportanceMap own;
-    const ImportanceMap& map = importance_for(body, importance, progress, own);
     auto made = std::make_unique<seat_result_t>();
-    made->seat = generate_seat(body->body, map, settings, optimize, progress);
+    made->seat = generate_seat(body->body, given, settings, progress);
     made->frame = body->body.frame;
     made->extra = extra_faces(made->seat.grid);
     *out = made.release();

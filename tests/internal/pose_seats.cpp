@@ -35,16 +35,16 @@ std::vector<PoseSeat> library_seats() {
     seat_generate_params_init(&gp);
     gp.flags |= SEAT_GENERATE_NO_OPTIMIZE;  // test_optimize runs the optimisation itself
     s.fit = seat::validate_generate_params(gp, s.body);
+    s.metrics = seat::metrics_settings_for(s.body, s.fit);
+    seat::SeatSettings settings;
+    settings.fit = s.fit;
+    settings.metrics = s.metrics;
     try {
-      s.seat =
-          seat::generate_seat(s.body, s.map, s.fit, seat::OptimizeSettings{}, seat::Progress{});
+      s.seat = seat::generate_seat(s.body, &s.map, settings, seat::Progress{});
     } catch (const seat::Error& e) {
       if (e.status() == SEAT_ERR_UNSUPPORTED_POSE) continue;
       throw;
     }
-    s.metrics.supporting_distance = s.fit.supporting_distance;
-    s.metrics.softness = seat::vertex_softness(s.body, s.fit);
-    s.metrics.min_edge_length = s.fit.min_edge_length;
     out.push_back(std::move(s));
   }
   return out;

@@ -10,7 +10,7 @@
 #include "fit/fit_settings.h"
 #include "importance/importance_map.h"
 #include "metrics/seat_metrics.h"
-#include "pipeline.h"
+#include "pipeline/generate_seat.h"
 
 namespace seat_test {
 

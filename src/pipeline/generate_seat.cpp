@@ -1,0 +1,43 @@
+// The pipeline as a table of contents (docs/architecture.md, "Data flow"):
+// one line a stage, in the order of the thesis.
+#include "pipeline/generate_seat.h"
+
+#include <chrono>
+
+#include "fit/pose_screening.h"
+#include "pipeline/stages.h"
+
+namespace seat {
+
+MetricsSettings metrics_settings_for(const PosedBody& body, const FitSettings& fit) {
+  MetricsSettings m;
+  m.supporting_distance = fit.supporting_distance;
+  m.softness = vertex_softness(body, fit);
+  m.min_edge_length = fit.min_edge_length;
+  return m;
+}
+
+GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map,
+                            const SeatSettings& s, const Progress& progress) {
+  ImportanceMap own;
+  const ImportanceMap& map = importance_stage(body, host_map, s.importance, progress, own);  // 3.5
+  const auto start = std::chrono::steady_clock::now();
+  progress.report(SEAT_STAGE_FIT, 0.0);
+  screen_pose(body, map);                 // 4.3.1: a pose the template can seat
+  SeatJudge judge(body, map, s.metrics);  // 7.1.1: every grid scored the same way
+  GeneratedSeat out;
+  const SeatGrid fitted = fit_template(body, map, s, progress);             // 4.2-4.3.3
+  finish_seat(body, map, s, fitted, s.fit.armrests, judge, progress, out);  // 4.3.4, repair
+  if (armrest_broke_seat(out)) finish_seat(body, map, s, fitted, false, judge, progress, out);
+  out.fit_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+      judge.seconds();
+  if (!s.fit.allow_invalid) refuse_broken_seat(out.metrics);
+  progress.report(SEAT_STAGE_FIT, 1.0);
+  optimize_stage(s, judge, progress, out);   // chapter 5
+  progress.report(SEAT_STAGE_METRICS, 1.0);  // 7.1.1: the last grid's score is the seat's
+  out.metrics_seconds = judge.seconds();
+  return out;
+}
+
+}  // namespace seat

@@ -1,0 +1,57 @@
+// The pipeline (docs/architecture.md, "Data flow"): the stages in the
+// thesis's order, the one place where they meet and where progress and
+// cancel are reported.
+#pragma once
+
+#include <cstdint>
+
+#include "body/posed_body.h"
+#include "core/progress.h"
+#include "fit/fit_settings.h"
+#include "grid/seat_grid.h"
+#include "importance/importance_map.h"
+#include "importance/importance_settings.h"
+#include "metrics/seat_metrics.h"
+#include "optimize/refine_grid.h"
+
+namespace seat {
+
+// One settings struct per stage, each resolved and checked by the shim.
+struct SeatSettings {
+  ImportanceSettings importance;  // the default map's, used when the host gives none
+  FitSettings fit;
+  OptimizeSettings optimize;  // used when fit.optimize is set
+  MetricsSettings metrics;
+};
+
+// The metrics judge a cut by the softness the fit keeps clear of, and
+// support by the fit's supporting distance (docs/metrics.md).
+MetricsSettings metrics_settings_for(const PosedBody& body, const FitSettings& fit);
+
+// What became of the mesh optimisation (seat_metrics_t's 0.5.0 fields).
+struct OptimizeReport {
+  uint32_t status = SEAT_OPTIMIZE_OFF;  // SEAT_OPTIMIZE_*
+  uint32_t iterations = 0;
+  double visual_error_before = 0, visual_error_after = 0;
+  double total_support_before = 0, supported_weight_share_before = 0;
+  double kept_share = 0;
+  ConstraintViolations violations;  // of the grid handed back
+  double seconds = 0;
+};
+
+struct GeneratedSeat {
+  SeatGrid grid;
+  SeatMetrics metrics;
+  OptimizeReport optimize;
+  double fit_seconds = 0;
+  double metrics_seconds = 0;
+};
+
+// host_map: the host's importance map of this body, or nullptr for the
+// default one (settings.importance). Throws SEAT_ERR_UNSUPPORTED_POSE for a
+// pose the template cannot seat, including a fitted seat that would cut into
+// the body or be invalid, and SEAT_ERR_CANCELLED when progress says stop.
+GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map,
+                            const SeatSettings& settings, const Progress& progress);
+
+}  // namespace seat

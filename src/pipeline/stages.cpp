@@ -1,0 +1,192 @@
+// The steps of the pipeline (docs/architecture.md, "Data flow"): the fit
+// and its repair (thesis 4.3, 6.2), the mesh optimisation (chapter 5) and
+// their scores (7.1.1), with the progress reports that keep a cancel prompt.
+#include "pipeline/stages.h"
+
+#include <array>
+#include <chrono>
+
+#include "core/error.h"
+#include "fit/advanced_template.h"
+#include "fit/armrests.h"
+#include "fit/border_rings.h"
+#include "fit/detached_armrests.h"
+#include "fit/initial_template.h"
+#include "fit/penetration_repair.h"
+
+namespace seat {
+namespace {
+
+// Where the fit stage's bar stands after each step: a report between steps
+// keeps a cancel within 50 ms (docs/architecture.md, "Progress and cancel").
+constexpr double kFitTemplateBuilt = 0.4;
+constexpr double kFitPushedOut = 0.5;
+constexpr double kFitRingsBuilt = 0.8;
+constexpr double kFitScored = 0.9;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool broken(const SeatMetrics& m) { return m.penetrating_vertices > 0 || m.validity != 0; }
+
+// Armrests and rings on the fitted grid: the geometry, before any scoring.
+// The advanced model's armrests become grid columns (4.3.4); the initial
+// model's stay apart and are joined last, to the finished seat face (4.2.4).
+SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
+                    const std::vector<double>& softness, SeatGrid grid, bool armrests) {
+  const bool detached = settings.model == SEAT_MODEL_INITIAL;
+  std::array<ArmrestFit, 2> fits;
+  if (armrests) {
+    for (int side : {-1, +1}) {
+      ArmrestFit& arm = fits[side < 0 ? 0 : 1];
+      arm = fit_armrest(body, map.importance, softness, settings, grid, side);
+      if (arm.accepted && !detached) grid = add_armrest_columns(grid, arm, side);
+    }
+  }
+  if (settings.border) {
+    grid = extrude_border_ring(grid, 0.5 * settings.border_width);
+    grid = add_ground_ring(grid, 2.0 * settings.min_edge_length);
+  }
+  const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
+  make_faces_convex(grid, settings.border ? &floor : nullptr);
+  if (armrests && detached) attach_detached_armrests(body, softness, fits, grid);
+  return grid;
+}
+
+// The optimised grid replaces the fitted one only when it keeps what the
+// fit achieved: no cut, a valid grid, the supported share of body weight
+// within one point (docs/optimize.md, "In the pipeline").
+constexpr double kMaxShareLoss = 0.01;
+
+uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized) {
+  if (optimized.penetrating_vertices > 0) return SEAT_OPTIMIZE_REJECTED_CUT;
+  if (optimized.validity != 0) return SEAT_OPTIMIZE_REJECTED_INVALID;
+  if (fitted.supported_weight_share - optimized.supported_weight_share > kMaxShareLoss) {
+    return SEAT_OPTIMIZE_REJECTED_SHARE;
+  }
+  return SEAT_OPTIMIZE_APPLIED;
+}
+
+void optimize_seat(const OptimizeSettings& settings, const Progress& progress, SeatJudge& judge,
+                   GeneratedSeat& out) {
+  OptimizeReport& r = out.optimize;
+  if (broken(out.metrics)) {
+    r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
+    return;
+  }
+  OptimizeSettings run = settings;
+  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
+  const auto start = std::chrono::steady_clock::now();
+  OptimizeResult solved = refine_grid(out.grid, run);
+  r.seconds = seconds_since(start);
+  if (solved.cancelled) progress.throw_cancelled();
+  progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
+  r.iterations = solved.iterations;
+  r.visual_error_before = solved.visual_error_before;
+  r.visual_error_after = solved.visual_error_before;
+  r.kept_share = solved.kept_share;
+  if (solved.outcome == OptimizeOutcome::kSolverFailed) {
+    r.status = SEAT_OPTIMIZE_SOLVER_FAILED;
+    r.violations = constraint_violations(out.grid, settings);
+    return;
+  }
+  progress.report(SEAT_STAGE_METRICS, 0.0);
+  SeatMetrics m = judge.score(solved.grid);
+  r.status = judge_optimized(out.metrics, m);
+  if (r.status != SEAT_OPTIMIZE_APPLIED) {
+    r.violations = constraint_violations(out.grid, settings);
+    return;
+  }
+  r.visual_error_after = solved.visual_error_after;
+  r.violations = solved.violations;
+  out.grid = std::move(solved.grid);
+  out.metrics = std::move(m);
+}
+
+}  // namespace
+
+SeatMetrics SeatJudge::score(const SeatGrid& grid) {
+  const auto start = std::chrono::steady_clock::now();
+  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_);
+  seconds_ += seconds_since(start);
+  return m;
+}
+
+const ImportanceMap& importance_stage(const PosedBody& body, const ImportanceMap* host_map,
+                                      const ImportanceSettings& settings, const Progress& progress,
+                                      ImportanceMap& own) {
+  if (host_map != nullptr) return *host_map;
+  progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
+  own = compute_importance_map(body, settings);
+  progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
+  return own;
+}
+
+SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
+                      const Progress& progress) {
+  const std::vector<double>& softness = s.metrics.softness;
+  SeatGrid grid = s.fit.model == SEAT_MODEL_INITIAL
+                      ? build_initial_template(body, map.importance, softness, s.fit)
+                      : build_advanced_template(body, map.importance, softness, s.fit);
+  progress.report(SEAT_STAGE_FIT, kFitTemplateBuilt);
+  push_faces_out_of_body(body, softness, grid);
+  progress.report(SEAT_STAGE_FIT, kFitPushedOut);
+  return grid;
+}
+
+// The last repair runs only where the metrics found a cut: it asks the
+// metrics' own question (geometry/body_proximity.h), so a seat they call
+// clear needs none, and most seats pay nothing for it.
+void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
+                 const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
+                 GeneratedSeat& out) {
+  const std::vector<double>& softness = s.metrics.softness;
+  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests);
+  progress.report(SEAT_STAGE_FIT, kFitRingsBuilt);
+  out.metrics = judge.score(out.grid);
+  progress.report(SEAT_STAGE_FIT, kFitScored);
+  if (out.metrics.penetrating_vertices == 0) return;
+  const std::vector<uint8_t> floor = s.fit.border ? outer_ring(out.grid) : std::vector<uint8_t>();
+  const bool moved =
+      clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, &out.metrics.face_cuts);
+  if (moved) out.metrics = judge.score(out.grid);
+}
+
+bool armrest_broke_seat(const GeneratedSeat& seat) {
+  const uint32_t armrest_bits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
+  return broken(seat.metrics) && (seat.grid.structure & armrest_bits);
+}
+
+void refuse_broken_seat(const SeatMetrics& m) {
+  if (m.penetrating_vertices > 0) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE,
+         "the fitted seat cuts %.1f mm beyond the softness into the body at %llu vertices",
+         1000.0 * m.penetration, static_cast<unsigned long long>(m.penetrating_vertices));
+  }
+  if (m.validity & SEAT_INVALID_SELF_INTERSECTION) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat intersects itself (%u faces)",
+         m.self_intersecting_faces);
+  }
+  if (m.validity & SEAT_INVALID_NON_CONVEX) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat has %u non-convex faces", m.non_convex_faces);
+  }
+  if (m.validity & SEAT_INVALID_SHORT_EDGE) {
+    fail(SEAT_ERR_UNSUPPORTED_POSE, "the fitted seat has %u edges shorter than min_edge_length",
+         m.short_edges);
+  }
+}
+
+void optimize_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
+                    GeneratedSeat& out) {
+  out.optimize.total_support_before = out.metrics.total_support;
+  out.optimize.supported_weight_share_before = out.metrics.supported_weight_share;
+  if (s.fit.optimize) {
+    progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
+    optimize_seat(s.optimize, progress, judge, out);
+  } else {
+    progress.report(SEAT_STAGE_METRICS, 0.0);
+  }
+}
+
+}  // namespace seat

@@ -1,0 +1,62 @@
+// The steps of generate_seat (pipeline/generate_seat.h), each with its
+// progress reports: the fit's, the repair's and the optimisation's own
+// order of events lives here, so generate_seat reads as the list of stages.
+#pragma once
+
+#include "body/posed_body.h"
+#include "core/progress.h"
+#include "grid/seat_grid.h"
+#include "importance/importance_map.h"
+#include "metrics/seat_metrics.h"
+#include "pipeline/generate_seat.h"
+
+namespace seat {
+
+// The metrics stage as the others call it (thesis 7.1.1): scores a grid and
+// keeps the time spent scoring, which the fit's time leaves out.
+class SeatJudge {
+ public:
+  SeatJudge(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings)
+      : body_(body), map_(map), settings_(settings) {}
+  SeatMetrics score(const SeatGrid& grid);
+  double seconds() const { return seconds_; }
+
+ private:
+  const PosedBody& body_;
+  const ImportanceMap& map_;
+  const MetricsSettings& settings_;
+  double seconds_ = 0;
+};
+
+// The host's map, or the default one computed into `own` (thesis 3.5).
+const ImportanceMap& importance_stage(const PosedBody& body, const ImportanceMap* host_map,
+                                      const ImportanceSettings& settings, const Progress& progress,
+                                      ImportanceMap& own);
+
+// The template model's grid (thesis 4.2, 4.3.1-4.3.3), pushed out of the
+// body face by face: what the seat without armrests reuses when an armrest
+// broke the seat.
+SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const SeatSettings& settings,
+                      const Progress& progress);
+
+// Armrests (or none), rings and convex faces on the fitted grid (4.3.4),
+// scored; where the metrics found a cut, the last repair and a new score.
+void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSettings& settings,
+                 const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
+                 GeneratedSeat& out);
+
+// An armrest that breaks the seat is rejected as one that cannot be joined
+// (thesis 4.3.4): true when the seat must be built again without armrests.
+bool armrest_broke_seat(const GeneratedSeat& seat);
+
+// Throws SEAT_ERR_UNSUPPORTED_POSE for a seat that cuts into the body or is
+// not a valid grid: never handed back silently (docs/architecture.md, "Refusals").
+void refuse_broken_seat(const SeatMetrics& metrics);
+
+// The mesh optimisation (thesis chapter 5) when the settings ask for it; the
+// optimised grid replaces the fitted one only when it keeps what the fit
+// achieved (docs/optimize.md, "In the pipeline").
+void optimize_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
+                    GeneratedSeat& out);
+
+}  // namespace seat
