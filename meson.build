@@ -120,6 +120,8 @@ test('symbols', find_program('sh'),
 python3 = find_program('python3')
 test('layers', python3, args: [files('scripts/check_layers.py'), meson.current_source_dir()],
   suite: 'scripts')
+test('function_length', python3,
+  args: [files('scripts/check_function_length.py'), meson.current_source_dir()], suite: 'scripts')
 
 # The internal tests link the core's objects (tests/internal/CMakeLists.txt).
 test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',

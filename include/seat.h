@@ -131,7 +131,7 @@ SEAT_API const char* seat_status_string(seat_status_t status);
 /* ---- version at run time: compare with SEAT_VERSION_NUMBER to detect a
         header/library mismatch */
 SEAT_API uint32_t seat_version_number(void);
-SEAT_API const char* seat_version_string(void); /* "0.1.0" */
+SEAT_API const char* seat_version_string(void); /* "MAJOR.MINOR.PATCH" of the library, static */
 
 /* ---- context: the error sink and, later, allocator and cancel state ------- */
 typedef struct seat_context seat_context_t;
@@ -435,15 +435,30 @@ enum {
 /* The name of a pose ("reclined_110"); NULL for a value that is not one. */
 SEAT_API const char* seat_pose_name(int32_t pose);
 
+/* The manikin's defaults and ranges: the one place the library, the
+   command-line tool and the docs take them from. */
+#define SEAT_MANIKIN_STATURE_DEFAULT_M 1.75
+#define SEAT_MANIKIN_STATURE_MIN_M 1.40
+#define SEAT_MANIKIN_STATURE_MAX_M 2.10
+#define SEAT_MANIKIN_MASS_DEFAULT_KG 75.0
+#define SEAT_MANIKIN_MASS_MIN_KG 40.0
+#define SEAT_MANIKIN_MASS_MAX_KG 150.0
+#define SEAT_MANIKIN_VERTICES_DEFAULT 12000
+#define SEAT_MANIKIN_VERTICES_MIN 3000
+#define SEAT_MANIKIN_VERTICES_MAX 50000
+
 /*
  * The parametric manikin (docs/manikin.md). Zero fields take the defaults.
  *   female           0 = male (default) .. 1 = female; between blends the
  *                    anthropometric tables.
- *   stature_m        1.40 .. 2.10 (default 1.75): standing height.
- *   mass_kg          40 .. 150 (default 75); the body's volume x 1010 kg/m^3
- *                    matches it in the standing pose.
+ *   stature_m        SEAT_MANIKIN_STATURE_MIN_M .. _MAX_M (1.40 .. 2.10,
+ *                    default 1.75): standing height.
+ *   mass_kg          SEAT_MANIKIN_MASS_MIN_KG .. _MAX_KG (40 .. 150, default
+ *                    75); the body's volume x 1010 kg/m^3 matches it in the
+ *                    standing pose.
  *   pose             SEAT_POSE_* (default SEAT_POSE_UPRIGHT).
- *   target_vertices  3000 .. 50000 (default 12000): the mesh resolution.
+ *   target_vertices  SEAT_MANIKIN_VERTICES_MIN .. _MAX (3000 .. 50000,
+ *                    default 12000): the mesh resolution.
  *   joint_rotations  optional, SEAT_ROLE_COUNT x 4, f32|f64: row r is the
  *                    local rotation (unit quaternion x, y, z, w, in the
  *                    output axes) of role r's joint relative to the standing
@@ -892,7 +907,7 @@ enum {
  *   penetration_m          the deepest a body vertex lies inside the seat
  *                          beyond its softness (body units: see the name; it
  *                          is in metres), and penetrating_vertices how many do.
- *   contact_*              the elastic bed (algorithms.md 6.3): the body
+ *   contact_*              the elastic bed (docs/metrics.md): the body
  *                          rests on the seat as on springs of the role
  *                          stiffness; load_n is the force the seat carries.
  *   rows                   rows of the fitted grid kept (7, or fewer for a stool).

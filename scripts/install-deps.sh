@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libceres-dev libcmocka-dev meson ninja-build valgrind
   clang libfuzzer-14-dev libclang-rt-14-dev
   nlohmann-json3-dev libcli11-dev zlib1g-dev libassimp-dev
+  python3 clang-format-14
 )
 missing=()
 for p in "${packages[@]}"; do

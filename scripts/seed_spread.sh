@@ -1,5 +1,5 @@
 #!/bin/bash
-# The seed spread of total support (issue 5, point 6): for every seated pose of
+# The seed spread of total support (docs/template.md, "Determinism"): for every seated pose of
 # the library, `seat generate` with 12 seeds (0, 7919, ..., 87109), and the
 # spread (max - min) / mean of the total support TS.
 # usage: scripts/seed_spread.sh [SEAT_BINARY] [extra `seat generate` options]

@@ -29,7 +29,10 @@ set_tests_properties(symbols PROPERTIES LABELS script)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
                              ${PROJECT_SOURCE_DIR})
-set_tests_properties(layers PROPERTIES LABELS script)
+add_test(NAME function_length
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers function_length PROPERTIES LABELS script)
 
 # seat.h must compile cleanly in C++ hosts with strict warnings too.
 add_library(seat_header_cxx OBJECT support/header_cxx.cpp)

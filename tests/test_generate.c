@@ -1,4 +1,4 @@
-/* The template model (issue 5): the seat as a grid, its validity, support,
+/* The template model (thesis chapter 4): the seat as a grid, its validity, support,
    special cases, impossible poses, determinism and every params error
    (threads: test_threads.c). Through seat.h only. */
 #include <math.h>
@@ -136,7 +136,7 @@ static const double kShapes[5][3] = {
 /* The regular and special poses, each in the five shapes (12k vertices), give
    valid seats; the forward-leaning ones are stools and crossed legs share a
    plane. min_share is the supported share of body weight every shape
-   reaches, at least half (issue 5); the lowest shape's share is noted where
+   reaches, at least half; the lowest shape's share is noted where
    it is within a few points (docs/template_bench.md has the table). */
 static const struct {
   int32_t pose;
@@ -265,7 +265,7 @@ static int same_vertices(const seat_copy* a, const seat_copy* b) {
 }
 
 /* Same seed, same bytes; and over five seeds total support spreads (max - min
-   over the mean) by under 2 % (issue 5, point 6), also in the poses where the
+   over the mean) by under 2 % (docs/template.md, "Determinism"), also in the poses where the
    sampled planes alone spread it by 9-18 % (docs/template.md, "Normal
    search"). */
 static void same_seed_same_bytes_and_seeds_agree(void** state) {

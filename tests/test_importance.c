@@ -1,4 +1,4 @@
-/* The importance map (issue 4): equilibrium, KKT optimality, the uniform
+/* The importance map (docs/importance.md): equilibrium, KKT optimality, the uniform
    pressure of a box, mesh and frame independence, friction on the backrest,
    unsupportable configurations and every params error. Through seat.h only. */
 #include <math.h>
@@ -823,7 +823,7 @@ static double back_load(const seat_importance_summary_t* s) {
 }
 
 /* A frictionless support can hold a reclined back only by its slope; friction
-   lets the backrest carry weight along it too (algorithms.md 6.2). */
+   lets the backrest carry weight along it too (docs/importance.md). */
 static void friction_raises_the_backrest_load_when_reclined(void** state) {
   seat_context_t* ctx = *state;
   const int32_t poses[3] = {SEAT_POSE_RECLINED_100, SEAT_POSE_RECLINED_110, SEAT_POSE_RECLINED_120};

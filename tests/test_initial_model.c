@@ -1,4 +1,4 @@
-/* The initial template model (issue 5, point 5; thesis 4.2): the strip of
+/* The initial template model (thesis 4.2; docs/template.md): the strip of
    free faces on its own, its headrest, and its armrests, which stay outside
    the grid and are joined to the seat face by one connector face each
    (seat.h, "Faces outside the grid", since 0.6.0). Through seat.h only. */

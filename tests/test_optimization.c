@@ -1,4 +1,4 @@
-/* The mesh optimisation inside seat_generate (issue 6, thesis chapter 5): the
+/* The mesh optimisation inside seat_generate (thesis chapter 5; docs/optimize.md): the
    constraints of 5.5 on every returned grid, a valid seat stays valid and
    keeps its support, the factors do what 5.4.1 says, determinism, progress,
    cancel (callback and another thread) and every params error. Through
@@ -130,13 +130,13 @@ static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   grid fitted = generate_fitted(ctx, body);
-  grid optimised = generate(ctx, body, NULL);
+  grid optimized = generate(ctx, body, NULL);
   assert_int_equal(fitted.m.optimize_status, SEAT_OPTIMIZE_OFF);
   assert_true(fitted.m.visual_error_before == 0 && fitted.m.optimize_iterations == 0);
   assert_true(fitted.m.total_support_before == fitted.m.total_support);
-  const seat_metrics_t* m = &optimised.m;
+  const seat_metrics_t* m = &optimized.m;
   assert_int_equal(m->optimize_status, SEAT_OPTIMIZE_APPLIED);
-  /* the same fit underneath, then a lower VE (at least the 5 % of issue 6) */
+  /* the same fit underneath, then a lower VE (at least 5 %, docs/optimize.md) */
   assert_true(m->total_support_before == fitted.m.total_support);
   assert_true(m->supported_weight_share_before == fitted.m.supported_weight_share);
   assert_true(m->visual_error_before > 0);
@@ -147,16 +147,16 @@ static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   assert_true(m->optimize_iterations >= 1 && m->optimize_iterations <= 15); /* the budget */
   assert_true(m->optimize_kept_share > 0 && m->optimize_kept_share <= 1);
   assert_true(m->optimize_seconds > 0);
-  assert_int_equal(optimised.rows, fitted.rows);
-  assert_int_equal(optimised.cols, fitted.cols);
-  check_constraints(&optimised, fitted.v[2], 0.01, "upright");
+  assert_int_equal(optimized.rows, fitted.rows);
+  assert_int_equal(optimized.cols, fitted.cols);
+  check_constraints(&optimized, fitted.v[2], 0.01, "upright");
   free(fitted.v);
-  free(optimised.v);
+  free(optimized.v);
   seat_body_destroy(body);
 }
 
 /* Every library pose (every 4th under SEAT_TEST_QUICK) that the fit seats:
-   the optimised seat is valid, does not cut into the body, keeps the share
+   the optimized seat is valid, does not cut into the body, keeps the share
    within one point and meets 5.5 under both of the thesis's data factors;
    on average VE falls by at least 5 %. */
 static void every_seat_stays_valid_and_constrained(void** state) {
@@ -196,7 +196,7 @@ static void every_seat_stays_valid_and_constrained(void** state) {
       }
       free(g.v);
     }
-    print_message("fD %g: %d seated, %d optimised, mean VE change %.1f %%\n", data_factors[k],
+    print_message("fD %g: %d seated, %d optimized, mean VE change %.1f %%\n", data_factors[k],
                   seated, applied, applied > 0 ? 100 * ve_change / applied : 0.0);
     assert_true(seated >= (seat_test_quick() ? 3 : 12));
     assert_true(applied >= seated - 1);
@@ -310,9 +310,9 @@ static void progress_reports_every_stage_in_order(void** state) {
   assert_int_equal(log.stage[log.count - 1], SEAT_STAGE_METRICS);
   assert_true(log.fraction[log.count - 1] == 1);
   /* one report per solver iteration at least */
-  int optimise_reports = 0;
-  for (int i = 0; i < log.count; ++i) optimise_reports += log.stage[i] == SEAT_STAGE_OPTIMIZE;
-  assert_true(optimise_reports >= (int)g.m.optimize_iterations);
+  int optimize_reports = 0;
+  for (int i = 0; i < log.count; ++i) optimize_reports += log.stage[i] == SEAT_STAGE_OPTIMIZE;
+  assert_true(optimize_reports >= (int)g.m.optimize_iterations);
   assert_string_equal(seat_stage_name(SEAT_STAGE_OPTIMIZE), "optimize");
   assert_string_equal(seat_stage_name(SEAT_STAGE_IMPORTANCE), "importance");
   assert_string_equal(seat_stage_name(99), "unknown");
@@ -419,7 +419,7 @@ static void cancel_from_another_thread(void** state) {
 
 /* ---- params --------------------------------------------------------------- */
 
-static void every_optimisation_params_error_has_its_message(void** state) {
+static void every_optimize_params_error_has_its_message(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   seat_generate_params_t p;
@@ -483,7 +483,7 @@ int main(void) {
       cmocka_unit_test(progress_reports_every_stage_in_order),
       cmocka_unit_test(callback_cancels_any_stage),
       cmocka_unit_test(cancel_from_another_thread),
-      cmocka_unit_test(every_optimisation_params_error_has_its_message),
+      cmocka_unit_test(every_optimize_params_error_has_its_message),
   };
   return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

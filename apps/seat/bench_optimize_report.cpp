@@ -11,18 +11,18 @@ namespace {
 constexpr double kMmPerM = 1000, kMsPerS = 1000;
 constexpr size_t kResultWidth = 34;
 
-bool optimisation_ran(uint32_t status) {
+bool optimization_ran(uint32_t status) {
   return status != SEAT_OPTIMIZE_OFF && status != SEAT_OPTIMIZE_SKIPPED_BROKEN;
 }
 
 bool differs(double a, double b) { return std::fabs(a - b) > 1e-9 * std::max(1.0, std::fabs(b)); }
 
-// The figures of an optimised call that succeeded.
+// The figures of an optimized call that succeeded.
 void seated_figures(const BodyBench& b, const SeatRun& run, RowFigures& f) {
   const seat_metrics_t& m = run.metrics;
   const seat_metrics_t& fitted = b.fitted.metrics;
   const double total = m.total_importance > 0 ? m.total_importance : 1;
-  const bool ran = optimisation_ran(m.optimize_status);
+  const bool ran = optimization_ran(m.optimize_status);
   f.ok = true;
   f.result = optimize_status_name(m.optimize_status);
   f.ts1 = m.total_support / total;
@@ -89,7 +89,7 @@ void print_row(const BodyBench& b, size_t k, double fs, double fd) {
   }
   std::printf("%-28s %-9s %-34s", b.name.c_str(), b.shape.c_str(),
               cut(f.result, kResultWidth).c_str());
-  const seat_metrics_t& m = b.optimised[k].metrics;
+  const seat_metrics_t& m = b.optimized[k].metrics;
   std::printf(
       " %6.3f %8.2f %8.1f | %4g %4g %6.3f %8.2f %6.1f %7.2f %3u %8.1f | %5.1f %5.1f %6.1f %s%s\n",
       f.ts0, f.ve0, f.fit_ms, fs, fd, f.ts1, f.ve1, f.dve_pct, f.optimize_ms, m.optimize_iterations,
@@ -122,10 +122,10 @@ RowFigures row_figures(const BodyBench& b, size_t k) {
     f.result = "error: the body was not made";
   } else if (b.fitted.status != SEAT_OK) {
     f.result = run_status_words(b.fitted);
-  } else if (b.optimised[k].status != SEAT_OK) {
-    f.result = run_status_words(b.optimised[k]);
+  } else if (b.optimized[k].status != SEAT_OK) {
+    f.result = run_status_words(b.optimized[k]);
   } else {
-    seated_figures(b, b.optimised[k], f);
+    seated_figures(b, b.optimized[k], f);
   }
   return f;
 }
@@ -144,7 +144,7 @@ TableSummary summarise(const std::vector<BodyBench>& bodies, size_t k, const std
     dve.push_back(f.dve_pct);
     fit_ms.push_back(f.fit_ms);
     if (f.result == optimize_status_name(SEAT_OPTIMIZE_APPLIED)) dve_applied.push_back(f.dve_pct);
-    if (optimisation_ran(b.optimised[k].metrics.optimize_status))
+    if (optimization_ran(b.optimized[k].metrics.optimize_status))
       optimize_ms.push_back(f.optimize_ms);
     if (s.worst_name.empty() || f.wt0 - f.wt1 > s.worst_drop) {
       s.worst_drop = f.wt0 - f.wt1;

@@ -1,5 +1,5 @@
 // What `seat bench` measures per body and how it sums it up: the fitted seat
-// (the optimisation off) and one optimised seat per data factor f_D, the
+// (the optimisation off) and one optimized seat per data factor f_D, the
 // columns of the thesis's Tables 7.1/7.2 derived from them, and a summary per
 // table. cmd_bench_optimize.cpp runs the bodies and prints text or JSON.
 #pragma once
@@ -19,13 +19,13 @@ struct BodyBench {
   std::string name, shape;         // shape: the manikin's label, "fixture" for a fixture
   bool made = false;               // the body itself was made
   SeatRun fitted;                  // SEAT_GENERATE_NO_OPTIMIZE
-  std::vector<SeatRun> optimised;  // one per f_D; empty when the fit failed
+  std::vector<SeatRun> optimized;  // one per f_D; empty when the fit failed
   bool seated() const { return made && fitted.status == SEAT_OK; }
 };
 
 // One row: a body under the k-th f_D.
 struct RowFigures {
-  bool ok = false;          // seated, and the optimised call succeeded
+  bool ok = false;          // seated, and the optimized call succeeded
   std::string result;       // optimize_status_name, or why there is no seat
   double ts0 = 0, ts1 = 0;  // TS before / after as a share of the total importance
   double ve0 = 0, ve1 = 0, dve_pct = 0;

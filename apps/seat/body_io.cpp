@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "angles.h"
 #include "render_png.h"
 
 namespace seat_app {
@@ -180,7 +181,7 @@ const seat_joint_t* first_of_role(const BodyArrays& b, int32_t role) {
   return nullptr;
 }
 
-double degrees(double radians) { return radians * 180.0 / 3.14159265358979323846; }
+double degrees(double radians) { return to_degrees(radians); }
 
 // Degrees below horizontal of a -> b (negative: b higher).
 double below_horizontal(const double* a, const double* b) {

@@ -1,5 +1,5 @@
 // What the apps read back from a seat body through the C ABI, and the files
-// they write from it: the fixture format of shared/data/README.md section 7
+// they write from it: the fixture format of docs/fixture_format.md
 // (NAME.obj + NAME.skel.json) and a PNG picture.
 #pragma once
 
@@ -47,7 +47,7 @@ struct FixtureSource {
 };
 
 // Writes STEM.obj and STEM.skel.json in the fixture format of
-// shared/data/README.md section 7 (the body must be in seat's frame; see
+// docs/fixture_format.md (the body must be in seat's frame; see
 // body_to_seat_frame): 1-4 influences a vertex, largest first, 6 decimals
 // summing to exactly 1. The joints carry no `rotation` (the ABI gives no rest
 // pose to measure it from). Returns false and sets *error on failure.

@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "body_source.h"
 #include "bvh.h"
 
 namespace seat_app {
@@ -96,11 +97,11 @@ void add_body_set_options(CLI::App* c, BodySetOptions& o) {
   CLI::Option* clips =
       c->add_option("--bvh-dir", o.bvh_dir, "every frame of every BVH clip of this folder");
   c->add_option("--data", o.data_dir,
-                "both of a folder laid out as shared/data: DIR/fixtures and DIR/cmu_bvh")
+                "both of a folder laid out as the development data: DIR/fixtures and DIR/cmu_bvh")
       ->excludes(fixtures)
       ->excludes(clips);
   c->add_flag("--no-poses", o.no_poses, "leave out the pose library");
-  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)");
+  c->add_option("--vertices", o.vertices, manikin_vertices_help());
 }
 
 ManikinShape default_shape() { return ManikinShape{}; }

@@ -16,17 +16,17 @@ namespace seat_app {
 struct BodySetOptions {
   std::string fixtures_dir, bvh_dir, data_dir;
   bool no_poses = false;
-  int vertices = 12000;
+  int vertices = SEAT_MANIKIN_VERTICES_DEFAULT;
 };
 
 // Registers --fixtures DIR, --bvh-dir DIR, --data DIR (DIR/fixtures and
-// DIR/cmu_bvh, the layout of shared/data), --no-poses and --vertices.
+// DIR/cmu_bvh, the layout of the development data), --no-poses and --vertices.
 void add_body_set_options(CLI::App* command, BodySetOptions& o);
 
 struct ManikinShape {
   std::string label;  // "m1.75/75"; "" for the manikin's defaults
   std::string sex = "male";
-  double stature_m = 1.75, mass_kg = 0;  // mass 0: the manikin's default
+  double stature_m = SEAT_MANIKIN_STATURE_DEFAULT_M, mass_kg = 0;  // mass 0: the manikin's default
 };
 
 // The manikin's defaults, unlabelled (bench-generate's one shape).

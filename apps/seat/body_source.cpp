@@ -51,6 +51,28 @@ bool aim_at_bvh_frame(const BodySourceOptions& o, std::vector<double>& direction
 
 }  // namespace
 
+std::string manikin_vertices_help() {
+  char text[64];
+  std::snprintf(text, sizeof text, "manikin resolution (%d-%d)", SEAT_MANIKIN_VERTICES_MIN,
+                SEAT_MANIKIN_VERTICES_MAX);
+  return text;
+}
+
+std::string manikin_stature_help() {
+  char text[64];
+  std::snprintf(text, sizeof text, "standing height in metres (%.2f-%.2f)",
+                SEAT_MANIKIN_STATURE_MIN_M, SEAT_MANIKIN_STATURE_MAX_M);
+  return text;
+}
+
+std::string manikin_mass_help() {
+  char text[96];
+  std::snprintf(text, sizeof text,
+                "mass in kg (manikin: %g-%g, default %g; fixtures: default volume x 1010)",
+                SEAT_MANIKIN_MASS_MIN_KG, SEAT_MANIKIN_MASS_MAX_KG, SEAT_MANIKIN_MASS_DEFAULT_KG);
+  return text;
+}
+
 void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
   c->add_option("fixtures", o.paths,
                 "bodies in the fixture format: NAME.obj, NAME.skel.json or NAME");
@@ -62,11 +84,10 @@ void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
                 "BVH joint names: auto, cmu, makehuman, mixamo, none");
   c->add_option("--role-map", o.role_map, "a file of 'JointName role' lines overriding the table");
   c->add_option("--sex", o.sex, "male, female, or 0 (male) .. 1 (female)");
-  c->add_option("--stature", o.stature, "standing height in metres (1.40-2.10)");
-  c->add_option("--mass", o.mass_kg,
-                "mass in kg (manikin: 40-150, default 75; fixtures: default volume x 1010)");
+  c->add_option("--stature", o.stature, manikin_stature_help());
+  c->add_option("--mass", o.mass_kg, manikin_mass_help());
   c->add_option("--pose", o.pose, "a pose of the library, by name or number");
-  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)");
+  c->add_option("--vertices", o.vertices, manikin_vertices_help());
   c->add_flag("--no-normals", o.no_normals, "fixtures and models: let seat compute the normals");
   c->add_option("--model", o.model, "a rigged body: glTF, GLB, FBX or DAE (through assimp)");
   c->add_option("--model-roles", o.model_roles,

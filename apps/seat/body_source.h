@@ -21,11 +21,16 @@ struct BodySourceOptions {
   std::string bvh, role_table = "auto", role_map;
   int frame = 0;
   std::string sex = "male", pose = "upright";
-  double stature = 1.75, mass_kg = 0;
-  int vertices = 12000;
+  double stature = SEAT_MANIKIN_STATURE_DEFAULT_M, mass_kg = 0;
+  int vertices = SEAT_MANIKIN_VERTICES_DEFAULT;
   bool no_normals = false;
   std::string model, model_roles = "auto";
 };
+
+// The help of --vertices, --stature and --mass, from seat.h's manikin ranges.
+std::string manikin_vertices_help();
+std::string manikin_stature_help();
+std::string manikin_mass_help();
 
 // Registers the options above on a subcommand; o must outlive the app.
 void add_body_source_options(CLI::App* command, BodySourceOptions& o);

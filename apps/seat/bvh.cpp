@@ -11,10 +11,11 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "angles.h"
+
 namespace seat_app {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Deeper nesting than any real skeleton; stops a hostile file from exhausting
 // the stack of the recursive parser.
 constexpr int kMaxDepth = 256;
@@ -451,7 +452,7 @@ WorldPose world_pose(const BvhClip& clip, const std::vector<double>& values) {
       if (channel <= kBvhZposition) {
         t[channel] += v;
       } else {
-        r = r * Eigen::AngleAxisd(v * kPi / 180.0, axis_of(channel)).toRotationMatrix();
+        r = r * Eigen::AngleAxisd(to_radians(v), axis_of(channel)).toRotationMatrix();
       }
     }
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
@@ -662,7 +663,7 @@ std::vector<PosedJoint> pose_frame(const BvhClip& clip, int frame, double metres
     out.push_back(PosedJoint{joint.name, joint.parent, joint.role, to_seat * head, to_seat * tail});
   }
   const double turn = level_heading(out, left, right);
-  if (yaw_removed_deg) *yaw_removed_deg = wrap_degrees(-turn * 180.0 / kPi);
+  if (yaw_removed_deg) *yaw_removed_deg = wrap_degrees(to_degrees(-turn));
   return out;
 }
 

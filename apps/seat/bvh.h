@@ -87,7 +87,7 @@ struct PosedJoint {
 std::vector<PosedJoint> pose_frame(const BvhClip& clip, int frame, double metres_per_unit,
                                    double* yaw_removed_deg = nullptr);
 
-// 1 cgspeed CMU unit = 1/0.45 inch (shared/data/README.md section 3.6).
+// 1 cgspeed CMU unit = 1/0.45 inch (docs/fixture_format.md, "BVH clips").
 constexpr double kCgspeedMetresPerUnit = 0.0254 / 0.45;
 
 // A default metres_per_unit: kCgspeedMetresPerUnit for cgspeed CMU skeletons

@@ -18,7 +18,7 @@ struct RoleRule {
   int32_t role;
 };
 
-// cgspeed CMU conversion (shared/data/README.md sections 3.6, 5 and 7.4).
+// cgspeed CMU conversion (docs/fixture_format.md).
 // The zero-length hip connectors belong to the pelvis, the finger and thumb
 // joints to the hand. LeftHandFinger1 is MakeHuman cmu_mb's name for
 // LeftHandIndex1.

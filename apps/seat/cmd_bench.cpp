@@ -1,5 +1,5 @@
 // seat bench-manikin: generation time and peak memory of the manikin per
-// resolution (issue 3's benchmark; goal: 30 ms and 30 MB at 12k vertices on
+// resolution (docs/manikin.md, "Cost"; goal: 30 ms and 30 MB at 12k vertices on
 // one core). Each resolution runs in a child process, so its peak resident
 // memory is its own: the table reports the child's peak growth over its
 // resident size before the first body.

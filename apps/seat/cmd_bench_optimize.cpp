@@ -1,4 +1,4 @@
-// seat bench: the thesis's Tables 7.1/7.2 (issue 6): TS and VE before and
+// seat bench: the thesis's Tables 7.1/7.2 (docs/optimize_bench.md): TS and VE before and
 // after the mesh optimisation, with the time of each step, one table per data
 // factor f_D (default 5, the thesis's default, and 2, its alternative), one row
 // a body: the pose library in the five shapes of the tests, and (--fixtures,
@@ -63,10 +63,10 @@ BodyBench bench_body(seat_context_t* ctx, const BodySpec& spec, const BenchOptim
     char step[32];
     std::snprintf(step, sizeof step, " (f_D %g)", fd);
     bar.step(index, label + step);
-    SeatOptions optimised = o.seat;
-    optimised.smoothing_factor = o.fs;
-    optimised.data_factor = fd;
-    b.optimised.push_back(run_config(ctx, made, o, importance, optimised));
+    SeatOptions optimized = o.seat;
+    optimized.smoothing_factor = o.fs;
+    optimized.data_factor = fd;
+    b.optimized.push_back(run_config(ctx, made, o, importance, optimized));
   }
   return b;
 }
@@ -92,7 +92,7 @@ nlohmann::json row_json(const BodyBench& b, size_t k) {
   const RowFigures f = row_figures(b, k);
   nlohmann::json j = {{"name", b.name}, {"shape", b.shape}, {"result", f.result}, {"ok", f.ok}};
   if (!f.ok) return j;
-  const seat_metrics_t& m = b.optimised[k].metrics;
+  const seat_metrics_t& m = b.optimized[k].metrics;
   const seat_metrics_t& m0 = b.fitted.metrics;
   j.update({{"optimize_status", optimize_status_name(m.optimize_status)},
             {"total_importance", m.total_importance},
@@ -124,8 +124,8 @@ nlohmann::json row_json(const BodyBench& b, size_t k) {
             {"fit_ms", f.fit_ms},
             {"optimize_ms", f.optimize_ms},
             {"total_ms", f.total_ms},
-            {"library_fit_ms", b.optimised[k].fit_ms},
-            {"library_metrics_ms", b.optimised[k].metrics_ms}});
+            {"library_fit_ms", b.optimized[k].fit_ms},
+            {"library_metrics_ms", b.optimized[k].metrics_ms}});
   return j;
 }
 
@@ -181,7 +181,7 @@ bool any_failure(const std::vector<BodyBench>& bodies) {
   };
   return std::any_of(bodies.begin(), bodies.end(), [&](const BodyBench& b) {
     return !b.made || failed(b.fitted) ||
-           std::any_of(b.optimised.begin(), b.optimised.end(), failed);
+           std::any_of(b.optimized.begin(), b.optimized.end(), failed);
   });
 }
 

@@ -237,7 +237,7 @@ void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays
   std::printf("%s\n", out.dump(2).c_str());
 }
 
-void print_optimisation(const SeatOptions& o, const SeatRun& run) {
+void print_optimization(const SeatOptions& o, const SeatRun& run) {
   const seat_metrics_t& m = run.metrics;
   const char* status = optimize_status_name(m.optimize_status);
   if (m.optimize_status == SEAT_OPTIMIZE_OFF || m.optimize_status == SEAT_OPTIMIZE_SKIPPED_BROKEN) {
@@ -285,7 +285,7 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
               m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa);
   std::printf("%-26s (office chairs measured 2.4 kPa mean, 6.7 kPa peak)\n", "");
   std::printf("%-26s %s\n", "validity", validity_words(m).c_str());
-  print_optimisation(o.seat, run);
+  print_optimization(o.seat, run);
   std::printf(
       "%-26s importance %.2f, fit %.2f, optimisation %.2f, metrics %.2f (seat_generate %.2f; "
       "median of %d)\n",

@@ -1,6 +1,6 @@
 // seat pose-check REST POSED...: poses the rest fixture with each posed
 // fixture's world joint rotations through seat_body_pose and reports how far
-// the result lies from the posed fixture's OBJ (shared/data/README.md 7.4
+// the result lies from the posed fixture's OBJ (docs/fixture_format.md
 // says its own skinning reproduces the OBJ to about 2 micrometres).
 #include <cmath>
 #include <cstdio>

@@ -13,8 +13,8 @@ namespace {
 
 struct PosesOptions {
   std::string out_dir = "docs/poses";
-  double female = 0, stature = 1.75, mass = 75;
-  int vertices = 12000;
+  double female = 0, stature = SEAT_MANIKIN_STATURE_DEFAULT_M, mass = SEAT_MANIKIN_MASS_DEFAULT_KG;
+  int vertices = SEAT_MANIKIN_VERTICES_DEFAULT;
 };
 
 int run_poses(const PosesOptions& o) {

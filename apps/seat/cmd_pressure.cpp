@@ -3,7 +3,7 @@
 //                 [--edges K] [--floor] [--front-support] [--through-body] [--cone DEG] [--roles
 //                 LIST]
 //                 [--repeat N] [--json] [-o OUT.ply] [--png OUT.png]
-// seat bench-pressure: issue 4's plausibility and speed table over the pose
+// seat bench-pressure: the importance map's plausibility and speed table over the pose
 // library and fixture bodies (goal: 5 ms for a 12k-vertex body on one core).
 #include <algorithm>
 #include <cstdio>
@@ -204,7 +204,7 @@ struct BenchPressureOptions {
   std::vector<std::string> paths;
   std::string fixtures_dir;
   ImportanceOptions importance;
-  int repeat = 5, vertices = 12000;
+  int repeat = 5, vertices = SEAT_MANIKIN_VERTICES_DEFAULT;
   bool json = false, no_poses = false;
 };
 
@@ -363,7 +363,7 @@ void add_bench_pressure_command(CLI::App& app) {
   add_importance_options(c, o->importance);
   c->add_option("--repeat", o->repeat, "runs per body (median reported)")
       ->check(CLI::Range(1, 1000));
-  c->add_option("--vertices", o->vertices, "manikin resolution (3000-50000)");
+  c->add_option("--vertices", o->vertices, manikin_vertices_help());
   c->add_flag("--no-poses", o->no_poses, "leave out the pose library (fixtures only)");
   c->add_flag("--json", o->json, "print the rows as JSON");
   c->callback([o] { throw CLI::RuntimeError(run_bench_pressure(*o)); });

@@ -1,4 +1,4 @@
-// Reads a posed body in the fixture format of shared/data/README.md section 7
+// Reads a posed body in the fixture format of docs/fixture_format.md
 // (NAME.obj + NAME.skel.json) into plain arrays ready for seat_body_desc_t.
 // Apps only: the core never parses files.
 #pragma once

@@ -1,5 +1,5 @@
 // seat body --bvh: one frame of a motion-capture clip as bone directions per
-// role (retargeting by bone directions, as shared/data/README.md section 5
+// role (retargeting by bone directions, as docs/fixture_format.md
 // describes); the manikin takes them as seat_manikin_params_t.bone_directions
 // and keeps its own proportions.
 #pragma once

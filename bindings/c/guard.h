@@ -1,6 +1,6 @@
 // The shape of every exported function: run the body, turn anything it throws
 // into a status and a message on the context, and never let an exception
-// cross the C boundary (c-api-craft.md rule 5, after Embree's rtcore.cpp).
+// cross the C boundary (docs/abi.md, "Errors"; after Embree's rtcore.cpp).
 #pragma once
 
 #include <new>

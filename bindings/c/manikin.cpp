@@ -21,10 +21,10 @@ SEAT_API void seat_manikin_params_init(seat_manikin_params_t* params) {
   if (params == nullptr) return;
   std::memset(params, 0, sizeof *params);
   params->struct_size = sizeof *params;
-  params->stature_m = 1.75;
-  params->mass_kg = 75.0;
+  params->stature_m = SEAT_MANIKIN_STATURE_DEFAULT_M;
+  params->mass_kg = SEAT_MANIKIN_MASS_DEFAULT_KG;
   params->pose = SEAT_POSE_UPRIGHT;
-  params->target_vertices = 12000;
+  params->target_vertices = SEAT_MANIKIN_VERTICES_DEFAULT;
   params->units_per_metre = 1.0;
   params->up_axis = SEAT_AXIS_POS_Z;
   params->forward_axis = SEAT_AXIS_NEG_X;

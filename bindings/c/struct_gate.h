@@ -1,4 +1,4 @@
-// The size gate for caller structs (c-api-craft.md rule 3): copy the bytes the
+// The size gate for caller structs (docs/abi.md, "Structs and the size gate"): copy the bytes the
 // caller has into a zeroed library struct, accept an older caller whose
 // struct ends after `min_size`, and accept a newer, larger one only when every
 // byte the library does not know is zero. Fields are only ever appended.

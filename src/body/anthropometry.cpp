@@ -1,3 +1,5 @@
+// Anthropometric tables (Drillis and Contini 1966 via Winter; de Leva 1996; ANSUR II):
+// docs/manikin.md.
 #include "body/anthropometry.h"
 
 namespace seat {

@@ -7,13 +7,15 @@
 // index, after ANSUR II (Gordon et al. 2014) summary means.
 #pragma once
 
+#include "seat.h"
+
 namespace seat {
 
 // A body's proportions, blended between the male and female tables.
 struct Anthropometry {
-  double stature = 1.75;  // m
-  double mass = 75.0;     // kg
-  double female = 0.0;    // 0 = male table, 1 = female table, between = blend
+  double stature = SEAT_MANIKIN_STATURE_DEFAULT_M;
+  double mass = SEAT_MANIKIN_MASS_DEFAULT_KG;
+  double female = 0.0;  // 0 = male table, 1 = female table, between = blend
 
   // Heights above the floor, as fractions of stature (standing).
   double hip_joint_height;  // greater trochanter level, 0.530

@@ -1,3 +1,5 @@
+// Body statistics by the divergence theorem over the closed mesh (docs/validation.md,
+// seat_body_stats_t).
 #include "body/body_stats.h"
 
 #include <cstring>

@@ -1,4 +1,4 @@
-// Body statistics (issue 2, point 5) in the internal frame and SI units:
+// Body statistics (seat.h, seat_body_stats_t) in the internal frame and SI units:
 // extents, surface area, enclosed volume and centre of mass (thesis 6.2.2
 // needs the body's weight and its point of action for the pressure model),
 // mass, and the vertex count per role from the skinning weights.

@@ -1,3 +1,4 @@
+// Linear blend skinning (Magnenat-Thalmann et al. 1988) with forward kinematics (docs/manikin.md).
 #include "body/linear_blend_skinning.h"
 
 #include "body/validate_body.h"

@@ -1,7 +1,7 @@
-// Posing any body given in its rest pose by joint rotations (issue 3 point 5):
+// Posing any body given in its rest pose by joint rotations (docs/manikin.md):
 // forward kinematics of its skeleton and linear blend skinning of its
 // vertices, v' = sum_j w_j (R_j (v - head_j) + head'_j) (Magnenat-Thalmann et
-// al. 1988; the fixtures of shared/data were made the same way). The result is
+// al. 1988; the fixture bodies were made the same way, docs/fixture_format.md). The result is
 // validated like any host body; its mass is the rest body's.
 #pragma once
 

@@ -1,3 +1,4 @@
+// The parametric manikin: capsules calibrated to de Leva 1996 masses (docs/manikin.md).
 #include "body/manikin.h"
 
 #include <cmath>
@@ -30,14 +31,15 @@ void check_range(const char* field, double value, double lo, double hi) {
 Resolved resolve(const ManikinInput& in) {
   Resolved r;
   r.female = in.female;
-  r.stature = in.stature_m == 0 ? 1.75 : in.stature_m;
-  r.mass = in.mass_kg == 0 ? 75.0 : in.mass_kg;
+  r.stature = in.stature_m == 0 ? SEAT_MANIKIN_STATURE_DEFAULT_M : in.stature_m;
+  r.mass = in.mass_kg == 0 ? SEAT_MANIKIN_MASS_DEFAULT_KG : in.mass_kg;
   r.pose = in.pose;
-  r.target_vertices = in.target_vertices == 0 ? 12000 : in.target_vertices;
+  r.target_vertices = in.target_vertices == 0 ? SEAT_MANIKIN_VERTICES_DEFAULT : in.target_vertices;
   check_range("female", r.female, 0.0, 1.0);
-  check_range("stature_m", r.stature, 1.40, 2.10);
-  check_range("mass_kg", r.mass, 40.0, 150.0);
-  check_range("target_vertices", r.target_vertices, 3000, 50000);
+  check_range("stature_m", r.stature, SEAT_MANIKIN_STATURE_MIN_M, SEAT_MANIKIN_STATURE_MAX_M);
+  check_range("mass_kg", r.mass, SEAT_MANIKIN_MASS_MIN_KG, SEAT_MANIKIN_MASS_MAX_KG);
+  check_range("target_vertices", r.target_vertices, SEAT_MANIKIN_VERTICES_MIN,
+              SEAT_MANIKIN_VERTICES_MAX);
   if (r.pose < 0 || r.pose >= SEAT_POSE_COUNT) {
     fail(SEAT_ERR_OUT_OF_RANGE, "pose %d is not a SEAT_POSE_* value (0..%d)", r.pose,
          SEAT_POSE_COUNT - 1);

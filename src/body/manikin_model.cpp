@@ -1,8 +1,12 @@
+// The manikin's rest skeleton and tapered elliptical capsules from the anthropometric tables
+// (docs/manikin.md).
 #include "body/manikin_model.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+
+#include "core/numeric.h"
 
 namespace seat {
 namespace {
@@ -40,7 +44,7 @@ struct SkeletonBuilder {
     const Vector3d base(0, 0, 0.79 * h);
     const Vector3d shoulder(0, sign * a.shoulder_half_spacing * h, 0.80 * h);
     const int clavicle = add(SEAT_ROLE_CLAVICLE_L + offset, upper, base, shoulder);
-    const double angle = 20.0 * M_PI / 180.0;
+    const double angle = radians(20.0);
     const Vector3d down(0, sign * std::sin(angle), -std::cos(angle));
     const Vector3d elbow = shoulder + down * a.upper_arm_length * h;
     const Vector3d wrist = elbow + down * a.forearm_length * h;
@@ -204,9 +208,9 @@ double capsule_volume(const Capsule& c) {
   const double length = (c.b - c.a).norm();
   const double ad = c.a_depth, aw = c.a_width, bd = c.b_depth, bw = c.b_width;
   const double frustum =
-      M_PI * length *
+      kPi * length *
       (ad * aw + 0.5 * (ad * (bw - aw) + aw * (bd - ad)) + (bd - ad) * (bw - aw) / 3.0);
-  const double caps = 2.0 / 3.0 * M_PI * (ad * aw * std::min(ad, aw) + bd * bw * std::min(bd, bw));
+  const double caps = 2.0 / 3.0 * kPi * (ad * aw * std::min(ad, aw) + bd * bw * std::min(bd, bw));
   return frustum + caps;
 }
 

@@ -1,3 +1,5 @@
+// Smooth union of capsules (Quilez's polynomial smooth minimum), polygonised by marching tetrahedra
+// (docs/manikin.md).
 #include "body/manikin_surface.h"
 
 #include <algorithm>

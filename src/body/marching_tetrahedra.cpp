@@ -1,3 +1,4 @@
+// Marching tetrahedra on Kuhn's cube triangulation (Doi and Koide 1991; Bloomenthal 1994).
 #include "body/marching_tetrahedra.h"
 
 #include <Eigen/Geometry>

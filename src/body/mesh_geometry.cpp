@@ -1,7 +1,10 @@
+// Mesh integrals by signed tetrahedra (the divergence theorem) and area-weighted normals.
 #include "body/mesh_geometry.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
+
+#include "core/numeric.h"
 
 namespace seat {
 
@@ -13,7 +16,7 @@ bool is_degenerate(const std::vector<Eigen::Vector3d>& positions,
   const Eigen::Vector3d& c = positions[t[2]];
   const double longest =
       std::max({(b - a).squaredNorm(), (c - a).squaredNorm(), (c - b).squaredNorm()});
-  return (b - a).cross(c - a).norm() <= 1e-12 * longest;
+  return (b - a).cross(c - a).norm() <= kDegenerateArea * longest;
 }
 
 double enclosed_volume(const std::vector<Eigen::Vector3d>& positions, const Triangles& triangles) {

@@ -1,7 +1,9 @@
+// The named sitting poses: the thesis's pose classes (3.4, 4.3.3, 8.2.1), docs/poses.md.
 #include "body/pose_library.h"
 
 #include <cmath>
 
+#include "core/numeric.h"
 #include "seat.h"
 
 namespace seat {
@@ -9,7 +11,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-double rad(double degrees) { return degrees * M_PI / 180.0; }
+double rad(double deg) { return radians(deg); }
 
 // A limb direction: `pitch` degrees forward from straight down (90 =
 // horizontal towards -X, 180 = straight up) and `out` degrees away from the

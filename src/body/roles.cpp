@@ -1,3 +1,4 @@
+// Canonical bone roles and the ones the template needs (thesis 3.3, 4.3.1).
 #include "body/roles.h"
 
 #include "seat.h"

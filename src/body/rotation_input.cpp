@@ -1,3 +1,5 @@
+// Caller rotations (quaternions or matrices) checked and conjugated into the internal frame
+// (docs/frames.md).
 #include "body/rotation_input.h"
 
 #include <Eigen/Geometry>

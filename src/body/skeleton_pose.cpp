@@ -1,3 +1,5 @@
+// Forward kinematics, and shortest-arc bone aiming for retargeting (docs/manikin.md, "Motion
+// capture").
 #include "body/skeleton_pose.h"
 
 namespace seat {

@@ -1,3 +1,4 @@
+// The input checks of docs/validation.md, in its order.
 #include "body/validate_body.h"
 
 #include <cinttypes>
@@ -12,7 +13,7 @@
 namespace seat {
 namespace {
 
-constexpr double kMinBodySize = 0.5;  // metres, issue 2 point 4
+constexpr double kMinBodySize = 0.5;  // metres (docs/validation.md)
 constexpr double kMaxBodySize = 2.6;
 
 Eigen::Vector3d read_vec3(const ArrayView& v, uint64_t i) {

@@ -1,4 +1,4 @@
-// The one place where a caller's body is checked (issue 2, point 4): every
+// The one place where a caller's body is checked (docs/validation.md): every
 // array layout, every value, the skeleton, the skinning weights, the required
 // roles, the scale, the handedness and the orientation. It either returns a
 // complete PosedBody in the internal frame or throws seat::Error with a status

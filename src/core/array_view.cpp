@@ -1,3 +1,4 @@
+// Strided, typed caller arrays read by memcpy (docs/abi.md, "Types").
 #include "core/array_view.h"
 
 #include <cinttypes>

@@ -1,3 +1,4 @@
+// The internal error type behind every status and message (docs/abi.md, "Errors").
 #include "core/error.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// Units and axes: the caller's frame to the internal one and back (docs/frames.md).
 #include "core/frame.h"
 
 #include <Eigen/Geometry>

@@ -1,3 +1,4 @@
+// Progress reports and cancel checks (docs/architecture.md, "Progress and cancel").
 #include "core/progress.h"
 
 #include "core/error.h"

@@ -1,4 +1,4 @@
-// The library's own seeded random numbers (issue 5, point 6): SplitMix64
+// The library's own seeded random numbers (docs/template.md, "Determinism"): SplitMix64
 // (Steele, Lea and Flood 2014), so a seed gives the same sequence on every
 // platform and standard library; <random>'s distributions are not portable.
 #pragma once

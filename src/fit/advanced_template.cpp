@@ -1,3 +1,4 @@
+// The advanced template model (thesis 4.3.1-4.3.3, Algorithms 6.2-6.6; docs/template.md).
 #include "fit/advanced_template.h"
 
 #include <Eigen/Geometry>
@@ -7,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/numeric.h"
 #include "core/random.h"
 #include "fit/body_directions.h"
 #include "fit/fit_inputs.h"
@@ -147,7 +149,7 @@ bool joint_plane(const PosedBody& body, int32_t proximal, int32_t distal, bool k
                  JointPlane& out) {
   if (joint_of_role(body, proximal) < 0 || joint_of_role(body, distal) < 0) return false;
   const Eigen::Vector3d n = -bone_direction(body, proximal) - bone_direction(body, distal);
-  if (n.norm() < 1e-9) return false;
+  if (n.norm() < kZeroLength) return false;
   out.point = joint_head(body, distal);
   out.normal = keep_distal ? Eigen::Vector3d(-n) : n;
   return true;
@@ -346,7 +348,7 @@ void Builder::fit_upper_centres() {
       ctx.parent = seg_[row - 1][1].fit.plane;
       ctx.has_side = true;
       Eigen::Vector3d side = lat - dir * lat.dot(dir);
-      ctx.side = side.norm() > 1e-9 ? Eigen::Vector3d(side.normalized()) : rough.side;
+      ctx.side = side.norm() > kZeroLength ? Eigen::Vector3d(side.normalized()) : rough.side;
     }
     const PlaneFit fit = fit_segment(centre, ctx, sel.weak, support);
     seg_[row][1].fitted = true;
@@ -489,7 +491,8 @@ void Builder::fit_upper_outer(int row, int side) {
     guard.active = true;
     guard.v0 = vertex(row - 1, j_inner);
     Eigen::Vector3d d0 = vertex(row - 1, j_outer) - vertex(row - 1, j_inner);
-    guard.d0 = d0.norm() > 1e-9 ? Eigen::Vector3d(d0.normalized()) : Eigen::Vector3d(side * f.side);
+    guard.d0 =
+        d0.norm() > kZeroLength ? Eigen::Vector3d(d0.normalized()) : Eigen::Vector3d(side * f.side);
     guard.previous = previous.fit.plane;
     guard.previous_normal = previous.fit.plane.normal;
     guard.width = s_.border_width;

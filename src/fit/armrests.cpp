@@ -1,3 +1,4 @@
+// Armrests (thesis 4.3.4, Algorithm 6.7; minimal rectangle after Freeman and Shapira 1975).
 #include "fit/armrests.h"
 
 #include <Eigen/Geometry>
@@ -7,6 +8,7 @@
 
 #include "body/body_stats.h"
 #include "core/error.h"
+#include "core/numeric.h"
 #include "core/random.h"
 #include "fit/body_directions.h"
 #include "fit/fit_inputs.h"
@@ -16,7 +18,6 @@
 namespace seat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFootprintMargin = 0.03;
 // An armrest is a level rest: its plane within this of horizontal.
 constexpr double kMaxTiltDeg = 30.0;
@@ -72,7 +73,7 @@ Rectangle minimal_rectangle(const std::vector<Point2>& hull) {
   double best_area = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < hull.size(); ++i) {
     Point2 e = hull[(i + 1) % hull.size()] - hull[i];
-    if (e.norm() < 1e-12) continue;
+    if (e.norm() < kNoDirection) continue;
     e.normalize();
     const Point2 n(-e.y(), e.x());
     double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
@@ -96,56 +97,66 @@ Rectangle minimal_rectangle(const std::vector<Point2>& hull) {
 
 const char* side_name(int side) { return side < 0 ? "left" : "right"; }
 
-}  // namespace
+std::string refusal(int side, const char* what) {
+  return std::string("the ") + side_name(side) + " " + what;
+}
 
-ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
-                       const std::vector<double>& softness, const FitSettings& s,
-                       const SeatGrid& grid, int side) {
-  ArmrestFit out;
+// The forearm's supported vertices and the RANSAC plane through them
+// (Algorithm 6.7, unconstrained: no parent).
+struct ForearmPlane {
+  SegmentPoints points;
+  Eigen::Vector3d along;  // the forearm's direction on the floor plane
+  PlaneFit fit;
+};
+
+bool fit_forearm_plane(const PosedBody& body, const FitInputs& in, const FitSettings& s, int side,
+                       ForearmPlane& out, std::string& reason) {
   const int32_t forearm = side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R;
-  const uint32_t arm = bit(forearm) |
-                       bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
-                       bit(side < 0 ? SEAT_ROLE_HAND_L : SEAT_ROLE_HAND_R);
-  const FitInputs in = make_fit_inputs(body, importance, softness, s);
-  const BodyIndex& index = in.index;
-  const double total = in.total_importance;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Selection sel = select_relevant(index, bit(forearm), up, total);
+  const Selection sel = select_relevant(in.index, bit(forearm), up, in.total_importance);
   if (sel.weak) {
-    out.reason = std::string("the ") + side_name(side) + " forearm carries no load";
-    return out;
+    reason = refusal(side, "forearm carries no load");
+    return false;
   }
-  Eigen::Vector3d along = bone_direction(body, forearm);
-  along.z() = 0;
-  if (along.norm() < 1e-6) along = -Eigen::Vector3d::UnitX();
-  along.normalize();
-  SegmentPoints pts = make_segment_points(index, sel.ids, collision_vertices(index, bit(forearm)),
-                                          along, up.cross(along), kFootprintMargin);
+  out.along = bone_direction(body, forearm);
+  out.along.z() = 0;
+  if (out.along.norm() < 1e-6) out.along = -Eigen::Vector3d::UnitX();
+  out.along.normalize();
+  out.points = make_segment_points(in.index, sel.ids, collision_vertices(in.index, bit(forearm)),
+                                   out.along, up.cross(out.along), kFootprintMargin);
   FitControls c = in.controls;
-  c.angle_penalty = 0;  // no parent: unconstrained (Algorithm 6.7)
+  c.angle_penalty = 0;
   Random random(s.seed ^ kSeedOffset[side < 0 ? 0 : 1]);
-  const PlaneFit fit = fit_plane_ransac(pts, PlaneContext{}, c, random);
-  const double tilt = std::acos(std::min(1.0, fit.plane.normal.dot(up))) * 180.0 / kPi;
+  out.fit = fit_plane_ransac(out.points, PlaneContext{}, c, random);
+  const double tilt = degrees(std::acos(std::min(1.0, out.fit.plane.normal.dot(up))));
   if (tilt > kMaxTiltDeg) {
-    out.reason = std::string("the ") + side_name(side) + " forearm is not level";
-    return out;
+    reason = refusal(side, "forearm is not level");
+    return false;
   }
-  // The minimal rectangle of the supported forearm vertices on the plane.
-  const Eigen::Vector3d u = (along - fit.plane.normal * along.dot(fit.plane.normal)).normalized();
-  const Eigen::Vector3d v = fit.plane.normal.cross(u);
+  return true;
+}
+
+// The minimal rectangle of the supported forearm vertices on the plane, its
+// long side along the forearm, grown to a rest's size; corners front-inner,
+// back-inner, back-outer, front-outer.
+bool armrest_rectangle(const ForearmPlane& arm, double supporting_distance, int side,
+                       std::array<Eigen::Vector3d, 4>& corners, std::string& reason) {
+  const Plane& plane = arm.fit.plane;
+  const Eigen::Vector3d u = (arm.along - plane.normal * arm.along.dot(plane.normal)).normalized();
+  const Eigen::Vector3d v = plane.normal.cross(u);
+  const SegmentPoints& pts = arm.points;
   std::vector<Point2> flat;
   for (size_t i = 0; i < pts.relevant.size(); ++i) {
-    const double d = fit.plane.signed_distance(pts.relevant[i]);
-    if (d < -pts.relevant_softness[i] || d > s.supporting_distance) continue;
-    const Eigen::Vector3d r = pts.relevant[i] - fit.plane.centre;
+    const double d = plane.signed_distance(pts.relevant[i]);
+    if (d < -pts.relevant_softness[i] || d > supporting_distance) continue;
+    const Eigen::Vector3d r = pts.relevant[i] - plane.centre;
     flat.emplace_back(r.dot(u), r.dot(v));
   }
   if (flat.size() < 3) {
-    out.reason = std::string("the ") + side_name(side) + " armrest plane supports too little";
-    return out;
+    reason = refusal(side, "armrest plane supports too little");
+    return false;
   }
   Rectangle rect = minimal_rectangle(convex_hull(flat));
-  // Its long side runs along the forearm.
   if (rect.half_a < rect.half_b) {
     rect.axis = Point2(-rect.axis.y(), rect.axis.x());
     std::swap(rect.half_a, rect.half_b);
@@ -158,7 +169,7 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   for (int i = 0; i < 4; ++i) {
     const Point2 p =
         rect.centre + rect.axis * (sa[i] * rect.half_a) + across * (sb[i] * rect.half_b);
-    corner[i] = fit.plane.centre + u * p.x() + v * p.y();
+    corner[i] = plane.centre + u * p.x() + v * p.y();
   }
   // Front = smaller x; inner = nearer the body's middle (y towards 0).
   std::sort(corner.begin(), corner.end(),
@@ -168,54 +179,85 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   };
   inner_first(corner[0], corner[1]);
   inner_first(corner[2], corner[3]);
-  out.corners = {corner[0], corner[2], corner[3], corner[1]};
+  corners = {corner[0], corner[2], corner[3], corner[1]};
+  return true;
+}
 
-  // It must be joinable to the seat: its inner edge clears the seat's side.
-  // Where the forearm lies partly over the seat's edge (the narrower
-  // shoulders of the female shapes), the inner part is trimmed off while the
-  // rest stays at least kMinWidth wide; only then is it rejected.
+// It must be joinable to the seat: its inner edge clears the seat's side.
+// Where the forearm lies partly over the seat's edge (the narrower
+// shoulders of the female shapes), the inner part is trimmed off while the
+// rest stays at least kMinWidth wide; only then is it rejected.
+bool trim_to_clear_seat(const SeatGrid& grid, int side, std::array<Eigen::Vector3d, 4>& corners,
+                        std::string& reason) {
   double seat_edge = side < 0 ? 1e300 : -1e300;
   const uint32_t j = side < 0 ? 0 : grid.cols;
   for (uint32_t k = 0; k <= grid.rows; ++k) {
     const double y = grid.vertex(k, j).y();
     seat_edge = side < 0 ? std::min(seat_edge, y) : std::max(seat_edge, y);
   }
-  const double inner = side < 0 ? std::max(out.corners[0].y(), out.corners[1].y())
-                                : std::min(out.corners[0].y(), out.corners[1].y());
+  const double inner = side < 0 ? std::max(corners[0].y(), corners[1].y())
+                                : std::min(corners[0].y(), corners[1].y());
   const double overlap = kJoinGap - side * (inner - seat_edge);
-  if (overlap > 0) {
-    const Eigen::Vector3d outwards = out.corners[3] - out.corners[0];
-    const double width = outwards.norm();
-    const double lateral = width > 0 ? side * outwards.y() / width : 0.0;
-    const double trim = lateral > kMinLateral ? overlap / lateral : width;
-    if (width - trim < kMinWidth) {
-      out.reason = std::string("the ") + side_name(side) + " armrest lies over the seat";
-      return out;
-    }
-    const Eigen::Vector3d shift = outwards * (trim / width);
-    out.corners[0] += shift;
-    out.corners[1] += shift;
+  if (overlap <= 0) return true;
+  const Eigen::Vector3d outwards = corners[3] - corners[0];
+  const double width = outwards.norm();
+  const double lateral = width > 0 ? side * outwards.y() / width : 0.0;
+  const double trim = lateral > kMinLateral ? overlap / lateral : width;
+  if (width - trim < kMinWidth) {
+    reason = refusal(side, "armrest lies over the seat");
+    return false;
   }
+  const Eigen::Vector3d shift = outwards * (trim / width);
+  corners[0] += shift;
+  corners[1] += shift;
+  return true;
+}
 
-  // Rejected when it cuts another part of the body (the thigh under a hand on the lap).
-  const Eigen::Vector3d ra = out.corners[1] - out.corners[0], rb = out.corners[3] - out.corners[0];
+// Rejected when it cuts another part of the body (the thigh under a hand on
+// the lap): a vertex of no arm role under the rectangle, less than
+// kCutDepth below its top.
+bool cuts_other_part(const PosedBody& body, const Plane& plane,
+                     const std::array<Eigen::Vector3d, 4>& corners, double supporting_distance,
+                     int side, std::string& reason) {
+  const uint32_t arm = bit(side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R) |
+                       bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
+                       bit(side < 0 ? SEAT_ROLE_HAND_L : SEAT_ROLE_HAND_R);
+  const Eigen::Vector3d ra = corners[1] - corners[0], rb = corners[3] - corners[0];
   for (size_t i = 0; i < body.positions.size(); ++i) {
     if (role_weight(body, i, arm) >= 0.5) continue;
-    const Eigen::Vector3d d = body.positions[i] - out.corners[0];
-    const double h = d.dot(fit.plane.normal);
-    if (h < -kCutDepth || h > s.supporting_distance) continue;
+    const Eigen::Vector3d d = body.positions[i] - corners[0];
+    const double h = d.dot(plane.normal);
+    if (h < -kCutDepth || h > supporting_distance) continue;
     const double ta = d.dot(ra) / ra.squaredNorm(), tb = d.dot(rb) / rb.squaredNorm();
     if (ta < 0 || ta > 1 || tb < 0 || tb > 1) continue;
     const char* role = seat_role_name(dominant_role(body, i));
-    out.reason = std::string("the ") + side_name(side) + " armrest would cut the " +
-                 (role != nullptr ? role : "body");
+    reason = refusal(side, "armrest would cut the") + " " + (role != nullptr ? role : "body");
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// The phases of Algorithm 6.7: plane, rectangle, the trim that joins it to
+// the seat, and the cut test.
+ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
+                       const std::vector<double>& softness, const FitSettings& s,
+                       const SeatGrid& grid, int side) {
+  ArmrestFit out;
+  const FitInputs in = make_fit_inputs(body, importance, softness, s);
+  ForearmPlane arm;
+  if (!fit_forearm_plane(body, in, s, side, arm, out.reason)) return out;
+  if (!armrest_rectangle(arm, s.supporting_distance, side, out.corners, out.reason)) return out;
+  if (!trim_to_clear_seat(grid, side, out.corners, out.reason)) return out;
+  if (cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance, side, out.reason)) {
     return out;
   }
-  out.plane.centre = fit.plane.centre;
-  out.plane.normal = fit.plane.normal;
+  out.plane.centre = arm.fit.plane.centre;
+  out.plane.normal = arm.fit.plane.normal;
   out.plane.part = side < 0 ? SEAT_PART_ARMREST_LEFT : SEAT_PART_ARMREST_RIGHT;
-  out.plane.method = fit.method;
-  out.plane.supported_weight = fit.supported_weight;
+  out.plane.method = arm.fit.method;
+  out.plane.supported_weight = arm.fit.supported_weight;
   out.accepted = true;
   return out;
 }

@@ -1,3 +1,4 @@
+// The rows' directions from the skeleton (thesis 4.3.1-4.3.2, Algorithm 6.1).
 #include "fit/body_directions.h"
 
 #include <Eigen/Geometry>
@@ -5,6 +6,7 @@
 #include <initializer_list>
 #include <limits>
 
+#include "core/numeric.h"
 #include "fit/segment_vertices.h"
 #include "seat.h"
 
@@ -13,7 +15,7 @@ namespace {
 
 Eigen::Vector3d first_nonzero(std::initializer_list<Eigen::Vector3d> candidates) {
   for (const Eigen::Vector3d& d : candidates) {
-    if (d.norm() > 1e-9) return d.normalized();
+    if (d.norm() > kZeroLength) return d.normalized();
   }
   return Eigen::Vector3d::UnitZ();
 }

@@ -1,3 +1,4 @@
+// The border and ground rings (thesis 4.3.4, Algorithm 6.7; docs/template.md, "Rings").
 #include "fit/border_rings.h"
 
 #include <Eigen/Geometry>
@@ -5,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+
+#include "core/numeric.h"
 
 namespace seat {
 namespace {
@@ -48,7 +51,7 @@ Eigen::Vector3d boundary_normal(const SeatGrid& g, uint32_t k, uint32_t j) {
   const std::array<uint32_t, 4> q = g.quad(r, c);
   const Eigen::Vector3d n =
       (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
-  return n.norm() > 1e-12 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+  return n.norm() > kNoDirection ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
 }
 
 // Away from the grid along its row or column line, turned half-way away from
@@ -56,9 +59,10 @@ Eigen::Vector3d boundary_normal(const SeatGrid& g, uint32_t k, uint32_t j) {
 // where the hands hang.
 Eigen::Vector3d outward(const SeatGrid& g, uint32_t k, uint32_t j, int dk, int dj) {
   const Eigen::Vector3d d = g.vertex(k, j) - g.vertex(k - dk, j - dj);
-  if (d.norm() < 1e-12) return Eigen::Vector3d::Zero();
+  if (d.norm() < kNoDirection) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d folded = d.normalized() - boundary_normal(g, k, j);
-  return folded.norm() > 1e-12 ? Eigen::Vector3d(folded.normalized()) : Eigen::Vector3d::Zero();
+  return folded.norm() > kNoDirection ? Eigen::Vector3d(folded.normalized())
+                                      : Eigen::Vector3d::Zero();
 }
 
 // min sum (x_i - target_i)^2 subject to x_{i+1} - x_i >= gap and lo <= x <= hi
@@ -147,7 +151,7 @@ SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
   // Every boundary vertex drops to the floor along one direction, sloping
   // backwards: parallel rungs never cross, and a back that rises keeps its
   // rungs in order however it curves (docs/template.md).
-  const double slope = std::tan(kGroundSlopeDeg * 3.14159265358979323846 / 180.0);
+  const double slope = std::tan(radians(kGroundSlopeDeg));
   auto landing_x = [&](const Eigen::Vector3d& v) { return v.x() + (v.z() - zmin) * slope; };
   // A side of the ring that doubles back (a foot drawn back behind its knee)
   // would twist the ground faces under it: its vertices first move along x

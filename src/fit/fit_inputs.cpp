@@ -1,3 +1,4 @@
+// The fit's shared inputs: eq. 4.1's thresholds and the RANSAC controls (thesis 4.2.3).
 #include "fit/fit_inputs.h"
 
 #include <algorithm>

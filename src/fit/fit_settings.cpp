@@ -1,15 +1,17 @@
+// The template model's params checked and resolved (docs/validation.md; defaults in
+// docs/template.md).
 #include "fit/fit_settings.h"
 
 #include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/numeric.h"
 #include "core/param_checks.h"
 
 namespace seat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr uint32_t kKnownFlags = SEAT_GENERATE_NO_ARMRESTS | SEAT_GENERATE_NO_BORDER |
                                  SEAT_GENERATE_NO_SPECIAL_CASES | SEAT_GENERATE_HEADREST |
                                  SEAT_GENERATE_FLOOR_HEIGHT | SEAT_GENERATE_ALLOW_INVALID |
@@ -25,7 +27,7 @@ double resolve_length(const char* field, double value, double default_m, const P
 }
 
 double resolve_angle(const char* field, double value, double default_deg) {
-  return resolve_in_range(field, value, default_deg, 0.0, 180.0, true, false) * kPi / 180.0;
+  return radians(resolve_in_range(field, value, default_deg, 0.0, 180.0, true, false));
 }
 
 void resolve_softness(const seat_generate_params_t& p, const PosedBody& body, FitSettings& s) {

@@ -1,4 +1,4 @@
-// The template model's controls (issue 5) resolved from seat_generate_params_t:
+// The template model's controls (thesis 4.2-4.3) resolved from seat_generate_params_t:
 // defaults filled in, lengths converted to metres, every field checked against
 // the body. validate_generate_params() is the one place these params are
 // checked; it throws seat::Error naming the field. docs/template.md gives the

@@ -1,3 +1,5 @@
+// Pushing faces out of the body and clearing the metrics' cuts (docs/template.md, "Repair": a
+// deviation).
 #include "fit/penetration_repair.h"
 
 #include <Eigen/Geometry>
@@ -6,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/numeric.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
 #include "geometry/vertex_buckets.h"
@@ -52,8 +55,8 @@ FaceFrame face_frame(const SeatGrid& g, uint32_t r, uint32_t c) {
   f.centre = Eigen::Vector3d::Zero();
   for (uint32_t i : q) f.centre += g.vertices[i] / 4.0;
   f.normal = (g.vertices[q[2]] - g.vertices[q[0]]).cross(g.vertices[q[3]] - g.vertices[q[1]]);
-  f.normal =
-      f.normal.norm() > 1e-12 ? Eigen::Vector3d(f.normal.normalized()) : Eigen::Vector3d::UnitZ();
+  f.normal = f.normal.norm() > kNoDirection ? Eigen::Vector3d(f.normal.normalized())
+                                            : Eigen::Vector3d::UnitZ();
   f.axis_u = f.normal.unitOrthogonal();
   f.axis_v = f.normal.cross(f.axis_u);
   for (int i = 0; i < 4; ++i) {
@@ -61,7 +64,7 @@ FaceFrame face_frame(const SeatGrid& g, uint32_t r, uint32_t c) {
     Eigen::Vector2d p(d.dot(f.axis_u), d.dot(f.axis_v));
     // Grown a little, so a vertex in the crease between two faces that meet
     // at an angle (the heel between the feet and the calves) is seen by both.
-    if (p.norm() > 1e-12) p += p.normalized() * kCreaseMargin;
+    if (p.norm() > kNoDirection) p += p.normalized() * kCreaseMargin;
     f.corners[i] = p;
   }
   return f;
@@ -136,7 +139,7 @@ int worst_corner(const SeatGrid& g, const std::array<uint32_t, 4>& q,
   const double scale = (v[q[2]] - v[q[0]]).norm() * (v[q[3]] - v[q[1]]).norm();
   double turns[4];
   bool bad = false;
-  if (!(n.norm() > 1e-12 * scale)) {
+  if (!(n.norm() > kDegenerateArea * scale)) {
     for (int i = 0; i < 4; ++i) turns[i] = 0;
     bad = true;
   } else {

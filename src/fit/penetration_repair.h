@@ -1,4 +1,4 @@
-// Keeping the fitted grid out of the body (issue 5, point 10). The grid's
+// Keeping the fitted grid out of the body (docs/template.md, "Repair"). The grid's
 // vertices are averages of line intersections (thesis 4.3.2), so its faces
 // leave the fitted planes and may cut into the body where the planes did
 // not. Each face that holds body vertices deeper than their softness is

@@ -1,3 +1,5 @@
+// Weighted PCA and RANSAC plane fits (thesis 4.2.2-4.2.3, eq. 4.4-4.9; Fischler and Bolles 1981;
+// Chum et al. 2003).
 #include "fit/plane_fitting.h"
 
 #include <Eigen/Eigenvalues>
@@ -6,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/numeric.h"
 #include "seat.h"
 
 namespace seat {
@@ -14,15 +17,14 @@ namespace {
 // Rounds of the local optimisation after the sampling (fit_plane_ransac).
 constexpr int kRefineRounds = 3;
 
-constexpr double kPi = 3.14159265358979323846;
 // The normal search's first grid over the reference cone, and the step at
 // which its refinement stops (search_normals, docs/template.md).
-constexpr double kNormalGridStep = 9.0 * kPi / 180.0;
-constexpr double kNormalFinestStep = 0.25 * kPi / 180.0;
+constexpr double kNormalGridStep = radians(9.0);
+constexpr double kNormalFinestStep = radians(0.25);
 constexpr int kNormalNeighbours = 8;
 // Candidate planes of the fixed RANSAC closer than this about the locked axis
 // are the same plane to within the mesh's resolution (docs/template.md).
-constexpr double kFixedAngleStep = 0.25 * kPi / 180.0;
+constexpr double kFixedAngleStep = radians(0.25);
 constexpr int kWidenings = 3;
 
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -169,7 +171,7 @@ namespace {
 // optimized RANSAC", 2003): the importance-weighted least-squares plane of
 // the vertices it supports, shifted out of collision, replaces it while it
 // scores higher. Samples that find the same support then end on the same
-// plane, so the seed moves the result less (issue 5, point 6).
+// plane, so the seed moves the result less (docs/template.md, "Determinism").
 void refine_on_support(const SegmentPoints& points, const PlaneContext& ctx, const FitControls& c,
                        PlaneFit& best) {
   for (int round = 0; round < kRefineRounds; ++round) {
@@ -300,7 +302,7 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     const Eigen::Vector3d& d = points.relevant[i2];
     Eigen::Vector3d n = (b - a).cross(d - a);
     const double len = n.norm();
-    if (!(len > 1e-12)) continue;
+    if (!(len > kNoDirection)) continue;
     n = oriented(n / len, points.reference);
     if (!inside_reference_cone(n, points, c)) continue;  // its score would be 0
     if (score_bound(points, n, c) < best.score) continue;
@@ -340,7 +342,7 @@ PlaneFit fixed_fallback(const SegmentPoints& points, const Eigen::Vector3d& a,
   fit.method = SEAT_FIT_FIXED_RANSAC;
   fit.found = true;
   Eigen::Vector3d n = points.reference - axis * points.reference.dot(axis);
-  if (n.norm() < 1e-9) n = axis.unitOrthogonal();
+  if (n.norm() < kZeroLength) n = axis.unitOrthogonal();
   fit.plane.centre = a;
   fit.plane.normal = oriented(n.normalized(), points.reference);
   fit.supported_weight = supported_weight(points, fit.plane, c.supporting_distance);
@@ -354,7 +356,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
                          const Eigen::Vector3d& b, const PlaneContext& ctx,
                          const DegenerationGuard& guard, const FitControls& controls) {
   const Eigen::Vector3d axis_raw = b - a;
-  if (axis_raw.norm() < 1e-9 || points.relevant.empty()) {
+  if (axis_raw.norm() < kZeroLength || points.relevant.empty()) {
     PlaneFit none;
     none.method = SEAT_FIT_FIXED_RANSAC;
     return none;
@@ -365,7 +367,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
   // listed by their angle so that planes closer than kFixedAngleStep are
   // evaluated once.
   Eigen::Vector3d e1 = points.reference - axis * points.reference.dot(axis);
-  if (e1.norm() < 1e-9) e1 = axis.unitOrthogonal();
+  if (e1.norm() < kZeroLength) e1 = axis.unitOrthogonal();
   e1.normalize();
   const Eigen::Vector3d e2 = axis.cross(e1);
   std::vector<std::pair<double, Eigen::Vector3d>> candidates;
@@ -373,7 +375,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
   for (const Eigen::Vector3d& p : points.relevant) {
     Eigen::Vector3d n = axis.cross(p - a);
     const double len = n.norm();
-    if (len < 1e-9) continue;
+    if (len < kZeroLength) continue;
     n = oriented(n / len, points.reference);
     candidates.emplace_back(std::atan2(n.dot(e2), n.dot(e1)), n);
   }

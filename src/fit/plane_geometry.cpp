@@ -1,3 +1,4 @@
+// Plane intersections and least-squares vertex placement (thesis 4.3.2; Krumm 2000).
 #include "fit/plane_geometry.h"
 
 #include <Eigen/Eigenvalues>

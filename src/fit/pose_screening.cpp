@@ -1,15 +1,16 @@
+// The poses the template cannot seat (thesis 3.4, 7.2.5, 8.2.1; docs/template.md).
 #include "fit/pose_screening.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/numeric.h"
 #include "fit/segment_vertices.h"
 
 namespace seat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The template's rows run from the feet forward of the seat to the back
 // behind it; thighs turned further than this from forward have no row.
 constexpr double kMaxThighYawDeg = 45.0;
@@ -28,7 +29,7 @@ void check_thigh_yaw(const PosedBody& body) {
       bone_direction(body, SEAT_ROLE_THIGH_L) + bone_direction(body, SEAT_ROLE_THIGH_R);
   const double forward = -d.x(), lateral = d.y();
   if (std::hypot(forward, lateral) < 1e-6) return;  // thighs straight down: no yaw
-  const double yaw = std::atan2(std::abs(lateral), forward) * 180.0 / kPi;
+  const double yaw = degrees(std::atan2(std::abs(lateral), forward));
   if (yaw > kMaxThighYawDeg) {
     fail(SEAT_ERR_UNSUPPORTED_POSE,
          "sideways: the thighs point %.0f degrees to the %s of forward (the template "
@@ -51,8 +52,8 @@ void check_feet_under(const PosedBody& body) {
 void check_standing(const PosedBody& body) {
   const Eigen::Vector3d d =
       bone_direction(body, SEAT_ROLE_THIGH_L) + bone_direction(body, SEAT_ROLE_THIGH_R);
-  if (d.norm() < 1e-9) return;
-  const double from_vertical = std::acos(std::min(1.0, -d.normalized().z())) * 180.0 / kPi;
+  if (d.norm() < kZeroLength) return;
+  const double from_vertical = degrees(std::acos(std::min(1.0, -d.normalized().z())));
   if (from_vertical < kMinThighLiftDeg) {
     fail(SEAT_ERR_UNSUPPORTED_POSE,
          "no seat contact: the thighs hang %.0f degrees from vertical, so the person stands "

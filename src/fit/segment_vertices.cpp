@@ -1,7 +1,10 @@
+// A segment's relevant and collision vertices (thesis 4.2.3, eq. 4.1-4.3; 4.3.2).
 #include "fit/segment_vertices.h"
 
 #include <algorithm>
 #include <limits>
+
+#include "core/numeric.h"
 
 namespace seat {
 
@@ -61,8 +64,8 @@ Eigen::Vector3d reference_normal(const BodyIndex& index, const std::vector<uint3
     weighted += (*index.importance)[v] * index.body->normals[v];
     plain += index.body->normals[v];
   }
-  if (weighted.norm() > 1e-12) return -weighted.normalized();
-  if (plain.norm() > 1e-12) return -plain.normalized();
+  if (weighted.norm() > kNoDirection) return -weighted.normalized();
+  if (plain.norm() > kNoDirection) return -plain.normalized();
   return Eigen::Vector3d::UnitZ();
 }
 
@@ -111,7 +114,7 @@ Eigen::Vector3d bone_direction(const PosedBody& body, int32_t role) {
   const int32_t j = joint_of_role(body, role);
   if (j < 0) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d d = body.joints[j].tail - body.joints[j].head;
-  return d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
+  return d.norm() > kNoDirection ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
 }
 
 Eigen::Vector3d joint_head(const PosedBody& body, int32_t role) {

@@ -1,3 +1,4 @@
+// A uniform grid of points by counting sort (docs/metrics.md, "Cost").
 #include "geometry/vertex_buckets.h"
 
 #include "geometry/box_tree.h"

@@ -1,4 +1,4 @@
-// The seat grid's own questions (docs/architecture.md, "The grid layer").
+// The seat grid's own questions (docs/architecture.md, "Layers").
 #include "grid/seat_grid.h"
 
 namespace seat {

@@ -1,4 +1,4 @@
-// The fitted seat (issue 5; thesis 4.3 and 6.2.3): one quad grid in the
+// The fitted seat (thesis 4.3 and 6.2.3): one quad grid in the
 // internal frame (metres, Z up, facing -X, left at -Y), the planes it was fitted
 // to and what each face is for. Built by the fit stage; the metrics and the
 // later stages read it.

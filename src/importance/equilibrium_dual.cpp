@@ -1,5 +1,5 @@
 // Semismooth Newton with an Armijo line search on the 6-D dual
-// (algorithms.md 6.1). The dual is piecewise quadratic, so once the active
+// (docs/importance.md, "The solver"). The dual is piecewise quadratic, so once the active
 // generator set stops changing a full Newton step lands on the exact optimum;
 // from l = 0 (where every generator counts as active and the generalised
 // Hessian has full rank) this takes a handful of iterations.
@@ -12,13 +12,14 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/numeric.h"
 
 namespace seat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Normalised residual at which the solve stops: 1e-12 of M g for the force
-// and of M g x 1 m for the torque, far inside the 1e-6 the issue asks for.
+// and of M g x 1 m for the torque, far inside the 1e-6 docs/importance.md
+// asks for.
 constexpr double kTolerance = 1e-12;
 // Feasible problems keep |l| near 1..1e4 in these units. Past kLarge the
 // iteration is tested each step for a proof that the dual is unbounded (no
@@ -258,94 +259,126 @@ FrictionPyramid make_pyramid(bool frictionless, int edges, double mu) {
   return f;
 }
 
+namespace {
+
+// The Newton iteration's state: the multiplier, its linearisation, and the
+// forces at it (accepted) with room for a trial point's (scratch).
+struct NewtonState {
+  Vector6d l = Vector6d::Zero();
+  Linearisation lin;
+  std::vector<PointForce> accepted, scratch;
+
+  // Moves to the trial point whose forces are in scratch.
+  void take(const Vector6d& to, Linearisation trial) {
+    l = to;
+    lin = std::move(trial);
+    accepted.swap(scratch);
+  }
+};
+
+// A tiny ridge keeps the step defined when fewer than six independent
+// generators are active; the line search then bounds it.
+Vector6d newton_step(const Linearisation& lin) {
+  const double trace = lin.hessian.trace();
+  const double ridge = trace > 0 ? 1e-13 * trace : 1.0;
+  return (lin.hessian + ridge * Matrix6d::Identity()).ldlt().solve(lin.residual);
+}
+
+// Near the optimum the gain a step promises falls below the rounding of the
+// dual value itself; there the Newton step is taken as it is while it lowers
+// the residual (the iteration is locally quadratic). When it stops doing so
+// the residual is at its rounding floor: accepted if small enough (returns
+// true), else taken a few more times before the solve gives up.
+bool rounding_level_step(const DualProblem& problem, const Matrix6d& all_active,
+                         const Vector6d& step, uint32_t it, int& stagnant, NewtonState& s) {
+  Linearisation trial = linearise(problem, all_active, s.l + step, &s.scratch);
+  if (residual_size(trial.residual) < residual_size(s.lin.residual)) {
+    s.take(s.l + step, std::move(trial));
+    return false;
+  }
+  if (acceptable(problem, s.lin.residual)) return true;
+  if (++stagnant > kMaxStagnant) {
+    fail(SEAT_ERR_NO_CONVERGENCE,
+         "the equilibrium solve stalled at rounding level at iteration %u with a force "
+         "residual of %g x M g",
+         it, s.lin.residual.head<3>().norm());
+  }
+  s.take(s.l + step, std::move(trial));
+  return false;
+}
+
+// Armijo backtracking from the full Newton step.
+void line_search_step(const DualProblem& problem, const Matrix6d& all_active, const Vector6d& step,
+                      double slope, uint32_t it, NewtonState& s) {
+  double alpha = 1.0;
+  int halvings = 0;
+  Linearisation trial = linearise(problem, all_active, s.l + step, &s.scratch);
+  while (trial.value < s.lin.value + kArmijo * alpha * slope) {
+    alpha *= 0.5;
+    if (++halvings > kMaxHalvings || !(slope > 0)) {
+      fail(SEAT_ERR_NO_CONVERGENCE,
+           "the equilibrium solve stalled at iteration %u with a force residual of %g "
+           "x M g",
+           it, s.lin.residual.head<3>().norm());
+    }
+    trial = linearise(problem, all_active, s.l + alpha * step, &s.scratch);
+  }
+  s.take(s.l + alpha * step, std::move(trial));
+}
+
+// A multiplier that keeps growing means no equilibrium, once certified.
+void check_bounded(const DualProblem& problem, const Vector6d& l) {
+  if (l.norm() < kLargeMultiplier) return;
+  if (certifies_unbounded(problem, l.normalized())) {
+    fail(SEAT_ERR_UNSUPPORTABLE,
+         "the supported vertices cannot hold the body in equilibrium: no combination "
+         "of pressure (and friction) on them balances its weight and torque about the "
+         "centre of mass");
+  }
+  if (!(l.norm() < kDivergedMultiplier)) {
+    fail(SEAT_ERR_NO_CONVERGENCE,
+         "the equilibrium solve diverged (multiplier %g) without proof that no "
+         "equilibrium exists: the support barely holds the body",
+         l.norm());
+  }
+}
+
+}  // namespace
+
 // Each trial point is linearised in full: the line search almost always
 // accepts the first (Newton) step, so its Hessian is the next iteration's and
 // an iteration costs one pass over the points.
 DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_iterations) {
-  DualSolution out;
-  Vector6d l = Vector6d::Zero();
   const Matrix6d all_active = all_active_hessian(problem);
-  // accepted: the forces at l; scratch: those of the trial point.
-  std::vector<PointForce> accepted(problem.points->size()), scratch(accepted.size());
-  Linearisation lin = linearise(problem, all_active, l, &accepted);
+  NewtonState s;
+  s.accepted.resize(problem.points->size());
+  s.scratch.resize(s.accepted.size());
+  s.lin = linearise(problem, all_active, s.l, &s.accepted);
   int stagnant = 0;
-  const auto finish = [&](uint32_t iterations) {
-    out.multiplier = l;
-    out.residual = lin.residual;
-    out.iterations = iterations;
-    out.points = std::move(accepted);
-    return out;
-  };
-  for (uint32_t it = 0;; ++it) {
-    if (converged(lin.residual)) return finish(it);
+  uint32_t it = 0;
+  for (;; ++it) {
+    if (converged(s.lin.residual)) break;
     if (it == max_iterations) {
       fail(SEAT_ERR_NO_CONVERGENCE,
            "the equilibrium solve reached max_iterations (%u) with a force residual of "
            "%g x M g",
-           max_iterations, lin.residual.head<3>().norm());
+           max_iterations, s.lin.residual.head<3>().norm());
     }
-    // A tiny ridge keeps the step defined when fewer than six independent
-    // generators are active; the line search then bounds it.
-    const double trace = lin.hessian.trace();
-    const double ridge = trace > 0 ? 1e-13 * trace : 1.0;
-    const Vector6d step = (lin.hessian + ridge * Matrix6d::Identity()).ldlt().solve(lin.residual);
-    const double slope = lin.residual.dot(step);
-    // Near the optimum the gain a step promises falls below the rounding of
-    // the dual value itself; there the Newton step is taken as it is while it
-    // lowers the residual (the iteration is locally quadratic). When it stops
-    // doing so the residual is at its rounding floor: accepted if small enough.
-    const bool measurable = slope > kRoundingGain * (1.0 + std::abs(lin.value));
-    if (!measurable) {
-      Linearisation trial = linearise(problem, all_active, l + step, &scratch);
-      if (residual_size(trial.residual) < residual_size(lin.residual)) {
-        l += step;
-        lin = trial;
-        accepted.swap(scratch);
-        continue;
-      }
-      if (acceptable(problem, lin.residual)) return finish(it);
-      if (++stagnant > kMaxStagnant) {
-        fail(SEAT_ERR_NO_CONVERGENCE,
-             "the equilibrium solve stalled at rounding level at iteration %u with a force "
-             "residual of %g x M g",
-             it, lin.residual.head<3>().norm());
-      }
-      l += step;
-      lin = trial;
-      accepted.swap(scratch);
+    const Vector6d step = newton_step(s.lin);
+    const double slope = s.lin.residual.dot(step);
+    if (!(slope > kRoundingGain * (1.0 + std::abs(s.lin.value)))) {
+      if (rounding_level_step(problem, all_active, step, it, stagnant, s)) break;
       continue;
     }
-    double alpha = 1.0;
-    int halvings = 0;
-    Linearisation trial = linearise(problem, all_active, l + step, &scratch);
-    while (trial.value < lin.value + kArmijo * alpha * slope) {
-      alpha *= 0.5;
-      if (++halvings > kMaxHalvings || !(slope > 0)) {
-        fail(SEAT_ERR_NO_CONVERGENCE,
-             "the equilibrium solve stalled at iteration %u with a force residual of %g "
-             "x M g",
-             it, lin.residual.head<3>().norm());
-      }
-      trial = linearise(problem, all_active, l + alpha * step, &scratch);
-    }
-    l += alpha * step;
-    lin = trial;
-    accepted.swap(scratch);
-    if (!(l.norm() < kLargeMultiplier)) {
-      if (certifies_unbounded(problem, l.normalized())) {
-        fail(SEAT_ERR_UNSUPPORTABLE,
-             "the supported vertices cannot hold the body in equilibrium: no combination "
-             "of pressure (and friction) on them balances its weight and torque about the "
-             "centre of mass");
-      }
-      if (!(l.norm() < kDivergedMultiplier)) {
-        fail(SEAT_ERR_NO_CONVERGENCE,
-             "the equilibrium solve diverged (multiplier %g) without proof that no "
-             "equilibrium exists: the support barely holds the body",
-             l.norm());
-      }
-    }
+    line_search_step(problem, all_active, step, slope, it, s);
+    check_bounded(problem, s.l);
   }
+  DualSolution out;
+  out.multiplier = s.l;
+  out.residual = s.lin.residual;
+  out.iterations = it;
+  out.points = std::move(s.accepted);
+  return out;
 }
 
 }  // namespace seat

@@ -1,4 +1,4 @@
-// The rigid-body minimum-squared-pressure problem (algorithms.md 6.1, with
+// The rigid-body minimum-squared-pressure problem (docs/importance.md, with
 // friction 6.2) solved through its dual:
 //
 //   primal  min sum_g beta_g^2 / w_g   s.t.  sum_g beta_g a_g = b,  beta >= 0

@@ -1,3 +1,5 @@
+// The importance map: the pressure model solved and summarised (thesis 3.5, 4.2.2;
+// docs/importance.md).
 #include "importance/importance_map.h"
 
 #include <Eigen/Geometry>

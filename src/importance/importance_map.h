@@ -1,4 +1,4 @@
-// The importance map (issue 4; thesis 3.5 and 4.2.2; algorithms.md 6.1-6.2):
+// The importance map (thesis 3.5 and 4.2.2; docs/importance.md):
 // per-vertex support pressure, force and the importance the fitting weighs
 // vertices by, with the summary metrics. Internal frame and SI units.
 #pragma once

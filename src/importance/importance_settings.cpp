@@ -1,3 +1,4 @@
+// The importance map's params checked and resolved (docs/validation.md, docs/importance.md).
 #include "importance/importance_settings.h"
 
 #include <cmath>
@@ -6,12 +7,12 @@
 
 #include "core/array_view.h"
 #include "core/error.h"
+#include "core/numeric.h"
 #include "core/param_checks.h"
 
 namespace seat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Far beyond any tissue or cushion (1e3..1e7 N/m^3); the bounds keep the
 // weights' ratios and sums inside double range.
 constexpr double kMinStiffness = 1e-6;
@@ -100,7 +101,7 @@ ImportanceSettings validate_importance_params(const seat_importance_params_t& p,
     check_range("support_cone_deg", p.support_cone_deg, 0.0, 180.0, true);
     cone_deg = p.support_cone_deg;
   }
-  s.support_cone_cos = std::cos(cone_deg * kPi / 180.0);
+  s.support_cone_cos = std::cos(radians(cone_deg));
   if (p.floor_band != 0) {
     const double metres = p.floor_band / body.frame.units_per_metre();
     check_range("floor_band", p.floor_band, 0.0, body.frame.length_out(body.stats.size), true);

@@ -1,4 +1,4 @@
-// The importance map's controls (issue 4, point 2) resolved from
+// The importance map's controls (docs/importance.md) resolved from
 // seat_importance_params_t: defaults filled in, every field checked against
 // the body it will be applied to. validate_importance_params() is the one
 // place these params are checked; it throws seat::Error naming the field.
@@ -19,7 +19,7 @@ constexpr double kDefaultFrictionMu = 0.5;
 constexpr double kDefaultSupportConeDeg = 100.0;
 constexpr double kDefaultFloorBandMetres = 0.02;
 constexpr uint32_t kDefaultMaxIterations = 100;
-constexpr double kDefaultStiffness = 2.5e5;  // N/m^3, algorithms.md 6.3
+constexpr double kDefaultStiffness = 2.5e5;  // N/m^3, docs/metrics.md, "Elastic bed"
 
 struct ImportanceSettings {
   uint32_t supported_roles = SEAT_IMPORTANCE_DEFAULT_ROLES;

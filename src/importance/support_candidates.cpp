@@ -1,3 +1,4 @@
+// The pressure model's candidate support points (thesis 3.5; docs/importance.md).
 #include "importance/support_candidates.h"
 
 #include <Eigen/Geometry>
@@ -87,7 +88,7 @@ SupportCandidates select_support_candidates(const PosedBody& body, const Importa
   const size_t n = body.positions.size();
   out.vertex_stiffness.assign(n, 0.0);
 
-  // The floor carries the feet at their lowest vertex (issue 4, point 2).
+  // The floor carries the feet at their lowest vertex (docs/importance.md).
   double floor_z = std::numeric_limits<double>::infinity();
   std::vector<double> foot_share(n, 0.0);
   for (size_t v = 0; v < n; ++v) {

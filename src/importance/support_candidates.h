@@ -1,4 +1,4 @@
-// The candidate support points of the pressure model (algorithms.md 6.1-6.2;
+// The candidate support points of the pressure model (docs/importance.md;
 // thesis 3.5 for which parts are supported): the vertices that may carry
 // load, each with its lever arm about the centre of mass, its support
 // direction, a tangent basis for the friction pyramid, its area and stiffness.

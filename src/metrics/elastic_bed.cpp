@@ -1,4 +1,4 @@
-// The Winkler elastic bed (algorithms.md 6.3; docs/metrics.md, "Elastic
+// The Winkler elastic bed (Winkler 1867; docs/metrics.md, "Elastic
 // bed"): damped Newton on the 6-D potential, re-linearised between passes.
 #include "metrics/elastic_bed.h"
 
@@ -76,7 +76,7 @@ struct BedInput {
 };
 
 // m is the closest face's normal where the closest point is inside a face,
-// as algorithms.md 6.3 has it. Where it is on an edge or a corner (the seat's
+// as docs/metrics.md, "Elastic bed", has it. Where it is on an edge or a corner (the seat's
 // open rim, a crease) the face normal is not how the distance changes, and
 // the linearised bed would press on vertices that merely pass beside the
 // seat; there m is the distance's gradient, along x - q.

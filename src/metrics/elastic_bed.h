@@ -1,4 +1,4 @@
-// The Winkler elastic bed (algorithms.md 6.3; docs/metrics.md, "Elastic
+// The Winkler elastic bed (Winkler 1867; docs/metrics.md, "Elastic
 // bed"): the rigid body settles onto the seat as onto springs of its parts'
 // stiffness, and the springs' pressure is the contact pressure a real
 // (compliant) seat of this shape would put on the body.

@@ -1,9 +1,10 @@
-// evaluate_seat (issue 5, point 7; docs/metrics.md): checks that the stages
+// evaluate_seat (thesis 7.1.1; docs/metrics.md): checks that the stages
 // handed over consistent data, then runs each metric on it.
 #include "metrics/seat_metrics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "body/mesh_geometry.h"
 #include "core/error.h"
@@ -20,7 +21,8 @@ namespace seat {
 namespace {
 
 // Body vertices farther than this from the seat neither touch the elastic
-// bed nor (for an open grid) count as inside it: algorithms.md 6.3's band.
+// bed nor (for an open grid) count as inside it (docs/metrics.md, "Elastic
+// bed").
 constexpr double kBand = 0.1;
 // The bed's later passes find distances through the proximity's cell lists
 // while the body has moved less than this from where it started.
@@ -51,83 +53,79 @@ void check_grid(const SeatGrid& grid) {
   }
 }
 
-}  // namespace
+// Per-vertex inputs with their defaults filled in: an empty array means "not known".
+struct VertexInputs {
+  std::vector<double> softness, area, stiffness;
+  double weight = 0;  // M g, newtons
+};
 
-SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings) {
+VertexInputs vertex_inputs(const PosedBody& body, const ImportanceMap& map,
+                           const MetricsSettings& settings) {
   const size_t n = body.positions.size();
-  check_grid(grid);
   check_per_vertex(settings.softness.size(), n, "softness");
   check_per_vertex(map.importance.size(), n, "importance");
   check_per_vertex(map.force.size(), n, "force");
   check_per_vertex(map.vertex_area.size(), n, "vertex_area");
   check_per_vertex(map.vertex_stiffness.size(), n, "vertex_stiffness");
-
-  const std::vector<double> softness =
-      settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
-  const std::vector<double> area =
+  VertexInputs in;
+  in.softness = settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
+  in.area =
       map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles) : map.vertex_area;
-  const std::vector<double> stiffness =
-      map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
+  in.stiffness = map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
   // The map's M g; a map without one (built by hand) falls back to the
   // body's mass, so the shares stay meaningful.
-  const double weight =
-      map.summary.body_weight > 0 ? map.summary.body_weight : body.stats.mass_kg * kGravity;
+  in.weight = map.summary.body_weight > 0 ? map.summary.body_weight : body.stats.mass_kg * kGravity;
+  return in;
+}
 
-  SeatMetrics m;
-  const GridValidity validity = check_grid_validity(grid, settings.min_edge_length);
+void record_validity(const SeatGrid& grid, double min_edge_length, SeatMetrics& m) {
+  const GridValidity validity = check_grid_validity(grid, min_edge_length);
   m.validity = validity.validity;
   m.self_intersecting_faces = validity.self_intersecting_faces;
   m.non_convex_faces = validity.non_convex_faces;
   m.short_edges = validity.short_edges;
   m.min_edge_length = validity.min_edge_length;
+}
 
-  // The faces outside the grid (the initial model's armrests) are open
-  // sheets measured on their own; a vertex they support or cut counts once.
-  const bool detached = !grid.detached.empty();
-  std::vector<uint8_t> sheet_supported(detached ? n : 0, 0), cut(detached ? n : 0, 0);
-  PenetrationMeasure sheet_penetration;
+// The faces outside the grid (the initial model's armrests) are open sheets
+// measured on their own; a vertex they support or cut counts once.
+struct SheetMeasures {
+  std::vector<uint8_t> supported, cut;  // per body vertex; empty without sheets
+  PenetrationMeasure penetration;
+};
+
+SheetMeasures measure_sheets(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
+                             const VertexInputs& in, double supporting_distance) {
+  SheetMeasures out;
+  if (grid.detached.empty()) return out;
+  const size_t n = body.positions.size();
+  out.supported.assign(n, 0);
+  out.cut.assign(n, 0);
   for (const DetachedArmrest& a : grid.detached) {
     const SeatGrid sheet = detached_sheet(grid, a);
-    const SupportMeasure s = measure_total_support(body, map.importance, map.force, weight, sheet,
-                                                   settings.supporting_distance, softness);
-    for (size_t v = 0; v < n; ++v) sheet_supported[v] |= s.supported[v];
+    const SupportMeasure s = measure_total_support(body, map.importance, map.force, in.weight,
+                                                   sheet, supporting_distance, in.softness);
+    for (size_t v = 0; v < n; ++v) out.supported[v] |= s.supported[v];
     const SeatSurface sheet_surface(grid_surface(sheet));
     const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0);
     const PenetrationMeasure p =
-        measure_penetration(body.positions, softness, sheet_surface, sheet_proximity, &cut);
-    sheet_penetration.penetrating_vertices += p.penetrating_vertices;
-    sheet_penetration.penetration = std::max(sheet_penetration.penetration, p.penetration);
+        measure_penetration(body.positions, in.softness, sheet_surface, sheet_proximity, &out.cut);
+    out.penetration.penetrating_vertices += p.penetrating_vertices;
+    out.penetration.penetration = std::max(out.penetration.penetration, p.penetration);
   }
+  return out;
+}
 
-  const SeatSurface surface(grid_surface(grid));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
-  // Zero-area triangles take no part in the distances, so the bounds would
-  // not cover their faces.
-  const std::vector<double>* bounds =
-      surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
-  SupportMeasure support = measure_total_support(
-      body, map.importance, map.force, weight, grid, settings.supporting_distance, softness, bounds,
-      surface.empty() ? nullptr : &proximity.triangles(), detached ? &sheet_supported : nullptr);
+void record_support(SupportMeasure support, SeatMetrics& m) {
   m.supported_vertices = support.supported_vertices;
   m.supported = std::move(support.supported);
   m.total_support = support.total_support;
   m.total_importance = support.total_importance;
   m.supported_weight_share = support.supported_weight_share;
   m.supported_force_share = support.supported_force_share;
+}
 
-  const PenetrationMeasure penetration =
-      measure_penetration(body.positions, softness, surface, proximity, detached ? &cut : nullptr);
-  m.penetrating_vertices =
-      penetration.penetrating_vertices + sheet_penetration.penetrating_vertices;
-  m.penetration = std::max(penetration.penetration, sheet_penetration.penetration);
-  m.face_cuts = cuts_by_face(proximity, softness, grid.faces.size());
-
-  ElasticBedSettings bed_settings;
-  bed_settings.band = kBand;
-  const ElasticBedResult bed =
-      settle_on_elastic_bed(body.positions, stiffness, area, body.stats.centre_of_mass, weight,
-                            surface, proximity, bed_settings);
+void record_contact(const ElasticBedResult& bed, SeatMetrics& m) {
   m.contact_iterations = bed.iterations;
   m.contact_load = bed.load;
   m.contact_weight_share = bed.weight_share;
@@ -135,6 +133,47 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   m.contact_mean_pressure = bed.mean_pressure;
   m.contact_peak_pressure = bed.peak_pressure;
   m.contact_sink = bed.sink;
+}
+
+}  // namespace
+
+// The metrics in the order of docs/metrics.md: validity, total support and
+// the share of body weight, penetration, the elastic bed.
+SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
+                          const MetricsSettings& settings) {
+  check_grid(grid);
+  const VertexInputs in = vertex_inputs(body, map, settings);
+  SeatMetrics m;
+  record_validity(grid, settings.min_edge_length, m);
+  SheetMeasures sheets = measure_sheets(body, map, grid, in, settings.supporting_distance);
+  const bool detached = !grid.detached.empty();
+
+  const SeatSurface surface(grid_surface(grid));
+  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
+  // Zero-area triangles take no part in the distances, so the bounds would
+  // not cover their faces.
+  SupportHints hints;
+  hints.distance_lower_bound =
+      surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
+  hints.closest_triangle = surface.empty() ? nullptr : &proximity.triangles();
+  hints.supported_elsewhere = detached ? &sheets.supported : nullptr;
+  record_support(measure_total_support(body, map.importance, map.force, in.weight, grid,
+                                       settings.supporting_distance, in.softness, hints),
+                 m);
+
+  const PenetrationMeasure penetration = measure_penetration(
+      body.positions, in.softness, surface, proximity, detached ? &sheets.cut : nullptr);
+  m.penetrating_vertices =
+      penetration.penetrating_vertices + sheets.penetration.penetrating_vertices;
+  m.penetration = std::max(penetration.penetration, sheets.penetration.penetration);
+  m.face_cuts = cuts_by_face(proximity, in.softness, grid.faces.size());
+
+  ElasticBedSettings bed_settings;
+  bed_settings.band = kBand;
+  record_contact(
+      settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
+                            in.weight, surface, proximity, bed_settings),
+      m);
   return m;
 }
 

@@ -1,4 +1,4 @@
-// Metrics of a fitted seat (issue 5, point 7; thesis 7.1.1; algorithms.md 6.3):
+// Metrics of a fitted seat (thesis 7.1.1; docs/metrics.md):
 // total support, supported share of the body weight, penetration beyond the
 // softness, the elastic-bed contact pressure and the grid's validity.
 // Internal frame and SI units.

@@ -3,13 +3,12 @@
 
 #include <array>
 
+#include "core/numeric.h"
 #include "optimize/energy_terms.h"
 #include "optimize/energy_weights.h"
 
 namespace seat {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double laplacian_term(const SeatGrid& g, const EnergyWeights& w) {
   double total = 0;

@@ -8,10 +8,11 @@
 #include <ceres/dynamic_autodiff_cost_function.h>
 #include <ceres/sized_cost_function.h>
 
+#include "core/numeric.h"
+
 namespace seat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Below this |u x w| / (|u| |w|) an angle's arms are collinear and its
 // derivative has no direction.
 constexpr double kCollinear = 1e-12;

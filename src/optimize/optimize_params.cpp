@@ -1,3 +1,4 @@
+// The mesh optimisation's params checked and resolved (docs/validation.md, docs/optimize.md).
 #include "optimize/optimize_params.h"
 
 #include "core/error.h"

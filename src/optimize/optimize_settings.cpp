@@ -1,3 +1,4 @@
+// The mesh optimisation's controls and their defaults (thesis 5.4.1, 5.5, 7.2.1).
 #include "optimize/optimize_settings.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The mesh optimisation's controls (issue 6; thesis 5.4.1 "Error metric
+// The mesh optimisation's controls (thesis 5.4.1 "Error metric
 // factors", 5.5 and 7.2.1): the global smoothing and data factors, one factor
 // per error metric, the constraint limits and the solver's budget.
 // validate_optimize_settings() is the one place they are checked; it throws

@@ -1,4 +1,4 @@
-// The mesh optimisation stage (issue 6; thesis chapter 5): the fitted seat's
+// The mesh optimisation stage (thesis chapter 5; docs/optimize.md): the fitted seat's
 // vertices moved to minimise eq. 5.1 under the constraints of 5.5, with
 // Ceres (Levenberg-Marquardt, one thread). A pure function of the grid and
 // the settings: no printing, no global state.

@@ -1,4 +1,4 @@
-// The mesh optimisation stage (issue 6, point 8): derivatives against central
+// The mesh optimisation stage (docs/optimize.md, "Checked"): derivatives against central
 // differences, the constraints after every solve on the library's seats,
 // fD and fS at their extremes, determinism, validity, cancel and the
 // settings' errors; then the per-pose figures (point 7) as a table.
@@ -383,7 +383,7 @@ double solve_ms(const SeatGrid& grid, const OptimizeSettings& s, OptimizeResult&
   return ms[1];
 }
 
-// Issue 6, point 7: VE falls by at least 5 % on average, the supported
+// docs/optimize.md, "Checked": VE falls by at least 5 % on average, the supported
 // share of the body weight by at most 1 point, nothing new cuts into the body
 // or turns the grid invalid. The times are printed, not asserted: the
 // machine may be shared.
