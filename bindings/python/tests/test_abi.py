@@ -1,0 +1,81 @@
+"""One source of truth: the ctypes declarations (seat/_abi.py), read back by
+reflection, must be exactly the ABI of seat.h as bindings/abi_manifest.py
+reads it (names from the header, sizes, offsets and values from the C
+compiler, functions checked against docs/symbols.txt). A function, struct
+field or constant the wrapper does not know, or knows differently, fails.
+$SEAT_ABI_HEADER and $SEAT_ABI_SYMBOLS point it at other copies."""
+import ctypes
+import importlib.util
+import os
+
+from conftest import REPO
+from seat import _abi
+
+_spec = importlib.util.spec_from_file_location(
+    "abi_manifest", os.path.join(REPO, "bindings", "abi_manifest.py"))
+abi_manifest = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(abi_manifest)
+
+_SCALARS = {ctypes.c_int32: "int32_t", ctypes.c_uint32: "uint32_t", ctypes.c_uint64: "uint64_t",
+            ctypes.c_uint8: "uint8_t", ctypes.c_float: "float", ctypes.c_double: "double",
+            ctypes.c_void_p: "void*", ctypes.c_char_p: "char*", None: "void"}
+
+
+def type_name(t):
+    if t in _SCALARS:
+        return _SCALARS[t]
+    if t is _abi.seat_progress_fn:
+        return "seat_progress_fn"
+    if hasattr(t, "_length_"):
+        return "%s[%d]" % (type_name(t._type_), t._length_)
+    if hasattr(t, "contents"):  # a POINTER type
+        return type_name(t._type_) + "*"
+    if isinstance(t, type) and issubclass(t, ctypes.Structure):
+        return t.__name__
+    raise TypeError("no C name for %r" % (t,))
+
+
+def signature(restype, argtypes):
+    return "%s (%s)" % (type_name(restype), ", ".join(type_name(a) for a in argtypes))
+
+
+def wrapper_manifest():
+    out = []
+    for name, value in vars(_abi).items():
+        if not name.startswith("SEAT_"):
+            continue
+        if isinstance(value, int):
+            out.append("const %s = %d" % (name, value))
+        elif callable(value):
+            out.append("macro %s(%d)" % (name, value.__code__.co_argcount))
+    for name, value in vars(_abi).items():
+        if name.startswith("seat_") and isinstance(value, type) and issubclass(
+                value, ctypes.Structure):
+            if "_fields_" not in vars(value):
+                out.append("opaque %s" % name)
+                continue
+            out.append("struct %s: size %d" % (name, ctypes.sizeof(value)))
+            for field, ftype in value._fields_:
+                out.append("field %s.%s @%d: %s" % (name, field, getattr(value, field).offset,
+                                                    type_name(ftype)))
+    fn = _abi.seat_progress_fn
+    out.append("callback seat_progress_fn: " + signature(fn._restype_, fn._argtypes_))
+    out += ["function %s: %s" % (name, signature(r, a)) for name, r, a in _abi.FUNCTIONS]
+    return sorted(out)
+
+
+def test_ctypes_declarations_match_seat_h():
+    header = os.environ.get("SEAT_ABI_HEADER", abi_manifest.DEFAULT_HEADER)
+    symbols = os.environ.get("SEAT_ABI_SYMBOLS", abi_manifest.DEFAULT_SYMBOLS)
+    expected = abi_manifest.manifest(header, symbols)
+    report = abi_manifest.compare(expected, wrapper_manifest(), "bindings/python (seat/_abi.py)")
+    assert not report, "\n" + report
+    assert len(expected) > 300  # the whole header was read
+
+
+def test_functions_bind_to_the_loaded_library():
+    import seat
+    lib = seat.load_library()
+    for name, _, _ in _abi.FUNCTIONS:
+        assert getattr(lib, name), name
+    assert lib.seat_version_number() >= _abi.SEAT_VERSION_NUMBER
