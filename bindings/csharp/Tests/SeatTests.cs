@@ -1,0 +1,145 @@
+// The C# wrapper on the built-in manikin and a fixture body: the seat, its
+// arrays, the importance map, progress. The same cases as bindings/python and
+// bindings/rust (docs/bindings.md, "What each wrapper's tests cover").
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using Seat;
+using Seat.Interop;
+
+namespace Seat.Tests {
+
+  [TestFixture]
+  public class SeatTests {
+    [Test]
+    public void ManikinSeat() {
+      using (var ctx = new SeatContext()) using (var body = ctx.CreateManikin()) using (
+          var seat = ctx.Generate(body)) {
+        var m = Support.CheckSeat(seat);
+        Assert.AreEqual(11, seat.Rows);  // the 3 x 7 template with border and ground rings
+        Assert.AreEqual(7, seat.Cols);
+        Assert.AreEqual(7u, m.rows);
+        Assert.AreEqual(0u, m.validity);
+        Assert.AreEqual(0ul, m.penetrating_vertices);
+        Assert.AreEqual(Abi.SEAT_OPTIMIZE_APPLIED, m.optimize_status);
+        Assert.That(m.supported_weight_share > 0.5 && m.supported_weight_share < 0.95);
+        Assert.That(m.contact_peak_pressure_pa > 1000 && m.contact_peak_pressure_pa < 50000);
+        var kinds = seat.Faces().Select(f => f.kind).ToList();
+        foreach (var kind in new[] { Abi.SEAT_FACE_SUPPORT, Abi.SEAT_FACE_BORDER,
+                                     Abi.SEAT_FACE_GROUND })
+          Assert.Contains(kind, kinds);
+        Assert.That(seat.Planes().Length > 0);
+        Assert.AreEqual(0, seat.ExtraQuads().Length);  // the advanced model has none
+        using (var again = ctx.Generate(body))
+            CollectionAssert.AreEqual(seat.Vertices(), again.Vertices());
+      }
+    }
+
+    [Test]
+    public void InitialModelHasArmrestsOutsideTheGrid() {
+      using (var ctx = new SeatContext()) {
+        var p = Defaults.Manikin();
+        p.pose = Abi.SEAT_POSE_FOREARMS_ON_ARMRESTS;
+        var g = Defaults.Generate();
+        g.model = Abi.SEAT_MODEL_INITIAL;
+        using (var body = ctx.CreateManikin(p)) using (var seat = ctx.Generate(body, null, g)) {
+          Support.CheckSeat(seat);
+          var kinds = seat.ExtraFaces().Select(f => f.kind).ToList();
+          Assert.AreEqual(2, kinds.Count(k => k == Abi.SEAT_FACE_ARMREST));
+          Assert.AreEqual(2, kinds.Count(k => k == Abi.SEAT_FACE_CONNECTOR));
+        }
+      }
+    }
+
+    [Test]
+    public void BodyFromFloatArraysRoundTrips() {
+      using (var ctx = new SeatContext()) using (var manikin = ctx.CreateManikin()) {
+        var data = Support.ArraysOf(manikin);
+        var positions = (double[])data.Positions;
+        data.Positions = Array.ConvertAll(positions, x => (float)x);  // as Rhino's Point3f arrays
+        data.MassKg = 75;
+        using (var body = ctx.CreateBody(data)) {
+          var back = body.Positions();
+          Assert.AreEqual(positions.Length, back.Length);
+          for (int i = 0; i < back.Length; i++)
+            Assert.AreEqual((double)(float)positions[i], back[i]);
+          CollectionAssert.AreEqual(manikin.Triangles(), body.Triangles());
+          Assert.AreEqual(manikin.Stats().vertex_count, body.Stats().vertex_count);
+        }
+      }
+    }
+
+    [Test]
+    public void ImportanceMap() {
+      using (var ctx = new SeatContext()) using (var body = ctx.CreateManikin()) using (
+          var map = ctx.ComputeImportance(body)) {
+        var s = map.Summary();
+        var pressure = map.Pressure();
+        Assert.AreEqual(body.Stats().vertex_count, (ulong)pressure.Length);
+        Assert.AreEqual(pressure.Max(), s.peak_pressure_pa);
+        Assert.AreEqual(s.body_weight_n, s.vertical_load_per_role_n.Sum(), 1e-6 * s.body_weight_n);
+        using (var with = ctx.Generate(body, map)) using (var without = ctx.Generate(body))
+            Assert.AreEqual(without.Metrics().supported_weight_share,
+                            with.Metrics().supported_weight_share);
+      }
+    }
+
+    [Test]
+    public void ProgressReportsEveryStageInOrder() {
+      using (var ctx = new SeatContext()) using (var body = ctx.CreateManikin()) {
+        var seen = new List<Tuple<int, double>>();
+        ctx.Progress += (sender, e) => seen.Add(Tuple.Create(e.Stage, e.Fraction));
+        ctx.Generate(body).Dispose();
+        var stages = seen.Select(s => s.Item1).ToList();
+        CollectionAssert.IsOrdered(stages);
+        for (int stage = Abi.SEAT_STAGE_IMPORTANCE; stage <= Abi.SEAT_STAGE_METRICS; stage++) {
+          var f = seen.Where(s => s.Item1 == stage).Select(s => s.Item2).ToList();
+          CollectionAssert.IsOrdered(f);
+          Assert.AreEqual(0.0, f.First());
+          Assert.AreEqual(1.0, f.Last());
+        }
+      }
+    }
+
+    const string FixtureName = "male_75_17_f0";
+
+    [Test]
+    public void FixtureBody() {
+      var fixture = Fixture.Read(Support.FixtureStem(FixtureName));
+      using (var ctx = new SeatContext()) using (var body = ctx.CreateBody(fixture.Data)) using (
+          var seat = ctx.Generate(body)) {
+        var s = body.Stats();
+        Assert.AreEqual(13380ul, s.vertex_count);
+        Assert.AreEqual((ulong)fixture.VertexCount, s.vertex_count);
+        Assert.AreEqual((ulong)fixture.TriangleCount, s.triangle_count);
+        Assert.AreEqual(fixture.VolumeM3, s.volume, 1e-6);  // 6 decimals in the JSON
+        var m = Support.CheckSeat(seat);
+        Assert.AreEqual(0u, m.validity);
+        Assert.That(m.supported_weight_share > 0.3 && m.supported_weight_share < 0.95);
+      }
+    }
+
+    [Test]
+    public void FixtureSeatEqualsTheCommandLineTools() {
+      var stem = Support.FixtureStem(FixtureName);
+      var cli = Environment.GetEnvironmentVariable("SEAT_CLI");
+      if (string.IsNullOrEmpty(cli))
+        cli = System.IO.Path.Combine(Support.Repo, "build/apps/seat/seat");
+      if (!System.IO.File.Exists(cli))
+        Assert.Ignore("no command-line tool (build/apps/seat/seat or $SEAT_CLI)");
+      var theirs = System.Json.JsonValue.Parse(
+          Support.Run(cli, "generate " + stem + " -o \"\" --json"))["metrics"];
+      using (var ctx = new SeatContext()) using (
+          var body = ctx.CreateBody(Fixture.Read(stem).Data)) using (var seat =
+                                                                         ctx.Generate(body)) {
+        var m = seat.Metrics();
+        Assert.AreEqual((double)theirs["supported_weight_share"], m.supported_weight_share);
+        Assert.AreEqual((double)theirs["total_support"], m.total_support);
+        Assert.AreEqual((long)theirs["supported_vertices"], (long)m.supported_vertices);
+        Assert.AreEqual((double)theirs["contact_load_n"], m.contact_load_n);
+      }
+    }
+  }
+
+}  // namespace Seat.Tests
