@@ -71,6 +71,24 @@ namespace Seat.Tests {
     }
 
     [Test]
+    public void PoseMovesTheRestBody() {
+      // identity rotations and a root translation move every vertex by it
+      using (var ctx = new SeatContext()) using (var rest = ctx.CreateManikin()) {
+        var rotations = new double[rest.Joints().Length * 4];
+        for (int j = 3; j < rotations.Length; j += 4) rotations[j] = 1;
+        using (var posed =
+                   ctx.Pose(rest, rotations, Abi.SEAT_ROTATION_LOCAL, new[] { 0.1, 0.0, 0.0 })) {
+          var a = rest.Positions();
+          var b = posed.Positions();
+          double worst = 0;
+          for (int i = 0; i < a.Length; i++)
+            worst = Math.Max(worst, Math.Abs(a[i] + (i % 3 == 0 ? 0.1 : 0.0) - b[i]));
+          Assert.Less(worst, 1e-12);
+        }
+      }
+    }
+
+    [Test]
     public void ImportanceMap() {
       using (var ctx = new SeatContext()) using (var body = ctx.CreateManikin()) using (
           var map = ctx.ComputeImportance(body)) {

@@ -79,6 +79,14 @@ def test_body_arrays_round_trip_in_place(ctx, manikin):
     assert abs(body.stats().volume - manikin.stats().volume) < 1e-12
 
 
+def test_pose_moves_the_rest_body(ctx, manikin):
+    """Identity rotations and a root translation move every vertex by it."""
+    rotations = np.tile([0.0, 0.0, 0.0, 1.0], (len(manikin.joints()), 1))
+    posed = ctx.pose(manikin, rotations, root_translation=(0.1, 0.0, 0.0))
+    moved = posed.positions() - manikin.positions()
+    assert np.allclose(moved, [0.1, 0.0, 0.0], atol=1e-12)
+
+
 def test_importance_map(ctx, manikin):
     imp = ctx.importance(manikin)
     summary = imp.summary()

@@ -92,6 +92,21 @@ fn body_from_borrowed_arrays_round_trips() {
 }
 
 #[test]
+fn pose_moves_the_rest_body() {
+    // identity rotations and a root translation move every vertex by it
+    let mut ctx = Context::new().unwrap();
+    let rest = manikin(&mut ctx, sys::SEAT_POSE_UPRIGHT);
+    let rotations = vec![[0.0, 0.0, 0.0, 1.0f64]; rest.joints().unwrap().len()];
+    let posed = ctx
+        .pose(&rest, Array::rows(&rotations), sys::SEAT_ROTATION_LOCAL, [0.1, 0.0, 0.0])
+        .unwrap();
+    for (p, r) in posed.positions().unwrap().iter().zip(rest.positions().unwrap()) {
+        let moved = [p[0] - r[0] - 0.1, p[1] - r[1], p[2] - r[2]];
+        assert!(moved.iter().all(|d| d.abs() < 1e-12), "{moved:?}");
+    }
+}
+
+#[test]
 fn importance_map() {
     let mut ctx = Context::new().unwrap();
     let body = manikin(&mut ctx, sys::SEAT_POSE_UPRIGHT);
