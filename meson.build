@@ -117,6 +117,12 @@ static_library('seat_header_cxx', 'tests/support/header_cxx.cpp', include_direct
 test('symbols', find_program('sh'),
   args: [files('tests/check_symbols.sh'), seat_shared, files('docs/symbols.txt')],
   suite: 'scripts')
+python3 = find_program('python3')
+test('abi_manifest', python3, args: [files('bindings/abi_manifest.py'), '--library', seat_shared],
+  suite: 'scripts')
+test('readme_examples', python3, args: [files('scripts/check_readme_examples.py'),
+  meson.current_source_dir() / 'README.md', 'bindings/csharp/Example/Readme.cs',
+  'bindings/python/examples/readme.py', 'bindings/rust/seat/examples/readme.rs'], suite: 'scripts')
 
 # The internal tests link the core's objects (tests/internal/CMakeLists.txt).
 test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',

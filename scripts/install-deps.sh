@@ -7,6 +7,10 @@ packages=(
   libeigen3-dev libceres-dev libcmocka-dev meson ninja-build valgrind
   clang libfuzzer-14-dev libclang-rt-14-dev
   nlohmann-json3-dev libcli11-dev zlib1g-dev libassimp-dev
+  # the wrappers (bindings/): C# on Mono with NUnit, Rust, Python with numpy and Dask
+  mono-devel nunit-console libnunit-cil-dev libmono-system-json4.0-cil
+  cargo rustc
+  python3-numpy python3-pytest python3-distributed python3-venv python3-pip
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -24,6 +24,21 @@ add_test(NAME symbols
           ${PROJECT_SOURCE_DIR}/docs/symbols.txt)
 set_tests_properties(symbols PROPERTIES LABELS script)
 
+# The wrappers' one source of truth reads the whole header, and its functions
+# are the library's exports (bindings/abi_manifest.py); the README's wrapper
+# examples are the files their tests run (docs/bindings.md).
+find_program(SEAT_PYTHON3 python3)
+if(SEAT_PYTHON3)
+  add_test(NAME abi_manifest
+    COMMAND ${SEAT_PYTHON3} ${PROJECT_SOURCE_DIR}/bindings/abi_manifest.py
+            --library $<TARGET_FILE:seat>)
+  add_test(NAME readme_examples
+    COMMAND ${SEAT_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_readme_examples.py
+            ${PROJECT_SOURCE_DIR}/README.md bindings/csharp/Example/Readme.cs
+            bindings/python/examples/readme.py bindings/rust/seat/examples/readme.rs)
+  set_tests_properties(abi_manifest readme_examples PROPERTIES LABELS script)
+endif()
+
 # seat.h must compile cleanly in C++ hosts with strict warnings too.
 add_library(seat_header_cxx OBJECT support/header_cxx.cpp)
 target_include_directories(seat_header_cxx PRIVATE ${PROJECT_SOURCE_DIR}/include)

@@ -46,6 +46,16 @@ namespace Seat {
       typeof(T).GetField("struct_size").SetValue(s, (uint)Marshal.SizeOf(typeof(T)));
       return (T)s;
     }
+
+    public delegate int FillFn<H, T>(H handle, ref T output);
+
+    /// <summary>Stats, a summary or metrics, filled by the library.</summary>
+    public static T Filled<H, T>(H handle, FillFn<H, T> fill)
+        where T : struct {
+      var output = Sized<T>();
+      Statuses.Check(fill(handle, ref output));
+      return output;
+    }
   }
 
   public abstract class Owned<H> : IDisposable
@@ -75,9 +85,7 @@ namespace Seat {
     internal Body(seat_body_t h) : base(h) {}
 
     public seat_body_stats_t Stats() {
-      var s = Structs.Sized<seat_body_stats_t>();
-      Statuses.Check(Native.seat_body_stats(Handle, ref s));
-      return s;
+      return Structs.Filled<seat_body_t, seat_body_stats_t>(Handle, Native.seat_body_stats);
     }
 
     public double[] Positions() {
@@ -110,9 +118,8 @@ namespace Seat {
     internal Importance(seat_importance_t h) : base(h) {}
 
     public seat_importance_summary_t Summary() {
-      var s = Structs.Sized<seat_importance_summary_t>();
-      Statuses.Check(Native.seat_importance_summary(Handle, ref s));
-      return s;
+      return Structs.Filled<seat_importance_t, seat_importance_summary_t>(
+          Handle, Native.seat_importance_summary);
     }
 
     /// <summary>Pa per vertex.</summary>
@@ -179,9 +186,7 @@ namespace Seat {
     }
 
     public seat_metrics_t Metrics() {
-      var m = Structs.Sized<seat_metrics_t>();
-      Statuses.Check(Native.seat_result_metrics(Handle, ref m));
-      return m;
+      return Structs.Filled<seat_result_t, seat_metrics_t>(Handle, Native.seat_result_metrics);
     }
   }
 

@@ -148,15 +148,13 @@ class Body(_Handle):
         return _summary(lib().seat_body_stats, self.handle, _abi.seat_body_stats_t)
 
     def positions(self):
-        return copy_out(lib().seat_body_copy_positions, self.handle, 3, np.float64,
-                        ctypes.c_double)
+        return copy_out(lib().seat_body_copy_positions, self.handle, 3, np.float64)
 
     def normals(self):
-        return copy_out(lib().seat_body_copy_normals, self.handle, 3, np.float64, ctypes.c_double)
+        return copy_out(lib().seat_body_copy_normals, self.handle, 3, np.float64)
 
     def triangles(self):
-        return copy_out(lib().seat_body_copy_triangles, self.handle, 3, np.uint32,
-                        ctypes.c_uint32)
+        return copy_out(lib().seat_body_copy_triangles, self.handle, 3, np.uint32)
 
     def joints(self):
         """Structured array: parent, role, head[3], tail[3] per joint."""
@@ -188,16 +186,13 @@ class Importance(_Handle):
 
     def pressure(self):
         """Pa per vertex, shape (V,)."""
-        return copy_out(lib().seat_importance_copy_pressure, self.handle, 0, np.float64,
-                        ctypes.c_double)[:, 0]
+        return copy_out(lib().seat_importance_copy_pressure, self.handle, 0, np.float64)
 
     def forces(self):
-        return copy_out(lib().seat_importance_copy_forces, self.handle, 3, np.float64,
-                        ctypes.c_double)
+        return copy_out(lib().seat_importance_copy_forces, self.handle, 3, np.float64)
 
     def importance(self):
-        return copy_out(lib().seat_importance_copy_importance, self.handle, 0, np.float64,
-                        ctypes.c_double)[:, 0]
+        return copy_out(lib().seat_importance_copy_importance, self.handle, 0, np.float64)
 
 
 class Result(_Handle):
@@ -212,11 +207,10 @@ class Result(_Handle):
         return rows.value, cols.value
 
     def vertices(self):
-        return copy_out(lib().seat_result_copy_vertices, self.handle, 3, np.float64,
-                        ctypes.c_double)
+        return copy_out(lib().seat_result_copy_vertices, self.handle, 3, np.float64)
 
     def quads(self):
-        return copy_out(lib().seat_result_copy_quads, self.handle, 4, np.uint32, ctypes.c_uint32)
+        return copy_out(lib().seat_result_copy_quads, self.handle, 4, np.uint32)
 
     def faces(self):
         """Structured array: kind, part, plane, column per grid face."""
@@ -230,12 +224,10 @@ class Result(_Handle):
     def extra_vertices(self):
         """Vertices of the faces outside the grid; their indices count on
         from the grid's."""
-        return copy_out(lib().seat_result_copy_extra_vertices, self.handle, 3, np.float64,
-                        ctypes.c_double)
+        return copy_out(lib().seat_result_copy_extra_vertices, self.handle, 3, np.float64)
 
     def extra_quads(self):
-        return copy_out(lib().seat_result_copy_extra_quads, self.handle, 4, np.uint32,
-                        ctypes.c_uint32)
+        return copy_out(lib().seat_result_copy_extra_quads, self.handle, 4, np.uint32)
 
     def extra_faces(self):
         return copy_out_structs(lib().seat_result_copy_extra_faces, self.handle,

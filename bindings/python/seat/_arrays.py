@@ -47,13 +47,14 @@ def _pointer(a, ctype):
     return a.ctypes.data_as(ctypes.POINTER(ctype))
 
 
-def copy_out(fn, handle, columns, dtype, ctype):
+def copy_out(fn, handle, columns, dtype):
     """Calls a seat_*_copy_* function twice: for the size, then into a new
-    (n, columns) array the library fills directly."""
+    (n, columns) array the library fills directly (columns 0: a flat array)."""
+    ctype = np.ctypeslib.as_ctypes_type(np.dtype(dtype))
     written = ctypes.c_uint64()
     check(fn(handle, None, 0, ctypes.byref(written)))
-    out = np.empty((written.value // columns if columns else written.value, columns or 1),
-                   dtype=dtype)
+    shape = (written.value // columns, columns) if columns else (written.value,)
+    out = np.empty(shape, dtype=dtype)
     if written.value:
         check(fn(handle, _pointer(out, ctype), written.value, ctypes.byref(written)))
     return out

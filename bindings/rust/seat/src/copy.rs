@@ -51,6 +51,16 @@ pub(crate) fn items<H, S: Copy>(f: CopyFn<H, S>, handle: *const H) -> Result<Vec
     Ok(out)
 }
 
+/// An output struct (stats, summary, metrics) the library fills.
+pub(crate) fn filled<H, T: Copy>(
+    f: unsafe extern "C" fn(*const H, *mut T) -> i32,
+    handle: *const H,
+) -> Result<T> {
+    let mut out = sized::<T>();
+    check(unsafe { f(handle, &mut out) })?;
+    Ok(out)
+}
+
 /// A struct that starts with `struct_size`, zeroed with the size set.
 pub(crate) fn sized<T: Copy>() -> T {
     let mut value = std::mem::MaybeUninit::<T>::zeroed();

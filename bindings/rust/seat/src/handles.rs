@@ -46,9 +46,7 @@ handle!(
 impl Body {
     /// Counts, extents, volume, mass, vertices per role (the body's units and axes).
     pub fn stats(&self) -> Result<sys::seat_body_stats_t> {
-        let mut s = copy::sized::<sys::seat_body_stats_t>();
-        check(unsafe { sys::seat_body_stats(self.as_ptr(), &mut s) })?;
-        Ok(s)
+        copy::filled(sys::seat_body_stats, self.as_ptr())
     }
     pub fn positions(&self) -> Result<Vec<[f64; 3]>> {
         copy::rows(sys::seat_body_copy_positions, self.as_ptr())
@@ -85,9 +83,7 @@ impl Body {
 
 impl Importance {
     pub fn summary(&self) -> Result<sys::seat_importance_summary_t> {
-        let mut s = copy::sized::<sys::seat_importance_summary_t>();
-        check(unsafe { sys::seat_importance_summary(self.as_ptr(), &mut s) })?;
-        Ok(s)
+        copy::filled(sys::seat_importance_summary, self.as_ptr())
     }
     /// Pa per vertex.
     pub fn pressure(&self) -> Result<Vec<f64>> {
@@ -147,8 +143,6 @@ impl Seat {
         copy::items(sys::seat_result_copy_extra_faces, self.as_ptr())
     }
     pub fn metrics(&self) -> Result<sys::seat_metrics_t> {
-        let mut m = copy::sized::<sys::seat_metrics_t>();
-        check(unsafe { sys::seat_result_metrics(self.as_ptr(), &mut m) })?;
-        Ok(m)
+        copy::filled(sys::seat_result_metrics, self.as_ptr())
     }
 }
