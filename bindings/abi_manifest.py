@@ -86,6 +86,11 @@ def parse_defines(directives):
             arity = len([a for a in args.split(",") if a.strip()])
             macros.append((name, arity))
         elif value:
+            # Values are printed as integers; say so rather than print a
+            # truncated number or an address.
+            if '"' in value or re.search(r"(?<![xX\w])(\d+\.\d*|\.\d+|\d+[eE][-+]?\d+)", value):
+                raise ParseError("#define %s %s: only integer constants are read; teach "
+                                 "abi_manifest.py and the wrappers this one" % (name, value))
             consts.append(name)
     return consts, macros
 
