@@ -79,3 +79,41 @@ def test_functions_bind_to_the_loaded_library():
     for name, _, _ in _abi.FUNCTIONS:
         assert getattr(lib, name), name
     assert lib.seat_version_number() >= _abi.SEAT_VERSION_NUMBER
+
+
+def test_a_planted_change_in_seat_h_is_reported(tmp_path):
+    """The check can fail: a scratch header with a new function, a new field,
+    a new enum value and a changed signature gives exactly those lines."""
+    with open(abi_manifest.DEFAULT_HEADER) as f:
+        text = f.read()
+    changes = [
+        ("SEAT_API seat_status_t seat_result_metrics(",
+         "SEAT_API seat_status_t seat_result_copy_surface_vertices(const seat_result_t* r, "
+         "double* dst, uint64_t capacity, uint64_t* written);\n"
+         "SEAT_API seat_status_t seat_result_metrics("),
+        ("  double optimize_seconds; /* wall time of the solve, not deterministic */\n}",
+         "  double optimize_seconds;\n  double surface_error_m;\n}"),
+        ("  SEAT_FACE_GROUND = 4  /*", "  SEAT_FACE_SURFACE = 5,\n  SEAT_FACE_GROUND = 4  /*"),
+        ("seat_result_grid_dims(const seat_result_t* result, uint32_t* rows",
+         "seat_result_grid_dims(const seat_result_t* result, uint64_t* rows"),
+    ]
+    for old, new in changes:
+        assert text.count(old) == 1, old
+        text = text.replace(old, new)
+    header = tmp_path / "seat.h"
+    header.write_text(text)
+    symbols = tmp_path / "symbols.txt"
+    with open(abi_manifest.DEFAULT_SYMBOLS) as f:
+        symbols.write_text(f.read() + "seat_result_copy_surface_vertices\n")
+    report = abi_manifest.compare(abi_manifest.manifest(str(header), str(symbols)),
+                                  wrapper_manifest(), "python")
+    lacks = [l.split("lacks:")[1].strip() for l in report.splitlines() if "python lacks" in l]
+    assert lacks == [
+        "const SEAT_FACE_SURFACE = 5",
+        "field seat_metrics_t.surface_error_m @264: double",
+        "function seat_result_copy_surface_vertices: "
+        "int32_t (seat_result_t*, double*, uint64_t, uint64_t*)",
+        "function seat_result_grid_dims: int32_t (seat_result_t*, uint64_t*, uint32_t*)",
+        "struct seat_metrics_t: size 272",
+    ]
+    assert "python has, seat.h lacks:   struct seat_metrics_t: size 264" in report
