@@ -118,6 +118,8 @@ test('symbols', find_program('sh'),
   args: [files('tests/check_symbols.sh'), seat_shared, files('docs/symbols.txt')],
   suite: 'scripts')
 python3 = find_program('python3')
+test('layers', python3, args: [files('scripts/check_layers.py'), meson.current_source_dir()],
+  suite: 'scripts')
 test('abi_manifest', python3, args: [files('bindings/abi_manifest.py'), '--library', seat_shared],
   suite: 'scripts')
 test('readme_examples', python3, args: [files('scripts/check_readme_examples.py'),
