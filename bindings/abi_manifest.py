@@ -10,7 +10,10 @@ library's `nm -D` exports), so the parser cannot miss a function. Anything in
 the header this parser does not understand is an error, never skipped.
 
 Line kinds (docs/bindings.md explains the vocabulary):
-  const NAME = VALUE                     enum constants and numeric #defines
+  const NAME = VALUE                     enum constants and numeric #defines;
+                                         a floating-point one as double:BITS,
+                                         its IEEE 754 bits in hex (exact in
+                                         every language)
   macro NAME(ARITY)                      function-like #defines
   opaque NAME                            handle types
   callback NAME: RET (ARG, ...)          function-pointer typedefs
@@ -26,6 +29,7 @@ Types drop `const` and resolve scalar typedefs (seat_status_t is int32_t).
 import argparse
 import os
 import re
+import struct as binary
 import subprocess
 import sys
 import tempfile
@@ -86,10 +90,8 @@ def parse_defines(directives):
             arity = len([a for a in args.split(",") if a.strip()])
             macros.append((name, arity))
         elif value:
-            # Values are printed as integers; say so rather than print a
-            # truncated number or an address.
-            if '"' in value or re.search(r"(?<![xX\w])(\d+\.\d*|\.\d+|\d+[eE][-+]?\d+)", value):
-                raise ParseError("#define %s %s: only integer constants are read; teach "
+            if '"' in value:  # printed as a number it would be an address
+                raise ParseError("#define %s %s: string constants are not read; teach "
                                  "abi_manifest.py and the wrappers this one" % (name, value))
             consts.append(name)
     return consts, macros
@@ -203,10 +205,19 @@ class Header:
 def measure(header, cc):
     """Compiles and runs a program that prints sizes, offsets, array lengths
     and constant values, all evaluated by the C compiler."""
-    lines = ["#include <stddef.h>", "#include <stdio.h>",
-             '#include "%s"' % os.path.basename(header.path), "int main(void) {"]
+    lines = ["#include <stddef.h>", "#include <stdint.h>", "#include <stdio.h>",
+             "#include <string.h>", '#include "%s"' % os.path.basename(header.path),
+             "#define SEAT_IS_REAL(x) _Generic((x), float: 1, double: 1, long double: 1, "
+             "default: 0)",
+             "static void constant(const char* name, int real, long long integer, double d) {",
+             "  uint64_t bits;",
+             "  memcpy(&bits, &d, sizeof bits);",
+             '  if (real) printf("const %s = double:%016llx\\n", name, (unsigned long long)bits);',
+             '  else printf("const %s = %lld\\n", name, integer);',
+             "}", "int main(void) {"]
     for name in header.define_consts + header.enum_consts:
-        lines.append('  printf("const %s = %%lld\\n", (long long)(%s));' % (name, name))
+        lines.append('  constant("%s", SEAT_IS_REAL(%s), (long long)(%s), (double)(%s));'
+                     % (name, name, name, name))
     for struct, fields in header.structs:
         lines.append('  printf("size %s %%zu\\n", sizeof(%s));' % (struct, struct))
         for name, ctype in fields:
@@ -221,7 +232,7 @@ def measure(header, cc):
         src, exe = os.path.join(tmp, "abi_measure.c"), os.path.join(tmp, "abi_measure")
         with open(src, "w") as f:
             f.write("\n".join(lines) + "\n")
-        cmd = [cc, "-std=c99", "-I", os.path.dirname(os.path.abspath(header.path)), src, "-o", exe]
+        cmd = [cc, "-std=c11", "-I", os.path.dirname(os.path.abspath(header.path)), src, "-o", exe]
         built = subprocess.run(cmd, capture_output=True, text=True)
         if built.returncode != 0:
             raise ParseError("the measuring program did not compile:\n" + built.stderr)
@@ -229,7 +240,7 @@ def measure(header, cc):
     values = {}
     for line in out.splitlines():
         kind, key, *rest = line.replace(" = ", " ").split()
-        values[(kind, key)] = int(rest[0])
+        values[(kind, key)] = rest[0] if rest[0].startswith("double:") else int(rest[0])
     return values
 
 
@@ -269,7 +280,7 @@ def manifest(header_path=DEFAULT_HEADER, symbols=DEFAULT_SYMBOLS, library=None, 
     check_functions(header, symbols, library)
     v = measure(header, cc or os.environ.get("CC", "cc"))
     consts = header.define_consts + header.enum_consts
-    out = ["const %s = %d" % (n, v[("const", n)]) for n in consts]
+    out = ["const %s = %s" % (n, v[("const", n)]) for n in consts]
     out += ["macro %s(%d)" % m for m in header.macros]
     out += ["opaque %s" % n for n in header.opaque]
     out += ["callback %s: %s" % (n, signature(header, r, p)) for n, r, p in header.callbacks]
@@ -285,6 +296,14 @@ def manifest(header_path=DEFAULT_HEADER, symbols=DEFAULT_SYMBOLS, library=None, 
     return sorted(out)
 
 
+def readable(line):
+    """A line with a double constant's value beside its bits."""
+    m = re.search(r"= double:([0-9a-f]{16})$", line)
+    if not m:
+        return line
+    return "%s  (%r)" % (line, binary.unpack(">d", bytes.fromhex(m.group(1)))[0])
+
+
 def compare(expected, actual, wrapper="the wrapper"):
     """A report of the lines only one side has ('' when they agree)."""
     missing = sorted(set(expected) - set(actual))
@@ -292,8 +311,8 @@ def compare(expected, actual, wrapper="the wrapper"):
     if not missing and not extra:
         return ""
     report = ["%s does not match seat.h (docs/bindings.md, 'After an ABI change'):" % wrapper]
-    report += ["  seat.h has, %s lacks:   %s" % (wrapper, l) for l in missing]
-    report += ["  %s has, seat.h lacks:   %s" % (wrapper, l) for l in extra]
+    report += ["  seat.h has, %s lacks:   %s" % (wrapper, readable(l)) for l in missing]
+    report += ["  %s has, seat.h lacks:   %s" % (wrapper, readable(l)) for l in extra]
     return "\n".join(report)
 
 

@@ -66,10 +66,17 @@ namespace Seat.Tests {
     }
   }
 
+  /// <summary>A constant as the manifest writes it: a double by its bits.</summary>
+  static string Value(object v) {
+    if (!(v is double || v is float))
+      return Convert.ToInt64(v).ToString();
+    return "double:" + BitConverter.DoubleToInt64Bits(Convert.ToDouble(v)).ToString("x16");
+  }
+
   public static List<string> WrapperManifest() {
     var lines = new List<string>();
     foreach (var f in typeof(Abi).GetFields().Where(f => f.IsLiteral))
-      lines.Add("const " + f.Name + " = " + Convert.ToInt64(f.GetRawConstantValue()));
+      lines.Add("const " + f.Name + " = " + Value(f.GetRawConstantValue()));
     foreach (var m in typeof(Abi).GetMethods(BindingFlags.Public | BindingFlags.Static))
       lines.Add("macro " + m.Name + "(" + m.GetParameters().Length + ")");
     foreach (var t in Declared) {

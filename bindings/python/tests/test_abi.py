@@ -7,6 +7,7 @@ $SEAT_ABI_HEADER and $SEAT_ABI_SYMBOLS point it at other copies."""
 import ctypes
 import importlib.util
 import os
+import struct
 
 from conftest import REPO
 from seat import _abi
@@ -46,6 +47,8 @@ def wrapper_manifest():
             continue
         if isinstance(value, int):
             out.append("const %s = %d" % (name, value))
+        elif isinstance(value, float):  # the manifest writes a double's bits
+            out.append("const %s = double:%s" % (name, struct.pack(">d", value).hex()))
         elif callable(value):
             out.append("macro %s(%d)" % (name, value.__code__.co_argcount))
     for name, value in vars(_abi).items():
@@ -83,7 +86,8 @@ def test_functions_bind_to_the_loaded_library():
 
 def test_a_planted_change_in_seat_h_is_reported(tmp_path):
     """The check can fail: a scratch header with a new function, a new field,
-    a new enum value and a changed signature gives exactly those lines."""
+    a new enum value, a new floating-point #define and a changed signature
+    gives exactly those lines."""
     with open(abi_manifest.DEFAULT_HEADER) as f:
         text = f.read()
     changes = [
@@ -94,6 +98,7 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
         ("  double optimize_seconds; /* wall time of the solve, not deterministic */\n}",
          "  double optimize_seconds;\n  double surface_error_m;\n}"),
         ("  SEAT_FACE_GROUND = 4  /*", "  SEAT_FACE_SURFACE = 5,\n  SEAT_FACE_GROUND = 4  /*"),
+        ("#define SEAT_ROLE_CAPACITY 32", "#define SEAT_ROLE_CAPACITY 32\n#define SEAT_X_M 1.40"),
         ("seat_result_grid_dims(const seat_result_t* result, uint32_t* rows",
          "seat_result_grid_dims(const seat_result_t* result, uint64_t* rows"),
     ]
@@ -110,6 +115,7 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
     lacks = [l.split("lacks:")[1].strip() for l in report.splitlines() if "python lacks" in l]
     assert lacks == [
         "const SEAT_FACE_SURFACE = 5",
+        "const SEAT_X_M = double:3ff6666666666666  (1.4)",
         "field seat_metrics_t.surface_error_m @264: double",
         "function seat_result_copy_surface_vertices: "
         "int32_t (seat_result_t*, double*, uint64_t, uint64_t*)",

@@ -31,7 +31,7 @@ pub mod abi {
         pub params: &'static [&'static str],
     }
     pub use super::struct_layouts;
-    pub use super::{ALIASES, CALLBACKS, CONSTANTS, FUNCTIONS, MACROS, OPAQUE};
+    pub use super::{Value, ALIASES, CALLBACKS, CONSTANTS, FUNCTIONS, MACROS, OPAQUE};
 }
 
 macro_rules! ret_type {
@@ -55,11 +55,28 @@ macro_rules! offset_of {
     }};
 }
 
+/// A constant's value as the ABI test compares it: a double by its bits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Value {
+    Integer(i64),
+    Double(u64),
+}
+
+macro_rules! abi_value {
+    (f64, $v:expr) => {
+        // SAFETY: f64 and u64 have the same size; any bits are a valid u64.
+        Value::Double(unsafe { std::mem::transmute::<f64, u64>($v) })
+    };
+    ($t:ident, $v:expr) => {
+        Value::Integer($v as i64)
+    };
+}
+
 macro_rules! abi_consts {
-    ($($name:ident: $t:ty = $v:expr;)*) => {
+    ($($name:ident: $t:ident = $v:expr;)*) => {
         $(pub const $name: $t = $v;)*
         /// Every constant (enum values and numeric #defines) and its value.
-        pub const CONSTANTS: &[(&str, i64)] = &[$((stringify!($name), $name as i64)),*];
+        pub const CONSTANTS: &[(&str, Value)] = &[$((stringify!($name), abi_value!($t, $name))),*];
     };
 }
 

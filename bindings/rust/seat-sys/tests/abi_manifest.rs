@@ -14,7 +14,17 @@ fn alias(name: &str) -> Option<&'static str> {
 }
 
 fn constant(name: &str) -> Option<i64> {
-    abi::CONSTANTS.iter().find(|(c, _)| *c == name).map(|(_, v)| *v)
+    match abi::CONSTANTS.iter().find(|(c, _)| *c == name).map(|(_, v)| *v) {
+        Some(abi::Value::Integer(v)) => Some(v),
+        _ => None,
+    }
+}
+
+fn value(v: &abi::Value) -> String {
+    match v {
+        abi::Value::Integer(i) => i.to_string(),
+        abi::Value::Double(bits) => format!("double:{:016x}", bits),
+    }
 }
 
 /// A Rust type as written in the declarations, in the manifest's C spelling.
@@ -53,7 +63,7 @@ fn signature(f: &abi::Function) -> String {
 
 fn wrapper_manifest() -> Vec<String> {
     let mut out: Vec<String> =
-        abi::CONSTANTS.iter().map(|(n, v)| format!("const {} = {}", n, v)).collect();
+        abi::CONSTANTS.iter().map(|(n, v)| format!("const {} = {}", n, value(v))).collect();
     out.extend(abi::MACROS.iter().map(|(n, a)| format!("macro {}({})", n, a)));
     out.extend(abi::OPAQUE.iter().map(|n| format!("opaque {}", n)));
     out.extend(abi::CALLBACKS.iter().map(|f| format!("callback {}", signature(f))));

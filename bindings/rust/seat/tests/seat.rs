@@ -355,10 +355,14 @@ fn call_errors() {
 
 #[test]
 fn every_status_has_its_name() {
-    let codes: Vec<(&str, i64)> =
+    let codes: Vec<(&str, sys::Value)> =
         sys::CONSTANTS.iter().filter(|(n, _)| n.starts_with("SEAT_ERR_")).cloned().collect();
     assert_eq!(codes.len(), 26);
     for (name, code) in codes {
+        let code = match code {
+            sys::Value::Integer(code) => code,
+            sys::Value::Double(_) => panic!("{name} is not an integer"),
+        };
         assert_eq!(seat::Error::new(code as i32, "m").status_name(), name);
     }
     assert_eq!(seat::Error::new(999, "m").status_name(), "SEAT_ERR_UNKNOWN");
