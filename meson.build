@@ -122,6 +122,11 @@ test('layers', python3, args: [files('scripts/check_layers.py'), meson.current_s
   suite: 'scripts')
 test('function_length', python3,
   args: [files('scripts/check_function_length.py'), meson.current_source_dir()], suite: 'scripts')
+test('abi_manifest', python3, args: [files('bindings/abi_manifest.py'), '--library', seat_shared],
+  suite: 'scripts')
+test('readme_examples', python3, args: [files('scripts/check_readme_examples.py'),
+  meson.current_source_dir() / 'README.md', 'bindings/csharp/Example/Readme.cs',
+  'bindings/python/examples/readme.py', 'bindings/rust/seat/examples/readme.rs'], suite: 'scripts')
 
 # The internal tests link the core's objects (tests/internal/CMakeLists.txt).
 test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',
