@@ -60,7 +60,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 6
+#define SEAT_VERSION_MINOR 7
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -864,7 +864,10 @@ SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result,
 
 /* seat_metrics_t.validity bits: what makes a grid invalid. */
 enum {
-  SEAT_INVALID_SELF_INTERSECTION = 1, /* two faces that share no vertex intersect */
+  SEAT_INVALID_SELF_INTERSECTION = 1, /* two faces intersect (since 0.7.0: on the triangles
+                                         a host makes of them, either diagonal of each
+                                         quad, faces that share a vertex or an edge
+                                         included; exact predicates) */
   SEAT_INVALID_NON_CONVEX = 2,        /* a face is not a convex quad */
   SEAT_INVALID_SHORT_EDGE = 4         /* an edge is shorter than min_edge_length */
 };
@@ -877,8 +880,46 @@ enum {
   SEAT_STRUCTURE_MERGED_THIGHS = 8,
   SEAT_STRUCTURE_ARMREST_LEFT = 16,
   SEAT_STRUCTURE_ARMREST_RIGHT = 32,
-  SEAT_STRUCTURE_HEADREST = 64
+  SEAT_STRUCTURE_HEADREST = 64,
+  /* 0.7.0: constructions beyond the thesis (docs/template.md, "Beyond the thesis") */
+  SEAT_STRUCTURE_LEG_REST = 128,    /* stretched-out legs on a leg rest */
+  SEAT_STRUCTURE_THIGH_FRAME = 256, /* sideways: fitted in the thighs' forward frame */
+  SEAT_STRUCTURE_KNEELING = 512     /* feet under the body: a pad under the shins */
 };
+
+/* seat_metrics_t.fit_step (since 0.7.0): the step of the fallback ladder
+   that gave the seat (docs/template.md, "The fallback ladder"). When the
+   seat the template builds is broken, each step changes the construction
+   the way a designer would, on top of the steps before it, and the first
+   valid seat is kept. */
+enum {
+  SEAT_FIT_STEP_TEMPLATE = 0,      /* the template as built: no rescue */
+  SEAT_FIT_STEP_NO_ARMRESTS = 1,   /* the armrests dropped */
+  SEAT_FIT_STEP_MERGED_LEGS = 2,   /* each leg row one plane under both legs */
+  SEAT_FIT_STEP_LEG_REST = 3,      /* stretched-out legs on a leg rest */
+  SEAT_FIT_STEP_NARROW_OUTER = 4,  /* outer columns no wider than the body */
+  SEAT_FIT_STEP_SKELETON_ROWS = 5  /* the offending rows on the skeleton's planes */
+};
+/* "template", "no_armrests", "merged_legs", "leg_rest", "narrow_outer",
+   "skeleton_rows"; "unknown" otherwise. Static. */
+SEAT_API const char* seat_fit_step_name(int32_t step);
+
+/* seat_metrics_t.armrest_left and armrest_right (since 0.7.0): what became
+   of each side's armrest (docs/template.md, "Armrests"). */
+enum {
+  SEAT_ARMREST_NOT_TRIED = 0,   /* SEAT_GENERATE_NO_ARMRESTS, or the step's construction has none */
+  SEAT_ARMREST_ACCEPTED = 1,    /* part of the seat */
+  SEAT_ARMREST_NO_LOAD = 2,     /* the forearm carries no load */
+  SEAT_ARMREST_NOT_LEVEL = 3,   /* the forearm's plane is more than 30 degrees from level */
+  SEAT_ARMREST_TOO_SMALL = 4,   /* the plane supports too few forearm vertices */
+  SEAT_ARMREST_OVER_SEAT = 5,   /* it lies over the seat and cannot be trimmed clear */
+  SEAT_ARMREST_CUTS_BODY = 6,   /* it would cut another part of the body (a thigh) */
+  SEAT_ARMREST_BLOCKED = 7,     /* initial model: the body blocks its connector */
+  SEAT_ARMREST_BROKE_SEAT = 8   /* accepted, but the seat with it was broken: dropped */
+};
+/* "not_tried", "accepted", "no_load", "not_level", "too_small", "over_seat",
+   "cuts_body", "blocked", "broke_seat"; "unknown" otherwise. Static. */
+SEAT_API const char* seat_armrest_reason_name(int32_t reason);
 
 /* seat_metrics_t.optimize_status: what became of the mesh optimisation. */
 enum {
@@ -931,6 +972,18 @@ enum {
  *                          minimum, and the most a vertex was lifted after the
  *                          solve to close that; order_violations and
  *                          rectangle_deviation_m check what is built in (0).
+ * Since 0.7.0 (docs/template.md):
+ *   fit_step               SEAT_FIT_STEP_*: which step of the fallback ladder
+ *                          gave the seat (0: the template as built).
+ *   armrest_left, armrest_right
+ *                          SEAT_ARMREST_*: why each side has an armrest or not.
+ *   self_intersecting_triangle_pairs
+ *                          the triangle pairs behind SEAT_INVALID_SELF_INTERSECTION,
+ *                          over both diagonals of every quad.
+ *   max_planarity, max_support_planarity
+ *                          the least planar quad of the seat and of its
+ *                          supporting faces (0 = planar; the supporting faces
+ *                          stay within 0.01).
  */
 typedef struct seat_metrics_s {
   uint32_t struct_size; /* sizeof(seat_metrics_t) */
@@ -973,6 +1026,14 @@ typedef struct seat_metrics_s {
   uint32_t order_violations;
   uint32_t reserved_0_5;   /* 0 */
   double optimize_seconds; /* wall time of the solve, not deterministic */
+  /* 0.7.0 */
+  uint32_t fit_step;      /* SEAT_FIT_STEP_* */
+  uint32_t armrest_left;  /* SEAT_ARMREST_* */
+  uint32_t armrest_right;
+  uint32_t self_intersecting_triangle_pairs; /* over both splits of every quad */
+  double max_planarity;         /* the least planar quad: the distance between its
+                                   diagonals over their mean length */
+  double max_support_planarity; /* ... of the SEAT_FACE_SUPPORT faces */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

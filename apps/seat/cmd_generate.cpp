@@ -114,6 +114,9 @@ nlohmann::json structure_json(uint32_t s) {
           {"armrest_left", (s & SEAT_STRUCTURE_ARMREST_LEFT) != 0},
           {"armrest_right", (s & SEAT_STRUCTURE_ARMREST_RIGHT) != 0},
           {"headrest", (s & SEAT_STRUCTURE_HEADREST) != 0},
+          {"leg_rest", (s & SEAT_STRUCTURE_LEG_REST) != 0},
+          {"thigh_frame", (s & SEAT_STRUCTURE_THIGH_FRAME) != 0},
+          {"kneeling", (s & SEAT_STRUCTURE_KNEELING) != 0},
           {"code", structure_code(s)}};
 }
 
@@ -126,6 +129,9 @@ nlohmann::json validity_json(const seat_metrics_t& m) {
           {"self_intersecting_faces", m.self_intersecting_faces},
           {"non_convex_faces", m.non_convex_faces},
           {"short_edges", m.short_edges},
+          {"self_intersecting_triangle_pairs", m.self_intersecting_triangle_pairs},
+          {"max_planarity", m.max_planarity},
+          {"max_support_planarity", m.max_support_planarity},
           {"words", validity_words(m)}};
 }
 
@@ -222,6 +228,10 @@ void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays
                                 {"extra_faces", run.extra_faces},
                                 {"faces_by_kind", face_counts_json(run.faces)}}},
                               {"structure", structure_json(m.structure)},
+                              {"fit",
+                               {{"step", seat_fit_step_name(m.fit_step)},
+                                {"armrest_left", seat_armrest_reason_name(m.armrest_left)},
+                                {"armrest_right", seat_armrest_reason_name(m.armrest_right)}}},
                               {"metrics", metrics_json(m)},
                               {"validity", validity_json(m)},
                               {"optimize", optimize_json(m)},
@@ -273,6 +283,9 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
   if (run.extra_faces > 0) std::printf("; %u faces outside it (armrests)", run.extra_faces);
   std::printf("\n");
   std::printf("%-26s %s\n", "structure", structure_words(m).c_str());
+  std::printf("%-26s %s\n", "fit step", seat_fit_step_name(m.fit_step));
+  std::printf("%-26s left %s, right %s\n", "armrests", seat_armrest_reason_name(m.armrest_left),
+              seat_armrest_reason_name(m.armrest_right));
   std::printf("%-26s %.4g of %.4g\n", "total support (TS)", m.total_support, m.total_importance);
   std::printf("%-26s %.3f\n", "support fraction", m.support_fraction);
   std::printf("%-26s %.1f %% of body weight\n", "supported weight share",
@@ -285,6 +298,8 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
               m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa);
   std::printf("%-26s (office chairs measured 2.4 kPa mean, 6.7 kPa peak)\n", "");
   std::printf("%-26s %s\n", "validity", validity_words(m).c_str());
+  std::printf("%-26s worst quad %.4f, worst supporting face %.4f\n", "planarity",
+              m.max_planarity, m.max_support_planarity);
   print_optimization(o.seat, run);
   std::printf(
       "%-26s importance %.2f, fit %.2f, optimisation %.2f, metrics %.2f (seat_generate %.2f; "

@@ -10,10 +10,12 @@
 #include "bindings/c/importance_handle.h"
 #include "bindings/c/struct_gate.h"
 #include "body/body_stats.h"
+#include "fit/armrests.h"
 #include "fit/fit_settings.h"
 #include "grid/extra_faces.h"
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
+#include "pipeline/fallback_ladder.h"
 #include "pipeline/generate_seat.h"
 
 using namespace seat;
@@ -106,6 +108,12 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   out.rectangle_deviation_m = o.violations.rectangle_deviation;
   out.order_violations = o.violations.order_violations;
   out.optimize_seconds = o.seconds;
+  out.fit_step = g.fit_step;
+  out.armrest_left = g.armrests[0];
+  out.armrest_right = g.armrests[1];
+  out.self_intersecting_triangle_pairs = m.self_intersecting_triangle_pairs;
+  out.max_planarity = m.max_planarity;
+  out.max_support_planarity = m.max_support_planarity;
 }
 
 }  // namespace
@@ -265,6 +273,12 @@ SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_met
   fill_metrics(result->seat, out);
   capi::copy_struct_out(out, size, metrics);
   return SEAT_OK;
+}
+
+SEAT_API const char* seat_fit_step_name(int32_t step) { return fit_step_name(step); }
+
+SEAT_API const char* seat_armrest_reason_name(int32_t reason) {
+  return armrest_reason_name(reason);
 }
 
 }  // extern "C"

@@ -20,6 +20,8 @@ namespace {
 
 constexpr int kLegRows = 3;
 constexpr int kFirstUpperRow = SEAT_ROW_SEAT;
+constexpr uint32_t kMergedBit[kLegRows] = {SEAT_STRUCTURE_MERGED_FEET, SEAT_STRUCTURE_MERGED_SHINS,
+                                           SEAT_STRUCTURE_MERGED_THIGHS};
 // Collision vertices count over the relevant footprint plus this margin (m).
 constexpr double kFootprintMargin = 0.03;
 // The outer columns' least width, and how far past the part's edge they go (m).
@@ -63,6 +65,13 @@ class Builder {
   Eigen::Vector3d support_normal(int row, int side) const {
     return seat::support_normal(body_, row, side);
   }
+  // The fallback ladder's rows on the skeleton's support plane (a leg rest's
+  // shin and feet rows among them).
+  bool skeleton(int row) const {
+    const uint32_t leg_rest = (1u << SEAT_ROW_FEET) | (1u << SEAT_ROW_SHINS);
+    const uint32_t rows = s_.variant.skeleton_rows | (s_.variant.leg_rest ? leg_rest : 0u);
+    return (rows >> row) & 1u;
+  }
   Selection select(uint32_t mask, const Eigen::Vector3d& support) const {
     return select_relevant(index_, mask, support, total_importance_);
   }
@@ -77,6 +86,7 @@ class Builder {
   void fit_leg_row(int row, int side);
   void fit_merged_leg_row(int row);
   void merge_crossed_legs();
+  void merge_all_leg_rows();
   int kept_rows() const;
   void fit_upper_centres();
   void set_leg_lines(int row);
@@ -227,7 +237,7 @@ void Builder::fit_leg_row(int row, int side) {
   const Eigen::Vector3d lat = lateral(row);
   SegmentPoints pts = points_for(ids, collision_roles(row, side), dir, lat, row);
   keep_collision_between_joints(pts, row, side);
-  PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
+  PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak || skeleton(row), support);
   Segment& seg = seg_[row][side < 0 ? 0 : 2];
   seg.fitted = true;
   seg.fit = fit;
@@ -242,7 +252,7 @@ void Builder::fit_merged_leg_row(int row) {
   const Eigen::Vector3d dir = row_direction(row, 0);
   SegmentPoints pts = points_for(ids, collision_roles(row, 0), dir, lateral(row), row);
   keep_collision_between_joints(pts, row, 0);
-  const PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
+  const PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak || skeleton(row), support);
   for (int c = 0; c < 3; ++c) {
     seg_[row][c].fitted = true;
     seg_[row][c].fit = fit;
@@ -264,8 +274,6 @@ void Builder::fit_leg_rows() {
 // the fitted planes as in the thesis: a crossed thigh's loaded vertices sit
 // near the hip, so its plane's centre says little about where the leg lies.
 void Builder::merge_crossed_legs() {
-  static constexpr uint32_t kMergedBit[kLegRows] = {
-      SEAT_STRUCTURE_MERGED_FEET, SEAT_STRUCTURE_MERGED_SHINS, SEAT_STRUCTURE_MERGED_THIGHS};
   static constexpr int32_t kBone[kLegRows][2] = {{SEAT_ROLE_FOOT_L, SEAT_ROLE_FOOT_R},
                                                  {SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R},
                                                  {SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R}};
@@ -277,6 +285,16 @@ void Builder::merge_crossed_legs() {
     const Eigen::Vector3d ml = 0.5 * (body_.joints[jl].head + body_.joints[jl].tail);
     const Eigen::Vector3d mr = 0.5 * (body_.joints[jr].head + body_.joints[jr].tail);
     if (std::abs((mr - ml).dot(across)) >= s_.crossed_legs_distance) continue;
+    fit_merged_leg_row(row);
+    structure_ |= kMergedBit[row];
+  }
+}
+
+// The fallback ladder's merged legs: Algorithm 6.4's one plane per row for
+// every leg row, whatever the distance between the legs.
+void Builder::merge_all_leg_rows() {
+  for (int row = 0; row < kLegRows; ++row) {
+    if (merged_[row]) continue;
     fit_merged_leg_row(row);
     structure_ |= kMergedBit[row];
   }
@@ -350,7 +368,7 @@ void Builder::fit_upper_centres() {
       Eigen::Vector3d side = lat - dir * lat.dot(dir);
       ctx.side = side.norm() > kZeroLength ? Eigen::Vector3d(side.normalized()) : rough.side;
     }
-    const PlaneFit fit = fit_segment(centre, ctx, sel.weak, support);
+    const PlaneFit fit = fit_segment(centre, ctx, sel.weak || skeleton(row), support);
     seg_[row][1].fitted = true;
     seg_[row][1].fit = fit;
     row_relevant_[row] = ids;
@@ -398,8 +416,9 @@ void Builder::set_upper_lines(int row, const RowFrame& f) {
   // past the part's own edge: a seat wider than the hips is sat beside by the
   // hands hanging there (docs/template.md).
   const double inner = f.width * s_.inner_width_fraction;
-  const double outer = std::min(inner + s_.border_width,
-                                std::max(inner + kMinOuterWidth, 0.5 * f.width + kEdgeMargin));
+  const double edge = s_.variant.narrow_outer ? 0.5 * f.width : 0.5 * f.width + kEdgeMargin;
+  const double outer =
+      std::min(inner + s_.border_width, std::max(inner + kMinOuterWidth, edge));
   const std::array<double, 4> offsets = {-outer, -inner, inner, outer};
   for (int j = 0; j < 4; ++j) {
     ColumnLine& l = lines_[row][j];
@@ -422,7 +441,8 @@ void Builder::set_leg_lines(int row) {
     const RowFrame& f = leg_frame_[row][leg];
     const double towards_middle = leg == 0 ? 1.0 : -1.0;
     const double inner = towards_middle * 0.5 * f.width;
-    const double outer = inner - towards_middle * std::max(f.width, s_.border_width);
+    const double own = s_.variant.narrow_outer ? f.width : std::max(f.width, s_.border_width);
+    const double outer = inner - towards_middle * own;
     const int j_inner = leg == 0 ? 1 : 2, j_outer = leg == 0 ? 0 : 3;
     for (int pass = 0; pass < 2; ++pass) {
       ColumnLine& l = lines_[row][pass == 0 ? j_inner : j_outer];
@@ -471,7 +491,7 @@ void Builder::fit_upper_outer(int row, int side) {
   }
   Segment& seg = seg_[row][col];
   seg.fitted = true;
-  if (ids.size() < 3) {
+  if (ids.size() < 3 || skeleton(row)) {
     seg.fit = seg_[row][1].fit;  // nothing to the side: continue the centre
     seg.fit.method = SEAT_FIT_FIXED_RANSAC;
     seg.fit.supported_weight = 0;
@@ -508,6 +528,7 @@ void Builder::fit_upper_outer(int row, int side) {
 SeatGrid Builder::build() {
   fit_leg_rows();
   if (s_.special_cases) merge_crossed_legs();
+  if (s_.variant.merge_legs) merge_all_leg_rows();
   rows_ = kept_rows();
   if (rows_ == SEAT_ROW_LOWER_BACK) structure_ |= SEAT_STRUCTURE_STOOL;
   fit_upper_centres();
@@ -543,6 +564,7 @@ SeatGrid Builder::assemble() const {
   g.cols = 3;
   g.fitted_rows = g.rows;
   g.structure = structure_;
+  if (s_.variant.leg_rest) g.structure |= SEAT_STRUCTURE_LEG_REST;
   g.floor_z = s_.floor_z;
   for (int k = 0; k <= rows_; ++k) {
     for (int j = 0; j < 4; ++j) g.vertices.push_back(vertex(k, j));

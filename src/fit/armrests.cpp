@@ -97,8 +97,16 @@ Rectangle minimal_rectangle(const std::vector<Point2>& hull) {
 
 const char* side_name(int side) { return side < 0 ? "left" : "right"; }
 
-std::string refusal(int side, const char* what) {
-  return std::string("the ") + side_name(side) + " " + what;
+// Why an armrest was refused: the code hosts read (seat.h SEAT_ARMREST_*)
+// and the words the CLI prints.
+struct Refusal {
+  uint32_t code = SEAT_ARMREST_NOT_TRIED;
+  std::string words;
+};
+
+void refuse(Refusal& out, uint32_t code, int side, const std::string& what) {
+  out.code = code;
+  out.words = std::string("the ") + side_name(side) + " " + what;
 }
 
 // The forearm's supported vertices and the RANSAC plane through them
@@ -110,12 +118,12 @@ struct ForearmPlane {
 };
 
 bool fit_forearm_plane(const PosedBody& body, const FitInputs& in, const FitSettings& s, int side,
-                       ForearmPlane& out, std::string& reason) {
+                       ForearmPlane& out, Refusal& reason) {
   const int32_t forearm = side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   const Selection sel = select_relevant(in.index, bit(forearm), up, in.total_importance);
   if (sel.weak) {
-    reason = refusal(side, "forearm carries no load");
+    refuse(reason, SEAT_ARMREST_NO_LOAD, side, "forearm carries no load");
     return false;
   }
   out.along = bone_direction(body, forearm);
@@ -130,7 +138,7 @@ bool fit_forearm_plane(const PosedBody& body, const FitInputs& in, const FitSett
   out.fit = fit_plane_ransac(out.points, PlaneContext{}, c, random);
   const double tilt = degrees(std::acos(std::min(1.0, out.fit.plane.normal.dot(up))));
   if (tilt > kMaxTiltDeg) {
-    reason = refusal(side, "forearm is not level");
+    refuse(reason, SEAT_ARMREST_NOT_LEVEL, side, "forearm is not level");
     return false;
   }
   return true;
@@ -140,7 +148,7 @@ bool fit_forearm_plane(const PosedBody& body, const FitInputs& in, const FitSett
 // long side along the forearm, grown to a rest's size; corners front-inner,
 // back-inner, back-outer, front-outer.
 bool armrest_rectangle(const ForearmPlane& arm, double supporting_distance, int side,
-                       std::array<Eigen::Vector3d, 4>& corners, std::string& reason) {
+                       std::array<Eigen::Vector3d, 4>& corners, Refusal& reason) {
   const Plane& plane = arm.fit.plane;
   const Eigen::Vector3d u = (arm.along - plane.normal * arm.along.dot(plane.normal)).normalized();
   const Eigen::Vector3d v = plane.normal.cross(u);
@@ -153,7 +161,7 @@ bool armrest_rectangle(const ForearmPlane& arm, double supporting_distance, int 
     flat.emplace_back(r.dot(u), r.dot(v));
   }
   if (flat.size() < 3) {
-    reason = refusal(side, "armrest plane supports too little");
+    refuse(reason, SEAT_ARMREST_TOO_SMALL, side, "armrest plane supports too little");
     return false;
   }
   Rectangle rect = minimal_rectangle(convex_hull(flat));
@@ -188,7 +196,7 @@ bool armrest_rectangle(const ForearmPlane& arm, double supporting_distance, int 
 // shoulders of the female shapes), the inner part is trimmed off while the
 // rest stays at least kMinWidth wide; only then is it rejected.
 bool trim_to_clear_seat(const SeatGrid& grid, int side, std::array<Eigen::Vector3d, 4>& corners,
-                        std::string& reason) {
+                        Refusal& reason) {
   double seat_edge = side < 0 ? 1e300 : -1e300;
   const uint32_t j = side < 0 ? 0 : grid.cols;
   for (uint32_t k = 0; k <= grid.rows; ++k) {
@@ -204,7 +212,7 @@ bool trim_to_clear_seat(const SeatGrid& grid, int side, std::array<Eigen::Vector
   const double lateral = width > 0 ? side * outwards.y() / width : 0.0;
   const double trim = lateral > kMinLateral ? overlap / lateral : width;
   if (width - trim < kMinWidth) {
-    reason = refusal(side, "armrest lies over the seat");
+    refuse(reason, SEAT_ARMREST_OVER_SEAT, side, "armrest lies over the seat");
     return false;
   }
   const Eigen::Vector3d shift = outwards * (trim / width);
@@ -218,7 +226,7 @@ bool trim_to_clear_seat(const SeatGrid& grid, int side, std::array<Eigen::Vector
 // kCutDepth below its top.
 bool cuts_other_part(const PosedBody& body, const Plane& plane,
                      const std::array<Eigen::Vector3d, 4>& corners, double supporting_distance,
-                     int side, std::string& reason) {
+                     int side, Refusal& reason) {
   const uint32_t arm = bit(side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R) |
                        bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
                        bit(side < 0 ? SEAT_ROLE_HAND_L : SEAT_ROLE_HAND_R);
@@ -231,7 +239,8 @@ bool cuts_other_part(const PosedBody& body, const Plane& plane,
     const double ta = d.dot(ra) / ra.squaredNorm(), tb = d.dot(rb) / rb.squaredNorm();
     if (ta < 0 || ta > 1 || tb < 0 || tb > 1) continue;
     const char* role = seat_role_name(dominant_role(body, i));
-    reason = refusal(side, "armrest would cut the") + " " + (role != nullptr ? role : "body");
+    refuse(reason, SEAT_ARMREST_CUTS_BODY, side,
+           std::string("armrest would cut the ") + (role != nullptr ? role : "body"));
     return true;
   }
   return false;
@@ -247,10 +256,15 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   ArmrestFit out;
   const FitInputs in = make_fit_inputs(body, importance, softness, s);
   ForearmPlane arm;
-  if (!fit_forearm_plane(body, in, s, side, arm, out.reason)) return out;
-  if (!armrest_rectangle(arm, s.supporting_distance, side, out.corners, out.reason)) return out;
-  if (!trim_to_clear_seat(grid, side, out.corners, out.reason)) return out;
-  if (cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance, side, out.reason)) {
+  Refusal why;
+  const bool fitted = fit_forearm_plane(body, in, s, side, arm, why) &&
+                      armrest_rectangle(arm, s.supporting_distance, side, out.corners, why) &&
+                      trim_to_clear_seat(grid, side, out.corners, why) &&
+                      !cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance,
+                                       side, why);
+  if (!fitted) {
+    out.code = why.code;
+    out.reason = why.words;
     return out;
   }
   out.plane.centre = arm.fit.plane.centre;
@@ -259,7 +273,17 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   out.plane.method = arm.fit.method;
   out.plane.supported_weight = arm.fit.supported_weight;
   out.accepted = true;
+  out.code = SEAT_ARMREST_ACCEPTED;
   return out;
+}
+
+const char* armrest_reason_name(int32_t reason) noexcept {
+  static const char* const kNames[] = {"not_tried", "accepted",  "no_load",
+                                       "not_level", "too_small", "over_seat",
+                                       "cuts_body", "blocked",   "broke_seat"};
+  if (reason < 0 || reason >= static_cast<int32_t>(sizeof kNames / sizeof kNames[0]))
+    return "unknown";
+  return kNames[reason];
 }
 
 SeatGrid add_armrest_columns(const SeatGrid& g, const ArmrestFit& a, int side) {

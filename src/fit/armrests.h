@@ -5,6 +5,7 @@
 // bridging column between it and the seat.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,8 @@ namespace seat {
 
 struct ArmrestFit {
   bool accepted = false;
-  std::string reason;                      // why not, for the docs and the CLI
+  uint32_t code = SEAT_ARMREST_NOT_TRIED;  // SEAT_ARMREST_*: accepted, or why not
+  std::string reason;                      // why not, in words
   std::array<Eigen::Vector3d, 4> corners;  // front-inner, back-inner, back-outer, front-outer
   FittedPlane plane;
 };
@@ -25,6 +27,9 @@ struct ArmrestFit {
 ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
                        const std::vector<double>& softness, const FitSettings& settings,
                        const SeatGrid& grid, int side);
+
+// seat_armrest_reason_name: "accepted", "cuts_body", ...; "unknown" otherwise.
+const char* armrest_reason_name(int32_t reason) noexcept;
 
 // Adds the armrest and bridge columns on the armrest's side of the grid.
 SeatGrid add_armrest_columns(const SeatGrid& grid, const ArmrestFit& armrest, int side);

@@ -114,6 +114,29 @@ constexpr double kGroundSlopeDeg = 20.0;
 // How far the floor rectangle stands off the ring's footprint (m).
 constexpr double kGroundMargin = 0.03;
 
+// A trunk bent forward puts the top of the back in front of the rows under
+// it, and rungs that lean only kGroundSlopeDeg back from the top edge would
+// pass through them: the back of the floor rectangle moves back until the
+// rung from every top-edge vertex T passes kGroundMargin behind every vertex
+// V below it (at V's height the rung from T to x lies at x_T + (x - x_T)
+// (z_T - z_V) / (z_T - z_floor)). A back that rises or reclines needs nothing.
+double back_clearance(const SeatGrid& g, double zmin) {
+  const uint32_t top = g.rows;
+  double x = -std::numeric_limits<double>::infinity();
+  for (uint32_t j = 0; j <= g.cols; ++j) {
+    const Eigen::Vector3d& t = g.vertex(top, j);
+    for (uint32_t k = 0; k < top; ++k) {
+      for (uint32_t i = 0; i <= g.cols; ++i) {
+        const Eigen::Vector3d& v = g.vertex(k, i);
+        const double behind = v.x() + kGroundMargin - t.x();
+        if (behind <= 0 || !(v.z() < t.z())) continue;
+        x = std::max(x, t.x() + behind * (t.z() - zmin) / (t.z() - v.z()));
+      }
+    }
+  }
+  return x;
+}
+
 }  // namespace
 
 SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
@@ -143,7 +166,7 @@ SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
   return out;
 }
 
-SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
+SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing, double min_front_x) {
   SeatGrid out = grown(g);
   const uint32_t R = g.rows, C = g.cols;
   const double zmin = std::min(g.floor_z, lowest_z(g));
@@ -178,8 +201,8 @@ SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
   }
   // The rectangle stands off the ring's footprint so no rung has zero length
   // (the feet's plate lies on the floor).
-  xmin -= kGroundMargin;
-  xmax += kGroundMargin;
+  xmin = std::max(xmin - kGroundMargin, min_front_x);
+  xmax = std::max(xmax + kGroundMargin, back_clearance(g, zmin));
   ymin -= kGroundMargin;
   ymax += kGroundMargin;
   // Front (k = 0) and back (k = R) sides run along y; left and right along x.

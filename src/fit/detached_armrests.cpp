@@ -69,11 +69,11 @@ bool clear_armrest(const PosedBody& body, const std::vector<double>& softness, S
 }  // namespace
 
 void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
-                              const std::array<ArmrestFit, 2>& fits, SeatGrid& g) {
+                              std::array<ArmrestFit, 2>& fits, SeatGrid& g) {
   uint32_t row = 0, col = 0;
   if (!seat_face(g, row, col)) return;
   for (int i = 0; i < 2; ++i) {
-    const ArmrestFit& fit = fits[i];
+    ArmrestFit& fit = fits[i];
     if (!fit.accepted) continue;
     const bool left = i == 0;
     DetachedArmrest a;
@@ -85,6 +85,10 @@ void attach_detached_armrests(const PosedBody& body, const std::vector<double>& 
     g.planes.push_back(fit.plane);
     if (!clear_armrest(body, softness, g, a)) {
       g.planes.pop_back();
+      fit.accepted = false;
+      fit.code = SEAT_ARMREST_BLOCKED;
+      fit.reason = left ? "the left armrest's connector is blocked by the body"
+                        : "the right armrest's connector is blocked by the body";
       continue;
     }
     g.detached.push_back(a);

@@ -17,8 +17,9 @@ namespace seat {
 
 // Joins each accepted fit (left, right) to the seat face of grid (the
 // finished grid, rings and all) unless its connector or the rectangle would
-// cut the body beyond the softness; sets the structure bits of those joined.
+// cut the body beyond the softness; sets the structure bits of those joined
+// and marks the others SEAT_ARMREST_BLOCKED.
 void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
-                              const std::array<ArmrestFit, 2>& fits, SeatGrid& grid);
+                              std::array<ArmrestFit, 2>& fits, SeatGrid& grid);
 
 }  // namespace seat

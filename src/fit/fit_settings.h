@@ -26,6 +26,16 @@ constexpr double kDefaultCrossedLegsDistance = 0.15;  // m, Algorithm 6.4
 constexpr double kDefaultBackRowShare = 0.01;
 constexpr double kDefaultMinEdgeLength = 0.01;  // m
 
+// How the template is built: the thesis's construction (all false), or the
+// changes a step of the fallback ladder makes (docs/template.md, "The
+// fallback ladder"; pipeline/fallback_ladder.h).
+struct TemplateVariant {
+  bool merge_legs = false;    // every leg row one plane under both legs (Algorithm 6.4)
+  bool leg_rest = false;      // the shin and feet rows under the legs, the ground ring under the seat
+  bool narrow_outer = false;  // outer columns no wider than the body part beside them
+  uint32_t skeleton_rows = 0;  // bit per template row: the skeleton's support plane
+};
+
 struct FitSettings {
   uint32_t model = SEAT_MODEL_ADVANCED;
   bool armrests = true, border = true, special_cases = true, headrest = false;
@@ -45,6 +55,7 @@ struct FitSettings {
   double back_row_share = kDefaultBackRowShare;
   double min_edge_length = kDefaultMinEdgeLength;
   double floor_z = 0;  // internal z of the floor, m
+  TemplateVariant variant;
 };
 
 // The default softness of a role (m): what a cushion and tissue give.

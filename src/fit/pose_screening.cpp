@@ -76,7 +76,19 @@ void check_seat_contact(const ImportanceMap& map) {
   }
 }
 
+// The shins' steepest fall for a leg rest: 45 degrees below level.
+constexpr double kMaxLegRestFallDeg = 45.0;
+
 }  // namespace
+
+bool legs_stretched_out(const PosedBody& body) {
+  const double max_fall = std::sin(radians(kMaxLegRestFallDeg));
+  for (int32_t shin : {SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R}) {
+    const Eigen::Vector3d d = bone_direction(body, shin);
+    if (!(d.x() < 0) || -d.z() > max_fall) return false;
+  }
+  return true;
+}
 
 void screen_pose(const PosedBody& body, const ImportanceMap& map) {
   check_standing(body);

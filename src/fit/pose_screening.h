@@ -11,4 +11,8 @@ namespace seat {
 // Throws SEAT_ERR_UNSUPPORTED_POSE with the reason.
 void screen_pose(const PosedBody& body, const ImportanceMap& map);
 
+// Both shins run forward within 45 degrees of level: legs stretched out in
+// front, as on a low lounge chair, which a leg rest carries.
+bool legs_stretched_out(const PosedBody& body);
+
 }  // namespace seat

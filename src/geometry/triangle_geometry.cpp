@@ -1,5 +1,4 @@
-// Triangle primitives for the seat metrics (docs/metrics.md, "Validity" and
-// "Penetration").
+// Triangle primitives for the seat metrics (docs/metrics.md, "Penetration").
 #include "geometry/triangle_geometry.h"
 
 #include <Eigen/Geometry>
@@ -10,7 +9,6 @@
 namespace seat {
 namespace {
 
-using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 Vector3d closest_on_segment(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
@@ -32,79 +30,6 @@ ClosestOnTriangle closest_on_edges(const Vector3d& p, const Vector3d& a, const V
   for (int k = 1; k < 3; ++k)
     if ((p - candidates[k]).squaredNorm() < (p - candidates[best]).squaredNorm()) best = k;
   return {candidates[best], features[best]};
-}
-
-double orient2(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
-int sign(double v) { return (v > 0) - (v < 0); }
-
-bool on_segment_2d(const Vector2d& a, const Vector2d& b, const Vector2d& p) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
-}
-
-// Closed segments: touching and collinear overlap count.
-bool segments_meet_2d(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
-  const int o1 = sign(orient2(a, b, c)), o2 = sign(orient2(a, b, d));
-  const int o3 = sign(orient2(c, d, a)), o4 = sign(orient2(c, d, b));
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && on_segment_2d(a, b, c)) || (o2 == 0 && on_segment_2d(a, b, d)) ||
-         (o3 == 0 && on_segment_2d(c, d, a)) || (o4 == 0 && on_segment_2d(c, d, b));
-}
-
-bool point_in_triangle_2d(const Vector2d& p, const Vector2d& a, const Vector2d& b,
-                          const Vector2d& c) {
-  const double d1 = orient2(a, b, p), d2 = orient2(b, c, p), d3 = orient2(c, a, p);
-  const bool negative = d1 < 0 || d2 < 0 || d3 < 0;
-  const bool positive = d1 > 0 || d2 > 0 || d3 > 0;
-  return !(negative && positive);
-}
-
-bool coplanar_intersect(const Vector3d a[3], const Vector3d b[3], const Vector3d& normal) {
-  // Dropping the normal's largest axis keeps the projection non-degenerate.
-  int drop = 0;
-  const Vector3d n = normal.cwiseAbs();
-  if (n.y() > n[drop]) drop = 1;
-  if (n.z() > n[drop]) drop = 2;
-  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
-  Vector2d pa[3], pb[3];
-  for (int k = 0; k < 3; ++k) {
-    pa[k] = Vector2d(a[k][u], a[k][v]);
-    pb[k] = Vector2d(b[k][u], b[k][v]);
-  }
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (segments_meet_2d(pa[i], pa[(i + 1) % 3], pb[j], pb[(j + 1) % 3])) return true;
-  return point_in_triangle_2d(pa[0], pb[0], pb[1], pb[2]) ||
-         point_in_triangle_2d(pb[0], pa[0], pa[1], pa[2]);
-}
-
-// Where triangle t meets the other triangle's plane, as an interval along the
-// planes' common line (d: t's vertices' distances to that plane, snapped).
-void plane_interval(const Vector3d t[3], const double d[3], const Vector3d& line, double& lo,
-                    double& hi) {
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
-  for (int i = 0; i < 3; ++i) {
-    if (d[i] == 0) {
-      const double s = line.dot(t[i]);
-      lo = std::min(lo, s);
-      hi = std::max(hi, s);
-    }
-    const int j = (i + 1) % 3;
-    if ((d[i] < 0 && d[j] > 0) || (d[i] > 0 && d[j] < 0)) {
-      const Vector3d p = t[i] + (t[j] - t[i]) * (d[i] / (d[i] - d[j]));
-      const double s = line.dot(p);
-      lo = std::min(lo, s);
-      hi = std::max(hi, s);
-    }
-  }
-}
-
-bool same_strict_side(const double d[3]) {
-  return (d[0] > 0 && d[1] > 0 && d[2] > 0) || (d[0] < 0 && d[1] < 0 && d[2] < 0);
 }
 
 }  // namespace
@@ -178,37 +103,6 @@ ClosestOnTriangle TriangleFrame::closest(const Vector3d& p) const {
     edge(b, ac - ab, bc_bc, d2 - d1 - ab_ac + ab_ab, TriangleFeature::kVertexB,
          TriangleFeature::kEdgeBC, TriangleFeature::kVertexC);
   return best;
-}
-
-bool triangles_intersect(const Vector3d& a0, const Vector3d& a1, const Vector3d& a2,
-                         const Vector3d& b0, const Vector3d& b1, const Vector3d& b2,
-                         double tolerance) {
-  const Vector3d a[3] = {a0, a1, a2}, b[3] = {b0, b1, b2};
-  const Vector3d na = (a1 - a0).cross(a2 - a0), nb = (b1 - b0).cross(b2 - b0);
-  const double la = na.norm(), lb = nb.norm();
-  // Area relative to the squared size: below 1e-14 the normal is noise.
-  const double size_a =
-      std::max({(a1 - a0).squaredNorm(), (a2 - a1).squaredNorm(), (a0 - a2).squaredNorm()});
-  const double size_b =
-      std::max({(b1 - b0).squaredNorm(), (b2 - b1).squaredNorm(), (b0 - b2).squaredNorm()});
-  if (!(la > 1e-14 * size_a) || !(lb > 1e-14 * size_b)) return false;
-  const Vector3d ua = na / la, ub = nb / lb;
-  double db[3], da[3];
-  for (int k = 0; k < 3; ++k) {
-    db[k] = ua.dot(b[k] - a0);
-    if (std::abs(db[k]) <= tolerance) db[k] = 0;
-    da[k] = ub.dot(a[k] - b0);
-    if (std::abs(da[k]) <= tolerance) da[k] = 0;
-  }
-  if (same_strict_side(db) || same_strict_side(da)) return false;
-  const bool b_in_a = db[0] == 0 && db[1] == 0 && db[2] == 0;
-  const bool a_in_b = da[0] == 0 && da[1] == 0 && da[2] == 0;
-  const Vector3d line = ua.cross(ub);
-  if (b_in_a || a_in_b || line.squaredNorm() < 1e-24) return coplanar_intersect(a, b, ua);
-  double lo_a, hi_a, lo_b, hi_b;
-  plane_interval(a, da, line, lo_a, hi_a);
-  plane_interval(b, db, line, lo_b, hi_b);
-  return hi_a >= lo_b && hi_b >= lo_a;
 }
 
 }  // namespace seat

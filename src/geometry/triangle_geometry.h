@@ -1,7 +1,7 @@
 // Triangle primitives for the seat metrics (docs/metrics.md): the closest
 // point on a triangle, with the feature it lies on (penetration depth, the
-// elastic bed's distances), and the triangle-triangle test behind
-// SEAT_INVALID_SELF_INTERSECTION.
+// elastic bed's distances). The exact triangle-triangle test behind
+// SEAT_INVALID_SELF_INTERSECTION is geometry/exact_triangles.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -45,14 +45,5 @@ struct TriangleFrame {
   TriangleFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
   ClosestOnTriangle closest(const Eigen::Vector3d& p) const;
 };
-
-// Whether two triangles share a point (closed sets: touching counts).
-// Möller's interval test for crossing planes, an exact-orientation 2-D test
-// for coplanar ones. Distances below tolerance (metres) count as zero, so a
-// flat seat's faces are treated as coplanar despite rounding. Zero-area
-// triangles never intersect: their quad is flagged as non-convex anyway.
-bool triangles_intersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
-                         const Eigen::Vector3d& a2, const Eigen::Vector3d& b0,
-                         const Eigen::Vector3d& b1, const Eigen::Vector3d& b2, double tolerance);
 
 }  // namespace seat

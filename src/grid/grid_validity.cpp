@@ -9,9 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/box_tree.h"
-#include "geometry/triangle_geometry.h"
 #include "grid/extra_faces.h"
+#include "grid/triangulated_validity.h"
 
 namespace seat {
 namespace {
@@ -86,59 +85,19 @@ bool is_convex(const std::array<Eigen::Vector3d, 4>& q) {
   return true;
 }
 
-bool share_vertex(const std::array<uint32_t, 4>& a, const std::array<uint32_t, 4>& b) {
-  for (uint32_t x : a)
-    for (uint32_t y : b)
-      if (x == y) return true;
-  return false;
-}
-
-bool faces_intersect(const std::vector<Eigen::Vector3d>& v, const std::array<uint32_t, 4>& a,
-                     const std::array<uint32_t, 4>& b, double tolerance) {
-  // The same two triangles per quad as the surface queries use.
-  const std::array<std::array<uint32_t, 3>, 2> ta = {{{a[0], a[1], a[2]}, {a[0], a[2], a[3]}}};
-  const std::array<std::array<uint32_t, 3>, 2> tb = {{{b[0], b[1], b[2]}, {b[0], b[2], b[3]}}};
-  for (const auto& x : ta)
-    for (const auto& y : tb)
-      if (triangles_intersect(v[x[0]], v[x[1]], v[x[2]], v[y[0]], v[y[1]], v[y[2]], tolerance))
-        return true;
-  return false;
-}
-
-void count_self_intersections(const QuadMesh& mesh, GridValidity& out) {
-  const std::vector<std::array<uint32_t, 4>>& quads = mesh.quads;
-  const uint32_t faces = static_cast<uint32_t>(quads.size());
-  std::vector<Box3> boxes(faces);
-  Box3 all;
-  for (uint32_t f = 0; f < faces; ++f) {
-    for (uint32_t k : quads[f]) boxes[f].extend(mesh.vertices[k]);
-    all.extend(boxes[f]);
+// Worst planarity over all quads and over the supporting ones; the faces
+// outside the grid support nothing they were fitted to but the armrest's
+// rectangle, which is planar by construction.
+void measure_planarity(const SeatGrid& grid, const QuadMesh& mesh, GridValidity& out) {
+  const size_t grid_faces = size_t{grid.rows} * grid.cols;
+  for (size_t f = 0; f < mesh.quads.size(); ++f) {
+    const std::array<uint32_t, 4>& q = mesh.quads[f];
+    const double p = quad_planarity(mesh.vertices[q[0]], mesh.vertices[q[1]],
+                                    mesh.vertices[q[2]], mesh.vertices[q[3]]);
+    out.max_planarity = std::max(out.max_planarity, p);
+    if (f < grid_faces && grid.faces[f].kind == SEAT_FACE_SUPPORT)
+      out.max_support_planarity = std::max(out.max_support_planarity, p);
   }
-  if (faces == 0) return;
-  // Plane distances below 1e-9 of the seat's size are rounding: a flat
-  // seat's faces then meet only where they really overlap.
-  const double tolerance = 1e-9 * (all.hi - all.lo).norm();
-  // Sweep along x: boxes sorted by their low x (index as tie-break), each
-  // compared only with those that start before it ends. Near-linear for a
-  // grid, and the pair order is fixed.
-  std::vector<uint32_t> order(faces);
-  for (uint32_t f = 0; f < faces; ++f) order[f] = f;
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    return boxes[a].lo.x() < boxes[b].lo.x() || (boxes[a].lo.x() == boxes[b].lo.x() && a < b);
-  });
-  std::vector<uint8_t> involved(faces, 0);
-  for (size_t i = 0; i < order.size(); ++i) {
-    const uint32_t a = order[i];
-    for (size_t j = i + 1; j < order.size(); ++j) {
-      const uint32_t b = order[j];
-      if (boxes[b].lo.x() > boxes[a].hi.x()) break;
-      if (!boxes[a].overlaps(boxes[b]) || share_vertex(quads[a], quads[b])) continue;
-      if (involved[a] && involved[b]) continue;  // nothing left to learn
-      if (faces_intersect(mesh.vertices, quads[a], quads[b], tolerance))
-        involved[a] = involved[b] = 1;
-    }
-  }
-  for (uint8_t x : involved) out.self_intersecting_faces += x;
 }
 
 }  // namespace
@@ -152,7 +111,11 @@ GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
                                               mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
     out.non_convex_faces += is_convex(q) ? 0 : 1;
   }
-  count_self_intersections(mesh, out);
+  const TriangulatedIntersections hits = find_triangulated_intersections(mesh.vertices, mesh.quads);
+  out.self_intersecting_faces = hits.faces;
+  out.self_intersecting_triangle_pairs = hits.triangle_pairs;
+  out.intersecting = hits.involved;
+  measure_planarity(grid, mesh, out);
   if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
   if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
   if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;

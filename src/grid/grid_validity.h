@@ -1,9 +1,11 @@
 // The grid's validity (docs/metrics.md, "Validity"; seat.h SEAT_INVALID_*):
-// short edges, non-convex quads, and faces that share no vertex yet
-// intersect.
+// short edges, non-convex quads, and faces that intersect on the triangles a
+// host would make of them (grid/triangulated_validity.h), adjacent ones
+// included; and how far the quads are from planar.
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "grid/seat_grid.h"
 
@@ -15,6 +17,10 @@ struct GridValidity {
   uint32_t non_convex_faces = 0;
   uint32_t short_edges = 0;
   double min_edge_length = 0;  // the shortest grid edge; 0 without edges
+  uint32_t self_intersecting_triangle_pairs = 0;  // over both splits of every quad
+  double max_planarity = 0;          // the least planar quad (quad_planarity)
+  double max_support_planarity = 0;  // ... of the SEAT_FACE_SUPPORT faces
+  std::vector<uint8_t> intersecting;  // per face, the grid's first: 1 when it intersects another
 };
 
 GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length);

@@ -85,6 +85,10 @@ void record_validity(const SeatGrid& grid, double min_edge_length, SeatMetrics& 
   m.non_convex_faces = validity.non_convex_faces;
   m.short_edges = validity.short_edges;
   m.min_edge_length = validity.min_edge_length;
+  m.self_intersecting_triangle_pairs = validity.self_intersecting_triangle_pairs;
+  m.max_planarity = validity.max_planarity;
+  m.max_support_planarity = validity.max_support_planarity;
+  m.intersecting_faces = validity.intersecting;
 }
 
 // The faces outside the grid (the initial model's armrests) are open sheets

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "fit/pose_screening.h"
+#include "pipeline/fallback_ladder.h"
 #include "pipeline/stages.h"
 
 namespace seat {
@@ -28,7 +29,7 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map
   GeneratedSeat out;
   const SeatGrid fitted = fit_template(body, map, s, progress);             // 4.2-4.3.3
   finish_seat(body, map, s, fitted, s.fit.armrests, judge, progress, out);  // 4.3.4, repair
-  if (armrest_broke_seat(out)) finish_seat(body, map, s, fitted, false, judge, progress, out);
+  climb_fallback_ladder(body, map, s, fitted, judge, progress, out);        // docs/template.md
   out.fit_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
       judge.seconds();

@@ -3,6 +3,7 @@
 // cancel are reported.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "body/posed_body.h"
@@ -42,6 +43,8 @@ struct OptimizeReport {
 struct GeneratedSeat {
   SeatGrid grid;
   SeatMetrics metrics;
+  uint32_t fit_step = SEAT_FIT_STEP_TEMPLATE;  // the fallback ladder's step that gave it
+  std::array<uint32_t, 2> armrests{};          // SEAT_ARMREST_* left, right
   OptimizeReport optimize;
   double fit_seconds = 0;
   double metrics_seconds = 0;

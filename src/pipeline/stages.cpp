@@ -5,6 +5,7 @@
 
 #include <array>
 #include <chrono>
+#include <limits>
 
 #include "core/error.h"
 #include "fit/advanced_template.h"
@@ -13,6 +14,7 @@
 #include "fit/detached_armrests.h"
 #include "fit/initial_template.h"
 #include "fit/penetration_repair.h"
+#include "pipeline/fallback_ladder.h"
 
 namespace seat {
 namespace {
@@ -28,14 +30,24 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool broken(const SeatMetrics& m) { return m.penetrating_vertices > 0 || m.validity != 0; }
-
 // Armrests and rings on the fitted grid: the geometry, before any scoring.
 // The advanced model's armrests become grid columns (4.3.4); the initial
 // model's stay apart and are joined last, to the finished seat face (4.2.4).
+// A leg rest's ground ring stands under the seat only: its floor rectangle
+// starts under the seat row's front edge (docs/template.md, "The fallback
+// ladder").
+double ground_front_limit(const SeatGrid& fitted, const FitSettings& settings) {
+  double x = -std::numeric_limits<double>::infinity();
+  if (!settings.variant.leg_rest || fitted.rows <= SEAT_ROW_SEAT) return x;
+  for (uint32_t j = 0; j <= fitted.cols; ++j) x = std::max(x, fitted.vertex(SEAT_ROW_SEAT, j).x());
+  return x;
+}
+
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
-                    const std::vector<double>& softness, SeatGrid grid, bool armrests) {
+                    const std::vector<double>& softness, SeatGrid grid, bool armrests,
+                    std::array<uint32_t, 2>& codes) {
   const bool detached = settings.model == SEAT_MODEL_INITIAL;
+  const double front_limit = ground_front_limit(grid, settings);
   std::array<ArmrestFit, 2> fits;
   if (armrests) {
     for (int side : {-1, +1}) {
@@ -46,11 +58,12 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   if (settings.border) {
     grid = extrude_border_ring(grid, 0.5 * settings.border_width);
-    grid = add_ground_ring(grid, 2.0 * settings.min_edge_length);
+    grid = add_ground_ring(grid, 2.0 * settings.min_edge_length, front_limit);
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
   if (armrests && detached) attach_detached_armrests(body, softness, fits, grid);
+  codes = {fits[0].code, fits[1].code};
   return grid;
 }
 
@@ -71,7 +84,7 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
 void optimize_seat(const OptimizeSettings& settings, const Progress& progress, SeatJudge& judge,
                    GeneratedSeat& out) {
   OptimizeReport& r = out.optimize;
-  if (broken(out.metrics)) {
+  if (seat_is_broken(out.metrics)) {
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
     return;
   }
@@ -142,7 +155,7 @@ void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSett
                  const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
                  GeneratedSeat& out) {
   const std::vector<double>& softness = s.metrics.softness;
-  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests);
+  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests, out.armrests);
   progress.report(SEAT_STAGE_FIT, kFitRingsBuilt);
   out.metrics = judge.score(out.grid);
   progress.report(SEAT_STAGE_FIT, kFitScored);
@@ -151,11 +164,6 @@ void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSett
   const bool moved =
       clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, &out.metrics.face_cuts);
   if (moved) out.metrics = judge.score(out.grid);
-}
-
-bool armrest_broke_seat(const GeneratedSeat& seat) {
-  const uint32_t armrest_bits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
-  return broken(seat.metrics) && (seat.grid.structure & armrest_bits);
 }
 
 void refuse_broken_seat(const SeatMetrics& m) {

@@ -33,21 +33,18 @@ const ImportanceMap& importance_stage(const PosedBody& body, const ImportanceMap
                                       const ImportanceSettings& settings, const Progress& progress,
                                       ImportanceMap& own);
 
-// The template model's grid (thesis 4.2, 4.3.1-4.3.3), pushed out of the
-// body face by face: what the seat without armrests reuses when an armrest
-// broke the seat.
+// The template model's grid (thesis 4.2, 4.3.1-4.3.3) as settings.fit.variant
+// builds it, pushed out of the body face by face: what the fallback ladder's
+// seat without armrests reuses.
 SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const SeatSettings& settings,
                       const Progress& progress);
 
 // Armrests (or none), rings and convex faces on the fitted grid (4.3.4),
 // scored; where the metrics found a cut, the last repair and a new score.
+// out.armrests gets what became of each armrest (SEAT_ARMREST_*).
 void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSettings& settings,
                  const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
                  GeneratedSeat& out);
-
-// An armrest that breaks the seat is rejected as one that cannot be joined
-// (thesis 4.3.4): true when the seat must be built again without armrests.
-bool armrest_broke_seat(const GeneratedSeat& seat);
 
 // Throws SEAT_ERR_UNSUPPORTED_POSE for a seat that cuts into the body or is
 // not a valid grid: never handed back silently (docs/architecture.md, "Refusals").

@@ -1,0 +1,145 @@
+// Exact orientation predicates after Shewchuk (1997): a floating-point filter
+// with his error bounds, then the determinant as a nonoverlapping expansion
+// (two-sum, two-product, grow and scale expansion, zero elimination).
+#include "geometry/exact_predicates.h"
+
+#include <cmath>
+#include <vector>
+
+namespace seat {
+namespace {
+
+// Half an ulp of 1 (Shewchuk's epsilon) and his forward error bounds.
+constexpr double kEps = 1.1102230246251565e-16;
+constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
+constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
+
+// A sum of doubles whose components do not overlap, smallest first: its
+// sign is that of its last (largest) component.
+using Expansion = std::vector<double>;
+
+void two_sum(double a, double b, double& x, double& y) {
+  x = a + b;
+  const double bv = x - a, av = x - bv;
+  y = (a - av) + (b - bv);
+}
+
+void fast_two_sum(double a, double b, double& x, double& y) {  // |a| >= |b|
+  x = a + b;
+  y = b - (x - a);
+}
+
+Expansion difference(double a, double b) {
+  const double x = a - b;
+  const double bv = a - x, av = x + bv;
+  const double y = (a - av) + (bv - b);
+  return y != 0 ? Expansion{y, x} : Expansion{x};
+}
+
+Expansion grow(const Expansion& e, double b) {
+  Expansion h;
+  h.reserve(e.size() + 1);
+  double q = b;
+  for (double component : e) {
+    double sum = 0, error = 0;
+    two_sum(q, component, sum, error);
+    if (error != 0) h.push_back(error);
+    q = sum;
+  }
+  if (q != 0 || h.empty()) h.push_back(q);
+  return h;
+}
+
+Expansion add(const Expansion& e, const Expansion& f) {
+  Expansion h = e;
+  for (double component : f) h = grow(h, component);
+  return h;
+}
+
+Expansion negate(Expansion e) {
+  for (double& component : e) component = -component;
+  return e;
+}
+
+Expansion scale(const Expansion& e, double b) {
+  Expansion h;
+  h.reserve(2 * e.size());
+  double q = e[0] * b;
+  double error = std::fma(e[0], b, -q);
+  if (error != 0) h.push_back(error);
+  for (size_t i = 1; i < e.size(); ++i) {
+    const double product = e[i] * b, product_error = std::fma(e[i], b, -product);
+    double sum = 0;
+    two_sum(q, product_error, sum, error);
+    if (error != 0) h.push_back(error);
+    fast_two_sum(product, sum, q, error);
+    if (error != 0) h.push_back(error);
+  }
+  if (q != 0 || h.empty()) h.push_back(q);
+  return h;
+}
+
+Expansion multiply(const Expansion& e, const Expansion& f) {
+  Expansion h = {0.0};
+  for (double component : f) h = add(h, scale(e, component));
+  return h;
+}
+
+int sign_of(const Expansion& e) {
+  for (auto it = e.rbegin(); it != e.rend(); ++it) {
+    if (*it != 0) return *it > 0 ? 1 : -1;
+  }
+  return 0;
+}
+
+int sign_of(double x) { return (x > 0) - (x < 0); }
+
+// (p x q) for 2-component coordinates: p0 q1 - p1 q0.
+Expansion cross_term(const Expansion& p0, const Expansion& q1, const Expansion& p1,
+                     const Expansion& q0) {
+  return add(multiply(p0, q1), negate(multiply(p1, q0)));
+}
+
+int orient3d_exact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                   const Eigen::Vector3d& d) {
+  const Expansion ux = difference(b.x(), a.x()), uy = difference(b.y(), a.y()),
+                  uz = difference(b.z(), a.z());
+  const Expansion vx = difference(c.x(), a.x()), vy = difference(c.y(), a.y()),
+                  vz = difference(c.z(), a.z());
+  const Expansion wx = difference(d.x(), a.x()), wy = difference(d.y(), a.y()),
+                  wz = difference(d.z(), a.z());
+  Expansion det = multiply(ux, cross_term(vy, wz, vz, wy));
+  det = add(det, multiply(uy, cross_term(vz, wx, vx, wz)));
+  det = add(det, multiply(uz, cross_term(vx, wy, vy, wx)));
+  return sign_of(det);
+}
+
+}  // namespace
+
+int orient3d(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+             const Eigen::Vector3d& d) {
+  const Eigen::Vector3d u = b - a, v = c - a, w = d - a;
+  const double m1 = v.y() * w.z(), m2 = v.z() * w.y();
+  const double m3 = v.z() * w.x(), m4 = v.x() * w.z();
+  const double m5 = v.x() * w.y(), m6 = v.y() * w.x();
+  const double det = u.x() * (m1 - m2) + u.y() * (m3 - m4) + u.z() * (m5 - m6);
+  const double permanent = std::abs(u.x()) * (std::abs(m1) + std::abs(m2)) +
+                           std::abs(u.y()) * (std::abs(m3) + std::abs(m4)) +
+                           std::abs(u.z()) * (std::abs(m5) + std::abs(m6));
+  const double bound = kOrient3dBound * permanent;
+  if (det > bound || -det > bound) return sign_of(det);
+  return orient3d_exact(a, b, c, d);
+}
+
+int orient2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const double left = (b.x() - a.x()) * (c.y() - a.y());
+  const double right = (b.y() - a.y()) * (c.x() - a.x());
+  const double det = left - right;
+  const double bound = kOrient2dBound * (std::abs(left) + std::abs(right));
+  if (det > bound || -det > bound) return sign_of(det);
+  const Expansion e = cross_term(difference(b.x(), a.x()), difference(c.y(), a.y()),
+                                 difference(b.y(), a.y()), difference(c.x(), a.x()));
+  return sign_of(e);
+}
+
+}  // namespace seat
