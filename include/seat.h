@@ -120,8 +120,9 @@ enum {
   SEAT_ERR_UNSUPPORTABLE = 25,      /* no support of the allowed kind can hold
                                        the body in equilibrium */
   SEAT_ERR_UNSUPPORTED_POSE = 26    /* the template model cannot seat this pose
-                                       (sideways, feet under the body, no seat
-                                       contact, ...): the message says why */
+                                       (since 0.7.0 only a pose without seat
+                                       contact, or a seat no step of the fallback
+                                       ladder makes valid): the message says why */
 };
 
 /* The name of a status code ("SEAT_ERR_NOT_FINITE"); "SEAT_ERR_UNKNOWN" for a
@@ -882,9 +883,8 @@ enum {
   SEAT_STRUCTURE_ARMREST_RIGHT = 32,
   SEAT_STRUCTURE_HEADREST = 64,
   /* 0.7.0: constructions beyond the thesis (docs/template.md, "Beyond the thesis") */
-  SEAT_STRUCTURE_LEG_REST = 128,    /* stretched-out legs on a leg rest */
-  SEAT_STRUCTURE_THIGH_FRAME = 256, /* sideways: fitted in the thighs' forward frame */
-  SEAT_STRUCTURE_KNEELING = 512     /* feet under the body: a pad under the shins */
+  SEAT_STRUCTURE_LEG_REST = 128, /* stretched-out legs on a leg rest */
+  SEAT_STRUCTURE_KNEELING = 256  /* feet under the body: a pad under the shins */
 };
 
 /* seat_metrics_t.fit_step (since 0.7.0): the step of the fallback ladder

@@ -43,19 +43,40 @@ compare() {
     (cd "$work/$side" && LD_LIBRARY_PATH="$build" "$build/apps/seat/seat" generate -o seat.obj \
       --json "$@" "${extra[@]}" >out.json 2>err.txt) || rc=$?
     echo "exit $rc" >>"$work/$side/err.txt"
-    # times_ms holds the only figures that may differ between identical runs
-    python3 - "$work/$side/out.json" <<'EOF'
-import json, sys
-path = sys.argv[1]
-try:
-    d = json.load(open(path))
-except Exception:
-    sys.exit(0)
-d.pop("times_ms", None)
-d.get("outputs", {}).clear()
-json.dump(d, open(path, "w"), indent=1, sort_keys=True)
-EOF
   done
+  # times_ms holds the only figures that may differ between identical runs;
+  # a key only one build writes is a new output, not a changed seat, and the
+  # version in the OBJ's first line is not the seat's.
+  python3 - "$work/old" "$work/new" <<'EOF'
+import json, os, re, sys
+old, new = sys.argv[1], sys.argv[2]
+def load(side):
+    try:
+        d = json.load(open(os.path.join(side, "out.json")))
+    except Exception:
+        return None
+    d.pop("times_ms", None)
+    d.get("outputs", {}).clear()
+    return d
+def common(a, b):
+    if isinstance(a, dict) and isinstance(b, dict):
+        keys = a.keys() & b.keys()
+        pairs = {k: common(a[k], b[k]) for k in keys}
+        return {k: p[0] for k, p in pairs.items()}, {k: p[1] for k, p in pairs.items()}
+    return a, b
+a, b = load(old), load(new)
+if a is not None and b is not None:
+    a, b = common(a, b)
+    for side, d in ((old, a), (new, b)):
+        json.dump(d, open(os.path.join(side, "out.json"), "w"), indent=1, sort_keys=True)
+for side in (old, new):
+    for name in ("seat.obj", "seat.mtl"):
+        path = os.path.join(side, name)
+        if os.path.exists(path):
+            text = open(path).read()
+            text = re.sub(r"written by seat [0-9.]+", "written by seat", text, count=1)
+            open(path, "w").write(text)
+EOF
   local ok=1 f
   for f in out.json err.txt seat.obj seat.mtl; do
     if [ -e "$work/old/$f" ] || [ -e "$work/new/$f" ]; then

@@ -1,6 +1,7 @@
 #include "body_set.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -127,6 +128,59 @@ std::vector<BodySpec> list_bodies(const BodySetOptions& o,
   for (const ManikinShape& shape : shapes)
     for (const Clip& clip : clips) add_clip(o, shape, clip, out);
   return out;
+}
+
+std::vector<BodySpec> list_sitting_set(const std::string& data_dir, int vertices) {
+  BodySetOptions o;
+  o.vertices = vertices;
+  std::vector<BodySpec> out;
+  for (const ManikinShape& shape : test_shapes()) {
+    std::vector<BodySpec> poses;
+    add_poses(o, shape, poses);
+    for (BodySpec& spec : poses) {
+      if (spec.name == "standing" || spec.name == "half_standing_wall") continue;
+      spec.name += " " + shape.label;
+      out.push_back(std::move(spec));
+    }
+  }
+  const std::filesystem::path dir(data_dir);
+  for (const std::string& path : fixtures_in((dir / "fixtures").string(), false)) {
+    BodySpec spec;
+    spec.kind = BodySpec::Kind::kFixture;
+    spec.name = std::filesystem::path(path).stem().string();
+    spec.path = path;
+    out.push_back(std::move(spec));
+  }
+  const std::vector<Clip> clips = clips_in((dir / "cmu_bvh").string());
+  for (const ManikinShape& shape : test_shapes()) {
+    for (const Clip& clip : clips) {
+      std::vector<BodySpec> frames;
+      add_clip(o, shape, clip, frames);
+      for (BodySpec& spec : frames) {
+        spec.name += " " + shape.label;
+        out.push_back(std::move(spec));
+      }
+    }
+  }
+  return out;
+}
+
+bool standing_frame(const seat_body_t* body) {
+  uint64_t count = 0;
+  if (seat_body_copy_joints(body, nullptr, 0, &count) != SEAT_OK) return false;
+  std::vector<seat_joint_t> joints(count);
+  if (seat_body_copy_joints(body, joints.data(), count, &count) != SEAT_OK) return false;
+  double down[3] = {0, 0, 0};
+  for (const seat_joint_t& j : joints) {
+    if (j.role != SEAT_ROLE_THIGH_L && j.role != SEAT_ROLE_THIGH_R) continue;
+    const double d[3] = {j.tail[0] - j.head[0], j.tail[1] - j.head[1], j.tail[2] - j.head[2]};
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (n > 0)
+      for (int k = 0; k < 3; ++k) down[k] += d[k] / n;
+  }
+  const double n = std::sqrt(down[0] * down[0] + down[1] * down[1] + down[2] * down[2]);
+  constexpr double kStandingCos = 0.819;  // cos 35 degrees
+  return n > 0 && -down[2] / n > kStandingCos;
 }
 
 bool make_listed_body(seat_context_t* ctx, const BodySpec& spec, MadeBody* out) {

@@ -50,6 +50,17 @@ struct BodySpec {
 // cannot be read is one kUnreadable entry (its problem printed).
 std::vector<BodySpec> list_bodies(const BodySetOptions& o, const std::vector<ManikinShape>& shapes);
 
+// The set every real sitting frame must seat (docs/template.md, "Every real
+// frame"): every posed fixture of DIR/fixtures (the NAME_rest ones left
+// out), every frame of every clip of DIR/cmu_bvh in the five test shapes
+// (make_listed_body tells the calibration T-poses apart), and the library
+// poses in the five test shapes but standing and half_standing_wall.
+std::vector<BodySpec> list_sitting_set(const std::string& data_dir, int vertices);
+
+// A clip frame whose thighs hang within 35 degrees of vertical stands: the
+// calibration T-pose of a clip, not a sitting frame.
+bool standing_frame(const seat_body_t* body);
+
 // Makes one listed body. False (the problem printed) when it cannot be made.
 bool make_listed_body(seat_context_t* ctx, const BodySpec& spec, MadeBody* out);
 

@@ -2,7 +2,8 @@
 // the pose library (the default manikin), every fixture of a folder and every
 // frame of the BVH clips of a folder, with the metrics and the time of each step.
 //   seat bench-generate [--vertices N] [--fixtures DIR] [--bvh-dir DIR] [--data DIR]
-//                       [--no-poses] [--repeat N] [--json] [seat and optimisation options]
+//                       [--no-poses] [--sitting-set DIR] [--repeat N] [--json]
+//                       [seat and optimisation options]
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -25,6 +26,7 @@ constexpr size_t kStatusWidth = 40;
 
 struct BenchGenerateOptions {
   BodySetOptions bodies;
+  std::string sitting_set;  // --sitting-set DIR: exactly the set of docs/template.md
   SeatOptions seat;
   int repeat = 3;
   bool json = false;
@@ -33,6 +35,7 @@ struct BenchGenerateOptions {
 struct BenchRow {
   std::string name;
   bool made = false;   // the body itself was made (else `status` says why not)
+  bool skipped = false;  // a clip's standing calibration frame, not a sitting one
   std::string status;  // "ok", "unsupported: REASON" (short), "error: STATUS: message"
   SeatRun run;
   bool ok() const { return made && run.status == SEAT_OK; }
@@ -49,6 +52,12 @@ void bench_body(seat_context_t* ctx, const BodySpec& spec, const BenchGenerateOp
     return;
   }
   row.made = true;
+  if (!spec.source.bvh.empty() && !o.sitting_set.empty() && standing_frame(made.body.get())) {
+    row.skipped = true;
+    row.status = "skipped: a standing calibration frame";
+    rows.push_back(std::move(row));
+    return;
+  }
   run_seat(ctx, made.body.get(), importance, generate_params(o.seat), o.repeat, &row.run);
   keep_metrics_only(&row.run);  // the table needs the metrics only
   row.status = run_status_words(row.run);
@@ -70,29 +79,37 @@ void print_header(const BenchGenerateOptions& o) {
   std::printf(
       "structure: chair/stool, +arms = armrests, +merged:fst = crossed legs, one plane for the "
       "feet/shins/thighs; validity: SI self-intersection, NC non-convex, SE short edge\n");
-  std::printf("%-28s %-40s %4s %-21s %9s %6s %6s %6s %6s %6s %6s %-16s %8s %8s %8s %8s\n", "body",
-              "status", "rows", "structure", "TS", "suppfr", "wt%", "force%", "pen_mm", "mean",
-              "peak", "validity", "imp_ms", "fit_ms", "metr_ms", "total_ms");
-  std::printf("%-28s %-40s %4s %-21s %9s %6s %6s %6s %6s %6s %6s %-16s %8s %8s %8s %8s\n", "", "",
-              "", "", "", "", "", "", "", "kPa", "kPa", "", "", "", "", "");
+  std::printf(
+      "step: the fallback ladder's step that gave the seat (docs/template.md); arms: the armrests' "
+      "reasons, left/right\n");
+  std::printf(
+      "%-28s %-40s %4s %-21s %-13s %-21s %9s %6s %6s %6s %6s %6s %6s %-16s %8s %8s %8s %8s\n",
+      "body", "status", "rows", "structure", "step", "arms", "TS", "suppfr", "wt%", "force%",
+      "pen_mm", "mean", "peak", "validity", "imp_ms", "fit_ms", "metr_ms", "total_ms");
+  std::printf(
+      "%-28s %-40s %4s %-21s %-13s %-21s %9s %6s %6s %6s %6s %6s %6s %-16s %8s %8s %8s %8s\n", "",
+      "", "", "", "", "", "", "", "", "", "", "kPa", "kPa", "", "", "", "", "");
 }
 
 void print_row(const BenchRow& row) {
   if (!row.ok()) {
     std::printf("%-28s %-40s", row.name.c_str(), short_status(row.status).c_str());
-    if (row.made) {
-      std::printf(" %4s %-21s %9s %6s %6s %6s %6s %6s %6s %-16s %8.2f", "-", "-", "-", "-", "-",
-                  "-", "-", "-", "-", "-", row.run.importance_ms);
+    if (row.made && !row.skipped) {
+      std::printf(" %4s %-21s %-13s %-21s %9s %6s %6s %6s %6s %6s %6s %-16s %8.2f", "-", "-", "-",
+                  "-", "-", "-", "-", "-", "-", "-", "-", "-", row.run.importance_ms);
     }
     std::printf("\n");
     return;
   }
   const SeatRun& r = row.run;
   const seat_metrics_t& m = r.metrics;
+  const std::string arms = std::string(seat_armrest_reason_name(m.armrest_left)) + "/" +
+                           seat_armrest_reason_name(m.armrest_right);
   std::printf(
-      "%-28s %-40s %4u %-21s %9.4g %6.3f %6.1f %6.1f %6.1f %6.2f %6.2f %-16s %8.2f %8.2f %8.2f "
-      "%8.2f\n",
-      row.name.c_str(), "ok", m.rows, structure_code(m.structure).c_str(), m.total_support,
+      "%-28s %-40s %4u %-21s %-13s %-21s %9.4g %6.3f %6.1f %6.1f %6.1f %6.2f %6.2f %-16s %8.2f "
+      "%8.2f %8.2f %8.2f\n",
+      row.name.c_str(), "ok", m.rows, structure_code(m.structure).c_str(),
+      seat_fit_step_name(m.fit_step), arms.c_str(), m.total_support,
       m.support_fraction, 100 * m.supported_weight_share, 100 * m.supported_force_share,
       m.penetration_m * kMmPerM, m.contact_mean_pressure_pa / kPaPerKpa,
       m.contact_peak_pressure_pa / kPaPerKpa, validity_code(m.validity).c_str(), r.importance_ms,
@@ -102,7 +119,7 @@ void print_row(const BenchRow& row) {
 void print_summary(const std::vector<BenchRow>& rows) {
   std::vector<double> fit_ms, weight_share;
   for (const BenchRow& row : rows) {
-    if (!row.ok()) continue;
+    if (!row.ok() || row.skipped) continue;
     fit_ms.push_back(row.run.fit_ms);
     weight_share.push_back(100 * row.run.metrics.supported_weight_share);
   }
@@ -117,6 +134,31 @@ void print_summary(const std::vector<BenchRow>& rows) {
       *std::min_element(weight_share.begin(), weight_share.end()), median(weight_share));
 }
 
+// The set of docs/template.md, "Every real frame": every body a valid seat.
+void print_set_summary(const std::vector<BenchRow>& rows) {
+  size_t bodies = 0, valid = 0;
+  std::vector<size_t> by_step(SEAT_FIT_STEP_SKELETON_ROWS + 1, 0);
+  std::vector<std::string> refused;
+  for (const BenchRow& row : rows) {
+    if (row.skipped) continue;
+    ++bodies;
+    const seat_metrics_t& m = row.run.metrics;
+    if (row.ok() && m.validity == 0 && m.penetrating_vertices == 0) {
+      ++valid;
+      if (m.fit_step < by_step.size()) ++by_step[m.fit_step];
+    } else {
+      refused.push_back(row.name);
+    }
+  }
+  std::printf("sitting set: %zu bodies, %zu valid seats (%.1f %%); by step:", bodies, valid,
+              bodies > 0 ? 100.0 * valid / bodies : 0.0);
+  for (size_t k = 0; k < by_step.size(); ++k)
+    std::printf(" %s %zu", seat_fit_step_name(static_cast<int32_t>(k)), by_step[k]);
+  std::printf("; not seated: %zu", refused.size());
+  for (const std::string& name : refused) std::printf(" %s", name.c_str());
+  std::printf("\n");
+}
+
 nlohmann::json row_json(const BenchRow& row) {
   nlohmann::json j = {{"name", row.name}, {"status", row.status}, {"ok", row.ok()}};
   if (row.made && row.run.status != SEAT_OK) j["message"] = row.run.message;
@@ -128,6 +170,11 @@ nlohmann::json row_json(const BenchRow& row) {
   j.update({{"rows", m.rows},
             {"grid", {r.rows, r.cols}},
             {"structure", structure_code(m.structure)},
+            {"fit_step", seat_fit_step_name(m.fit_step)},
+            {"armrest_left", seat_armrest_reason_name(m.armrest_left)},
+            {"armrest_right", seat_armrest_reason_name(m.armrest_right)},
+            {"max_planarity", m.max_planarity},
+            {"max_support_planarity", m.max_support_planarity},
             {"total_support", m.total_support},
             {"support_fraction", m.support_fraction},
             {"supported_weight_share", m.supported_weight_share},
@@ -159,8 +206,10 @@ int run_bench_generate(const BenchGenerateOptions& o) {
   seat_context_t* ctx = nullptr;
   if (seat_context_create(nullptr, &ctx) != SEAT_OK) return 1;
   std::vector<BenchRow> rows;
-  for (const BodySpec& spec : list_bodies(o.bodies, {default_shape()}))
-    bench_body(ctx, spec, o, importance, rows);
+  const std::vector<BodySpec> specs = o.sitting_set.empty()
+                                          ? list_bodies(o.bodies, {default_shape()})
+                                          : list_sitting_set(o.sitting_set, o.bodies.vertices);
+  for (const BodySpec& spec : specs) bench_body(ctx, spec, o, importance, rows);
   seat_context_destroy(ctx);
   if (o.json) {
     print_json(o, rows);
@@ -168,9 +217,11 @@ int run_bench_generate(const BenchGenerateOptions& o) {
     print_header(o);
     for (const BenchRow& row : rows) print_row(row);
     print_summary(rows);
+    if (!o.sitting_set.empty()) print_set_summary(rows);
   }
   // Unsupported poses are results, not failures; a body or call that failed otherwise is.
   const bool failed = std::any_of(rows.begin(), rows.end(), [](const BenchRow& r) {
+    if (r.skipped) return false;
     return !r.made || (r.run.status != SEAT_OK && r.run.status != SEAT_ERR_UNSUPPORTED_POSE);
   });
   return failed ? 1 : 0;
@@ -183,6 +234,10 @@ void add_bench_generate_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "bench-generate", "the template seat's metrics and speed over poses, fixtures and clips");
   add_body_set_options(c, o->bodies);
+  c->add_option("--sitting-set", o->sitting_set,
+                "exactly the set every real sitting frame must seat (docs/template.md): DIR's "
+                "posed fixtures, its clips' sitting frames and the library's sitting poses, in the "
+                "five test shapes");
   c->add_option("--repeat", o->repeat, "runs per body (median reported)")
       ->check(CLI::Range(1, 1000));
   c->add_flag("--json", o->json, "print the rows as JSON");

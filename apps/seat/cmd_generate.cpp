@@ -115,7 +115,6 @@ nlohmann::json structure_json(uint32_t s) {
           {"armrest_right", (s & SEAT_STRUCTURE_ARMREST_RIGHT) != 0},
           {"headrest", (s & SEAT_STRUCTURE_HEADREST) != 0},
           {"leg_rest", (s & SEAT_STRUCTURE_LEG_REST) != 0},
-          {"thigh_frame", (s & SEAT_STRUCTURE_THIGH_FRAME) != 0},
           {"kneeling", (s & SEAT_STRUCTURE_KNEELING) != 0},
           {"code", structure_code(s)}};
 }

@@ -221,7 +221,6 @@ std::string structure_code(uint32_t s) {
   if (!merged.empty()) code += "+merged:" + joined(merged, "");
   if (s & SEAT_STRUCTURE_HEADREST) code += "+headrest";
   if (s & SEAT_STRUCTURE_LEG_REST) code += "+legrest";
-  if (s & SEAT_STRUCTURE_THIGH_FRAME) code += "+thighframe";
   if (s & SEAT_STRUCTURE_KNEELING) code += "+kneeling";
   return code;
 }
@@ -244,7 +243,6 @@ std::string structure_words(const seat_metrics_t& m) {
                                 : "no armrests");
   if (s & SEAT_STRUCTURE_HEADREST) parts.push_back("a headrest");
   if (s & SEAT_STRUCTURE_LEG_REST) parts.push_back("a leg rest under the stretched-out legs");
-  if (s & SEAT_STRUCTURE_THIGH_FRAME) parts.push_back("fitted in the thighs' forward frame");
   if (s & SEAT_STRUCTURE_KNEELING) parts.push_back("a kneeling seat: a pad under the shins");
   return joined(parts, "; ");
 }

@@ -12,10 +12,12 @@ namespace seat {
 namespace {
 
 // The template's rows run from the feet forward of the seat to the back
-// behind it; thighs turned further than this from forward have no row.
+// behind it; thighs turned further than this from forward are fitted in
+// their own frame.
 constexpr double kMaxThighYawDeg = 45.0;
 // A shin that runs backwards by more than half its length puts the foot
-// under the seat, where the feet and shin rows would cut the thighs.
+// under the seat, where the feet and shin rows would cut the thighs: a
+// kneeling seat.
 constexpr double kMaxBackwardShin = 0.5;
 // The seat row needs the pelvis and thighs to carry weight.
 constexpr double kMinSeatShare = 0.2;
@@ -23,31 +25,6 @@ constexpr double kMinSeatShare = 0.2;
 // cannot tell: a rigid body supported from below anywhere puts load on the
 // buttocks of a standing person too.
 constexpr double kMinThighLiftDeg = 35.0;
-
-void check_thigh_yaw(const PosedBody& body) {
-  const Eigen::Vector3d d =
-      bone_direction(body, SEAT_ROLE_THIGH_L) + bone_direction(body, SEAT_ROLE_THIGH_R);
-  const double forward = -d.x(), lateral = d.y();
-  if (std::hypot(forward, lateral) < 1e-6) return;  // thighs straight down: no yaw
-  const double yaw = degrees(std::atan2(std::abs(lateral), forward));
-  if (yaw > kMaxThighYawDeg) {
-    fail(SEAT_ERR_UNSUPPORTED_POSE,
-         "sideways: the thighs point %.0f degrees to the %s of forward (the template "
-         "allows %.0f)",
-         yaw, lateral < 0 ? "left" : "right", kMaxThighYawDeg);
-  }
-}
-
-void check_feet_under(const PosedBody& body) {
-  const double l = bone_direction(body, SEAT_ROLE_SHIN_L).x();
-  const double r = bone_direction(body, SEAT_ROLE_SHIN_R).x();
-  if (l > kMaxBackwardShin && r > kMaxBackwardShin) {
-    fail(SEAT_ERR_UNSUPPORTED_POSE,
-         "feet under the body: both shins run backwards from the knees (%.0f%% and %.0f%% "
-         "of their length), so the leg rows would cut the thighs",
-         100 * l, 100 * r);
-  }
-}
 
 void check_standing(const PosedBody& body) {
   const Eigen::Vector3d d =
@@ -81,6 +58,23 @@ constexpr double kMaxLegRestFallDeg = 45.0;
 
 }  // namespace
 
+double thigh_yaw(const PosedBody& body) {
+  const Eigen::Vector3d d =
+      bone_direction(body, SEAT_ROLE_THIGH_L) + bone_direction(body, SEAT_ROLE_THIGH_R);
+  const double forward = -d.x(), lateral = d.y();
+  if (std::hypot(forward, lateral) < 1e-6) return 0.0;  // thighs straight down: no yaw
+  return std::atan2(lateral, forward);
+}
+
+bool sitting_sideways(const PosedBody& body) {
+  return std::abs(thigh_yaw(body)) > radians(kMaxThighYawDeg);
+}
+
+bool feet_under_body(const PosedBody& body) {
+  return bone_direction(body, SEAT_ROLE_SHIN_L).x() > kMaxBackwardShin &&
+         bone_direction(body, SEAT_ROLE_SHIN_R).x() > kMaxBackwardShin;
+}
+
 bool legs_stretched_out(const PosedBody& body) {
   const double max_fall = std::sin(radians(kMaxLegRestFallDeg));
   for (int32_t shin : {SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R}) {
@@ -93,8 +87,6 @@ bool legs_stretched_out(const PosedBody& body) {
 void screen_pose(const PosedBody& body, const ImportanceMap& map) {
   check_standing(body);
   check_seat_contact(map);
-  check_thigh_yaw(body);
-  check_feet_under(body);
 }
 
 }  // namespace seat

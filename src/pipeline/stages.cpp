@@ -13,7 +13,9 @@
 #include "fit/border_rings.h"
 #include "fit/detached_armrests.h"
 #include "fit/initial_template.h"
+#include "fit/kneeling_pad.h"
 #include "fit/penetration_repair.h"
+#include "fit/pose_screening.h"
 #include "pipeline/fallback_ladder.h"
 
 namespace seat {
@@ -142,6 +144,8 @@ SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const Sea
   SeatGrid grid = s.fit.model == SEAT_MODEL_INITIAL
                       ? build_initial_template(body, map.importance, softness, s.fit)
                       : build_advanced_template(body, map.importance, softness, s.fit);
+  // Feet tucked under: a kneeling seat (docs/template.md, "Beyond the thesis").
+  if (s.fit.model == SEAT_MODEL_ADVANCED && feet_under_body(body)) lay_kneeling_pad(body, grid);
   progress.report(SEAT_STAGE_FIT, kFitTemplateBuilt);
   push_faces_out_of_body(body, softness, grid);
   progress.report(SEAT_STAGE_FIT, kFitPushedOut);

@@ -7,7 +7,7 @@ from ctypes import (CFUNCTYPE, POINTER, Structure, c_char_p, c_double, c_int32, 
 
 # ---- version (the header this module was written against)
 SEAT_VERSION_MAJOR = 0
-SEAT_VERSION_MINOR = 6
+SEAT_VERSION_MINOR = 7
 SEAT_VERSION_PATCH = 0
 SEAT_VERSION_NUMBER = SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH
 
@@ -304,6 +304,25 @@ SEAT_STRUCTURE_MERGED_THIGHS = 8
 SEAT_STRUCTURE_ARMREST_LEFT = 16
 SEAT_STRUCTURE_ARMREST_RIGHT = 32
 SEAT_STRUCTURE_HEADREST = 64
+SEAT_STRUCTURE_LEG_REST = 128
+SEAT_STRUCTURE_KNEELING = 256
+
+SEAT_FIT_STEP_TEMPLATE = 0
+SEAT_FIT_STEP_NO_ARMRESTS = 1
+SEAT_FIT_STEP_MERGED_LEGS = 2
+SEAT_FIT_STEP_LEG_REST = 3
+SEAT_FIT_STEP_NARROW_OUTER = 4
+SEAT_FIT_STEP_SKELETON_ROWS = 5
+
+SEAT_ARMREST_NOT_TRIED = 0
+SEAT_ARMREST_ACCEPTED = 1
+SEAT_ARMREST_NO_LOAD = 2
+SEAT_ARMREST_NOT_LEVEL = 3
+SEAT_ARMREST_TOO_SMALL = 4
+SEAT_ARMREST_OVER_SEAT = 5
+SEAT_ARMREST_CUTS_BODY = 6
+SEAT_ARMREST_BLOCKED = 7
+SEAT_ARMREST_BROKE_SEAT = 8
 
 SEAT_OPTIMIZE_OFF = 0
 SEAT_OPTIMIZE_APPLIED = 1
@@ -334,7 +353,11 @@ class seat_metrics_t(Structure):
                 ("optimize_kept_share", c_double), ("edge_shortfall_m", c_double),
                 ("base_height_violation_m", c_double), ("base_lift_m", c_double),
                 ("rectangle_deviation_m", c_double), ("order_violations", c_uint32),
-                ("reserved_0_5", c_uint32), ("optimize_seconds", c_double)]
+                ("reserved_0_5", c_uint32), ("optimize_seconds", c_double),
+                # 0.7.0
+                ("fit_step", c_uint32), ("armrest_left", c_uint32), ("armrest_right", c_uint32),
+                ("self_intersecting_triangle_pairs", c_uint32), ("max_planarity", c_double),
+                ("max_support_planarity", c_double)]
 
 
 def _p(t):
@@ -407,6 +430,9 @@ FUNCTIONS = [
     ("seat_result_copy_extra_faces", seat_status_t,
      [_p(seat_result_t), _p(seat_face_t), c_uint64, _u64p]),
     ("seat_result_metrics", seat_status_t, [_p(seat_result_t), _p(seat_metrics_t)]),
+    # 0.7.0
+    ("seat_fit_step_name", c_char_p, [c_int32]),
+    ("seat_armrest_reason_name", c_char_p, [c_int32]),
 ]
 
 

@@ -8,7 +8,7 @@ namespace Seat.Interop {
   public static class Abi {
     // version: the header these declarations were written against
     public const uint SEAT_VERSION_MAJOR = 0;
-    public const uint SEAT_VERSION_MINOR = 6;
+    public const uint SEAT_VERSION_MINOR = 7;
     public const uint SEAT_VERSION_PATCH = 0;
     public const uint SEAT_VERSION_NUMBER =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
@@ -159,6 +159,23 @@ namespace Seat.Interop {
     public const uint SEAT_STRUCTURE_ARMREST_LEFT = 16;
     public const uint SEAT_STRUCTURE_ARMREST_RIGHT = 32;
     public const uint SEAT_STRUCTURE_HEADREST = 64;
+    public const uint SEAT_STRUCTURE_LEG_REST = 128;
+    public const uint SEAT_STRUCTURE_KNEELING = 256;
+    public const uint SEAT_FIT_STEP_TEMPLATE = 0;
+    public const uint SEAT_FIT_STEP_NO_ARMRESTS = 1;
+    public const uint SEAT_FIT_STEP_MERGED_LEGS = 2;
+    public const uint SEAT_FIT_STEP_LEG_REST = 3;
+    public const uint SEAT_FIT_STEP_NARROW_OUTER = 4;
+    public const uint SEAT_FIT_STEP_SKELETON_ROWS = 5;
+    public const uint SEAT_ARMREST_NOT_TRIED = 0;
+    public const uint SEAT_ARMREST_ACCEPTED = 1;
+    public const uint SEAT_ARMREST_NO_LOAD = 2;
+    public const uint SEAT_ARMREST_NOT_LEVEL = 3;
+    public const uint SEAT_ARMREST_TOO_SMALL = 4;
+    public const uint SEAT_ARMREST_OVER_SEAT = 5;
+    public const uint SEAT_ARMREST_CUTS_BODY = 6;
+    public const uint SEAT_ARMREST_BLOCKED = 7;
+    public const uint SEAT_ARMREST_BROKE_SEAT = 8;
     public const uint SEAT_OPTIMIZE_OFF = 0;
     public const uint SEAT_OPTIMIZE_APPLIED = 1;
     public const uint SEAT_OPTIMIZE_SKIPPED_BROKEN = 2;

@@ -254,6 +254,13 @@ namespace Seat.Interop {
     public uint order_violations;
     public uint reserved_0_5;
     public double optimize_seconds;
+    // 0.7.0
+    public uint fit_step;
+    public uint armrest_left;
+    public uint armrest_right;
+    public uint self_intersecting_triangle_pairs;
+    public double max_planarity;
+    public double max_support_planarity;
   }
 
 }  // namespace Seat.Interop

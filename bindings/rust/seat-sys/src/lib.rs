@@ -149,7 +149,7 @@ abi_aliases! {
 abi_consts! {
     // version: the header these declarations were written against
     SEAT_VERSION_MAJOR: u32 = 0;
-    SEAT_VERSION_MINOR: u32 = 6;
+    SEAT_VERSION_MINOR: u32 = 7;
     SEAT_VERSION_PATCH: u32 = 0;
     SEAT_VERSION_NUMBER: u32 =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
@@ -300,6 +300,23 @@ abi_consts! {
     SEAT_STRUCTURE_ARMREST_LEFT: u32 = 16;
     SEAT_STRUCTURE_ARMREST_RIGHT: u32 = 32;
     SEAT_STRUCTURE_HEADREST: u32 = 64;
+    SEAT_STRUCTURE_LEG_REST: u32 = 128;
+    SEAT_STRUCTURE_KNEELING: u32 = 256;
+    SEAT_FIT_STEP_TEMPLATE: u32 = 0;
+    SEAT_FIT_STEP_NO_ARMRESTS: u32 = 1;
+    SEAT_FIT_STEP_MERGED_LEGS: u32 = 2;
+    SEAT_FIT_STEP_LEG_REST: u32 = 3;
+    SEAT_FIT_STEP_NARROW_OUTER: u32 = 4;
+    SEAT_FIT_STEP_SKELETON_ROWS: u32 = 5;
+    SEAT_ARMREST_NOT_TRIED: u32 = 0;
+    SEAT_ARMREST_ACCEPTED: u32 = 1;
+    SEAT_ARMREST_NO_LOAD: u32 = 2;
+    SEAT_ARMREST_NOT_LEVEL: u32 = 3;
+    SEAT_ARMREST_TOO_SMALL: u32 = 4;
+    SEAT_ARMREST_OVER_SEAT: u32 = 5;
+    SEAT_ARMREST_CUTS_BODY: u32 = 6;
+    SEAT_ARMREST_BLOCKED: u32 = 7;
+    SEAT_ARMREST_BROKE_SEAT: u32 = 8;
     SEAT_OPTIMIZE_OFF: u32 = 0;
     SEAT_OPTIMIZE_APPLIED: u32 = 1;
     SEAT_OPTIMIZE_SKIPPED_BROKEN: u32 = 2;
@@ -525,6 +542,13 @@ abi_structs! {
         pub order_violations: u32,
         pub reserved_0_5: u32,
         pub optimize_seconds: f64,
+        // 0.7.0
+        pub fit_step: u32,
+        pub armrest_left: u32,
+        pub armrest_right: u32,
+        pub self_intersecting_triangle_pairs: u32,
+        pub max_planarity: f64,
+        pub max_support_planarity: f64,
     }
 }
 
@@ -604,4 +628,7 @@ abi_functions! {
                                         capacity: u64, written: *mut u64) -> seat_status_t;
     pub fn seat_result_metrics(result: *const seat_result_t, metrics: *mut seat_metrics_t)
         -> seat_status_t;
+    // 0.7.0
+    pub fn seat_fit_step_name(step: i32) -> *const c_char;
+    pub fn seat_armrest_reason_name(reason: i32) -> *const c_char;
 }
