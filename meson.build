@@ -136,6 +136,13 @@ test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',
   dependencies: ceres_deps + [cmocka],
   override_options: ['warning_level=2', 'werror=true'])
 test('test_optimize', test_optimize, suite: 'internal', timeout: 120)
+test_triangulated_validity = executable('test_triangulated_validity',
+  'tests/internal/test_triangulated_validity.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_triangulated_validity', test_triangulated_validity, suite: 'internal')
 
 # ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request
 foreach name : list_lines['fuzz/harnesses.txt']

@@ -893,12 +893,12 @@ enum {
    the way a designer would, on top of the steps before it, and the first
    valid seat is kept. */
 enum {
-  SEAT_FIT_STEP_TEMPLATE = 0,      /* the template as built: no rescue */
-  SEAT_FIT_STEP_NO_ARMRESTS = 1,   /* the armrests dropped */
-  SEAT_FIT_STEP_MERGED_LEGS = 2,   /* each leg row one plane under both legs */
-  SEAT_FIT_STEP_LEG_REST = 3,      /* stretched-out legs on a leg rest */
-  SEAT_FIT_STEP_NARROW_OUTER = 4,  /* outer columns no wider than the body */
-  SEAT_FIT_STEP_SKELETON_ROWS = 5  /* the offending rows on the skeleton's planes */
+  SEAT_FIT_STEP_TEMPLATE = 0,     /* the template as built: no rescue */
+  SEAT_FIT_STEP_NO_ARMRESTS = 1,  /* the armrests dropped */
+  SEAT_FIT_STEP_MERGED_LEGS = 2,  /* each leg row one plane under both legs */
+  SEAT_FIT_STEP_LEG_REST = 3,     /* stretched-out legs on a leg rest */
+  SEAT_FIT_STEP_NARROW_OUTER = 4, /* outer columns no wider than the body */
+  SEAT_FIT_STEP_SKELETON_ROWS = 5 /* the offending rows on the skeleton's planes */
 };
 /* "template", "no_armrests", "merged_legs", "leg_rest", "narrow_outer",
    "skeleton_rows"; "unknown" otherwise. Static. */
@@ -907,15 +907,15 @@ SEAT_API const char* seat_fit_step_name(int32_t step);
 /* seat_metrics_t.armrest_left and armrest_right (since 0.7.0): what became
    of each side's armrest (docs/template.md, "Armrests"). */
 enum {
-  SEAT_ARMREST_NOT_TRIED = 0,   /* SEAT_GENERATE_NO_ARMRESTS, or the step's construction has none */
-  SEAT_ARMREST_ACCEPTED = 1,    /* part of the seat */
-  SEAT_ARMREST_NO_LOAD = 2,     /* the forearm carries no load */
-  SEAT_ARMREST_NOT_LEVEL = 3,   /* the forearm's plane is more than 30 degrees from level */
-  SEAT_ARMREST_TOO_SMALL = 4,   /* the plane supports too few forearm vertices */
-  SEAT_ARMREST_OVER_SEAT = 5,   /* it lies over the seat and cannot be trimmed clear */
-  SEAT_ARMREST_CUTS_BODY = 6,   /* it would cut another part of the body (a thigh) */
-  SEAT_ARMREST_BLOCKED = 7,     /* initial model: the body blocks its connector */
-  SEAT_ARMREST_BROKE_SEAT = 8   /* accepted, but the seat with it was broken: dropped */
+  SEAT_ARMREST_NOT_TRIED = 0, /* SEAT_GENERATE_NO_ARMRESTS, or the step's construction has none */
+  SEAT_ARMREST_ACCEPTED = 1,  /* part of the seat */
+  SEAT_ARMREST_NO_LOAD = 2,   /* the forearm carries no load */
+  SEAT_ARMREST_NOT_LEVEL = 3, /* the forearm's plane is more than 30 degrees from level */
+  SEAT_ARMREST_TOO_SMALL = 4, /* the plane supports too few forearm vertices */
+  SEAT_ARMREST_OVER_SEAT = 5, /* it lies over the seat and cannot be trimmed clear */
+  SEAT_ARMREST_CUTS_BODY = 6, /* it would cut another part of the body (a thigh) */
+  SEAT_ARMREST_BLOCKED = 7,   /* initial model: the body blocks its connector */
+  SEAT_ARMREST_BROKE_SEAT = 8 /* accepted, but the seat with it was broken: dropped */
 };
 /* "not_tried", "accepted", "no_load", "not_level", "too_small", "over_seat",
    "cuts_body", "blocked", "broke_seat"; "unknown" otherwise. Static. */
@@ -1027,13 +1027,13 @@ typedef struct seat_metrics_s {
   uint32_t reserved_0_5;   /* 0 */
   double optimize_seconds; /* wall time of the solve, not deterministic */
   /* 0.7.0 */
-  uint32_t fit_step;      /* SEAT_FIT_STEP_* */
-  uint32_t armrest_left;  /* SEAT_ARMREST_* */
+  uint32_t fit_step;     /* SEAT_FIT_STEP_* */
+  uint32_t armrest_left; /* SEAT_ARMREST_* */
   uint32_t armrest_right;
   uint32_t self_intersecting_triangle_pairs; /* over both splits of every quad */
-  double max_planarity;         /* the least planar quad: the distance between its
-                                   diagonals over their mean length */
-  double max_support_planarity; /* ... of the SEAT_FACE_SUPPORT faces */
+  double max_planarity;                      /* the least planar quad: the distance between its
+                                                diagonals over their mean length */
+  double max_support_planarity;              /* ... of the SEAT_FACE_SUPPORT faces */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

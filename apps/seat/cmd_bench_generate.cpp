@@ -34,9 +34,9 @@ struct BenchGenerateOptions {
 
 struct BenchRow {
   std::string name;
-  bool made = false;   // the body itself was made (else `status` says why not)
+  bool made = false;     // the body itself was made (else `status` says why not)
   bool skipped = false;  // a clip's standing calibration frame, not a sitting one
-  std::string status;  // "ok", "unsupported: REASON" (short), "error: STATUS: message"
+  std::string status;    // "ok", "unsupported: REASON" (short), "error: STATUS: message"
   SeatRun run;
   bool ok() const { return made && run.status == SEAT_OK; }
 };
@@ -109,11 +109,11 @@ void print_row(const BenchRow& row) {
       "%-28s %-40s %4u %-21s %-13s %-21s %9.4g %6.3f %6.1f %6.1f %6.1f %6.2f %6.2f %-16s %8.2f "
       "%8.2f %8.2f %8.2f\n",
       row.name.c_str(), "ok", m.rows, structure_code(m.structure).c_str(),
-      seat_fit_step_name(m.fit_step), arms.c_str(), m.total_support,
-      m.support_fraction, 100 * m.supported_weight_share, 100 * m.supported_force_share,
-      m.penetration_m * kMmPerM, m.contact_mean_pressure_pa / kPaPerKpa,
-      m.contact_peak_pressure_pa / kPaPerKpa, validity_code(m.validity).c_str(), r.importance_ms,
-      r.fit_ms, r.metrics_ms, r.importance_ms + r.generate_ms);
+      seat_fit_step_name(m.fit_step), arms.c_str(), m.total_support, m.support_fraction,
+      100 * m.supported_weight_share, 100 * m.supported_force_share, m.penetration_m * kMmPerM,
+      m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa,
+      validity_code(m.validity).c_str(), r.importance_ms, r.fit_ms, r.metrics_ms,
+      r.importance_ms + r.generate_ms);
 }
 
 void print_summary(const std::vector<BenchRow>& rows) {

@@ -297,8 +297,8 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
               m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa);
   std::printf("%-26s (office chairs measured 2.4 kPa mean, 6.7 kPa peak)\n", "");
   std::printf("%-26s %s\n", "validity", validity_words(m).c_str());
-  std::printf("%-26s worst quad %.4f, worst supporting face %.4f\n", "planarity",
-              m.max_planarity, m.max_support_planarity);
+  std::printf("%-26s worst quad %.4f, worst supporting face %.4f\n", "planarity", m.max_planarity,
+              m.max_support_planarity);
   print_optimization(o.seat, run);
   std::printf(
       "%-26s importance %.2f, fit %.2f, optimisation %.2f, metrics %.2f (seat_generate %.2f; "

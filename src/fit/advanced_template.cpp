@@ -417,8 +417,7 @@ void Builder::set_upper_lines(int row, const RowFrame& f) {
   // hands hanging there (docs/template.md).
   const double inner = f.width * s_.inner_width_fraction;
   const double edge = s_.variant.narrow_outer ? 0.5 * f.width : 0.5 * f.width + kEdgeMargin;
-  const double outer =
-      std::min(inner + s_.border_width, std::max(inner + kMinOuterWidth, edge));
+  const double outer = std::min(inner + s_.border_width, std::max(inner + kMinOuterWidth, edge));
   const std::array<double, 4> offsets = {-outer, -inner, inner, outer};
   for (int j = 0; j < 4; ++j) {
     ColumnLine& l = lines_[row][j];

@@ -30,9 +30,9 @@ constexpr double kDefaultMinEdgeLength = 0.01;  // m
 // changes a step of the fallback ladder makes (docs/template.md, "The
 // fallback ladder"; pipeline/fallback_ladder.h).
 struct TemplateVariant {
-  bool merge_legs = false;    // every leg row one plane under both legs (Algorithm 6.4)
-  bool leg_rest = false;      // the shin and feet rows under the legs, the ground ring under the seat
-  bool narrow_outer = false;  // outer columns no wider than the body part beside them
+  bool merge_legs = false;  // every leg row one plane under both legs (Algorithm 6.4)
+  bool leg_rest = false;    // the shin and feet rows under the legs, the ground ring under the seat
+  bool narrow_outer = false;   // outer columns no wider than the body part beside them
   uint32_t skeleton_rows = 0;  // bit per template row: the skeleton's support plane
 };
 

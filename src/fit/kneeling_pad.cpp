@@ -31,8 +31,8 @@ PadExtent pad_extent(const PosedBody& body, double seat_top) {
   const uint32_t legs = bit(SEAT_ROLE_THIGH_L) | bit(SEAT_ROLE_THIGH_R) | bit(SEAT_ROLE_SHIN_L) |
                         bit(SEAT_ROLE_SHIN_R) | bit(SEAT_ROLE_FOOT_L) | bit(SEAT_ROLE_FOOT_R) |
                         bit(SEAT_ROLE_TOES_L) | bit(SEAT_ROLE_TOES_R);
-  const uint32_t feet = bit(SEAT_ROLE_FOOT_L) | bit(SEAT_ROLE_FOOT_R) | bit(SEAT_ROLE_TOES_L) |
-                        bit(SEAT_ROLE_TOES_R);
+  const uint32_t feet =
+      bit(SEAT_ROLE_FOOT_L) | bit(SEAT_ROLE_FOOT_R) | bit(SEAT_ROLE_TOES_L) | bit(SEAT_ROLE_TOES_R);
   PadExtent e;
   for (size_t v = 0; v < body.positions.size(); ++v) {
     const Eigen::Vector3d& p = body.positions[v];

@@ -92,8 +92,8 @@ void measure_planarity(const SeatGrid& grid, const QuadMesh& mesh, GridValidity&
   const size_t grid_faces = size_t{grid.rows} * grid.cols;
   for (size_t f = 0; f < mesh.quads.size(); ++f) {
     const std::array<uint32_t, 4>& q = mesh.quads[f];
-    const double p = quad_planarity(mesh.vertices[q[0]], mesh.vertices[q[1]],
-                                    mesh.vertices[q[2]], mesh.vertices[q[3]]);
+    const double p = quad_planarity(mesh.vertices[q[0]], mesh.vertices[q[1]], mesh.vertices[q[2]],
+                                    mesh.vertices[q[3]]);
     out.max_planarity = std::max(out.max_planarity, p);
     if (f < grid_faces && grid.faces[f].kind == SEAT_FACE_SUPPORT)
       out.max_support_planarity = std::max(out.max_support_planarity, p);

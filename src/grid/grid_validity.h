@@ -16,10 +16,10 @@ struct GridValidity {
   uint32_t self_intersecting_faces = 0;
   uint32_t non_convex_faces = 0;
   uint32_t short_edges = 0;
-  double min_edge_length = 0;  // the shortest grid edge; 0 without edges
+  double min_edge_length = 0;                     // the shortest grid edge; 0 without edges
   uint32_t self_intersecting_triangle_pairs = 0;  // over both splits of every quad
-  double max_planarity = 0;          // the least planar quad (quad_planarity)
-  double max_support_planarity = 0;  // ... of the SEAT_FACE_SUPPORT faces
+  double max_planarity = 0;                       // the least planar quad (quad_planarity)
+  double max_support_planarity = 0;               // ... of the SEAT_FACE_SUPPORT faces
   std::vector<uint8_t> intersecting;  // per face, the grid's first: 1 when it intersects another
 };
 

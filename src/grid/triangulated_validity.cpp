@@ -42,7 +42,8 @@ uint32_t meeting_pairs(const SplitQuad& a, const SplitQuad& b, bool same) {
   uint32_t hits = 0;
   if (same) {
     for (const auto& h : kHalves) {
-      if (a.area[h[0]] && a.area[h[1]] && triangles_meet_exact(a.triangles[h[0]], a.triangles[h[1]]))
+      if (a.area[h[0]] && a.area[h[1]] &&
+          triangles_meet_exact(a.triangles[h[0]], a.triangles[h[1]]))
         ++hits;
     }
     return hits;
@@ -60,7 +61,8 @@ uint32_t meeting_pairs(const SplitQuad& a, const SplitQuad& b, bool same) {
 }  // namespace
 
 TriangulatedIntersections find_triangulated_intersections(
-    const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<uint32_t, 4>>& quads) {
+    const std::vector<Eigen::Vector3d>& vertices,
+    const std::vector<std::array<uint32_t, 4>>& quads) {
   TriangulatedIntersections out;
   const uint32_t faces = static_cast<uint32_t>(quads.size());
   std::vector<SplitQuad> split;

@@ -16,14 +16,15 @@
 namespace seat {
 
 struct TriangulatedIntersections {
-  uint32_t faces = 0;           // faces in at least one intersecting pair
-  uint32_t face_pairs = 0;      // pairs of faces some of whose triangles meet
-  uint32_t triangle_pairs = 0;  // pairs of triangles that meet, over both splits
+  uint32_t faces = 0;             // faces in at least one intersecting pair
+  uint32_t face_pairs = 0;        // pairs of faces some of whose triangles meet
+  uint32_t triangle_pairs = 0;    // pairs of triangles that meet, over both splits
   std::vector<uint8_t> involved;  // per quad: 1 when in an intersecting pair
 };
 
 TriangulatedIntersections find_triangulated_intersections(
-    const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<uint32_t, 4>>& quads);
+    const std::vector<Eigen::Vector3d>& vertices,
+    const std::vector<std::array<uint32_t, 4>>& quads);
 
 // How far a quad is from planar: the distance between the lines of its two
 // diagonals over the mean diagonal length (0 for a planar quad).

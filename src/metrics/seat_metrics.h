@@ -25,10 +25,10 @@ struct SeatMetrics {
   uint32_t self_intersecting_faces = 0;
   uint32_t non_convex_faces = 0;
   uint32_t short_edges = 0;
-  double min_edge_length = 0;  // the shortest edge, metres
+  double min_edge_length = 0;                     // the shortest edge, metres
   uint32_t self_intersecting_triangle_pairs = 0;  // over both splits of every quad
-  double max_planarity = 0;          // the least planar quad (grid/triangulated_validity.h)
-  double max_support_planarity = 0;  // ... of the supporting faces
+  double max_planarity = 0;                 // the least planar quad (grid/triangulated_validity.h)
+  double max_support_planarity = 0;         // ... of the supporting faces
   std::vector<uint8_t> intersecting_faces;  // per face: 1 when it intersects another
 
   uint64_t supported_vertices = 0;

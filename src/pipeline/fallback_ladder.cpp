@@ -50,8 +50,8 @@ void try_step(const PosedBody& body, const ImportanceMap& map, const SeatSetting
               const Progress& progress, GeneratedSeat& out) {
   SeatSettings changed = s;
   changed.fit.variant = variant;
-  const bool refit = variant.merge_legs || variant.leg_rest || variant.narrow_outer ||
-                     variant.skeleton_rows != 0;
+  const bool refit =
+      variant.merge_legs || variant.leg_rest || variant.narrow_outer || variant.skeleton_rows != 0;
   const SeatGrid grid = refit ? fit_template(body, map, changed, progress) : fitted;
   finish_seat(body, map, changed, grid, false, judge, progress, out);
 }
@@ -92,8 +92,8 @@ void climb_fallback_ladder(const PosedBody& body, const ImportanceMap& map, cons
 }
 
 const char* fit_step_name(int32_t step) noexcept {
-  static const char* const kNames[] = {"template",    "no_armrests",  "merged_legs",
-                                       "leg_rest",    "narrow_outer", "skeleton_rows"};
+  static const char* const kNames[] = {"template", "no_armrests",  "merged_legs",
+                                       "leg_rest", "narrow_outer", "skeleton_rows"};
   if (step < 0 || step >= static_cast<int32_t>(sizeof kNames / sizeof kNames[0])) return "unknown";
   return kNames[step];
 }

@@ -13,3 +13,10 @@ target_link_libraries(test_optimize PRIVATE seat_internal_support ${CMOCKA_LIBRA
 target_compile_options(test_optimize PRIVATE -Wall -Wextra -Werror)
 add_test(NAME test_optimize COMMAND test_optimize)
 set_tests_properties(test_optimize PROPERTIES LABELS internal)
+
+add_executable(test_triangulated_validity test_triangulated_validity.cpp)
+target_include_directories(test_triangulated_validity PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_triangulated_validity PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
+target_compile_options(test_triangulated_validity PRIVATE -Wall -Wextra -Werror)
+add_test(NAME test_triangulated_validity COMMAND test_triangulated_validity)
+set_tests_properties(test_triangulated_validity PROPERTIES LABELS internal)

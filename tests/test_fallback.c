@@ -1,0 +1,146 @@
+/* The fallback ladder, the constructions beyond the thesis and the armrests'
+   reasons (docs/template.md, "The fallback ladder", "Beyond the thesis",
+   "Armrests"; seat.h 0.7.0). Through seat.h only, on the built-in manikin. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "support/expect.h"
+
+static seat_metrics_t generate_shape(seat_context_t* ctx, int32_t pose, double female,
+                                     double stature, double mass, uint32_t flags) {
+  seat_manikin_params_t mp;
+  seat_manikin_params_init(&mp);
+  mp.pose = pose;
+  mp.female = female;
+  mp.stature_m = stature;
+  mp.mass_kg = mass;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = flags;
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), SEAT_OK, NULL);
+  seat_metrics_t m;
+  memset(&m, 0, sizeof m);
+  m.struct_size = sizeof m;
+  assert_int_equal(seat_result_metrics(r, &m), SEAT_OK);
+  seat_result_destroy(r);
+  seat_body_destroy(body);
+  return m;
+}
+
+static seat_metrics_t generate(seat_context_t* ctx, int32_t pose, uint32_t flags) {
+  return generate_shape(ctx, pose, 0, 0, 0, flags);
+}
+
+static void check_valid(const seat_metrics_t* m) {
+  if (m->validity != 0 || m->penetrating_vertices != 0)
+    fail_msg("validity 0x%x (%u triangle pairs), %llu vertices %.1f mm past their softness",
+             m->validity, m->self_intersecting_triangle_pairs,
+             (unsigned long long)m->penetrating_vertices, 1000 * m->penetration_m);
+}
+
+static void names_are_static_and_total(void** state) {
+  (void)state;
+  assert_string_equal(seat_fit_step_name(SEAT_FIT_STEP_TEMPLATE), "template");
+  assert_string_equal(seat_fit_step_name(SEAT_FIT_STEP_NO_ARMRESTS), "no_armrests");
+  assert_string_equal(seat_fit_step_name(SEAT_FIT_STEP_MERGED_LEGS), "merged_legs");
+  assert_string_equal(seat_fit_step_name(SEAT_FIT_STEP_LEG_REST), "leg_rest");
+  assert_string_equal(seat_fit_step_name(SEAT_FIT_STEP_NARROW_OUTER), "narrow_outer");
+  assert_string_equal(seat_fit_step_name(SEAT_FIT_STEP_SKELETON_ROWS), "skeleton_rows");
+  assert_string_equal(seat_fit_step_name(6), "unknown");
+  assert_string_equal(seat_fit_step_name(-1), "unknown");
+  assert_string_equal(seat_armrest_reason_name(SEAT_ARMREST_NOT_TRIED), "not_tried");
+  assert_string_equal(seat_armrest_reason_name(SEAT_ARMREST_ACCEPTED), "accepted");
+  assert_string_equal(seat_armrest_reason_name(SEAT_ARMREST_CUTS_BODY), "cuts_body");
+  assert_string_equal(seat_armrest_reason_name(SEAT_ARMREST_BROKE_SEAT), "broke_seat");
+  assert_string_equal(seat_armrest_reason_name(9), "unknown");
+}
+
+/* Each side says why it has an armrest or not. */
+static void armrest_reasons(void** state) {
+  seat_context_t* ctx = *state;
+  seat_metrics_t m = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, 0);
+  assert_int_equal(m.armrest_left, SEAT_ARMREST_ACCEPTED);
+  assert_int_equal(m.armrest_right, SEAT_ARMREST_ACCEPTED);
+  assert_int_equal(m.fit_step, SEAT_FIT_STEP_TEMPLATE);
+  m = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_GENERATE_NO_ARMRESTS);
+  assert_int_equal(m.armrest_left, SEAT_ARMREST_NOT_TRIED);
+  assert_int_equal(m.armrest_right, SEAT_ARMREST_NOT_TRIED);
+  /* Hands on the lap: the forearms lie over the thighs. */
+  m = generate(ctx, SEAT_POSE_HANDS_ON_LAP, 0);
+  for (int side = 0; side < 2; ++side) {
+    const uint32_t why = side == 0 ? m.armrest_left : m.armrest_right;
+    if (why < SEAT_ARMREST_NO_LOAD || why > SEAT_ARMREST_CUTS_BODY)
+      fail_msg("side %d: %s is not a refusal", side, seat_armrest_reason_name((int32_t)why));
+  }
+}
+
+/* The ladder's first step: sideways, the 1.95 m, 100 kg shape's armrest
+   breaks the seat; without it the seat is valid. */
+static void no_armrests_step(void** state) {
+  seat_context_t* ctx = *state;
+  const seat_metrics_t m = generate_shape(ctx, SEAT_POSE_SIDEWAYS, 0, 1.95, 100, 0);
+  check_valid(&m);
+  assert_int_equal(m.fit_step, SEAT_FIT_STEP_NO_ARMRESTS);
+  assert_true(m.armrest_left == SEAT_ARMREST_BROKE_SEAT ||
+              m.armrest_right == SEAT_ARMREST_BROKE_SEAT);
+  assert_int_equal(m.structure & (SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT), 0);
+}
+
+/* Sideways sits on the template's own leg rows (each follows its leg) and
+   supports most of the body weight. */
+static void sideways_is_seated(void** state) {
+  seat_context_t* ctx = *state;
+  const seat_metrics_t m = generate(ctx, SEAT_POSE_SIDEWAYS, 0);
+  check_valid(&m);
+  assert_int_equal(m.fit_step, SEAT_FIT_STEP_TEMPLATE);
+  assert_true(m.supported_weight_share >= 0.5);
+}
+
+/* Feet tucked under: the kneeling seat, rescued by the last step (the rows
+   that cut rebuilt on the skeleton's planes); the pad carries the body. */
+static void kneeling_seat_and_skeleton_rows_step(void** state) {
+  seat_context_t* ctx = *state;
+  const seat_metrics_t m = generate(ctx, SEAT_POSE_FEET_TUCKED_UNDER, 0);
+  check_valid(&m);
+  assert_true(m.structure & SEAT_STRUCTURE_KNEELING);
+  assert_int_equal(m.fit_step, SEAT_FIT_STEP_SKELETON_ROWS);
+  assert_true(m.contact_weight_share >= 0.5);
+}
+
+/* Only a pose without seat contact is refused, and the message says so. */
+static void standing_is_refused_for_no_seat_contact(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_STANDING);
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_ERR_UNSUPPORTED_POSE,
+                "no seat contact");
+  assert_null(r);
+  seat_body_destroy(body);
+}
+
+/* The planarity figures: the worst quad is at least as far from planar as
+   the worst supporting face, and both are measured. */
+static void planarity_is_reported(void** state) {
+  seat_context_t* ctx = *state;
+  const seat_metrics_t m = generate(ctx, SEAT_POSE_UPRIGHT, 0);
+  assert_true(m.max_support_planarity > 0);
+  assert_true(m.max_planarity >= m.max_support_planarity);
+  assert_int_equal(m.self_intersecting_triangle_pairs, 0);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(names_are_static_and_total),
+      cmocka_unit_test(armrest_reasons),
+      cmocka_unit_test(no_armrests_step),
+      cmocka_unit_test(sideways_is_seated),
+      cmocka_unit_test(kneeling_seat_and_skeleton_rows_step),
+      cmocka_unit_test(standing_is_refused_for_no_seat_contact),
+      cmocka_unit_test(planarity_is_reported),
+  };
+  return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
+}
