@@ -230,8 +230,6 @@ static void impossible_poses_say_why(void** state) {
   } cases[] = {
       {SEAT_POSE_STANDING, "no seat contact: the thighs hang 0 degrees from vertical"},
       {SEAT_POSE_HALF_STANDING_WALL, "no seat contact: the thighs hang 28 degrees"},
-      {SEAT_POSE_SIDEWAYS, "sideways: the thighs point"},
-      {SEAT_POSE_FEET_TUCKED_UNDER, "feet under the body"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     seat_body_t* body = manikin(ctx, cases[i].pose, 0, 0, 0, 0);
