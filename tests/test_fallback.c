@@ -91,13 +91,19 @@ static void no_armrests_step(void** state) {
 }
 
 /* Sideways sits on the template's own leg rows (each follows its leg) and
-   supports most of the body weight. */
+   supports most of the body weight. The elastic bed finds the contact: its
+   first pass moves this body 17 cm, and the later passes once dropped every
+   spring whose distance bound the motion had lowered past the band (0.09 N;
+   docs/metrics.md, "Elastic bed"). */
 static void sideways_is_seated(void** state) {
   seat_context_t* ctx = *state;
   const seat_metrics_t m = generate(ctx, SEAT_POSE_SIDEWAYS, 0);
   check_valid(&m);
   assert_int_equal(m.fit_step, SEAT_FIT_STEP_TEMPLATE);
   assert_true(m.supported_weight_share >= 0.5);
+  if (!(m.contact_weight_share >= 0.25))
+    fail_msg("the elastic bed carries %.1f N, %.0f %% of the weight", m.contact_load_n,
+             100 * m.contact_weight_share);
 }
 
 /* Feet tucked under: the kneeling seat, rescued by the last step (the rows

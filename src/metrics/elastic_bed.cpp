@@ -147,6 +147,17 @@ Track start_track(const BedInput& in) {
   return t;
 }
 
+// Vertex v has no seat point within reach: it is outside where the reach
+// held every depth its bound allows; else it is farther than the band on a
+// side not known, which has no spring either way (as in the first pass), and
+// is measured again.
+void mark_unreached(Track& track, uint32_t v, double reach) {
+  const bool unknown = -track.signed_low[v] > reach;
+  track.signed_low[v] = unknown ? -std::numeric_limits<double>::infinity() : reach;
+  track.clear[v] = unknown ? 0.0 : reach;
+  track.inside[v] = 0;
+}
+
 // A later pass, at a moved pose (the last one's plus `step`): springs for
 // the vertices now inside the seat (to the band's depth, as in the first
 // pass) or within `later` of it. The step moved vertex v by at most
@@ -175,9 +186,7 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
   auto settle = [&](uint32_t v, const Eigen::Vector3d& x, const SurfaceHit& hit, double reach,
                     bool kept) {
     if (!hit.found() || hit.squared_distance > reach * reach) {
-      // Not within reach, so not inside either (it could not be so deep).
-      track.signed_low[v] = track.clear[v] = reach;
-      track.inside[v] = 0;
+      mark_unreached(track, v, reach);
       return;
     }
     const double d = std::sqrt(hit.squared_distance);
@@ -207,8 +216,9 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
         in.surface.closed() && track.clear[v] > 1e-9 && (x.z() < floor_z) == (last.z() < floor_z);
     if (!kept) track.clear[v] = std::min(track.clear[v], 0.0);
     if (track.signed_low[v] > later) continue;
-    const double reach = std::max(later, -track.signed_low[v]);
-    if (reach > band) continue;  // deeper than the band: left out, as in the first pass
+    // Deeper than the band is left out, as in the first pass; but a bound
+    // that a large motion lowered past the band is not a depth.
+    const double reach = std::min(band, std::max(later, -track.signed_low[v]));
     SurfaceHit hit;
     if (in.proximity.closest_moved(v, x, reach * reach, hit)) {
       settle(v, x, hit, reach, kept);
