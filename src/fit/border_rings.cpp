@@ -118,15 +118,18 @@ constexpr double kGroundMargin = 0.03;
 // it, and rungs that lean only kGroundSlopeDeg back from the top edge would
 // pass through them: the back of the floor rectangle moves back until the
 // rung from every top-edge vertex T passes kGroundMargin behind every vertex
-// V below it (at V's height the rung from T to x lies at x_T + (x - x_T)
-// (z_T - z_V) / (z_T - z_floor)). A back that rises or reclines needs nothing.
+// V below it in its own and the neighbouring columns, which the ring faces
+// beside the rung span (at V's height the rung from T to x lies at
+// x_T + (x - x_T) (z_T - z_V) / (z_T - z_floor)). A vertex of a column
+// farther away is beside the rung, not under it. A back that rises or
+// reclines needs nothing.
 double back_clearance(const SeatGrid& g, double zmin) {
   const uint32_t top = g.rows;
   double x = -std::numeric_limits<double>::infinity();
   for (uint32_t j = 0; j <= g.cols; ++j) {
     const Eigen::Vector3d& t = g.vertex(top, j);
     for (uint32_t k = 0; k < top; ++k) {
-      for (uint32_t i = 0; i <= g.cols; ++i) {
+      for (uint32_t i = j > 0 ? j - 1 : 0; i <= std::min(j + 1, g.cols); ++i) {
         const Eigen::Vector3d& v = g.vertex(k, i);
         const double behind = v.x() + kGroundMargin - t.x();
         if (behind <= 0 || !(v.z() < t.z())) continue;
