@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/numeric.h"
+#include "grid/triangulated_validity.h"
 
 namespace seat {
 namespace {
@@ -115,14 +116,15 @@ constexpr double kGroundSlopeDeg = 20.0;
 constexpr double kGroundMargin = 0.03;
 
 // A trunk bent forward puts the top of the back in front of the rows under
-// it, and rungs that lean only kGroundSlopeDeg back from the top edge would
-// pass through them: the back of the floor rectangle moves back until the
-// rung from every top-edge vertex T passes kGroundMargin behind every vertex
-// V below it in its own and the neighbouring columns, which the ring faces
-// beside the rung span (at V's height the rung from T to x lies at
-// x_T + (x - x_T) (z_T - z_V) / (z_T - z_floor)). A vertex of a column
-// farther away is beside the rung, not under it. A back that rises or
-// reclines needs nothing.
+// it, and rungs that lean only kGroundSlopeDeg back from the top edge can
+// pass through them. A back edge of the floor rectangle that surely clears
+// them: the rung from every top-edge vertex T passes kGroundMargin behind
+// every vertex V below it in its own and the neighbouring columns, which
+// the ring faces beside the rung span (at V's height the rung from T to x
+// lies at x_T + (x - x_T) (z_T - z_V) / (z_T - z_floor)). A vertex farther
+// across is beside the rung, not under it. The margin is kept at V's height,
+// so a V just below T asks for far more than the seat needs: this is the
+// far end of clear_back_side's search, not the ring's edge.
 double back_clearance(const SeatGrid& g, double zmin) {
   const uint32_t top = g.rows;
   double x = -std::numeric_limits<double>::infinity();
@@ -140,40 +142,21 @@ double back_clearance(const SeatGrid& g, double zmin) {
   return x;
 }
 
-}  // namespace
+// The ground ring before its floor rectangle's back edge is chosen: the
+// grown grid with its sides' vertices in landing order, and the rectangle
+// around the ring's footprint (the back edge kGroundMargin behind it).
+struct GroundPlan {
+  SeatGrid out;
+  double zmin = 0, xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+};
 
-SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
-  SeatGrid out = grown(g);
-  const uint32_t R = g.rows, C = g.cols;
-  for (uint32_t k = 0; k <= R; ++k) {
-    for (uint32_t j = 0; j <= C; ++j) {
-      const int dk = k == 0 ? -1 : k == R ? 1 : 0;
-      const int dj = j == 0 ? -1 : j == C ? 1 : 0;
-      if (dk == 0 && dj == 0) continue;
-      // Edge vertices move once; a corner moves along both lines.
-      const Eigen::Vector3d& v = g.vertex(k, j);
-      const Eigen::Vector3d along_row = dk != 0 ? outward(g, k, j, dk, 0) : Eigen::Vector3d::Zero();
-      const Eigen::Vector3d along_col = dj != 0 ? outward(g, k, j, 0, dj) : Eigen::Vector3d::Zero();
-      const uint32_t ok = static_cast<uint32_t>(static_cast<int>(k) + 1 + dk);
-      const uint32_t oj = static_cast<uint32_t>(static_cast<int>(j) + 1 + dj);
-      if (dk != 0) out.vertices[out.vertex_index(ok, j + 1)] = v + along_row * width;
-      if (dj != 0) out.vertices[out.vertex_index(k + 1, oj)] = v + along_col * width;
-      if (dk != 0 && dj != 0)
-        out.vertices[out.vertex_index(ok, oj)] = v + (along_row + along_col) * width;
-    }
-  }
-  // The ring never dips below the floor (the feet's plate lies on it).
-  const double floor = std::min(g.floor_z, lowest_z(g));
-  for (Eigen::Vector3d& v : out.vertices) v.z() = std::max(v.z(), floor);
-  mark_ring(out, SEAT_FACE_BORDER);
-  return out;
-}
-
-SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing, double min_front_x) {
-  SeatGrid out = grown(g);
+GroundPlan plan_ground_ring(const SeatGrid& g, double min_spacing, double min_front_x) {
+  GroundPlan plan;
+  plan.out = grown(g);
+  SeatGrid& out = plan.out;
   const uint32_t R = g.rows, C = g.cols;
   const double zmin = std::min(g.floor_z, lowest_z(g));
-  out.floor_z = zmin;
+  plan.zmin = out.floor_z = zmin;
   // Every boundary vertex drops to the floor along one direction, sloping
   // backwards: parallel rungs never cross, and a back that rises keeps its
   // rungs in order however it curves (docs/template.md).
@@ -204,10 +187,21 @@ SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing, double min_front
   }
   // The rectangle stands off the ring's footprint so no rung has zero length
   // (the feet's plate lies on the floor).
-  xmin = std::max(xmin - kGroundMargin, min_front_x);
-  xmax = std::max(xmax + kGroundMargin, back_clearance(g, zmin));
-  ymin -= kGroundMargin;
-  ymax += kGroundMargin;
+  plan.xmin = std::max(xmin - kGroundMargin, min_front_x);
+  plan.xmax = xmax + kGroundMargin;
+  plan.ymin = ymin - kGroundMargin;
+  plan.ymax = ymax + kGroundMargin;
+  return plan;
+}
+
+// The ring of the plan on the rectangle whose back edge lies at xmax.
+SeatGrid lay_ground_ring(const SeatGrid& g, const GroundPlan& plan, double xmax,
+                         double min_spacing) {
+  SeatGrid out = plan.out;
+  const uint32_t R = g.rows, C = g.cols;
+  const double zmin = plan.zmin, xmin = plan.xmin, ymin = plan.ymin, ymax = plan.ymax;
+  const double slope = std::tan(radians(kGroundSlopeDeg));
+  auto landing_x = [&](const Eigen::Vector3d& v) { return v.x() + (v.z() - zmin) * slope; };
   // Front (k = 0) and back (k = R) sides run along y; left and right along x.
   std::vector<double> front, back, left, right;
   for (uint32_t j = 0; j <= C; ++j) {
@@ -242,6 +236,80 @@ SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing, double min_front
   put(R + 2, C + 2, xmax, ymax);
   mark_ring(out, SEAT_FACE_GROUND);
   return out;
+}
+
+// Whether the ring's back side (its last row of faces) meets no other face,
+// split into triangles as a host would (grid/triangulated_validity.h).
+bool back_side_clear(const SeatGrid& ring) {
+  std::vector<std::array<uint32_t, 4>> quads;
+  quads.reserve(size_t{ring.rows} * ring.cols);
+  for (uint32_t r = 0; r < ring.rows; ++r)
+    for (uint32_t c = 0; c < ring.cols; ++c) quads.push_back(ring.quad(r, c));
+  const TriangulatedIntersections hits = find_triangulated_intersections(ring.vertices, quads);
+  for (uint32_t c = 0; c < ring.cols; ++c)
+    if (hits.involved[size_t{ring.rows - 1} * ring.cols + c] != 0) return false;
+  return true;
+}
+
+// A back side that cuts through the seat (a trunk bent forward over it): the
+// back edge moves back to the nearest place, within kClearanceSteps halvings
+// between where it was and back_clearance's bound, where the back side
+// clears the seat, and kGroundMargin further. If even the bound does not
+// clear it, the bound's ring is kept and the metrics say what is wrong.
+constexpr int kClearanceSteps = 8;
+
+SeatGrid clear_back_side(const SeatGrid& g, const GroundPlan& plan, double min_spacing) {
+  double cut = plan.xmax, clear = std::max(back_clearance(g, plan.zmin), plan.xmax);
+  SeatGrid ring = lay_ground_ring(g, plan, clear, min_spacing);
+  if (!back_side_clear(ring)) return ring;
+  for (int step = 0; step < kClearanceSteps; ++step) {
+    const double mid = 0.5 * (cut + clear);
+    SeatGrid trial = lay_ground_ring(g, plan, mid, min_spacing);
+    if (back_side_clear(trial)) {
+      clear = mid;
+      ring = std::move(trial);
+    } else {
+      cut = mid;
+    }
+  }
+  SeatGrid margin = lay_ground_ring(g, plan, clear + kGroundMargin, min_spacing);
+  return back_side_clear(margin) ? margin : ring;
+}
+
+}  // namespace
+
+SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
+  SeatGrid out = grown(g);
+  const uint32_t R = g.rows, C = g.cols;
+  for (uint32_t k = 0; k <= R; ++k) {
+    for (uint32_t j = 0; j <= C; ++j) {
+      const int dk = k == 0 ? -1 : k == R ? 1 : 0;
+      const int dj = j == 0 ? -1 : j == C ? 1 : 0;
+      if (dk == 0 && dj == 0) continue;
+      // Edge vertices move once; a corner moves along both lines.
+      const Eigen::Vector3d& v = g.vertex(k, j);
+      const Eigen::Vector3d along_row = dk != 0 ? outward(g, k, j, dk, 0) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d along_col = dj != 0 ? outward(g, k, j, 0, dj) : Eigen::Vector3d::Zero();
+      const uint32_t ok = static_cast<uint32_t>(static_cast<int>(k) + 1 + dk);
+      const uint32_t oj = static_cast<uint32_t>(static_cast<int>(j) + 1 + dj);
+      if (dk != 0) out.vertices[out.vertex_index(ok, j + 1)] = v + along_row * width;
+      if (dj != 0) out.vertices[out.vertex_index(k + 1, oj)] = v + along_col * width;
+      if (dk != 0 && dj != 0)
+        out.vertices[out.vertex_index(ok, oj)] = v + (along_row + along_col) * width;
+    }
+  }
+  // The ring never dips below the floor (the feet's plate lies on it).
+  const double floor = std::min(g.floor_z, lowest_z(g));
+  for (Eigen::Vector3d& v : out.vertices) v.z() = std::max(v.z(), floor);
+  mark_ring(out, SEAT_FACE_BORDER);
+  return out;
+}
+
+SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing, double min_front_x) {
+  const GroundPlan plan = plan_ground_ring(g, min_spacing, min_front_x);
+  SeatGrid ring = lay_ground_ring(g, plan, plan.xmax, min_spacing);
+  if (back_side_clear(ring)) return ring;
+  return clear_back_side(g, plan, min_spacing);
 }
 
 }  // namespace seat
