@@ -106,15 +106,24 @@ static void sideways_is_seated(void** state) {
              100 * m.contact_weight_share);
 }
 
-/* Feet tucked under: the kneeling seat, rescued by the last step (the rows
-   that cut rebuilt on the skeleton's planes); the pad carries the body. */
-static void kneeling_seat_and_skeleton_rows_step(void** state) {
+/* Feet tucked under: the kneeling seat (a pad under the shins and feet, a
+   riser behind the body, the lower back row leaning from it to the back) is
+   valid as the template builds it in every test shape, and the pad carries
+   the body. */
+static void kneeling_seat(void** state) {
   seat_context_t* ctx = *state;
-  const seat_metrics_t m = generate(ctx, SEAT_POSE_FEET_TUCKED_UNDER, 0);
-  check_valid(&m);
-  assert_true(m.structure & SEAT_STRUCTURE_KNEELING);
-  assert_int_equal(m.fit_step, SEAT_FIT_STEP_SKELETON_ROWS);
-  assert_true(m.contact_weight_share >= 0.5);
+  static const struct {
+    double female, stature, mass;
+  } shapes[] = {{0, 1.75, 75}, {1, 1.62, 62}, {0, 1.95, 100}, {1, 1.50, 48}, {0, 1.70, 110}};
+  for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; ++i) {
+    const seat_metrics_t m = generate_shape(ctx, SEAT_POSE_FEET_TUCKED_UNDER, shapes[i].female,
+                                            shapes[i].stature, shapes[i].mass, 0);
+    check_valid(&m);
+    assert_true(m.structure & SEAT_STRUCTURE_KNEELING);
+    assert_int_equal(m.fit_step, SEAT_FIT_STEP_TEMPLATE);
+    if (!(m.contact_weight_share >= 0.5))
+      fail_msg("shape %zu: the bed carries %.0f %% of the weight", i, 100 * m.contact_weight_share);
+  }
 }
 
 /* Only a pose without seat contact is refused, and the message says so. */
@@ -144,7 +153,7 @@ int main(void) {
       cmocka_unit_test(armrest_reasons),
       cmocka_unit_test(no_armrests_step),
       cmocka_unit_test(sideways_is_seated),
-      cmocka_unit_test(kneeling_seat_and_skeleton_rows_step),
+      cmocka_unit_test(kneeling_seat),
       cmocka_unit_test(standing_is_refused_for_no_seat_contact),
       cmocka_unit_test(planarity_is_reported),
   };

@@ -145,7 +145,8 @@ SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const Sea
                       ? build_initial_template(body, map.importance, softness, s.fit)
                       : build_advanced_template(body, map.importance, softness, s.fit);
   // Feet tucked under: a kneeling seat (docs/template.md, "Beyond the thesis").
-  if (s.fit.model == SEAT_MODEL_ADVANCED && feet_under_body(body)) lay_kneeling_pad(body, grid);
+  if (s.fit.model == SEAT_MODEL_ADVANCED && feet_under_body(body))
+    lay_kneeling_pad(body, softness, grid);
   progress.report(SEAT_STAGE_FIT, kFitTemplateBuilt);
   push_faces_out_of_body(body, softness, grid);
   progress.report(SEAT_STAGE_FIT, kFitPushedOut);

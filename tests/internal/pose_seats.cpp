@@ -45,11 +45,6 @@ std::vector<PoseSeat> library_seats() {
       if (e.status() == SEAT_ERR_UNSUPPORTED_POSE) continue;
       throw;
     }
-    // The kneeling seat's pad lies on the floor, where the optimisation's
-    // base constraints (docs/optimize.md) keep only the ground ring; the
-    // pipeline rejects what the solver makes of it (docs/template.md,
-    // "Beyond the thesis"), so its constraints are not the solver's to hold.
-    if (s.seat.grid.structure & SEAT_STRUCTURE_KNEELING) continue;
     out.push_back(std::move(s));
   }
   return out;
