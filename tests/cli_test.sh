@@ -97,6 +97,16 @@ set -e
 grep -q 'SEAT_ERR_UNSUPPORTED_POSE' "$work/err.txt" || fail "generate --pose standing: status"
 grep -q 'no seat contact' "$work/err.txt" || fail "generate --pose standing: reason"
 
+# --bone aims a bone of the manikin, --floor-height lowers the floor
+"$seat" generate --bone shin_l=-1,0,0 --bone shin_r=-1,0,0 --floor-height -0.3 --json -o "" \
+  > "$work/bone.json" || fail "generate --bone --floor-height: exit $?"
+grep -q '"leg_rest": true' "$work/bone.json" || fail "generate --bone: the shins are not stretched out"
+set +e
+"$seat" generate --bone shank_l=1,0,0 > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 2 ] || fail "generate --bone shank_l: exit $code, expected 2"
+grep -q 'expected ROLE=X,Y,Z' "$work/err.txt" || fail "generate --bone shank_l: message"
+
 # --body-out writes the posed body as a fixture; the seat fitted to it has the same grid
 "$seat" generate --body-out "$work/posed" --json -o "" > "$work/posed.json"
 test -s "$work/posed.obj" && test -s "$work/posed.skel.json" || fail "generate --body-out: no fixture"

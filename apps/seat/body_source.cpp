@@ -49,6 +49,32 @@ bool aim_at_bvh_frame(const BodySourceOptions& o, std::vector<double>& direction
   return true;
 }
 
+// --bone ROLE=X,Y,Z (seat_manikin_params_t.bone_directions): each named
+// bone turned onto that direction after the pose or the clip's frame. False
+// after printing a spec it cannot read.
+bool aim_named_bones(const std::vector<std::string>& specs, std::vector<double>& directions,
+                     seat_manikin_params_t& p) {
+  if (specs.empty()) return true;
+  directions.resize(3 * SEAT_ROLE_COUNT, 0.0);
+  for (const std::string& spec : specs) {
+    const size_t eq = spec.find('=');
+    int32_t role = 0;
+    for (int32_t r = 1; r < SEAT_ROLE_COUNT && eq != std::string::npos; ++r)
+      if (spec.compare(0, eq, seat_role_name(r)) == 0) role = r;
+    double d[3];
+    char tail = 0;
+    if (role == 0 ||
+        std::sscanf(spec.c_str() + eq + 1, "%lf,%lf,%lf%c", &d[0], &d[1], &d[2], &tail) != 3) {
+      std::fprintf(stderr, "seat: --bone \"%s\": expected ROLE=X,Y,Z with a role name (thigh_l)\n",
+                   spec.c_str());
+      return false;
+    }
+    std::copy(d, d + 3, directions.begin() + 3 * role);
+  }
+  p.bone_directions = {directions.data(), SEAT_ROLE_COUNT, 0, SEAT_SCALAR_F64, 3};
+  return true;
+}
+
 }  // namespace
 
 std::string manikin_vertices_help() {
@@ -88,6 +114,9 @@ void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
   c->add_option("--mass", o.mass_kg, manikin_mass_help());
   c->add_option("--pose", o.pose, "a pose of the library, by name or number");
   c->add_option("--vertices", o.vertices, manikin_vertices_help());
+  c->add_option("--bone", o.bones,
+                "ROLE=X,Y,Z: turn the manikin's bone onto this direction after the pose (Z up, "
+                "facing -X, left -Y; repeatable)");
   c->add_flag("--no-normals", o.no_normals, "fixtures and models: let seat compute the normals");
   c->add_option("--model", o.model, "a rigged body: glTF, GLB, FBX or DAE (through assimp)");
   c->add_option("--model-roles", o.model_roles,
@@ -170,6 +199,7 @@ int make_manikin_body(seat_context_t* ctx, const BodySourceOptions& o, MadeBody*
     out->name = o.pose;
     out->description = "seat manikin, pose " + o.pose;
   }
+  if (!aim_named_bones(o.bones, directions, p)) return 2;
   char shape[96];
   std::snprintf(shape, sizeof shape, ", sex %s, stature %g m", o.sex.c_str(), o.stature);
   out->description += shape;

@@ -1,5 +1,5 @@
 // Where a command's body comes from: the built-in manikin (--sex, --stature,
-// --mass, --pose, --vertices), the manikin in a BVH frame (--bvh, --frame),
+// --mass, --pose, --vertices, --bone), the manikin in a BVH frame (--bvh, --frame),
 // fixture bodies (--input/--skel or positional paths), or a rigged model read
 // through assimp (--model, --model-roles). `seat body`, `seat pressure` and
 // `seat generate` share these options, so all read bodies the same way.
@@ -25,6 +25,7 @@ struct BodySourceOptions {
   int vertices = SEAT_MANIKIN_VERTICES_DEFAULT;
   bool no_normals = false;
   std::string model, model_roles = "auto";
+  std::vector<std::string> bones;  // --bone ROLE=X,Y,Z: the manikin's bones aimed after the pose
 };
 
 // The help of --vertices, --stature and --mass, from seat.h's manikin ranges.

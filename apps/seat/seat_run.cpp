@@ -83,6 +83,10 @@ void add_seat_options(CLI::App* c, SeatOptions& o) {
               "initial model: a headrest face on its own, joined by a connector");
   c->add_flag("--allow-invalid", o.allow_invalid,
               "return a seat that cuts into the body or is invalid instead of failing");
+  c->add_option("--floor-height", o.floor_height,
+                "the floor's height in the body's units, at or below its lowest point (default: "
+                "the lowest point)")
+      ->expected(1);
 }
 
 void add_optimize_options(CLI::App* c, SeatOptions& o) {
@@ -109,6 +113,10 @@ seat_generate_params_t generate_params(const SeatOptions& o) {
   if (o.headrest) p.flags |= SEAT_GENERATE_HEADREST;
   if (o.allow_invalid) p.flags |= SEAT_GENERATE_ALLOW_INVALID;
   if (o.no_optimize) p.flags |= SEAT_GENERATE_NO_OPTIMIZE;
+  if (!o.floor_height.empty()) {
+    p.flags |= SEAT_GENERATE_FLOOR_HEIGHT;
+    p.floor_height = o.floor_height.front();
+  }
   if (o.smoothing_factor > 0) p.smoothing_factor = o.smoothing_factor;
   if (o.data_factor > 0) p.data_factor = o.data_factor;
   if (o.optimize_iterations > 0) p.optimize_iterations = o.optimize_iterations;

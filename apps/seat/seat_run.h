@@ -16,13 +16,15 @@ struct SeatOptions {
   uint64_t seed = 0;
   std::string model_variant = "advanced";
   bool no_armrests = false, no_border = false, allow_invalid = false, headrest = false;
+  std::vector<double> floor_height;  // --floor-height H: given once, or not at all
   // the mesh optimisation (docs/optimize.md); 0 keeps the library's default
   bool no_optimize = false;
   double smoothing_factor = 0, data_factor = 0;
   uint32_t optimize_iterations = 0;
 };
 
-// Registers --seed, --model-variant, --no-armrests, --no-border and --allow-invalid.
+// Registers --seed, --model-variant, --no-armrests, --no-border, --allow-invalid and
+// --floor-height.
 void add_seat_options(CLI::App* command, SeatOptions& o);
 
 // Registers --no-optimize, --smoothing-factor/--fs, --data-factor/--fd and
