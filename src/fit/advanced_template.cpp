@@ -58,12 +58,16 @@ class Builder {
   SeatGrid build();
 
  private:
+  // A leg rest's feet row runs on along the shins, under the heels.
+  int direction_row(int row) const {
+    return s_.variant.leg_rest && row == SEAT_ROW_FEET ? SEAT_ROW_SHINS : row;
+  }
   Eigen::Vector3d row_direction(int row, int side) const {
-    return seat::row_direction(body_, row, side);
+    return seat::row_direction(body_, direction_row(row), side);
   }
   Eigen::Vector3d lateral(int row) const { return lateral_axis(body_, row); }
   Eigen::Vector3d support_normal(int row, int side) const {
-    return seat::support_normal(body_, row, side);
+    return seat::support_normal(body_, direction_row(row), side);
   }
   // The fallback ladder's rows on the skeleton's support plane (a leg rest's
   // shin and feet rows among them).
@@ -87,6 +91,7 @@ class Builder {
   void fit_merged_leg_row(int row);
   void merge_crossed_legs();
   void merge_all_leg_rows();
+  void level_leg_rest();
   int kept_rows() const;
   void fit_upper_centres();
   void set_leg_lines(int row);
@@ -297,6 +302,28 @@ void Builder::merge_all_leg_rows() {
     if (merged_[row]) continue;
     fit_merged_leg_row(row);
     structure_ |= kMergedBit[row];
+  }
+}
+
+// A leg rest (docs/template.md, "The fallback ladder"): the feet and shin
+// rows of each leg (or of both, merged) share the lower of their two
+// skeleton planes, which have the same normal, so one flat rest clears the
+// calf and the heel; two parallel planes would leave a step at the ankle.
+void Builder::level_leg_rest() {
+  for (int c : {0, 1, 2}) {
+    if (c == 1 && !merged_[SEAT_ROW_FEET]) continue;
+    if (c != 1 && merged_[SEAT_ROW_FEET] != merged_[SEAT_ROW_SHINS]) return;
+    Plane& feet = seg_[SEAT_ROW_FEET][c].fit.plane;
+    Plane& shins = seg_[SEAT_ROW_SHINS][c].fit.plane;
+    const Eigen::Vector3d n = shins.normal;
+    const double lower = std::min(n.dot(feet.centre), n.dot(shins.centre));
+    for (int row : {SEAT_ROW_FEET, SEAT_ROW_SHINS}) {
+      Plane& plane = seg_[row][c].fit.plane;
+      const Eigen::Vector3d shift = n * (lower - n.dot(plane.centre));
+      plane.centre += shift;
+      RowFrame& frame = merged_[row] ? upper_frame_[row] : leg_frame_[row][c == 0 ? 0 : 1];
+      if (!merged_[row] || c == 1) frame.centre += shift;
+    }
   }
 }
 
@@ -528,6 +555,7 @@ SeatGrid Builder::build() {
   fit_leg_rows();
   if (s_.special_cases) merge_crossed_legs();
   if (s_.variant.merge_legs) merge_all_leg_rows();
+  if (s_.variant.leg_rest) level_leg_rest();
   rows_ = kept_rows();
   if (rows_ == SEAT_ROW_LOWER_BACK) structure_ |= SEAT_STRUCTURE_STOOL;
   fit_upper_centres();

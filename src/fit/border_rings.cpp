@@ -150,7 +150,7 @@ struct GroundPlan {
   double zmin = 0, xmin = 0, xmax = 0, ymin = 0, ymax = 0;
 };
 
-GroundPlan plan_ground_ring(const SeatGrid& g, double min_spacing, double min_front_x) {
+GroundPlan plan_ground_ring(const SeatGrid& g, double min_spacing) {
   GroundPlan plan;
   plan.out = grown(g);
   SeatGrid& out = plan.out;
@@ -187,7 +187,7 @@ GroundPlan plan_ground_ring(const SeatGrid& g, double min_spacing, double min_fr
   }
   // The rectangle stands off the ring's footprint so no rung has zero length
   // (the feet's plate lies on the floor).
-  plan.xmin = std::max(xmin - kGroundMargin, min_front_x);
+  plan.xmin = xmin - kGroundMargin;
   plan.xmax = xmax + kGroundMargin;
   plan.ymin = ymin - kGroundMargin;
   plan.ymax = ymax + kGroundMargin;
@@ -305,8 +305,8 @@ SeatGrid extrude_border_ring(const SeatGrid& g, double width) {
   return out;
 }
 
-SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing, double min_front_x) {
-  const GroundPlan plan = plan_ground_ring(g, min_spacing, min_front_x);
+SeatGrid add_ground_ring(const SeatGrid& g, double min_spacing) {
+  const GroundPlan plan = plan_ground_ring(g, min_spacing);
   SeatGrid ring = lay_ground_ring(g, plan, plan.xmax, min_spacing);
   if (back_side_clear(ring)) return ring;
   return clear_back_side(g, plan, min_spacing);

@@ -5,8 +5,6 @@
 // stays a convex quad.
 #pragma once
 
-#include <limits>
-
 #include "grid/seat_grid.h"
 
 namespace seat {
@@ -19,11 +17,8 @@ SeatGrid extrude_border_ring(const SeatGrid& grid, double width);
 // vertex)) on the axis-aligned rectangle around the grid's footprint. Along
 // each side they keep the order of the vertices above them, at least
 // min_spacing apart: a small quadratic programme solved exactly (isotonic
-// regression with bounds). The rectangle's front edge stays at or behind
-// min_front_x (a leg rest: the ring stands under the seat only), its back
-// edge behind a back that leans forward over the seat (docs/template.md,
-// "Rings").
-SeatGrid add_ground_ring(const SeatGrid& grid, double min_spacing,
-                         double min_front_x = -std::numeric_limits<double>::infinity());
+// regression with bounds). The rectangle's back edge stands behind a back
+// that leans forward over the seat (docs/template.md, "The back skirt").
+SeatGrid add_ground_ring(const SeatGrid& grid, double min_spacing);
 
 }  // namespace seat

@@ -5,7 +5,6 @@
 
 #include <array>
 #include <chrono>
-#include <limits>
 
 #include "core/error.h"
 #include "fit/advanced_template.h"
@@ -35,21 +34,10 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // Armrests and rings on the fitted grid: the geometry, before any scoring.
 // The advanced model's armrests become grid columns (4.3.4); the initial
 // model's stay apart and are joined last, to the finished seat face (4.2.4).
-// A leg rest's ground ring stands under the seat only: its floor rectangle
-// starts under the seat row's front edge (docs/template.md, "The fallback
-// ladder").
-double ground_front_limit(const SeatGrid& fitted, const FitSettings& settings) {
-  double x = -std::numeric_limits<double>::infinity();
-  if (!settings.variant.leg_rest || fitted.rows <= SEAT_ROW_SEAT) return x;
-  for (uint32_t j = 0; j <= fitted.cols; ++j) x = std::max(x, fitted.vertex(SEAT_ROW_SEAT, j).x());
-  return x;
-}
-
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
                     const std::vector<double>& softness, SeatGrid grid, bool armrests,
                     std::array<uint32_t, 2>& codes) {
   const bool detached = settings.model == SEAT_MODEL_INITIAL;
-  const double front_limit = ground_front_limit(grid, settings);
   std::array<ArmrestFit, 2> fits;
   if (armrests) {
     for (int side : {-1, +1}) {
@@ -60,7 +48,7 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   if (settings.border) {
     grid = extrude_border_ring(grid, 0.5 * settings.border_width);
-    grid = add_ground_ring(grid, 2.0 * settings.min_edge_length, front_limit);
+    grid = add_ground_ring(grid, 2.0 * settings.min_edge_length);
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
