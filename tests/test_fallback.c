@@ -31,6 +31,51 @@ static seat_metrics_t generate_shape(seat_context_t* ctx, int32_t pose, double f
   return m;
 }
 
+/* One of the manikin's bones turned onto a direction after the upright pose
+   (seat_manikin_params_t.bone_directions; Z up, facing -X, left -Y). */
+typedef struct {
+  int32_t role;
+  double direction[3];
+} aimed_bone_t;
+
+/* The upright manikin with some bones aimed, seated with the defaults; a
+   negative floor_height puts the floor that far below its lowest point. */
+static seat_metrics_t generate_aimed(seat_context_t* ctx, const aimed_bone_t* bones, size_t count,
+                                     double floor_height) {
+  double directions[SEAT_ROLE_COUNT][3];
+  memset(directions, 0, sizeof directions);
+  for (size_t i = 0; i < count; ++i) memcpy(directions[bones[i].role], bones[i].direction, 24);
+  seat_manikin_params_t mp;
+  seat_manikin_params_init(&mp);
+  mp.bone_directions.data = directions;
+  mp.bone_directions.count = SEAT_ROLE_COUNT;
+  mp.bone_directions.scalar_type = SEAT_SCALAR_F64;
+  mp.bone_directions.components = 3;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  if (floor_height < 0) {
+    p.flags |= SEAT_GENERATE_FLOOR_HEIGHT;
+    p.floor_height = floor_height;
+  }
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), SEAT_OK, NULL);
+  seat_metrics_t m;
+  memset(&m, 0, sizeof m);
+  m.struct_size = sizeof m;
+  assert_int_equal(seat_result_metrics(r, &m), SEAT_OK);
+  seat_result_destroy(r);
+  seat_body_destroy(body);
+  return m;
+}
+
+static void check_step(const seat_metrics_t* m, int32_t step) {
+  if (m->fit_step != (uint32_t)step)
+    fail_msg("fit step %s, expected %s", seat_fit_step_name((int32_t)m->fit_step),
+             seat_fit_step_name(step));
+}
+
 static seat_metrics_t generate(seat_context_t* ctx, int32_t pose, uint32_t flags) {
   return generate_shape(ctx, pose, 0, 0, 0, flags);
 }
@@ -88,6 +133,62 @@ static void no_armrests_step(void** state) {
   assert_true(m.armrest_left == SEAT_ARMREST_BROKE_SEAT ||
               m.armrest_right == SEAT_ARMREST_BROKE_SEAT);
   assert_int_equal(m.structure & (SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT), 0);
+}
+
+/* The second step: the left knee out to the side (the thigh 24 degrees
+   from forward, the shin down). The template's own row under each leg cut
+   62.5 mm into the left thigh; one plane under both legs clears it. */
+static void merged_legs_step(void** state) {
+  const aimed_bone_t bones[] = {{SEAT_ROLE_THIGH_L, {-0.9, -0.4, 0}},
+                                {SEAT_ROLE_SHIN_L, {-0.3, 0, -1}}};
+  const seat_metrics_t m = generate_aimed(*state, bones, 2, 0);
+  check_valid(&m);
+  check_step(&m, SEAT_FIT_STEP_MERGED_LEGS);
+  const uint32_t merged =
+      SEAT_STRUCTURE_MERGED_FEET | SEAT_STRUCTURE_MERGED_SHINS | SEAT_STRUCTURE_MERGED_THIGHS;
+  assert_int_equal(m.structure & merged, merged);
+}
+
+/* The third step: legs stretched out in front, rising 11 degrees, the feet
+   off a floor 35 cm below the buttocks (a lounge chair). The template's feet
+   row stood in front of the soles and cut 112.9 mm into the feet (19
+   self-intersecting faces), merging did not help; the leg rest, flat under
+   each calf and heel, is valid and carries the body. */
+static void leg_rest_step(void** state) {
+  const aimed_bone_t bones[] = {{SEAT_ROLE_THIGH_L, {-1, 0, 0.2}},
+                                {SEAT_ROLE_THIGH_R, {-1, 0, 0.2}},
+                                {SEAT_ROLE_SHIN_L, {-1, 0, 0.2}},
+                                {SEAT_ROLE_SHIN_R, {-1, 0, 0.2}}};
+  const seat_metrics_t m = generate_aimed(*state, bones, 4, -0.35);
+  check_valid(&m);
+  check_step(&m, SEAT_FIT_STEP_LEG_REST);
+  assert_true(m.structure & SEAT_STRUCTURE_LEG_REST);
+  assert_true(m.contact_weight_share >= 0.5);
+}
+
+/* The fourth step: the arms hanging at the sides, the forearms 14 degrees
+   back from vertical. The outer columns, 2 cm wider than the trunk, cut 62.7 mm into
+   the arms (merging the leg rows did not help); no wider than the trunk,
+   they clear them. */
+static void narrow_outer_step(void** state) {
+  const aimed_bone_t bones[] = {{SEAT_ROLE_UPPER_ARM_L, {0, 0, -1}},
+                                {SEAT_ROLE_UPPER_ARM_R, {0, 0, -1}},
+                                {SEAT_ROLE_FOREARM_L, {0.25, 0, -1}},
+                                {SEAT_ROLE_FOREARM_R, {0.25, 0, -1}}};
+  const seat_metrics_t m = generate_aimed(*state, bones, 4, 0);
+  check_valid(&m);
+  check_step(&m, SEAT_FIT_STEP_NARROW_OUTER);
+}
+
+/* The last step: the left knee out to the side and raised (the thigh 27
+   degrees from forward, 11 up). The fitted rows cut 95.9 mm, merged 69.4 mm,
+   narrowed 67.4 mm; the offending rows rebuilt on the skeleton's support
+   planes clear the body. */
+static void skeleton_rows_step(void** state) {
+  const aimed_bone_t bones[] = {{SEAT_ROLE_THIGH_L, {-0.9, -0.45, 0.2}}};
+  const seat_metrics_t m = generate_aimed(*state, bones, 1, 0);
+  check_valid(&m);
+  check_step(&m, SEAT_FIT_STEP_SKELETON_ROWS);
 }
 
 /* Sideways sits on the template's own leg rows (each follows its leg) and
@@ -152,6 +253,10 @@ int main(void) {
       cmocka_unit_test(names_are_static_and_total),
       cmocka_unit_test(armrest_reasons),
       cmocka_unit_test(no_armrests_step),
+      cmocka_unit_test(merged_legs_step),
+      cmocka_unit_test(leg_rest_step),
+      cmocka_unit_test(narrow_outer_step),
+      cmocka_unit_test(skeleton_rows_step),
       cmocka_unit_test(sideways_is_seated),
       cmocka_unit_test(kneeling_seat),
       cmocka_unit_test(standing_is_refused_for_no_seat_contact),
