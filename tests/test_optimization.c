@@ -216,16 +216,47 @@ static double largest_move(const grid* a, const grid* b) {
   return most;
 }
 
+/* The largest move of a vertex that is no corner of a supporting face. */
+static double largest_move_off_support(seat_context_t* ctx, const seat_body_t* body, const grid* a,
+                                       const grid* b) {
+  seat_result_t* r = NULL;
+  assert_int_equal(seat_generate(ctx, body, NULL, NULL, &r), SEAT_OK);
+  const uint64_t faces = (uint64_t)b->rows * b->cols;
+  seat_face_t* f = malloc(sizeof(seat_face_t) * faces);
+  uint64_t written = 0;
+  assert_int_equal(seat_result_copy_faces(r, f, faces, &written), SEAT_OK);
+  seat_result_destroy(r);
+  const uint32_t C = b->cols;
+  char* corner = calloc((size_t)(b->rows + 1) * (C + 1), 1);
+  for (uint32_t i = 0; i < b->rows; ++i)
+    for (uint32_t j = 0; j < C; ++j)
+      if (f[i * C + j].kind == SEAT_FACE_SUPPORT)
+        corner[i * (C + 1) + j] = corner[(i + 1) * (C + 1) + j] =
+            corner[(i + 1) * (C + 1) + j + 1] = corner[i * (C + 1) + j + 1] = 1;
+  double most = 0;
+  for (uint64_t i = 0; i < (uint64_t)(b->rows + 1) * (C + 1); ++i) {
+    const double d = edge(a->v + 3 * i, b->v + 3 * i);
+    if (!corner[i] && d > most) most = d;
+  }
+  free(corner);
+  free(f);
+  return most;
+}
+
 static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_RECLINED_110);
   grid fitted = generate_fitted(ctx, body);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
-  p.data_factor = 1e6; /* a huge data term: nothing may move */
+  p.data_factor = 1e6; /* a huge data term: the solver moves nothing */
   grid held = generate(ctx, body, &p);
   assert_int_equal(held.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
-  assert_true(largest_move(&fitted, &held) < 1e-4);
+  /* and the planar step after it only the supporting faces' corners, which
+     it makes planar within 1 % (docs/template.md, "Planar supporting faces") */
+  assert_true(held.m.max_support_planarity <= 0.01);
+  assert_true(fitted.m.max_support_planarity > 0.01);
+  assert_true(largest_move_off_support(ctx, body, &fitted, &held) < 1e-4);
   assert_true(fabs(held.m.visual_error_after - held.m.visual_error_before) <
               1e-3 * held.m.visual_error_before);
   /* raising f_S lowers VE, solved to convergence so only f_S decides */

@@ -66,6 +66,8 @@ void count_short_edges(const SeatGrid& grid, const QuadMesh& mesh, double limit,
   out.min_edge_length = std::isfinite(shortest) ? shortest : 0.0;
 }
 
+}  // namespace
+
 // Convex when every turn (e_i x e_i+1) . n is positive, n the best-fit
 // normal. The turns are the same whether or not the quad is first projected
 // onto the plane (the off-plane parts drop out of the triple product), so no
@@ -84,6 +86,8 @@ bool is_convex(const std::array<Eigen::Vector3d, 4>& q) {
   }
   return true;
 }
+
+namespace {
 
 // Worst planarity over all quads and over the supporting ones; the faces
 // outside the grid support nothing they were fitted to but the armrest's

@@ -4,6 +4,8 @@
 // included; and how far the quads are from planar.
 #pragma once
 
+#include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -24,5 +26,8 @@ struct GridValidity {
 };
 
 GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length);
+
+// Whether a quad (corners in order) is convex, as the validity judges it.
+bool is_convex(const std::array<Eigen::Vector3d, 4>& quad);
 
 }  // namespace seat

@@ -14,6 +14,7 @@
 #include "fit/initial_template.h"
 #include "fit/kneeling_pad.h"
 #include "fit/penetration_repair.h"
+#include "fit/planar_seat.h"
 #include "fit/pose_screening.h"
 #include "pipeline/fallback_ladder.h"
 
@@ -62,6 +63,18 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
 // within one point (docs/optimize.md, "In the pipeline").
 constexpr double kMaxShareLoss = 0.01;
 
+// The planar candidates' contact costs (fit/planar_seat.h), tried in turn:
+// the corners that carry the body held hardest first, then softer, then
+// the plain least change; the first seat that is sound is kept.
+constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
+
+// A planar seat keeps what the seat it came from achieved: the supported
+// share and the share the elastic bed carries, each within a point.
+bool keeps_achievement(const SeatMetrics& before, const SeatMetrics& planar) {
+  return before.supported_weight_share - planar.supported_weight_share <= kMaxShareLoss &&
+         before.contact_weight_share - planar.contact_weight_share <= kMaxShareLoss;
+}
+
 uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized) {
   if (optimized.penetrating_vertices > 0) return SEAT_OPTIMIZE_REJECTED_CUT;
   if (optimized.validity != 0) return SEAT_OPTIMIZE_REJECTED_INVALID;
@@ -105,6 +118,23 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
   r.violations = solved.violations;
   out.grid = std::move(solved.grid);
   out.metrics = std::move(m);
+}
+
+// One planar candidate of the seat (docs/template.md, "Planar supporting
+// faces"): the supporting faces projected with the corners near the body
+// costing contact_cost more to move, the cuts that left cleared and the
+// faces projected again; true when it is not broken.
+bool planar_candidate(const PosedBody& body, const std::vector<double>& softness, bool border,
+                      double contact_cost, SeatJudge& judge, SeatGrid& planar, SeatMetrics& m) {
+  const std::vector<uint8_t> floor = border ? outer_ring(planar) : std::vector<uint8_t>();
+  planarize_seat(body, planar, border, contact_cost);
+  m = judge.score(planar);
+  if (m.penetrating_vertices > 0 && m.validity == 0 &&
+      clear_cuts(body, softness, planar, border ? &floor : nullptr, &m.face_cuts)) {
+    planarize_seat(body, planar, border, contact_cost);
+    m = judge.score(planar);
+  }
+  return !seat_is_broken(m);
 }
 
 }  // namespace
@@ -187,6 +217,27 @@ void optimize_stage(const SeatSettings& s, SeatJudge& judge, const Progress& pro
     optimize_seat(s.optimize, progress, judge, out);
   } else {
     progress.report(SEAT_STAGE_METRICS, 0.0);
+  }
+}
+
+// The seat's supporting faces made planar, the optimisation stage's last
+// step (docs/template.md, "Planar supporting faces"): the first candidate
+// that is sound and keeps what the seat achieved is the seat; where none
+// does, the seat stays as it is.
+void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
+                  GeneratedSeat& out) {
+  if (!s.fit.optimize || seat_is_broken(out.metrics)) return;
+  for (size_t k = 0; k < kContactCosts.size(); ++k) {
+    progress.report(SEAT_STAGE_METRICS, (k + 1.0) / (kContactCosts.size() + 1.0));
+    SeatGrid planar = out.grid;
+    SeatMetrics m;
+    if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], judge,
+                         planar, m) &&
+        keeps_achievement(out.metrics, m)) {
+      out.grid = std::move(planar);
+      out.metrics = std::move(m);
+      return;
+    }
   }
 }
 

@@ -20,6 +20,7 @@ class SeatJudge {
       : body_(body), map_(map), settings_(settings) {}
   SeatMetrics score(const SeatGrid& grid);
   double seconds() const { return seconds_; }
+  const PosedBody& body() const { return body_; }
 
  private:
   const PosedBody& body_;
@@ -55,5 +56,12 @@ void refuse_broken_seat(const SeatMetrics& metrics);
 // achieved (docs/optimize.md, "In the pipeline").
 void optimize_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
                     GeneratedSeat& out);
+
+// With the optimisation on, its last step: the supporting faces of a seat
+// that is not broken made planar within 1 % (fit/planar_seat.h) where that
+// keeps it sound, its supported share and the share the elastic bed
+// carries each within a point (docs/template.md, "Planar supporting faces").
+void planar_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
+                  GeneratedSeat& out);
 
 }  // namespace seat
