@@ -69,10 +69,17 @@ constexpr double kMaxShareLoss = 0.01;
 constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
 
 // A planar seat keeps what the seat it came from achieved: the supported
-// share and the share the elastic bed carries, each within a point.
+// share within a point, and the share the elastic bed carries (up to all
+// the weight: where it settled carrying more, carrying all of it keeps
+// that) within a tenth of the weight. The bed settles by iterations, and
+// millimetre moves shift its share by several points either way
+// (docs/template.md, "Planar supporting faces"); the bound keeps a planar
+// seat from making it collapse.
+constexpr double kMaxBedLoss = 0.1;
+
 bool keeps_achievement(const SeatMetrics& before, const SeatMetrics& planar) {
   return before.supported_weight_share - planar.supported_weight_share <= kMaxShareLoss &&
-         before.contact_weight_share - planar.contact_weight_share <= kMaxShareLoss;
+         std::min(before.contact_weight_share, 1.0) - planar.contact_weight_share <= kMaxBedLoss;
 }
 
 uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized) {
