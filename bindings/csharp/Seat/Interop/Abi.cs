@@ -111,6 +111,15 @@ namespace Seat.Interop {
     public const int SEAT_POSE_CHAISE_LYING_BACK = 18;
     public const int SEAT_POSE_STANDING = 19;
     public const int SEAT_POSE_COUNT = 20;
+    public const double SEAT_MANIKIN_STATURE_DEFAULT_M = 1.75;
+    public const double SEAT_MANIKIN_STATURE_MIN_M = 1.40;
+    public const double SEAT_MANIKIN_STATURE_MAX_M = 2.10;
+    public const double SEAT_MANIKIN_MASS_DEFAULT_KG = 75.0;
+    public const double SEAT_MANIKIN_MASS_MIN_KG = 40.0;
+    public const double SEAT_MANIKIN_MASS_MAX_KG = 150.0;
+    public const int SEAT_MANIKIN_VERTICES_DEFAULT = 12000;
+    public const int SEAT_MANIKIN_VERTICES_MIN = 3000;
+    public const int SEAT_MANIKIN_VERTICES_MAX = 50000;
     // importance map
     public const uint SEAT_IMPORTANCE_FRICTIONLESS = 1;
     public const uint SEAT_IMPORTANCE_FLOOR = 2;
