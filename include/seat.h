@@ -60,7 +60,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 6
+#define SEAT_VERSION_MINOR 7
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -976,6 +976,96 @@ typedef struct seat_metrics_s {
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);
+
+/* ---- contact pressure per vertex (since 0.7.0) ----------------------------
+ *
+ * The elastic bed's contact pressure (the contact_* metrics; docs/metrics.md,
+ * "Contact pressure per vertex"), in Pa whatever the body's units, for
+ * colouring a body or a seat. dst NULL asks for the size.
+ *
+ * Body: one value per body vertex, what its spring pushes with where the
+ * body settled, 0 where it does not touch the seat. The largest is
+ * contact_peak_pressure_pa, and the sum of pressure x vertex area (a third of
+ * the area of the triangles around it, in m^2) is contact_load_n.
+ *
+ * Seat: one value per seat vertex, the grid's (seat_result_copy_vertices)
+ * then those outside it (seat_result_copy_extra_vertices). Each pressing body
+ * vertex's force (pressure x area) and area are shared among the corners of
+ * the seat triangle it presses on (the quads split along the v(r, c) -
+ * v(r + 1, c + 1) diagonal), by the barycentric coordinates of its closest
+ * point; a seat vertex's pressure is the force it received over the area it
+ * received, 0 where nothing presses. So it is an area-weighted mean of the
+ * body pressures around it and never above the peak. The faces outside the
+ * grid get 0: the bed rests the body on the grid.
+ */
+SEAT_API seat_status_t seat_result_copy_body_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written);
+SEAT_API seat_status_t seat_result_copy_seat_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written);
+
+/* ---- the printable solid (since 0.7.0) ------------------------------------
+ *
+ * docs/solid.md. The seat surface (the grid, each quad split as above)
+ * thickened away from the body: the surface itself, its offset by the
+ * thickness along the angle-weighted vertex normals, and a rim along its
+ * boundary; a closed, oriented (counter-clockwise seen from outside),
+ * 2-manifold triangle mesh, checked to have no two triangles that meet except
+ * where they share vertices, with the exact triangle test the seat's validity
+ * uses. The faces outside the grid (the initial model's armrests) are left
+ * out: their connector shares an edge with the seat face that three faces
+ * use, which no single 2-manifold can keep; the stats count them.
+ *
+ * A thickness the surface's curvature cannot take is refused with
+ * SEAT_ERR_OUT_OF_RANGE and a message that names the largest that works
+ * (seat_solid_max_thickness gives it as a number): an offset by t collapses
+ * where the surface bends away from the body with a radius below t, measured
+ * along its edges (docs/solid.md), and any thickness whose solid is not
+ * sound is refused too. SEAT_ERR_INVALID_INPUT: no thickness works (a seat
+ * surface that intersects itself, from SEAT_GENERATE_ALLOW_INVALID).
+ */
+typedef struct seat_solid seat_solid_t;
+
+typedef struct seat_solid_params_s {
+  uint32_t struct_size; /* sizeof(seat_solid_params_t) */
+  uint32_t flags;       /* must be 0 */
+  double thickness;     /* the body's units, > 0; 0 = 0.01 m */
+  uint8_t reserved[48]; /* must be zero */
+} seat_solid_params_t;
+
+SEAT_API void seat_solid_params_init(seat_solid_params_t* params);
+/* params may be NULL for the defaults. The solid does not refer to the
+   result: either may be destroyed first. */
+SEAT_API seat_status_t seat_solid_create(seat_context_t* ctx, const seat_result_t* result,
+                                         const seat_solid_params_t* params, seat_solid_t** out);
+SEAT_API void seat_solid_destroy(seat_solid_t* solid);
+/* The largest thickness seat_solid_create accepts for this result, in the
+   body's units (the figure its refusal names); 0 when none does. */
+SEAT_API seat_status_t seat_solid_max_thickness(seat_context_t* ctx, const seat_result_t* result,
+                                                double* thickness);
+
+typedef struct seat_solid_stats_s {
+  uint32_t struct_size;    /* set by the caller: sizeof(seat_solid_stats_t) */
+  uint32_t faces_left_out; /* faces outside the grid not in the solid */
+  uint64_t vertex_count;
+  uint64_t triangle_count;
+  double thickness; /* the body's units */
+  double volume;    /* enclosed, units^3 */
+  double bbox_min[3];
+  double bbox_max[3];
+} seat_solid_stats_t;
+
+/* Fills *stats up to stats->struct_size (at least up to volume); bytes past
+   the library's own struct are zeroed. */
+SEAT_API seat_status_t seat_solid_stats(const seat_solid_t* solid, seat_solid_stats_t* stats);
+/* 3 doubles a vertex (caller's axes and units), 3 indices a triangle; dst
+   NULL asks for the size. Vertices 0 .. V-1 are the seat surface's (the
+   grid's, as seat_result_copy_vertices gives them), V .. 2V-1 their offsets. */
+SEAT_API seat_status_t seat_solid_copy_vertices(const seat_solid_t* solid, double* dst,
+                                                uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_solid_copy_triangles(const seat_solid_t* solid, uint32_t* dst,
+                                                 uint64_t capacity, uint64_t* written);
 
 #ifdef __cplusplus
 }

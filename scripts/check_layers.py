@@ -24,6 +24,8 @@ LAYERS = {
     "optimize": ["core", "body", "geometry", "grid"],
     "subdivide": ["core", "body", "geometry", "grid"],
     "metrics": ["core", "body", "importance", "geometry", "grid"],
+    # the printable solid: made from a finished seat's surface, read by the shim
+    "solid": ["core", "geometry", "grid"],
 }
 # src/pipeline orchestrates every stage; bindings/c may read all of src/.
 LAYERS["pipeline"] = sorted(LAYERS)

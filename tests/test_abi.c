@@ -241,6 +241,18 @@ PIN(offsetof(seat_plane_t, normal) == 24);
 PIN(offsetof(seat_plane_t, part) == 48);
 PIN(offsetof(seat_plane_t, method) == 56);
 PIN(offsetof(seat_plane_t, supported_weight) == 64);
+PIN(sizeof(seat_solid_params_t) == 64);
+PIN(offsetof(seat_solid_params_t, flags) == 4);
+PIN(offsetof(seat_solid_params_t, thickness) == 8);
+PIN(offsetof(seat_solid_params_t, reserved) == 16);
+PIN(sizeof(seat_solid_stats_t) == 88);
+PIN(offsetof(seat_solid_stats_t, faces_left_out) == 4);
+PIN(offsetof(seat_solid_stats_t, vertex_count) == 8);
+PIN(offsetof(seat_solid_stats_t, triangle_count) == 16);
+PIN(offsetof(seat_solid_stats_t, thickness) == 24);
+PIN(offsetof(seat_solid_stats_t, volume) == 32);
+PIN(offsetof(seat_solid_stats_t, bbox_min) == 40);
+PIN(offsetof(seat_solid_stats_t, bbox_max) == 64);
 #endif
 
 /* The run-time half: the library a host loads agrees with the header. */
@@ -257,6 +269,10 @@ static void runtime_matches_header(void** state) {
   seat_importance_params_init(&ip);
   assert_int_equal(ip.struct_size, sizeof ip);
   assert_int_equal(ip.supported_roles, SEAT_IMPORTANCE_DEFAULT_ROLES);
+  seat_solid_params_t sp;
+  seat_solid_params_init(&sp);
+  assert_int_equal(sp.struct_size, sizeof sp);
+  assert_true(sp.thickness == 0); /* the default, 0.01 m */
 }
 
 int main(void) {

@@ -32,11 +32,7 @@ BodyInput to_input(const seat_body_desc_t& d) {
   return in;
 }
 
-void put3(double* dst, const Eigen::Vector3d& v) {
-  dst[0] = v.x();
-  dst[1] = v.y();
-  dst[2] = v.z();
-}
+using capi::put3;
 
 }  // namespace
 
@@ -126,11 +122,7 @@ SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* d
 SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body, uint32_t* dst,
                                                 uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const auto& triangles = body->body.triangles;
-  const seat_status_t status = capi::copy_out_size(3 * triangles.size(), dst, capacity, written);
-  if (status != SEAT_OK || dst == nullptr) return status;
-  std::memcpy(dst, triangles.data(), triangles.size() * sizeof triangles[0]);
-  return SEAT_OK;
+  return capi::copy_triples(body->body.triangles, dst, capacity, written);
 }
 
 }  // extern "C"

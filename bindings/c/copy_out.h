@@ -44,6 +44,22 @@ seat_status_t copy_vectors(const std::vector<Eigen::Vector3d>& vectors, Convert 
   return SEAT_OK;
 }
 
+// Index triples (triangles) as 3 uint32_t each.
+template <typename Triples>
+seat_status_t copy_triples(const Triples& triples, uint32_t* dst, uint64_t capacity,
+                           uint64_t* written) {
+  const seat_status_t status = copy_out_size(3 * triples.size(), dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  std::memcpy(dst, triples.data(), triples.size() * sizeof triples[0]);
+  return SEAT_OK;
+}
+
+inline void put3(double* dst, const Eigen::Vector3d& v) {
+  dst[0] = v.x();
+  dst[1] = v.y();
+  dst[2] = v.z();
+}
+
 // Writes `full` (whose struct_size is already the caller's `size`) into the
 // caller's struct: the caller's bytes the library knows, zeros past them.
 template <typename T>

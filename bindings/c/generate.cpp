@@ -1,6 +1,7 @@
 // seat_generate and seat_result_*: gate the params, check the importance map
 // belongs to the body, run the pipeline, keep the result; read-outs convert
 // to the caller's axes and units.
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -8,21 +9,15 @@
 #include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
 #include "bindings/c/importance_handle.h"
+#include "bindings/c/result_handle.h"
 #include "bindings/c/struct_gate.h"
 #include "body/body_stats.h"
 #include "fit/fit_settings.h"
 #include "grid/extra_faces.h"
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
-#include "pipeline/generate_seat.h"
 
 using namespace seat;
-
-struct seat_result {
-  GeneratedSeat seat;
-  Frame frame;
-  ExtraFaces extra;  // the faces outside the grid, flattened once (no allocation in a copy-out)
-};
 
 namespace {
 
@@ -251,6 +246,26 @@ SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat
     out.supported_weight = p.supported_weight;
     dst[i] = out;
   }
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_body_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  return capi::copy_scalars(result->seat.metrics.contact_pressure, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_seat_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<double>& grid = result->seat.metrics.grid_contact_pressure;
+  const size_t extra = result->extra.vertices.size();
+  const seat_status_t status = capi::copy_out_size(grid.size() + extra, dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  std::memcpy(dst, grid.data(), grid.size() * sizeof(double));
+  std::fill(dst + grid.size(), dst + grid.size() + extra, 0.0);  // the bed rests on the grid
   return SEAT_OK;
 }
 

@@ -39,6 +39,27 @@ struct Box3 {
   }
 };
 
+// Every pair of overlapping boxes, each once, in a fixed order: a sweep along
+// x over the boxes sorted by their low x (index breaking ties), each compared
+// only with those that start before it ends. Near-linear for the boxes of a
+// surface's faces. visit(a, b) gets the earlier box in that order first.
+template <class Visit>
+void for_each_overlapping_pair(const std::vector<Box3>& boxes, Visit&& visit) {
+  std::vector<uint32_t> order(boxes.size());
+  for (uint32_t f = 0; f < order.size(); ++f) order[f] = f;
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return boxes[a].lo.x() < boxes[b].lo.x() || (boxes[a].lo.x() == boxes[b].lo.x() && a < b);
+  });
+  for (size_t i = 0; i < order.size(); ++i) {
+    const uint32_t a = order[i];
+    for (size_t j = i + 1; j < order.size(); ++j) {
+      const uint32_t b = order[j];
+      if (boxes[b].lo.x() > boxes[a].hi.x()) break;
+      if (boxes[a].overlaps(boxes[b])) visit(a, b);
+    }
+  }
+}
+
 // A median-split tree, built once per seat. Its leaves (their boxes and the
 // items they hold) depend on the boxes alone; callers break ties by item, so
 // no answer depends on the order a query happens to visit them in.

@@ -56,6 +56,9 @@ class SeatSurface {
   double floor_z() const { return floor_z_; }
   // Unit, towards the body (the quad's right-hand-rule side).
   const Eigen::Vector3d& normal(uint32_t triangle) const { return normals_[triangle]; }
+  // A triangle's corners, as grid vertex indices, and a grid vertex.
+  const std::array<uint32_t, 3>& corners(uint32_t triangle) const { return triangles_[triangle]; }
+  const Eigen::Vector3d& vertex(uint32_t v) const { return vertices_[v]; }
 
   // The closest point within sqrt(bound_sq). Ties go to the lowest triangle
   // index; hint (a triangle likely to be close) only speeds the scan up.

@@ -62,17 +62,26 @@ bool point_in_triangle_2d(const Vector2d& p, const Vector2d& a, const Vector2d& 
   return !(negative && positive);
 }
 
+// Dropping the normal's largest axis keeps the projection non-degenerate.
+struct Projection {
+  int u, v;
+  explicit Projection(const Vector3d& normal) {
+    int drop = 0;
+    const Vector3d n = normal.cwiseAbs();
+    if (n.y() > n[drop]) drop = 1;
+    if (n.z() > n[drop]) drop = 2;
+    u = (drop + 1) % 3;
+    v = (drop + 2) % 3;
+  }
+  Vector2d operator()(const Vector3d& p) const { return Vector2d(p[u], p[v]); }
+};
+
 bool coplanar_intersect(const Vector3d a[3], const Vector3d b[3], const Vector3d& normal) {
-  // Dropping the normal's largest axis keeps the projection non-degenerate.
-  int drop = 0;
-  const Vector3d n = normal.cwiseAbs();
-  if (n.y() > n[drop]) drop = 1;
-  if (n.z() > n[drop]) drop = 2;
-  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
+  const Projection project(normal);
   Vector2d pa[3], pb[3];
   for (int k = 0; k < 3; ++k) {
-    pa[k] = Vector2d(a[k][u], a[k][v]);
-    pb[k] = Vector2d(b[k][u], b[k][v]);
+    pa[k] = project(a[k]);
+    pb[k] = project(b[k]);
   }
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -209,6 +218,28 @@ bool triangles_intersect(const Vector3d& a0, const Vector3d& a1, const Vector3d&
   plane_interval(a, da, line, lo_a, hi_a);
   plane_interval(b, db, line, lo_b, hi_b);
   return hi_a >= lo_b && hi_b >= lo_a;
+}
+
+bool segment_meets_triangle(const Vector3d& p, const Vector3d& q, const Vector3d& a,
+                            const Vector3d& b, const Vector3d& c, double tolerance) {
+  const Vector3d n = (b - a).cross(c - a);
+  const double size =
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  if (!(n.norm() > 1e-14 * size)) return false;  // as triangles_intersect
+  const Vector3d u = n.normalized();
+  double dp = u.dot(p - a), dq = u.dot(q - a);
+  if (std::abs(dp) <= tolerance) dp = 0;
+  if (std::abs(dq) <= tolerance) dq = 0;
+  if ((dp > 0 && dq > 0) || (dp < 0 && dq < 0)) return false;
+  const Projection project(u);
+  const Vector2d ta = project(a), tb = project(b), tc = project(c);
+  if (dp == 0 && dq == 0) {
+    const Vector2d sp = project(p), sq = project(q);
+    return point_in_triangle_2d(sp, ta, tb, tc) || segments_meet_2d(sp, sq, ta, tb) ||
+           segments_meet_2d(sp, sq, tb, tc) || segments_meet_2d(sp, sq, tc, ta);
+  }
+  const Vector3d x = dp == 0 ? p : dq == 0 ? q : Vector3d(p + (q - p) * (dp / (dp - dq)));
+  return point_in_triangle_2d(project(x), ta, tb, tc);
 }
 
 }  // namespace seat

@@ -55,4 +55,11 @@ bool triangles_intersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
                          const Eigen::Vector3d& a2, const Eigen::Vector3d& b0,
                          const Eigen::Vector3d& b1, const Eigen::Vector3d& b2, double tolerance);
 
+// Whether segment (p, q) and triangle (a, b, c) share a point (closed sets),
+// with the same tolerance and zero-area rule as triangles_intersect: what
+// the solid's check (docs/solid.md) needs for triangles that share a vertex.
+bool segment_meets_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+                            const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            const Eigen::Vector3d& c, double tolerance);
+
 }  // namespace seat

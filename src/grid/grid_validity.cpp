@@ -118,26 +118,13 @@ void count_self_intersections(const QuadMesh& mesh, GridValidity& out) {
   // Plane distances below 1e-9 of the seat's size are rounding: a flat
   // seat's faces then meet only where they really overlap.
   const double tolerance = 1e-9 * (all.hi - all.lo).norm();
-  // Sweep along x: boxes sorted by their low x (index as tie-break), each
-  // compared only with those that start before it ends. Near-linear for a
-  // grid, and the pair order is fixed.
-  std::vector<uint32_t> order(faces);
-  for (uint32_t f = 0; f < faces; ++f) order[f] = f;
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    return boxes[a].lo.x() < boxes[b].lo.x() || (boxes[a].lo.x() == boxes[b].lo.x() && a < b);
-  });
   std::vector<uint8_t> involved(faces, 0);
-  for (size_t i = 0; i < order.size(); ++i) {
-    const uint32_t a = order[i];
-    for (size_t j = i + 1; j < order.size(); ++j) {
-      const uint32_t b = order[j];
-      if (boxes[b].lo.x() > boxes[a].hi.x()) break;
-      if (!boxes[a].overlaps(boxes[b]) || share_vertex(quads[a], quads[b])) continue;
-      if (involved[a] && involved[b]) continue;  // nothing left to learn
-      if (faces_intersect(mesh.vertices, quads[a], quads[b], tolerance))
-        involved[a] = involved[b] = 1;
-    }
-  }
+  for_each_overlapping_pair(boxes, [&](uint32_t a, uint32_t b) {
+    if (share_vertex(quads[a], quads[b])) return;
+    if (involved[a] && involved[b]) return;  // nothing left to learn
+    if (faces_intersect(mesh.vertices, quads[a], quads[b], tolerance))
+      involved[a] = involved[b] = 1;
+  });
   for (uint8_t x : involved) out.self_intersecting_faces += x;
 }
 

@@ -50,6 +50,8 @@ struct Spring {
   Eigen::Vector3d m;  // support direction (unit), the distance's gradient
   Eigen::Vector3d q;  // r x m
   double k, a, w;     // stiffness, area, w = k a
+  uint32_t vertex, triangle;
+  Eigen::Vector3d point;  // the closest seat point when measured
 };
 
 struct Pose {
@@ -93,6 +95,9 @@ Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
   sp.k = in.stiffness[v] > 0 ? in.stiffness[v] : in.settings.default_stiffness;
   sp.a = in.area[v];
   sp.w = sp.k * sp.a;
+  sp.vertex = v;
+  sp.triangle = triangle;
+  sp.point = hit.point;
   return sp;
 }
 
@@ -381,11 +386,13 @@ void report(const std::vector<Spring>& springs, double weight, const Vector6d& x
             ElasticBedResult& out, double& force_residual, double& torque_residual) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   out.load = out.area = out.peak_pressure = 0;
+  out.contacts.clear();
   for (const Spring& sp : springs) {
     const double delta = penetration(sp, xi);
     if (delta <= 0) continue;
     const double p = sp.k * delta;
     const double f = p * sp.a;
+    out.contacts.push_back({sp.vertex, sp.triangle, sp.point, p, sp.a});
     out.load += f;
     out.area += sp.a;
     out.peak_pressure = std::max(out.peak_pressure, p);
@@ -437,6 +444,9 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
     const bool still = o.xi.head<3>().norm() < kStill && o.xi.tail<3>().norm() < kStill;
     if (!o.held || still) break;
   }
+  // A later pass lists the vertices it measured far from their cell last.
+  std::sort(out.contacts.begin(), out.contacts.end(),
+            [](const BedContact& a, const BedContact& b) { return a.vertex < b.vertex; });
   out.translation = pose.translation;
   out.rotation = angle_of(pose.rotation);
   out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved

@@ -42,6 +42,16 @@ struct ElasticBedSettings {
   bool measure_final_residual = false;
 };
 
+// A body vertex the last pass found loaded, and where it presses on the
+// seat: its closest seat point, on that triangle of the surface.
+struct BedContact {
+  uint32_t vertex = 0;
+  uint32_t triangle = 0;  // SeatSurface's numbering
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double pressure = 0;  // Pa, > 0
+  double area = 0;      // m^2, the vertex's
+};
+
 struct ElasticBedResult {
   uint32_t iterations = 0;  // Newton iterations over all passes
   uint32_t passes = 0;
@@ -62,6 +72,9 @@ struct ElasticBedResult {
   // The same with the springs re-measured at the final pose (only with
   // measure_final_residual; otherwise 0).
   double final_force_residual = 0, final_torque_residual = 0;
+  // The loaded springs of the last linearisation at its minimiser (what the
+  // load, area and pressures above sum), by ascending vertex.
+  std::vector<BedContact> contacts;
 };
 
 // stiffness and area: per vertex (stiffness <= 0 takes the default; a vertex

@@ -13,6 +13,7 @@
 #include "grid/extra_faces.h"
 #include "grid/grid_surface.h"
 #include "grid/grid_validity.h"
+#include "metrics/contact_pressure.h"
 #include "metrics/elastic_bed.h"
 #include "metrics/seat_penetration.h"
 #include "metrics/total_support.h"
@@ -170,10 +171,12 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 
   ElasticBedSettings bed_settings;
   bed_settings.band = kBand;
-  record_contact(
+  const ElasticBedResult bed =
       settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
-                            in.weight, surface, proximity, bed_settings),
-      m);
+                            in.weight, surface, proximity, bed_settings);
+  record_contact(bed, m);
+  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
+  m.grid_contact_pressure = splat_contact_pressure(bed.contacts, surface, grid.vertices.size());
   return m;
 }
 

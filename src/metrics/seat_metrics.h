@@ -45,6 +45,10 @@ struct SeatMetrics {
   double contact_mean_pressure = 0;  // Pa
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs
+  // docs/metrics.md, "Contact pressure per vertex": Pa per body vertex, and
+  // splatted onto the grid's vertices (the bed rests the body on the grid).
+  std::vector<double> contact_pressure;
+  std::vector<double> grid_contact_pressure;
 };
 
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,

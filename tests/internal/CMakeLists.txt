@@ -13,3 +13,12 @@ target_link_libraries(test_optimize PRIVATE seat_internal_support ${CMOCKA_LIBRA
 target_compile_options(test_optimize PRIVATE -Wall -Wextra -Werror)
 add_test(NAME test_optimize COMMAND test_optimize)
 set_tests_properties(test_optimize PROPERTIES LABELS internal)
+
+# The printable solid's geometry (src/solid/): no Ceres figures, but the
+# checks are compared with the seat's own triangle test pair by pair.
+add_executable(test_thicken test_thicken.cpp)
+target_include_directories(test_thicken PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_thicken PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
+target_compile_options(test_thicken PRIVATE -Wall -Wextra -Werror)
+add_test(NAME test_thicken COMMAND test_thicken)
+set_tests_properties(test_thicken PROPERTIES LABELS internal)

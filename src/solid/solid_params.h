@@ -1,0 +1,13 @@
+// seat_solid_params_t checked in one place (seat.h, "the printable solid").
+#pragma once
+
+#include "core/frame.h"
+#include "seat.h"
+
+namespace seat {
+
+// The thickness in metres: finite (SEAT_ERR_NOT_FINITE), not negative
+// (SEAT_ERR_OUT_OF_RANGE), 0 for the default; flags must be 0.
+double validate_solid_params(const seat_solid_params_t& p, const Frame& frame);
+
+}  // namespace seat
