@@ -160,14 +160,22 @@ json_dep = dependency('nlohmann_json', required: false)
 cli11_dep = dependency('CLI11', required: false)
 zlib_dep = dependency('zlib', required: false)
 assimp_dep = dependency('assimp', required: false)
-if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.found()
+tinygltf_dep = dependency('tinygltf', required: false)
+if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.found() and tinygltf_dep.found()
   seat_cli = executable('seat', 'apps/seat/main.cpp', 'apps/seat/cmd_body.cpp', 'apps/seat/cmd_poses.cpp', 'apps/seat/cmd_bench.cpp',
     'apps/seat/fixture_reader.cpp', 'apps/seat/body_io.cpp', 'apps/seat/render_png.cpp', 'apps/seat/cmd_pose_check.cpp',
     'apps/seat/bvh.cpp', 'apps/seat/bvh_role_maps.cpp', 'apps/seat/retarget.cpp', 'apps/seat/body_source.cpp', 'apps/seat/pressure_map.cpp', 'apps/seat/cmd_pressure.cpp',
     'apps/seat/assimp_reader.cpp', 'apps/seat/gltf_writer.cpp', 'apps/seat/four_views.cpp', 'apps/seat/bench_info.cpp',
     'apps/seat/seat_run.cpp', 'apps/seat/seat_files.cpp', 'apps/seat/cmd_generate.cpp', 'apps/seat/cmd_bench_generate.cpp',
     'apps/seat/body_set.cpp', 'apps/seat/progress_bar.cpp', 'apps/seat/bench_optimize_report.cpp', 'apps/seat/cmd_bench_optimize.cpp',
-    dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, dependency('eigen3')],
+    'apps/seat/atomic_file.cpp', 'apps/seat/colour_scale.cpp', 'apps/seat/glb_writer.cpp', 'apps/seat/seat_surface.cpp',
+    'apps/seat/seat_glb.cpp', 'apps/seat/seat_stl.cpp',
+    dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, tinygltf_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')
+  # npm and Chromium (docs/viewer.md): skipped (77) where they are missing.
+  foreach name : ['files', 'viewer']
+    test(name, find_program('sh'), args: [files('tests/npm_test.sh'), name, seat_cli],
+         suite: 'npm', timeout: 300)
+  endforeach
 endif

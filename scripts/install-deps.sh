@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # Installs the Debian packages seat needs to build, test, fuzz and
-# memory-check, skipping those already installed. Run as root (or with sudo).
+# memory-check, and any named as arguments (scripts/install-node-deps.sh
+# names Node's and Chromium's), skipping those already installed. Run as root
+# (or with sudo).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git binutils
   libeigen3-dev libceres-dev libcmocka-dev meson ninja-build valgrind
   clang libfuzzer-14-dev libclang-rt-14-dev
-  nlohmann-json3-dev libcli11-dev zlib1g-dev libassimp-dev
+  nlohmann-json3-dev libcli11-dev zlib1g-dev libassimp-dev libtinygltf-dev
   python3 clang-format-14
   # the wrappers (bindings/): C# on Mono with NUnit, Rust, Python with numpy and Dask
   mono-devel nunit-console libnunit-cil-dev libmono-system-json4.0-cil
   cargo rustc
   python3-numpy python3-pytest python3-distributed python3-venv python3-pip
+  "$@"
 )
 missing=()
 for p in "${packages[@]}"; do

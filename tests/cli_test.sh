@@ -1,8 +1,9 @@
 #!/bin/sh
 # The command-line tool end to end: the manikin written as OBJ, PLY and the
 # fixture JSON and read back through the ABI, the pose list, the importance
-# map, the template seat (its OBJ, JSON, fixture and glTF round trips), and
-# the exit codes and messages of bad input. Usage: cli_test.sh PATH/TO/seat
+# map, the template seat (its OBJ, JSON, fixture and glTF round trips, its
+# .glb and printable STL), and the exit codes and messages of bad input.
+# Usage: cli_test.sh PATH/TO/seat
 set -eu
 seat=$1
 case $seat in */*) seat=$(cd "$(dirname "$seat")" && pwd)/$(basename "$seat") ;; esac  # some checks cd
@@ -116,6 +117,52 @@ set -e
 [ $code -eq 1 ] || fail "generate --model without a left foot: exit $code, expected 1"
 grep -q 'required roles foot_l' "$work/err.txt" || fail "generate --model without a left foot: message"
 grep -q 'mixamorig:LeftPaw' "$work/err.txt" || fail "generate --model: unmapped bones not listed"
+
+# the files people open (docs/viewer.md, docs/solid.md): the README's main
+# command with --glb, the printable solid, and bad input, which leaves no file
+(cd "$work" && "$seat" generate -o main.obj --png main.png --glb main.glb > /dev/null) \
+  || fail "generate --glb: exit $?"
+for f in main.obj main.png main.glb; do test -s "$work/$f" || fail "the main command wrote no $f"; done
+[ "$(head -c 4 "$work/main.glb")" = glTF ] || fail "main.glb is not a glTF binary"
+"$seat" generate -o "" --glb "$work/again.glb" > /dev/null
+cmp -s "$work/main.glb" "$work/again.glb" || fail "generate --glb: not the same bytes twice"
+"$seat" generate -o "" --stl "$work/seat.stl" --thickness 8 --json > "$work/solid.json"
+json_field() {  # the last "NAME": NUMBER of a JSON file (the solid comes last)
+  sed -n "s/^ *\"$2\": \([-0-9.e+]*\),*\$/\1/p" "$1" | tail -1
+}
+triangles=$(json_field "$work/solid.json" triangles)
+[ -n "$triangles" ] && [ "$triangles" -gt 100 ] || fail "--stl --json: no solid triangles"
+[ "$(wc -c < "$work/seat.stl")" -eq $((84 + 50 * triangles)) ] || fail "seat.stl is not $triangles triangles of binary STL"
+[ "$(json_field "$work/solid.json" thickness_mm)" = 8.0 ] || fail "--thickness 8: the solid is not 8 mm"
+volume=$(json_field "$work/solid.json" volume_cm3)
+awk -v v="$volume" 'BEGIN { exit !(v > 1000 && v < 100000) }' || fail "the solid's volume is $volume cm3"
+grep -q '"bbox_min_mm"' "$work/solid.json" || fail "--stl --json: no bounding box"
+for bad in 0 nan -1 abc; do
+  set +e
+  "$seat" generate -o "$work/bad.obj" --stl "$work/bad.stl" --thickness "$bad" > /dev/null 2> "$work/err.txt"; code=$?
+  set -e
+  [ $code -eq 2 ] || fail "--thickness $bad: exit $code, expected 2"
+  grep -q 'must be a positive number of millimetres' "$work/err.txt" || fail "--thickness $bad: message"
+done
+set +e
+"$seat" generate -o "$work/bad.obj" --stl "$work/bad.stl" --thickness 300 > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "--thickness 300: exit $code, expected 1"
+grep -q 'SEAT_ERR_OUT_OF_RANGE: thickness 0.3 is more than the seat surface can take' "$work/err.txt" \
+  || fail "--thickness 300: message"
+grep -q 'the largest that works is .* mm' "$work/err.txt" || fail "--thickness 300: no largest thickness"
+[ ! -e "$work/bad.stl" ] && [ ! -e "$work/bad.obj" ] || fail "--thickness 300 wrote a file"
+mkdir "$work/adir"
+set +e
+"$seat" generate -o "" --glb "$work/adir" > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "--glb onto a folder: exit $code, expected 1"
+grep -q "cannot write $work/adir" "$work/err.txt" || fail "--glb onto a folder: message"
+set +e
+"$seat" generate -o "" --stl "$work/no/such/folder/x.stl" > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "--stl into a missing folder: exit $code, expected 1"
+[ -z "$(ls -A "$work" | grep '^\.')" ] || fail "a temporary file was left: $(ls -A "$work" | grep '^\.')"
 
 rows=$("$seat" bench-generate --vertices 3000 --repeat 1 | grep -c -E '^[a-z_0-9]+ +(ok|unsupported|error)')
 [ "$rows" -eq 20 ] || fail "bench-generate prints $rows rows, not one a pose (20)"

@@ -54,15 +54,6 @@ static double* copy_pressure(const seat_result_t* r, int seat, uint64_t* count) 
   return p;
 }
 
-static seat_result_t* generate(seat_context_t* ctx, seat_body_t* body, uint32_t model) {
-  seat_generate_params_t gp;
-  seat_generate_params_init(&gp);
-  gp.model = model;
-  seat_result_t* r = NULL;
-  expect_status(ctx, seat_generate(ctx, body, NULL, &gp, &r), SEAT_OK, NULL);
-  return r;
-}
-
 /* The body's pressures are the bed's: their peak is the peak, pressure x
    area sums to the load, and they are 0 or positive. */
 static void body_pressure_is_the_beds(void** state) {
@@ -70,7 +61,7 @@ static void body_pressure_is_the_beds(void** state) {
   const int32_t poses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_RECLINED_120, SEAT_POSE_CROSSED_LEGS};
   for (size_t i = 0; i < sizeof poses / sizeof poses[0]; ++i) {
     seat_body_t* body = seat_test_manikin(ctx, poses[i]);
-    seat_result_t* r = generate(ctx, body, SEAT_MODEL_ADVANCED);
+    seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
     seat_copy c = read_seat(r);
     body_copy b = read_body(body, 1);
     uint64_t n = 0;
@@ -103,7 +94,7 @@ static void body_pressure_is_the_beds(void** state) {
 static void seat_pressure_is_a_mean_of_the_bodys(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
   seat_copy c = read_seat(r);
   uint64_t n = 0;
   double* p = copy_pressure(r, 1, &n);
@@ -146,7 +137,7 @@ static void seat_pressure_is_a_mean_of_the_bodys(void** state) {
 static void faces_outside_the_grid_get_zero(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_INITIAL);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_INITIAL);
   seat_copy c = read_seat(r);
   assert_true(c.extra_vertex_count > 0);
   uint64_t n = 0;
@@ -166,14 +157,8 @@ static void faces_outside_the_grid_get_zero(void** state) {
    same pressures as in metres, up to the fit's rounding. */
 static void pressure_is_in_pascals_in_any_units(void** state) {
   seat_context_t* ctx = *state;
-  seat_manikin_params_t mp;
-  seat_manikin_params_init(&mp);
-  mp.units_per_metre = 1000;
-  mp.up_axis = SEAT_AXIS_POS_Y;
-  mp.forward_axis = SEAT_AXIS_POS_Z;
-  seat_body_t* mm = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &mp, &mm), SEAT_OK, NULL);
-  seat_result_t* r = generate(ctx, mm, SEAT_MODEL_ADVANCED);
+  seat_body_t* mm = seat_test_manikin_mm(ctx);
+  seat_result_t* r = seat_test_generate(ctx, mm, SEAT_MODEL_ADVANCED);
   seat_copy c = read_seat(r);
   body_copy b = read_body(mm, 1000);
   uint64_t n = 0;
@@ -197,7 +182,7 @@ static void pressure_is_in_pascals_in_any_units(void** state) {
 static void copy_outs_check_their_arguments(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
   double few[4];
   uint64_t n = 0;
   assert_int_equal(seat_result_copy_body_contact_pressure(NULL, few, 4, &n),

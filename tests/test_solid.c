@@ -89,15 +89,6 @@ static void free_solid(solid_copy* c) {
   free(c->t);
 }
 
-static seat_result_t* generate(seat_context_t* ctx, seat_body_t* body, uint32_t model) {
-  seat_generate_params_t gp;
-  seat_generate_params_init(&gp);
-  gp.model = model;
-  seat_result_t* r = NULL;
-  expect_status(ctx, seat_generate(ctx, body, NULL, &gp, &r), SEAT_OK, NULL);
-  return r;
-}
-
 static seat_solid_t* make_solid(seat_context_t* ctx, const seat_result_t* r, double thickness) {
   seat_solid_params_t p;
   seat_solid_params_init(&p);
@@ -113,7 +104,7 @@ static seat_solid_t* make_solid(seat_context_t* ctx, const seat_result_t* r, dou
 static void solid_is_closed_and_measured(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
   seat_copy seat = read_seat(r);
   seat_solid_t* solid = NULL;
   expect_status(ctx, seat_solid_create(ctx, r, NULL, &solid), SEAT_OK, NULL);
@@ -160,7 +151,7 @@ static void solid_is_closed_and_measured(void** state) {
 static void too_thick_is_refused_with_the_largest(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
   seat_solid_params_t p;
   seat_solid_params_init(&p);
   p.thickness = 0.2;
@@ -186,7 +177,7 @@ static void too_thick_is_refused_with_the_largest(void** state) {
 static void params_are_checked(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
   seat_solid_params_t p;
   seat_solid_t* s = NULL;
   seat_solid_params_init(&p);
@@ -233,14 +224,8 @@ static void params_are_checked(void** state) {
    +Z, takes its thickness in millimetres and hands back millimetres. */
 static void solid_is_in_the_bodys_units(void** state) {
   seat_context_t* ctx = *state;
-  seat_manikin_params_t mp;
-  seat_manikin_params_init(&mp);
-  mp.units_per_metre = 1000;
-  mp.up_axis = SEAT_AXIS_POS_Y;
-  mp.forward_axis = SEAT_AXIS_POS_Z;
-  seat_body_t* mm = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &mp, &mm), SEAT_OK, NULL);
-  seat_result_t* r = generate(ctx, mm, SEAT_MODEL_ADVANCED);
+  seat_body_t* mm = seat_test_manikin_mm(ctx);
+  seat_result_t* r = seat_test_generate(ctx, mm, SEAT_MODEL_ADVANCED);
   seat_copy seat = read_seat(r);
   seat_solid_t* s = make_solid(ctx, r, 10);
   solid_copy c = read_solid(s);
@@ -274,7 +259,7 @@ static void solid_is_in_the_bodys_units(void** state) {
 static void armrests_outside_the_grid_are_left_out(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS);
-  seat_result_t* r = generate(ctx, body, SEAT_MODEL_INITIAL);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_INITIAL);
   seat_copy seat = read_seat(r);
   assert_int_equal(seat.extra_face_count, 4);
   seat_solid_t* s = make_solid(ctx, r, 0.01);

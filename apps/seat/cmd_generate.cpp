@@ -1,10 +1,13 @@
 // seat generate: the template seat fitted to one body, with its metrics.
 //   seat generate [body options of seat body, --model FILE [--model-roles T]]
 //                 [-o seat.obj] [--body-out PREFIX] [--json] [--png FILE] [--plain-body]
+//                 [--glb FILE] [--stl FILE [--thickness MM]]
 //                 [--seed N] [--model-variant advanced|initial] [--no-armrests]
 //                 [--no-border] [--allow-invalid] [--no-optimize] [--fs F] [--fd F]
 //                 [--optimize-iterations N] [--repeat N] [importance options]
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,7 +19,9 @@
 #include "pressure_map.h"
 #include "seat.h"
 #include "seat_files.h"
+#include "seat_glb.h"
 #include "seat_run.h"
+#include "seat_stl.h"
 
 namespace seat_app {
 namespace {
@@ -28,7 +33,8 @@ struct GenerateOptions {
   BodySourceOptions source;
   ImportanceOptions importance;
   SeatOptions seat;
-  std::string out = "seat.obj", body_out, png;
+  std::string out = "seat.obj", body_out, png, glb, stl;
+  double thickness_mm = 10;
   bool json = false, plain_body = false;
   int repeat = 1;
 };
@@ -85,21 +91,22 @@ std::string picture_title(const std::string& name, const seat_metrics_t& m) {
 }
 
 bool write_outputs(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
-                   const SeatRun& run) {
+                   const SeatRun& run, const SolidMesh& solid, const nlohmann::json& report) {
   std::string error;
-  if (!o.out.empty() && !write_seat_obj(o.out, made.name, run, &error)) {
-    std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
-    return false;
+  bool ok = o.out.empty() || write_seat_obj(o.out, made.name, run, &error);
+  if (ok && !o.png.empty()) {
+    std::vector<double> seat_vertices = run.vertices;
+    points_to_seat_frame(made.frame, seat_vertices);
+    ok = write_seat_picture(o.png, picture_title(made.name, run.metrics), seat_vertices, run, body,
+                            o.plain_body, &error);
   }
-  if (o.png.empty()) return true;
-  std::vector<double> seat_vertices = run.vertices;
-  points_to_seat_frame(made.frame, seat_vertices);
-  if (!write_seat_picture(o.png, picture_title(made.name, run.metrics), seat_vertices, run, body,
-                          o.plain_body, &error)) {
-    std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
-    return false;
+  if (ok && !o.glb.empty()) ok = write_seat_glb(o.glb, body, run, made.frame, report, &error);
+  if (ok && !o.stl.empty()) {
+    const std::string header = "seat generate: " + made.name + ", solid of the seat, mm, Z up";
+    ok = write_binary_stl(o.stl, header, solid, &error);
   }
-  return true;
+  if (!ok) std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
+  return ok;
 }
 
 // ---------------------------------------------------------------------------
@@ -201,40 +208,48 @@ nlohmann::json outputs_json(const GenerateOptions& o) {
   };
   return {{"obj", path_or_null(o.out)},
           {"png", path_or_null(o.png)},
+          {"glb", path_or_null(o.glb)},
+          {"stl", path_or_null(o.stl)},
           {"body_out", path_or_null(o.body_out)}};
 }
 
-void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
-                const SeatRun& run) {
+// What --json prints; the glTF's extras carry it without the times and the
+// outputs (so the same seat gives the same file).
+nlohmann::json seat_report(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
+                           const SeatRun& run, const SolidMesh& solid) {
   const seat_metrics_t& m = run.metrics;
-  const nlohmann::json out = {{"name", made.name},
-                              {"body",
-                               {{"vertices", body.stats.vertex_count},
-                                {"triangles", body.stats.triangle_count},
-                                {"mass_kg", body.stats.mass_kg}}},
-                              {"params", params_json(o.seat)},
-                              {"grid",
-                               {{"rows", run.rows},
-                                {"cols", run.cols},
-                                {"faces", run.rows * run.cols},
-                                {"vertices", (run.rows + 1) * (run.cols + 1)},
-                                {"fitted_rows", m.rows},
-                                {"extra_faces", run.extra_faces},
-                                {"faces_by_kind", face_counts_json(run.faces)}}},
-                              {"structure", structure_json(m.structure)},
-                              {"metrics", metrics_json(m)},
-                              {"validity", validity_json(m)},
-                              {"optimize", optimize_json(m)},
-                              {"planes", planes_json(run.planes)},
-                              {"times_ms",
-                               {{"importance", run.importance_ms},
-                                {"generate", run.generate_ms},
-                                {"fit", run.fit_ms},
-                                {"optimize", run.optimize_ms},
-                                {"metrics", run.metrics_ms}}},
-                              {"repeat", o.repeat},
-                              {"outputs", outputs_json(o)}};
-  std::printf("%s\n", out.dump(2).c_str());
+  nlohmann::json out = {{"name", made.name},
+                        {"body",
+                         {{"vertices", body.stats.vertex_count},
+                          {"triangles", body.stats.triangle_count},
+                          {"mass_kg", body.stats.mass_kg}}},
+                        {"params", params_json(o.seat)},
+                        {"grid",
+                         {{"rows", run.rows},
+                          {"cols", run.cols},
+                          {"faces", run.rows * run.cols},
+                          {"vertices", (run.rows + 1) * (run.cols + 1)},
+                          {"fitted_rows", m.rows},
+                          {"extra_faces", run.extra_faces},
+                          {"faces_by_kind", face_counts_json(run.faces)}}},
+                        {"structure", structure_json(m.structure)},
+                        {"metrics", metrics_json(m)},
+                        {"validity", validity_json(m)},
+                        {"optimize", optimize_json(m)},
+                        {"planes", planes_json(run.planes)}};
+  if (!o.stl.empty()) out["solid"] = solid_json(solid);
+  return out;
+}
+
+void print_json(const GenerateOptions& o, const SeatRun& run, nlohmann::json report) {
+  report["times_ms"] = {{"importance", run.importance_ms},
+                        {"generate", run.generate_ms},
+                        {"fit", run.fit_ms},
+                        {"optimize", run.optimize_ms},
+                        {"metrics", run.metrics_ms}};
+  report["repeat"] = o.repeat;
+  report["outputs"] = outputs_json(o);
+  std::printf("%s\n", report.dump(2).c_str());
 }
 
 void print_optimization(const SeatOptions& o, const SeatRun& run) {
@@ -263,7 +278,7 @@ void print_optimization(const SeatOptions& o, const SeatRun& run) {
 }
 
 void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
-                const SeatRun& run) {
+                const SeatRun& run, const SolidMesh& solid) {
   const seat_metrics_t& m = run.metrics;
   std::printf("seat generate: %s (%llu vertices, %.1f kg); %s model, seed %llu\n",
               made.name.c_str(), (unsigned long long)body.stats.vertex_count, body.stats.mass_kg,
@@ -291,9 +306,15 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
       "median of %d)\n",
       "times ms", run.importance_ms, run.fit_ms, run.optimize_ms, run.metrics_ms, run.generate_ms,
       o.repeat);
+  if (!o.stl.empty()) {
+    std::printf("%-26s %.1f mm thick, %.0f cm3, %.0f x %.0f x %.0f mm, %zu triangles\n", "solid",
+                solid.thickness_m * kMmPerM, solid.volume_m3 * 1e6,
+                (solid.hi[0] - solid.lo[0]) * kMmPerM, (solid.hi[1] - solid.lo[1]) * kMmPerM,
+                (solid.hi[2] - solid.lo[2]) * kMmPerM, solid.triangles.size() / 3);
+  }
   std::string wrote;
-  if (!o.out.empty()) wrote += o.out;
-  if (!o.png.empty()) wrote += (wrote.empty() ? "" : ", ") + o.png;
+  for (const std::string* file : {&o.out, &o.png, &o.glb, &o.stl})
+    if (!file->empty()) wrote += (wrote.empty() ? "" : ", ") + *file;
   if (!o.body_out.empty()) wrote += (wrote.empty() ? "" : ", ") + o.body_out + ".{obj,skel.json}";
   if (!wrote.empty()) std::printf("%-26s %s\n", "wrote", wrote.c_str());
 }
@@ -312,12 +333,21 @@ int run_generate_with(seat_context_t* ctx, const GenerateOptions& o) {
   if (!run_seat(ctx, made.body.get(), importance, generate_params(o.seat), o.repeat, &run)) {
     return report_failure(run);
   }
-  if (o.json) {
-    print_json(o, made, body, run);
-  } else {
-    print_text(o, made, body, run);
+  // The solid first: a thickness the seat cannot take writes no file at all.
+  SolidMesh solid;
+  std::string error;
+  if (!o.stl.empty() &&
+      !make_solid(ctx, run.result.get(), made.frame, o.thickness_mm, &solid, &error)) {
+    std::fprintf(stderr, "seat: generate: --stl: %s\n", error.c_str());
+    return 1;
   }
-  return write_outputs(o, made, body, run) ? 0 : 1;
+  const nlohmann::json report = seat_report(o, made, body, run, solid);
+  if (o.json) {
+    print_json(o, run, report);
+  } else {
+    print_text(o, made, body, run, solid);
+  }
+  return write_outputs(o, made, body, run, solid, report) ? 0 : 1;
 }
 
 int run_generate(const GenerateOptions& o) {
@@ -345,11 +375,31 @@ void add_generate_command(CLI::App& app) {
   c->add_flag("--json", o->json, "print every metric, the grid and the planes as JSON");
   c->add_option("--png", o->png, "a picture of the seat under the body, in four views");
   c->add_flag("--plain-body", o->plain_body, "--png: the body in one colour, not by importance");
+  c->add_option("--glb", o->glb,
+                "the seat surface, its control mesh and the body as glTF 2.0 binary, coloured by "
+                "pressure, the metrics in its extras (docs/viewer.md)");
+  CLI::Option* stl =
+      c->add_option("--stl", o->stl,
+                    "the seat thickened into a printable solid, binary STL in mm (docs/solid.md)");
+  c->add_option("--thickness", o->thickness_mm, "--stl: the solid's thickness in mm")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double mm = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(mm) || !(mm > 0))
+              return "must be a positive number of millimetres, not \"" + text + "\"";
+            return "";
+          },
+          "MM > 0"))
+      ->needs(stl);
   c->add_option("--repeat", o->repeat, "time the importance map and the fit over N runs (median)")
       ->check(CLI::Range(1, 1000));
   c->footer(
-      "Exit status: 0 a seat was made; 1 the library or a file rejected the input;\n"
-      "2 a bad command line; 3 the template cannot seat this pose (the message says why).");
+      "Exit status: 0 a seat was made; 1 the library or a file rejected the input (a body, a\n"
+      "thickness the seat cannot take, a path that cannot be written: files are written to a\n"
+      "temporary name and renamed, so none is left half-written); 2 a bad command line; 3 the\n"
+      "template cannot seat this pose (the message says why).");
   c->callback([o] { throw CLI::RuntimeError(run_generate(*o)); });
 }
 

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "gltf_axes.h"
+
 namespace seat_app {
 namespace {
 
@@ -38,11 +40,6 @@ std::string end_node_name(int32_t role) {
 std::string bone_name(int32_t role, size_t joint) {
   const bool known = role > SEAT_ROLE_OTHER && role < SEAT_ROLE_COUNT;
   return std::string("mixamorig:") + (known ? kMixamoBone[role] : "Other" + std::to_string(joint));
-}
-
-// seat's frame (Z up, facing -X, left -Y) to glTF's (Y up, facing +Z, left +X).
-std::array<float, 3> to_gltf(const double* p) {
-  return {static_cast<float>(-p[1]), static_cast<float>(p[2]), static_cast<float>(-p[0])};
 }
 
 std::string base64(const std::vector<uint8_t>& bytes) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "body_source.h"
+#include "colour_scale.h"
 #include "four_views.h"
 #include "render_png.h"
 
@@ -42,28 +43,8 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Viridis (matplotlib's perceptually uniform map) sampled at 9 even stops.
-constexpr std::array<std::array<double, 3>, 9> kViridis = {{{68, 1, 84},
-                                                            {71, 44, 122},
-                                                            {59, 81, 139},
-                                                            {44, 113, 142},
-                                                            {33, 144, 141},
-                                                            {39, 173, 129},
-                                                            {92, 200, 99},
-                                                            {170, 220, 50},
-                                                            {253, 231, 37}}};
 // Mid grey: unlike any colour of the ramp, so "no load" reads as such.
 constexpr uint8_t kUnloadedGrey = 150;
-
-void viridis(double t, uint8_t* rgb) {
-  const double x = std::clamp(t, 0.0, 1.0) * (kViridis.size() - 1);
-  const size_t i = std::min(static_cast<size_t>(x), kViridis.size() - 2);
-  const double f = x - i;
-  for (int c = 0; c < 3; ++c) {
-    rgb[c] = static_cast<uint8_t>(
-        std::lround(kViridis[i][c] + f * (kViridis[i + 1][c] - kViridis[i][c])));
-  }
-}
 
 std::string ramp_description(double scale_pa) {
   char text[200];

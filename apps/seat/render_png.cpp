@@ -1,5 +1,7 @@
 #include "render_png.h"
 
+#include "atomic_file.h"
+
 #include <zlib.h>
 
 #include <stdexcept>
@@ -109,21 +111,13 @@ std::vector<uint8_t> encode_png(int width, int height, const std::vector<uint8_t
   return png;
 }
 
+// Written whole or not at all (atomic_file.h).
 bool write_file(const std::string& path, const std::vector<uint8_t>& bytes, const char* where,
                 std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    set_error(error, where, "cannot open '" + path + "' for writing");
-    return false;
-  }
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) {
-    set_error(error, where, "cannot write '" + path + "'");
-    return false;
-  }
-  return true;
+  std::string why;
+  if (write_file_atomically(path, bytes.data(), bytes.size(), &why)) return true;
+  set_error(error, where, why);
+  return false;
 }
 
 // ---------------------------------------------------------------------------

@@ -5,8 +5,9 @@
 #include <set>
 #include <utility>
 
+#include "atomic_file.h"
+#include "colour_scale.h"
 #include "four_views.h"
-#include "pressure_map.h"
 
 namespace seat_app {
 namespace {
@@ -23,7 +24,6 @@ constexpr KindColour kKindColours[] = {{SEAT_FACE_SUPPORT, {70, 130, 180}},
                                        {SEAT_FACE_GROUND, {90, 90, 90}}};
 constexpr uint8_t kUnknownKind[3] = {230, 0, 230};
 constexpr uint8_t kEdge[3] = {30, 30, 30};
-constexpr uint8_t kPlainBody[3] = {200, 170, 140};
 
 std::string without_extension(const std::string& path) {
   const size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
@@ -37,15 +37,18 @@ std::string file_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-bool write_mtl(const std::string& path) {
-  FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) return false;
-  std::fprintf(f, "# seat generate: one material a face kind\n");
-  for (const KindColour& k : kKindColours) {
-    std::fprintf(f, "newmtl %s\nKd %.3f %.3f %.3f\n", face_kind_name(k.kind), k.rgb[0] / 255.0,
-                 k.rgb[1] / 255.0, k.rgb[2] / 255.0);
+bool write_mtl(const std::string& path, std::string* error) {
+  AtomicFile f(path);
+  if (!f.ok()) {
+    *error = f.open_error();
+    return false;
   }
-  return std::fclose(f) == 0;
+  std::fprintf(f.get(), "# seat generate: one material a face kind\n");
+  for (const KindColour& k : kKindColours) {
+    std::fprintf(f.get(), "newmtl %s\nKd %.3f %.3f %.3f\n", face_kind_name(k.kind),
+                 k.rgb[0] / 255.0, k.rgb[1] / 255.0, k.rgb[2] / 255.0);
+  }
+  return f.commit(error);
 }
 
 void write_obj_faces(FILE* f, const SeatRun& seat) {
@@ -97,11 +100,13 @@ std::vector<RenderSegment> quad_edges(const std::vector<double>& vertices, const
 bool write_seat_obj(const std::string& path, const std::string& body_name, const SeatRun& seat,
                     std::string* error) {
   const std::string mtl = without_extension(path) + ".mtl";
-  FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) {
-    *error = "cannot write " + path;
+  if (!write_mtl(mtl, error)) return false;
+  AtomicFile file(path);
+  if (!file.ok()) {
+    *error = file.open_error();
     return false;
   }
+  FILE* f = file.get();
   std::fprintf(f,
                "# seat generate: the seat of %s, written by seat %s\n"
                "# %u x %u quads (rows from the feet to the upper back, columns from the person's\n"
@@ -116,27 +121,25 @@ bool write_seat_obj(const std::string& path, const std::string& body_name, const
                  seat.vertices[i + 2]);
   }
   write_obj_faces(f, seat);
-  if (std::fclose(f) != 0 || !write_mtl(mtl)) {
-    *error = "cannot write " + path + " and " + mtl;
-    return false;
-  }
-  return true;
+  return file.commit(error);
 }
 
 bool write_seat_picture(const std::string& path, const std::string& title,
                         const std::vector<double>& seat_vertices, const SeatRun& seat,
                         const BodyArrays& body, bool plain_body, std::string* error) {
+  // The body by the one pressure scale of the glTF and the viewer.
   std::vector<uint8_t> body_rgb;
   if (!plain_body && !seat.importance.empty()) {
-    const double top = *std::max_element(seat.importance.begin(), seat.importance.end());
-    body_rgb = pressure_colours(seat.importance, top);
+    body_rgb.resize(3 * seat.importance.size());
+    for (size_t v = 0; v < seat.importance.size(); ++v)
+      pressure_rgb(seat.importance[v], kBodyNeutral, &body_rgb[3 * v]);
   }
   RenderMesh body_mesh;
   body_mesh.positions = body.positions.data();
   body_mesh.vertex_count = body.positions.size() / 3;
   body_mesh.triangles = body.triangles.data();
   body_mesh.triangle_count = body.triangles.size() / 3;
-  std::copy(kPlainBody, kPlainBody + 3, body_mesh.rgb);
+  std::copy(kBodyNeutral, kBodyNeutral + 3, body_mesh.rgb);
   if (!plain_body && body_rgb.size() == body.positions.size())
     body_mesh.vertex_rgb = body_rgb.data();
   std::vector<RenderMesh> meshes = {body_mesh};

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "bench_info.h"
+#include "copy_all.h"
 #include "pressure_map.h"
 
 namespace seat_app {
@@ -20,15 +21,6 @@ bool failed(seat_status_t status, seat_context_t* ctx, const char* call, SeatRun
   out->failed_call = call;
   out->message = seat_context_last_error(ctx);
   return true;
-}
-
-template <typename T, typename Copy>
-std::vector<T> copy_all(const seat_result_t* result, Copy copy) {
-  uint64_t n = 0;
-  copy(result, nullptr, 0, &n);
-  std::vector<T> out(n);
-  copy(result, out.data(), n, &n);
-  return out;
 }
 
 void copy_result(const seat_result_t* result, SeatRun* out) {
@@ -49,6 +41,8 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->quads.insert(out->quads.end(), extra_quads.begin(), extra_quads.end());
   out->faces.insert(out->faces.end(), extra_faces.begin(), extra_faces.end());
   out->extra_faces = static_cast<uint32_t>(extra_faces.size());
+  out->body_pressure = copy_all<double>(result, seat_result_copy_body_contact_pressure);
+  out->seat_pressure = copy_all<double>(result, seat_result_copy_seat_contact_pressure);
   out->metrics.struct_size = sizeof out->metrics;
   seat_result_metrics(result, &out->metrics);
 }
@@ -156,6 +150,7 @@ bool run_seat(seat_context_t* ctx, const seat_body_t* body,
   out->optimize_ms = median(optimize_ms);
   copy_importance(map.get(), out);
   copy_result(result.get(), out);
+  out->result.reset(result.release(), ResultDeleter());
   return true;
 }
 
@@ -165,6 +160,9 @@ void keep_metrics_only(SeatRun* run) {
   run->faces = {};
   run->planes = {};
   run->importance = {};
+  run->body_pressure = {};
+  run->seat_pressure = {};
+  run->result.reset();
 }
 
 std::string run_status_words(const SeatRun& run) {

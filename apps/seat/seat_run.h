@@ -53,6 +53,11 @@ struct SeatRun {
   uint32_t extra_faces = 0;  // the last ones of faces and quads
   std::vector<seat_plane_t> planes;
   std::vector<double> importance;  // one a body vertex: what the fit weighed
+  // The elastic bed's contact pressure (Pa): one a body vertex, and one a
+  // seat vertex (the grid's, then the extra ones, as vertices).
+  std::vector<double> body_pressure, seat_pressure;
+  // The result itself, for what is made from it later (the solid).
+  std::shared_ptr<seat_result_t> result;
 };
 
 // Computes the importance map and fits the seat `repeat` times (after one

@@ -104,10 +104,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_
 SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body, double* dst,
                                                 uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = body->body.frame;
-  return capi::copy_vectors(
-      body->body.positions, [&](const Eigen::Vector3d& p) { return f.point_out(p); }, dst, capacity,
-      written);
+  return capi::copy_points(body->body.positions, body->body.frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* dst,

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/frame.h"
 #include "seat.h"
 
 namespace seat::capi {
@@ -42,6 +43,14 @@ seat_status_t copy_vectors(const std::vector<Eigen::Vector3d>& vectors, Convert 
     dst[3 * i + 2] = v.z();
   }
   return SEAT_OK;
+}
+
+// Points in the caller's axes and units.
+inline seat_status_t copy_points(const std::vector<Eigen::Vector3d>& points, const Frame& frame,
+                                 double* dst, uint64_t capacity, uint64_t* written) {
+  return copy_vectors(
+      points, [&frame](const Eigen::Vector3d& p) { return frame.point_out(p); }, dst, capacity,
+      written);
 }
 
 // Index triples (triangles) as 3 uint32_t each.

@@ -170,10 +170,7 @@ SEAT_API seat_status_t seat_result_grid_dims(const seat_result_t* result, uint32
 SEAT_API seat_status_t seat_result_copy_vertices(const seat_result_t* result, double* dst,
                                                  uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = result->frame;
-  return capi::copy_vectors(
-      result->seat.grid.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(result->seat.grid.vertices, result->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint32_t* dst,
@@ -201,10 +198,7 @@ SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_
 SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* result, double* dst,
                                                        uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = result->frame;
-  return capi::copy_vectors(
-      result->extra.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(result->extra.vertices, result->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,

@@ -31,12 +31,11 @@ SEAT_API seat_status_t seat_solid_create(seat_context_t* ctx, const seat_result_
   return capi::guarded(ctx, [&] {
     if (out == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "out is NULL");
     if (result == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "result is NULL");
-    seat_solid_params_t p;
-    seat_solid_params_init(&p);
-    if (params != nullptr) {
-      p = capi::gate_struct(params, offsetof(seat_solid_params_t, reserved), "seat_solid_params_t");
-      capi::check_reserved_zero(p.reserved, "seat_solid_params_t");
-    }
+    const seat_solid_params_t p =
+        capi::params_or_defaults(params, seat_solid_params_init,
+                                 offsetof(seat_solid_params_t, reserved), "seat_solid_params_t");
+    capi::check_flags_zero(p.flags, "seat_solid_params_t");
+    capi::check_reserved_zero(p.reserved, "seat_solid_params_t");
     const double thickness = validate_solid_params(p, result->frame);
     auto made = std::make_unique<seat_solid_t>();
     made->solid = make_seat_solid(result->seat.grid, thickness, result->frame.units_per_metre());
@@ -84,10 +83,7 @@ SEAT_API seat_status_t seat_solid_stats(const seat_solid_t* solid, seat_solid_st
 SEAT_API seat_status_t seat_solid_copy_vertices(const seat_solid_t* solid, double* dst,
                                                 uint64_t capacity, uint64_t* written) {
   if (solid == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = solid->frame;
-  return capi::copy_vectors(
-      solid->solid.mesh.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(solid->solid.mesh.vertices, solid->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_solid_copy_triangles(const seat_solid_t* solid, uint32_t* dst,

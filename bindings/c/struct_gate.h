@@ -38,6 +38,14 @@ T gate_struct(const T* caller, uint32_t min_size, const char* type_name) {
   return copy;
 }
 
+// The caller's struct through the gate, or the defaults of init for NULL.
+template <typename T>
+T params_or_defaults(const T* caller, void (*init)(T*), uint32_t min_size, const char* type_name) {
+  T p;
+  init(&p);
+  return caller == nullptr ? p : gate_struct(caller, min_size, type_name);
+}
+
 template <size_t N>
 void check_reserved_zero(const uint8_t (&reserved)[N], const char* type_name) {
   for (size_t i = 0; i < N; ++i) {

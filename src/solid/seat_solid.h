@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "grid/seat_grid.h"
 #include "geometry/box_tree.h"
+#include "grid/seat_grid.h"
 #include "solid/triangle_mesh.h"
 
 namespace seat {

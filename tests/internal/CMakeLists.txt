@@ -7,18 +7,13 @@ target_include_directories(seat_internal_support PUBLIC ${PROJECT_SOURCE_DIR}/sr
 target_link_libraries(seat_internal_support PUBLIC seat_objects Ceres::ceres Threads::Threads)
 target_compile_options(seat_internal_support PRIVATE -Wall -Wextra -Werror)
 
-add_executable(test_optimize test_optimize.cpp)
-target_include_directories(test_optimize PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_optimize PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
-target_compile_options(test_optimize PRIVATE -Wall -Wextra -Werror)
-add_test(NAME test_optimize COMMAND test_optimize)
-set_tests_properties(test_optimize PROPERTIES LABELS internal)
-
-# The printable solid's geometry (src/solid/): no Ceres figures, but the
-# checks are compared with the seat's own triangle test pair by pair.
-add_executable(test_thicken test_thicken.cpp)
-target_include_directories(test_thicken PRIVATE ${CMOCKA_INCLUDE_DIR})
-target_link_libraries(test_thicken PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
-target_compile_options(test_thicken PRIVATE -Wall -Wextra -Werror)
-add_test(NAME test_thicken COMMAND test_thicken)
-set_tests_properties(test_thicken PROPERTIES LABELS internal)
+# test_optimize: the mesh optimisation; test_thicken: the printable solid's
+# geometry, its checks compared with the seat's own triangle test pair by pair.
+foreach(name test_optimize test_thicken)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS internal)
+endforeach()

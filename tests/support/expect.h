@@ -42,6 +42,29 @@ static inline seat_body_t* seat_test_manikin(seat_context_t* ctx, int32_t pose) 
   return body;
 }
 
+/* The default manikin in millimetres, Y up, facing +Z (a glTF host's axes). */
+static inline seat_body_t* seat_test_manikin_mm(seat_context_t* ctx) {
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  p.units_per_metre = 1000;
+  p.up_axis = SEAT_AXIS_POS_Y;
+  p.forward_axis = SEAT_AXIS_POS_Z;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
+  return body;
+}
+
+/* The seat of a body with the default params of a template model. */
+static inline seat_result_t* seat_test_generate(seat_context_t* ctx, const seat_body_t* body,
+                                                uint32_t model) {
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.model = model;
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), SEAT_OK, NULL);
+  return r;
+}
+
 /* cmocka group setup and teardown: one context in *state for every test. */
 static inline int seat_test_setup_ctx(void** state) {
   seat_context_t* ctx = NULL;
