@@ -7,7 +7,7 @@ from ctypes import (CFUNCTYPE, POINTER, Structure, c_char_p, c_double, c_int32, 
 
 # ---- version (the header this module was written against)
 SEAT_VERSION_MAJOR = 0
-SEAT_VERSION_MINOR = 6
+SEAT_VERSION_MINOR = 7
 SEAT_VERSION_PATCH = 0
 SEAT_VERSION_NUMBER = SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH
 
@@ -346,6 +346,23 @@ class seat_metrics_t(Structure):
                 ("reserved_0_5", c_uint32), ("optimize_seconds", c_double)]
 
 
+# ---- the printable solid (0.7.0)
+class seat_solid_t(Structure):
+    pass  # opaque
+
+
+class seat_solid_params_t(Structure):
+    _fields_ = [("struct_size", c_uint32), ("flags", c_uint32), ("thickness", c_double),
+                ("reserved", c_uint8 * 48)]
+
+
+class seat_solid_stats_t(Structure):
+    _fields_ = [("struct_size", c_uint32), ("faces_left_out", c_uint32),
+                ("vertex_count", c_uint64), ("triangle_count", c_uint64),
+                ("thickness", c_double), ("volume", c_double), ("bbox_min", c_double * 3),
+                ("bbox_max", c_double * 3)]
+
+
 def _p(t):
     return POINTER(t)
 
@@ -416,6 +433,21 @@ FUNCTIONS = [
     ("seat_result_copy_extra_faces", seat_status_t,
      [_p(seat_result_t), _p(seat_face_t), c_uint64, _u64p]),
     ("seat_result_metrics", seat_status_t, [_p(seat_result_t), _p(seat_metrics_t)]),
+    # 0.7.0
+    ("seat_result_copy_body_contact_pressure", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_result_copy_seat_contact_pressure", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_solid_params_init", None, [_p(seat_solid_params_t)]),
+    ("seat_solid_create", seat_status_t,
+     [_p(seat_context_t), _p(seat_result_t), _p(seat_solid_params_t), _p(_p(seat_solid_t))]),
+    ("seat_solid_destroy", None, [_p(seat_solid_t)]),
+    ("seat_solid_max_thickness", seat_status_t,
+     [_p(seat_context_t), _p(seat_result_t), _p(c_double)]),
+    ("seat_solid_stats", seat_status_t, [_p(seat_solid_t), _p(seat_solid_stats_t)]),
+    ("seat_solid_copy_vertices", seat_status_t, [_p(seat_solid_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_solid_copy_triangles", seat_status_t,
+     [_p(seat_solid_t), _p(c_uint32), c_uint64, _u64p]),
 ]
 
 

@@ -8,7 +8,7 @@ namespace Seat.Interop {
   public static class Abi {
     // version: the header these declarations were written against
     public const uint SEAT_VERSION_MAJOR = 0;
-    public const uint SEAT_VERSION_MINOR = 6;
+    public const uint SEAT_VERSION_MINOR = 7;
     public const uint SEAT_VERSION_PATCH = 0;
     public const uint SEAT_VERSION_NUMBER =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;

@@ -68,6 +68,13 @@ namespace Seat.Interop {
     }
   }
 
+  public sealed class seat_solid_t : SeatHandle {
+    protected override bool ReleaseHandle() {
+      Native.seat_solid_destroy(handle);
+      return true;
+    }
+  }
+
   /// <summary>Every function of seat.h.</summary>
   public static class Native {
     /// <summary>The library's name for DllImport: libseat.so on Linux,
@@ -202,6 +209,35 @@ namespace Seat.Interop {
                                                           out ulong written);
     [DllImport(Library, CallingConvention = C)]
     public static extern int seat_result_metrics(seat_result_t result, ref seat_metrics_t metrics);
+    // 0.7.0
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_body_contact_pressure(seat_result_t result,
+                                                                    [Out] double[] dst,
+                                                                    ulong capacity,
+                                                                    out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_seat_contact_pressure(seat_result_t result,
+                                                                    [Out] double[] dst,
+                                                                    ulong capacity,
+                                                                    out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern void seat_solid_params_init(out seat_solid_params_t p);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_solid_create(seat_context_t ctx, seat_result_t result,
+                                               ref seat_solid_params_t p, out seat_solid_t solid);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern void seat_solid_destroy([CType("seat_solid_t*")] IntPtr solid);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_solid_max_thickness(seat_context_t ctx, seat_result_t result,
+                                                      out double thickness);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_solid_stats(seat_solid_t solid, ref seat_solid_stats_t stats);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_solid_copy_vertices(seat_solid_t solid, [Out] double[] dst,
+                                                      ulong capacity, out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_solid_copy_triangles(seat_solid_t solid, [Out] uint[] dst,
+                                                       ulong capacity, out ulong written);
   }
 
 }  // namespace Seat.Interop

@@ -256,4 +256,28 @@ namespace Seat.Interop {
     public double optimize_seconds;
   }
 
+  // ---- the printable solid (0.7.0)
+  [StructLayout(LayoutKind.Sequential)]
+  public struct seat_solid_params_t {
+    public uint struct_size;
+    public uint flags;
+    public double thickness;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 48)]
+    public byte[] reserved;
+  }
+
+  [StructLayout(LayoutKind.Sequential)]
+  public struct seat_solid_stats_t {
+    public uint struct_size;
+    public uint faces_left_out;
+    public ulong vertex_count;
+    public ulong triangle_count;
+    public double thickness;
+    public double volume;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)]
+    public double[] bbox_min;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)]
+    public double[] bbox_max;
+  }
+
 }  // namespace Seat.Interop

@@ -149,7 +149,7 @@ abi_aliases! {
 abi_consts! {
     // version: the header these declarations were written against
     SEAT_VERSION_MAJOR: u32 = 0;
-    SEAT_VERSION_MINOR: u32 = 6;
+    SEAT_VERSION_MINOR: u32 = 7;
     SEAT_VERSION_PATCH: u32 = 0;
     SEAT_VERSION_NUMBER: u32 =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
@@ -326,7 +326,7 @@ pub const fn SEAT_ROLE_BIT(role: i32) -> u32 {
     1u32 << role
 }
 
-abi_opaque!(seat_context_t, seat_body_t, seat_importance_t, seat_result_t);
+abi_opaque!(seat_context_t, seat_body_t, seat_importance_t, seat_result_t, seat_solid_t);
 
 abi_callbacks! {
     pub type seat_progress_fn = fn(user: *mut c_void, stage: i32, fraction: f64) -> i32;
@@ -535,6 +535,23 @@ abi_structs! {
         pub reserved_0_5: u32,
         pub optimize_seconds: f64,
     }
+    // 0.7.0: the printable solid
+    pub struct seat_solid_params_t {
+        pub struct_size: u32,
+        pub flags: u32,
+        pub thickness: f64,
+        pub reserved: [u8; 48],
+    }
+    pub struct seat_solid_stats_t {
+        pub struct_size: u32,
+        pub faces_left_out: u32,
+        pub vertex_count: u64,
+        pub triangle_count: u64,
+        pub thickness: f64,
+        pub volume: f64,
+        pub bbox_min: [f64; 3],
+        pub bbox_max: [f64; 3],
+    }
 }
 
 abi_functions! {
@@ -613,4 +630,24 @@ abi_functions! {
                                         capacity: u64, written: *mut u64) -> seat_status_t;
     pub fn seat_result_metrics(result: *const seat_result_t, metrics: *mut seat_metrics_t)
         -> seat_status_t;
+    // 0.7.0
+    pub fn seat_result_copy_body_contact_pressure(result: *const seat_result_t, dst: *mut f64,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_result_copy_seat_contact_pressure(result: *const seat_result_t, dst: *mut f64,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_solid_params_init(params: *mut seat_solid_params_t);
+    pub fn seat_solid_create(ctx: *mut seat_context_t, result: *const seat_result_t,
+                             params: *const seat_solid_params_t, out: *mut *mut seat_solid_t)
+        -> seat_status_t;
+    pub fn seat_solid_destroy(solid: *mut seat_solid_t);
+    pub fn seat_solid_max_thickness(ctx: *mut seat_context_t, result: *const seat_result_t,
+                                    thickness: *mut f64) -> seat_status_t;
+    pub fn seat_solid_stats(solid: *const seat_solid_t, stats: *mut seat_solid_stats_t)
+        -> seat_status_t;
+    pub fn seat_solid_copy_vertices(solid: *const seat_solid_t, dst: *mut f64, capacity: u64,
+                                    written: *mut u64) -> seat_status_t;
+    pub fn seat_solid_copy_triangles(solid: *const seat_solid_t, dst: *mut u32, capacity: u64,
+                                     written: *mut u64) -> seat_status_t;
 }
