@@ -1,3 +1,5 @@
+// seat_solid_params_t checked in one place (seat.h, "the printable solid";
+// docs/solid.md, "Errors").
 #include "solid/solid_params.h"
 
 #include "core/error.h"
