@@ -6,7 +6,9 @@
    included), thresholds, angles, widths and the floor. Each input runs twice
    and must give a known status (never INTERNAL), a message exactly on
    failure, no handle on failure, the same bytes both times, and on success a
-   grid whose read-outs agree and are finite. */
+   grid whose read-outs agree and are finite, contact pressures that are
+   finite and >= 0, and a solid of a fuzzed thickness (since 0.7.0) that is
+   made, closed over its vertices and finite, or refused with a known status. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -97,6 +99,9 @@ typedef struct {
   uint32_t rows, cols;
   seat_metrics_t metrics;
   uint64_t checksum;
+  seat_status_t solid_status;
+  char solid_message[512];
+  uint64_t solid_checksum;
 } outcome;
 
 static uint64_t fnv(uint64_t h, const void* data, size_t bytes) {
@@ -168,8 +173,57 @@ static void check_result(const seat_result_t* r, outcome* out) {
   free(f);
 }
 
+/* Each contact pressure copy-out: as many values as it says, finite, >= 0. */
+static void check_pressure(const seat_result_t* r) {
+  seat_status_t (*const copies[2])(const seat_result_t*, double*, uint64_t, uint64_t*) = {
+      seat_result_copy_body_contact_pressure, seat_result_copy_seat_contact_pressure};
+  for (int c = 0; c < 2; ++c) {
+    uint64_t n = 0, written = 0;
+    if (copies[c](r, NULL, 0, &n) != SEAT_OK || n == 0) abort();
+    double* p = malloc(sizeof(double) * n);
+    if (copies[c](r, p, n, &written) != SEAT_OK || written != n) abort();
+    for (uint64_t i = 0; i < n; ++i)
+      if (!isfinite(p[i]) || p[i] < 0) abort();
+    free(p);
+  }
+}
+
+/* The solid of the fuzzed thickness: made and sound over its read-outs, or
+   refused with a status the contract knows and a message. */
+static void check_solid(seat_context_t* ctx, const seat_result_t* r, double thickness,
+                        outcome* out) {
+  seat_solid_params_t sp;
+  seat_solid_params_init(&sp);
+  sp.thickness = thickness;
+  seat_solid_t* s = (seat_solid_t*)(uintptr_t)1;
+  out->solid_status = seat_solid_create(ctx, r, &sp, &s);
+  snprintf(out->solid_message, sizeof out->solid_message, "%s", seat_context_last_error(ctx));
+  if (out->solid_status != SEAT_OK) {
+    if (s != NULL) abort();
+    fuzz_check_status(out->solid_status, out->solid_message);
+    return;
+  }
+  seat_solid_stats_t st;
+  memset(&st, 0, sizeof st);
+  st.struct_size = sizeof st;
+  if (seat_solid_stats(s, &st) != SEAT_OK || !(st.volume > 0) || st.vertex_count == 0) abort();
+  double* v = malloc(sizeof(double) * 3 * st.vertex_count);
+  uint32_t* t = malloc(sizeof(uint32_t) * 3 * st.triangle_count);
+  uint64_t n = 0;
+  if (seat_solid_copy_vertices(s, v, 3 * st.vertex_count, &n) != SEAT_OK) abort();
+  if (seat_solid_copy_triangles(s, t, 3 * st.triangle_count, &n) != SEAT_OK) abort();
+  for (uint64_t i = 0; i < 3 * st.vertex_count; ++i)
+    if (!isfinite(v[i])) abort();
+  for (uint64_t i = 0; i < 3 * st.triangle_count; ++i)
+    if (t[i] >= st.vertex_count) abort();
+  out->solid_checksum = fnv(1469598103934665603ull, v, sizeof(double) * 3 * st.vertex_count);
+  free(v);
+  free(t);
+  seat_solid_destroy(s);
+}
+
 static void run_once(const seat_body_t* body, int frictionless, const seat_generate_params_t* gp,
-                     uint32_t cancel_report, outcome* out) {
+                     uint32_t cancel_report, double thickness, outcome* out) {
   memset(out, 0, sizeof *out);
   seat_context_t* ctx = NULL;
   if (seat_context_create(NULL, &ctx) != SEAT_OK) abort();
@@ -187,6 +241,8 @@ static void run_once(const seat_body_t* body, int frictionless, const seat_gener
   snprintf(out->message, sizeof out->message, "%s", seat_context_last_error(ctx));
   if (out->status == SEAT_OK) {
     check_result(r, out);
+    check_pressure(r);
+    check_solid(ctx, r, thickness, out);
     if (!(gp->flags & SEAT_GENERATE_ALLOW_INVALID) &&
         (out->metrics.validity != 0 || out->metrics.penetrating_vertices != 0)) {
       abort();
@@ -207,10 +263,15 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   build_params(&gp, &p);
   /* 0: never; else the report at which the callback cancels */
   const uint32_t cancel_report = fuzz_u32(&p, 0, 7) == 0 ? fuzz_u32(&p, 1, 40) : 0;
+  /* the solid's thickness: the default, a few millimetres to decimetres, or any double */
+  const uint32_t kind = fuzz_u32(&p, 0, 3);
+  const double thickness = kind == 0   ? 0.0
+                           : kind == 1 ? fuzz_f64(&p)
+                                       : 0.001 * fuzz_u32(&p, 1, kind == 2 ? 40 : 200);
   const seat_body_t* body = body_for(pose);
   outcome first, second;
-  run_once(body, frictionless, &gp, cancel_report, &first);
-  run_once(body, frictionless, &gp, cancel_report, &second);
+  run_once(body, frictionless, &gp, cancel_report, thickness, &first);
+  run_once(body, frictionless, &gp, cancel_report, thickness, &second);
   fuzz_check_status(first.status, first.message);
   if (memcmp(&first, &second, sizeof first) != 0) abort();
 #ifdef SEAT_FUZZ_TRACE
