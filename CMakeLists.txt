@@ -29,6 +29,12 @@ endif()
 include(GNUInstallDirs)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
+# Debian's Ceres names glog and gflags among its link libraries; libseat
+# links neither and defines the logging calls itself, silently
+# (src/core/silent_glog.cpp, docs/dependencies.md).
+get_target_property(_seat_ceres_links Ceres::ceres INTERFACE_LINK_LIBRARIES)
+list(REMOVE_ITEM _seat_ceres_links glog::glog gflags)
+set_target_properties(Ceres::ceres PROPERTIES INTERFACE_LINK_LIBRARIES "${_seat_ceres_links}")
 
 set(_seat_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
                          -fno-omit-frame-pointer)

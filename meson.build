@@ -36,11 +36,13 @@ foreach list : ['src/sources.txt', 'tests/tests.txt', 'fuzz/harnesses.txt',
   list_lines += {list: kept}
 endforeach
 
-# ---- dependencies: Ceres through its CMake package, whose SuiteSparse and
-# BLAS link libraries meson's CMake lookup drops, so they are named here.
-ceres_deps = [dependency('Ceres', method: 'cmake'), dependency('eigen3'),
+# ---- dependencies: Debian's static Ceres (the library its CMake package
+# names) and the SuiteSparse and BLAS libraries it was built with. Not glog or
+# gflags, which that package would add: libseat defines the logging calls
+# Ceres makes (src/core/silent_glog.cpp, docs/dependencies.md).
+ceres_deps = [cc.find_library('ceres', static: true), dependency('eigen3'),
               dependency('threads')]
-foreach lib : ['glog', 'gflags', 'spqr', 'cholmod', 'cxsparse', 'amd', 'camd',
+foreach lib : ['spqr', 'cholmod', 'cxsparse', 'amd', 'camd',
                'colamd', 'ccolamd', 'suitesparseconfig', 'lapack', 'f77blas',
                'atlas', 'blas']
   ceres_deps += cc.find_library(lib)
@@ -117,6 +119,8 @@ static_library('seat_header_cxx', 'tests/support/header_cxx.cpp', include_direct
 test('symbols', find_program('sh'),
   args: [files('tests/check_symbols.sh'), seat_shared, files('docs/symbols.txt')],
   suite: 'scripts')
+test('dependencies', find_program('sh'),
+  args: [files('tests/check_dependencies.sh'), seat_shared], suite: 'scripts')
 python3 = find_program('python3')
 test('layers', python3, args: [files('scripts/check_layers.py'), meson.current_source_dir()],
   suite: 'scripts')

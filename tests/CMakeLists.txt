@@ -24,6 +24,11 @@ add_test(NAME symbols
           ${PROJECT_SOURCE_DIR}/docs/symbols.txt)
 set_tests_properties(symbols PROPERTIES LABELS script)
 
+# No glog or gflags among the shared library's dynamic dependencies.
+add_test(NAME dependencies
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/check_dependencies.sh $<TARGET_FILE:seat>)
+set_tests_properties(dependencies PROPERTIES LABELS script)
+
 # The folders depend on each other one way only (docs/architecture.md,
 # "Layers"), and no function in src/ runs over 80 lines unless a data table.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

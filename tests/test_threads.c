@@ -45,13 +45,16 @@ static void two_threads_give_the_same_bytes(void** state) {
   (void)state;
   job sequential[2] = {{SEAT_POSE_UPRIGHT, NULL, 0, 0}, {SEAT_POSE_RECLINED_110, NULL, 0, 0}};
   job parallel[2] = {{SEAT_POSE_UPRIGHT, NULL, 0, 0}, {SEAT_POSE_RECLINED_110, NULL, 0, 0}};
-  generate_on_own_context(&sequential[0]);
-  generate_on_own_context(&sequential[1]);
+  /* The two threads run first, so that nothing the library initialises on
+     first use is set up by this thread before they start (thread creation
+     would order it before them and hide a race from helgrind). */
   pthread_t t[2];
   for (int i = 0; i < 2; ++i) {
     assert_int_equal(pthread_create(&t[i], NULL, generate_on_own_context, &parallel[i]), 0);
   }
   for (int i = 0; i < 2; ++i) assert_int_equal(pthread_join(t[i], NULL), 0);
+  generate_on_own_context(&sequential[0]);
+  generate_on_own_context(&sequential[1]);
   /* the two poses' seats differ, so equal bytes mean each thread kept its own */
   assert_true(sequential[0].count != sequential[1].count ||
               memcmp(sequential[0].vertices, sequential[1].vertices,
