@@ -79,7 +79,7 @@ SEAT_API seat_status_t seat_importance_compute(seat_context_t* ctx, const seat_b
     const Progress progress = capi::start_progress(ctx);
     progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
     auto made = std::make_unique<seat_importance_t>();
-    made->map = compute_importance_map(body->body, settings);
+    made->map = compute_importance_map(body->body, settings, progress);
     progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
     made->frame = body->body.frame;
     made->body_fingerprint = body_fingerprint(body->body);

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "core/checked_fill.h"
+
 namespace seat {
 
 bool is_degenerate(const std::vector<Eigen::Vector3d>& positions,
@@ -70,9 +72,11 @@ std::vector<Eigen::Vector3d> area_weighted_normal_sums(
 }
 
 std::vector<double> vertex_areas(const std::vector<Eigen::Vector3d>& positions,
-                                 const Triangles& triangles) {
-  std::vector<double> area(positions.size(), 0.0);
-  for (const auto& t : triangles) {
+                                 const Triangles& triangles, const Progress& progress) {
+  std::vector<double> area = filled_checked(positions.size(), 0.0, progress);
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    progress.check_every(i);
+    const auto& t = triangles[i];
     const Eigen::Vector3d& a = positions[t[0]];
     const double third = (positions[t[1]] - a).cross(positions[t[2]] - a).norm() / 6.0;
     for (uint32_t v : t) area[v] += third;

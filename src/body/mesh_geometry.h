@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace seat {
 
 using Triangles = std::vector<std::array<uint32_t, 3>>;
@@ -39,6 +41,6 @@ std::vector<Eigen::Vector3d> area_weighted_normal_sums(
 
 // Vertex areas: a third of each incident triangle (degenerate ones add 0).
 std::vector<double> vertex_areas(const std::vector<Eigen::Vector3d>& positions,
-                                 const Triangles& triangles);
+                                 const Triangles& triangles, const Progress& progress);
 
 }  // namespace seat

@@ -40,6 +40,12 @@ void Progress::report(int32_t stage, double fraction) const {
   if (!keep_going(stage, fraction)) throw_cancelled();
 }
 
+void Progress::cancelled_in_loop() const {
+  stopped_stage_ = last_stage_;
+  by_callback_ = false;
+  throw_cancelled();
+}
+
 void Progress::throw_cancelled() const {
   fail(SEAT_ERR_CANCELLED, "cancelled by %s during the %s stage",
        by_callback_ ? "the progress callback" : "seat_context_request_cancel",

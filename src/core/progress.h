@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 
 #include "seat.h"
@@ -29,7 +30,23 @@ class Progress {
   bool keep_going(int32_t stage, double fraction) const noexcept;
   [[noreturn]] void throw_cancelled() const;
 
+  // A cancel point inside a long loop (docs/cancel.md): one relaxed atomic
+  // load, never a call of the host's callback, so it may run every few
+  // microseconds; throws SEAT_ERR_CANCELLED, naming the stage last reported,
+  // once seat_context_request_cancel has asked.
+  void check() const {
+    if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) cancelled_in_loop();
+  }
+  // check() on every period-th i of a loop (a power of two: kCheckEvery for
+  // steps of a few nanoseconds, fewer for dearer ones).
+  void check_every(size_t i, size_t period = kCheckEvery) const {
+    if ((i & (period - 1)) == 0) check();
+  }
+  static constexpr size_t kCheckEvery = 1024;
+
  private:
+  [[noreturn]] void cancelled_in_loop() const;
+
   seat_progress_fn fn_ = nullptr;
   void* user_ = nullptr;
   const std::atomic<bool>* cancel_ = nullptr;
@@ -38,5 +55,14 @@ class Progress {
   mutable int32_t last_stage_ = -1;
   mutable double last_fraction_ = 0;
 };
+
+// The same for a stage that holds an optional Progress (its index or
+// controls struct carries a pointer; nullptr: nothing to cancel).
+inline void check_cancel(const Progress* progress) {
+  if (progress != nullptr) progress->check();
+}
+inline void check_cancel_every(const Progress* progress, size_t i) {
+  if (progress != nullptr) progress->check_every(i);
+}
 
 }  // namespace seat

@@ -43,9 +43,9 @@ struct Segment {
 class Builder {
  public:
   Builder(const PosedBody& body, const std::vector<double>& importance,
-          const std::vector<double>& softness, const FitSettings& s)
+          const std::vector<double>& softness, const FitSettings& s, const Progress& progress)
       : body_(body), s_(s), random_(s.seed) {
-    const FitInputs in = make_fit_inputs(body, importance, softness, s);
+    const FitInputs in = make_fit_inputs(body, importance, softness, s, progress);
     index_ = in.index;
     controls_ = in.controls;
     total_importance_ = in.total_importance;
@@ -580,8 +580,9 @@ SeatGrid Builder::assemble() const {
 }  // namespace
 
 SeatGrid build_advanced_template(const PosedBody& body, const std::vector<double>& importance,
-                                 const std::vector<double>& softness, const FitSettings& settings) {
-  Builder builder(body, importance, softness, settings);
+                                 const std::vector<double>& softness, const FitSettings& settings,
+                                 const Progress& progress) {
+  Builder builder(body, importance, softness, settings, progress);
   return builder.build();
 }
 

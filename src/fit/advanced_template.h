@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/body_directions.h"
 #include "fit/fit_settings.h"
 #include "grid/seat_grid.h"
@@ -21,6 +22,7 @@ namespace seat {
 // fitting weighs by; softness is t^s per vertex. Throws
 // SEAT_ERR_UNSUPPORTED_POSE when a row the seat needs has nothing to fit.
 SeatGrid build_advanced_template(const PosedBody& body, const std::vector<double>& importance,
-                                 const std::vector<double>& softness, const FitSettings& settings);
+                                 const std::vector<double>& softness, const FitSettings& settings,
+                                 const Progress& progress);
 
 }  // namespace seat

@@ -100,13 +100,13 @@ const char* side_name(int side) { return side < 0 ? "left" : "right"; }
 
 ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
                        const std::vector<double>& softness, const FitSettings& s,
-                       const SeatGrid& grid, int side) {
+                       const SeatGrid& grid, int side, const Progress& progress) {
   ArmrestFit out;
   const int32_t forearm = side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R;
   const uint32_t arm = bit(forearm) |
                        bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
                        bit(side < 0 ? SEAT_ROLE_HAND_L : SEAT_ROLE_HAND_R);
-  const FitInputs in = make_fit_inputs(body, importance, softness, s);
+  const FitInputs in = make_fit_inputs(body, importance, softness, s, progress);
   const BodyIndex& index = in.index;
   const double total = in.total_importance;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
@@ -200,6 +200,7 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   // Rejected when it cuts another part of the body (the thigh under a hand on the lap).
   const Eigen::Vector3d ra = out.corners[1] - out.corners[0], rb = out.corners[3] - out.corners[0];
   for (size_t i = 0; i < body.positions.size(); ++i) {
+    progress.check_every(i);
     if (role_weight(body, i, arm) >= 0.5) continue;
     const Eigen::Vector3d d = body.positions[i] - out.corners[0];
     const double h = d.dot(fit.plane.normal);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/fit_settings.h"
 #include "grid/seat_grid.h"
 
@@ -24,7 +25,7 @@ struct ArmrestFit {
 // side -1 left, +1 right. grid is the fitted grid (before the rings).
 ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
                        const std::vector<double>& softness, const FitSettings& settings,
-                       const SeatGrid& grid, int side);
+                       const SeatGrid& grid, int side, const Progress& progress);
 
 // Adds the armrest and bridge columns on the armrest's side of the grid.
 SeatGrid add_armrest_columns(const SeatGrid& grid, const ArmrestFit& armrest, int side);

@@ -37,9 +37,9 @@ bool seat_face(const SeatGrid& g, uint32_t& row, uint32_t& col) {
 }
 
 FaceCuts sheet_cuts(const PosedBody& body, const std::vector<double>& softness,
-                    const SeatGrid& sheet) {
+                    const SeatGrid& sheet, const Progress& progress) {
   const SeatSurface surface(grid_surface(sheet));
-  const BodyProximity proximity(surface, body.positions, kBand, 0.0);
+  const BodyProximity proximity(surface, body.positions, kBand, 0.0, progress);
   return cuts_by_face(proximity, softness, sheet.faces.size());
 }
 
@@ -49,10 +49,10 @@ FaceCuts sheet_cuts(const PosedBody& body, const std::vector<double>& softness,
 // moves the grid's faces. Whether the path to the seat face is then free is
 // the connector's own cut. Returns false when a cut stays.
 bool clear_armrest(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
-                   DetachedArmrest& a) {
+                   DetachedArmrest& a, const Progress& progress) {
   double dropped = 0;
   for (int pass = 0; pass < kDropPasses; ++pass) {
-    const FaceCuts cuts = sheet_cuts(body, softness, detached_sheet(g, a));
+    const FaceCuts cuts = sheet_cuts(body, softness, detached_sheet(g, a), progress);
     if (cuts.per_face[0] > 0) return false;  // the connector: the path is blocked
     const double cut = cuts.per_face[1];
     if (cut <= 0) return true;
@@ -69,7 +69,8 @@ bool clear_armrest(const PosedBody& body, const std::vector<double>& softness, S
 }  // namespace
 
 void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
-                              const std::array<ArmrestFit, 2>& fits, SeatGrid& g) {
+                              const std::array<ArmrestFit, 2>& fits, SeatGrid& g,
+                              const Progress& progress) {
   uint32_t row = 0, col = 0;
   if (!seat_face(g, row, col)) return;
   for (int i = 0; i < 2; ++i) {
@@ -83,7 +84,7 @@ void attach_detached_armrests(const PosedBody& body, const std::vector<double>& 
     a.part = left ? SEAT_PART_ARMREST_LEFT : SEAT_PART_ARMREST_RIGHT;
     a.plane = static_cast<int32_t>(g.planes.size());
     g.planes.push_back(fit.plane);
-    if (!clear_armrest(body, softness, g, a)) {
+    if (!clear_armrest(body, softness, g, a, progress)) {
       g.planes.pop_back();
       continue;
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/armrests.h"
 #include "grid/seat_grid.h"
 
@@ -19,6 +20,7 @@ namespace seat {
 // finished grid, rings and all) unless its connector or the rectangle would
 // cut the body beyond the softness; sets the structure bits of those joined.
 void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
-                              const std::array<ArmrestFit, 2>& fits, SeatGrid& grid);
+                              const std::array<ArmrestFit, 2>& fits, SeatGrid& grid,
+                              const Progress& progress);
 
 }  // namespace seat

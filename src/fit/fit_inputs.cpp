@@ -5,7 +5,8 @@
 namespace seat {
 
 FitInputs make_fit_inputs(const PosedBody& body, const std::vector<double>& importance,
-                          const std::vector<double>& softness, const FitSettings& s) {
+                          const std::vector<double>& softness, const FitSettings& s,
+                          const Progress& progress) {
   FitInputs in;
   double largest = 0;
   for (double w : importance) {
@@ -17,6 +18,8 @@ FitInputs make_fit_inputs(const PosedBody& body, const std::vector<double>& impo
   in.index.softness = &softness;
   in.index.importance_floor = s.importance_threshold * largest;
   in.index.skin_threshold = s.skin_threshold;
+  in.index.progress = &progress;
+  in.controls.progress = &progress;
   in.controls.iterations = s.ransac_iterations;
   in.controls.supporting_distance = s.supporting_distance;
   in.controls.reference_penalty = s.reference_penalty;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/fit_settings.h"
 #include "fit/plane_fitting.h"
 #include "fit/segment_vertices.h"
@@ -18,8 +19,10 @@ struct FitInputs {
   double total_importance = 0;
 };
 
-// The vectors are borrowed and must outlive the result.
+// The vectors and the progress are borrowed and must outlive the result; the
+// index and the controls carry the progress to the loops' cancel points.
 FitInputs make_fit_inputs(const PosedBody& body, const std::vector<double>& importance,
-                          const std::vector<double>& softness, const FitSettings& settings);
+                          const std::vector<double>& softness, const FitSettings& settings,
+                          const Progress& progress);
 
 }  // namespace seat

@@ -59,8 +59,9 @@ struct Fitted {
 }  // namespace
 
 SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>& importance,
-                                const std::vector<double>& softness, const FitSettings& s) {
-  const FitInputs in = make_fit_inputs(body, importance, softness, s);
+                                const std::vector<double>& softness, const FitSettings& s,
+                                const Progress& progress) {
+  const FitInputs in = make_fit_inputs(body, importance, softness, s, progress);
   const BodyIndex& index = in.index;
   const FitControls& controls = in.controls;
   const double total = in.total_importance;

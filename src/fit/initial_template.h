@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/fit_settings.h"
 #include "grid/seat_grid.h"
 
 namespace seat {
 
 SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>& importance,
-                                const std::vector<double>& softness, const FitSettings& settings);
+                                const std::vector<double>& softness, const FitSettings& settings,
+                                const Progress& progress);
 
 }  // namespace seat

@@ -184,15 +184,17 @@ int make_faces_convex(SeatGrid& g, const std::vector<uint8_t>* pinned) {
 }
 
 double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& softness,
-                              SeatGrid& g, const std::vector<uint8_t>* pinned) {
+                              SeatGrid& g, const Progress& progress,
+                              const std::vector<uint8_t>* pinned) {
   double left = 0;
   const std::vector<Eigen::Vector3d> original = g.vertices;
-  const VertexBuckets buckets(body.positions, kBucketCell, kMaxBucketsPerAxis);
+  const VertexBuckets buckets(body.positions, kBucketCell, kMaxBucketsPerAxis, progress);
   for (int pass = 0; pass < kPasses; ++pass) {
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     left = 0;
     for (uint32_t r = 0; r < g.rows; ++r) {
       for (uint32_t c = 0; c < g.cols; ++c) {
+        progress.check();
         const FaceFrame f = face_frame(g, r, c);
         double radius = 0;
         for (const Eigen::Vector2d& p : f.corners) radius = std::max(radius, p.norm());
@@ -212,22 +214,25 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
 namespace {
 
 // The metrics' question (docs/metrics.md) through the metrics' own code.
-FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, const SeatGrid& g) {
+FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, const SeatGrid& g,
+                 const Progress& progress) {
   const SeatSurface surface(grid_surface(g));
-  const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0);
+  const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0, progress);
   return cuts_by_face(proximity, softness, g.faces.size());
 }
 
 }  // namespace
 
 bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
-                const std::vector<uint8_t>* pinned, const FaceCuts* first) {
+                const std::vector<uint8_t>* pinned, const Progress& progress,
+                const FaceCuts* first) {
   const std::vector<Eigen::Vector3d> original = g.vertices;
   std::vector<Eigen::Vector3d> best = g.vertices;
   double best_cut = std::numeric_limits<double>::infinity();
   int stalled = 0;
   for (int pass = 0; pass < kCutPasses; ++pass) {
-    const FaceCuts cuts = pass == 0 && first != nullptr ? *first : cuts_of(body, softness, g);
+    const FaceCuts cuts =
+        pass == 0 && first != nullptr ? *first : cuts_of(body, softness, g, progress);
     const double cut = cuts.deepest;
     if (cut < best_cut) {
       best_cut = cut;

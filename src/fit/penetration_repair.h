@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "grid/seat_grid.h"
 
@@ -18,7 +19,8 @@ namespace seat {
 // Moves grid vertices, except those pinned (the floor rectangle's); returns
 // the deepest cut left (m, beyond softness).
 double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& softness,
-                              SeatGrid& grid, const std::vector<uint8_t>* pinned = nullptr);
+                              SeatGrid& grid, const Progress& progress,
+                              const std::vector<uint8_t>* pinned = nullptr);
 
 // Faces that are not convex quads (a corner inside the triangle of the other
 // three, or a twist) have that corner moved half-way to just past the line
@@ -34,6 +36,7 @@ int make_faces_convex(SeatGrid& grid, const std::vector<uint8_t>* pinned = nullp
 // deeper than a vertex may move leaves it as it was, and so its metrics).
 // first: the grid's cuts where the metrics already found them (saves a query).
 bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& grid,
-                const std::vector<uint8_t>* pinned, const FaceCuts* first = nullptr);
+                const std::vector<uint8_t>* pinned, const Progress& progress,
+                const FaceCuts* first = nullptr);
 
 }  // namespace seat

@@ -92,6 +92,7 @@ double score_bound(const SegmentPoints& points, const Eigen::Vector3d& normal,
 
 void score(const SegmentPoints& points, const PlaneContext& ctx, const FitControls& c,
            PlaneFit& fit) {
+  check_cancel(c.progress);
   const double parent = parent_factor(fit.plane, ctx, c);
   if (parent < 0) {
     fit.score = -1;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/random.h"
 #include "fit/plane_geometry.h"
 
@@ -34,6 +35,7 @@ struct FitControls {
   double angle_penalty = 1.0;                  // lambda^a
   double reference_angle = 0.785398163397448;  // eq. 4.7's pi/4
   double parent_angle = 0.523598775598299;     // eq. 4.8's pi/6 and 4.10's m^alpha
+  const Progress* progress = nullptr;          // a cancel point per scored candidate
 };
 
 // What a plane is penalised against (any may be absent).

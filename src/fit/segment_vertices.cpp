@@ -20,6 +20,7 @@ std::vector<uint32_t> relevant_vertices(const BodyIndex& index, uint32_t mask,
   std::vector<uint32_t> out;
   const PosedBody& body = *index.body;
   for (size_t v = 0; v < body.positions.size(); ++v) {
+    check_cancel_every(index.progress, v);
     if ((*index.importance)[v] > index.importance_floor &&
         -body.normals[v].dot(support) >= facing_cos &&
         role_weight(body, v, mask) > index.skin_threshold) {
@@ -50,6 +51,7 @@ std::vector<uint32_t> collision_vertices(const BodyIndex& index, uint32_t mask) 
   std::vector<uint32_t> out;
   const PosedBody& body = *index.body;
   for (size_t v = 0; v < body.positions.size(); ++v) {
+    check_cancel_every(index.progress, v);
     if (role_weight(body, v, mask) > 0) out.push_back(static_cast<uint32_t>(v));
   }
   return out;
@@ -89,6 +91,7 @@ SegmentPoints make_segment_points(const BodyIndex& index, const std::vector<uint
   // behind the thigh): the face ends at the row line before them, and the
   // grid's repair pass (penetration_repair.h) handles what remains.
   const double trim = trim_fraction * std::max(0.0, uhi - ulo);
+  check_cancel(index.progress);
   for (uint32_t v : collision) {
     const Eigen::Vector3d& x = body.positions[v];
     const double u = x.dot(up), s = x.dot(side);

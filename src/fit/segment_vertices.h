@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/plane_fitting.h"
 
 namespace seat {
@@ -17,8 +18,9 @@ struct BodyIndex {
   const PosedBody* body = nullptr;
   const std::vector<double>* importance = nullptr;
   const std::vector<double>* softness = nullptr;
-  double importance_floor = 0;  // tau^r times the largest importance
-  double skin_threshold = 0.5;  // tau^s
+  double importance_floor = 0;         // tau^r times the largest importance
+  double skin_threshold = 0.5;         // tau^s
+  const Progress* progress = nullptr;  // cancel points in the passes over the body
 };
 
 // The collision footprint leaves out this fraction of the part's length at

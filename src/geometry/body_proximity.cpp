@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/checked_fill.h"
+
 namespace seat {
 namespace {
 
@@ -16,20 +18,22 @@ constexpr double kMaxCellsPerAxis = 64;
 // Distances carry rounding of about 1e-16 m per metre; this margin, far
 // above it, keeps the Lipschitz shortcuts exact.
 constexpr double kSafety = 1e-9;
+// A closest-point query tries tens of triangles: a cancel point every 64.
+constexpr size_t kQueriesPerCheck = 64;
 
 }  // namespace
 
 BodyProximity::BodyProximity(const SeatSurface& surface,
                              const std::vector<Eigen::Vector3d>& positions, double radius,
-                             double margin)
+                             double margin, const Progress& progress)
     : surface_(&surface),
       radius_(radius),
       margin_(margin),
-      buckets_(positions, kCellSize, kMaxCellsPerAxis) {
+      buckets_(positions, kCellSize, kMaxCellsPerAxis, progress) {
   const size_t n = positions.size();
-  triangle_.assign(n, kNoTriangle);
-  distance_.assign(n, std::numeric_limits<double>::infinity());
-  inside_.assign(n, 0);
+  assign_checked(triangle_, n, kNoTriangle, progress);
+  assign_checked(distance_, n, std::numeric_limits<double>::infinity(), progress);
+  assign_checked<uint8_t>(inside_, n, 0, progress);
   if (n == 0 || surface.empty()) return;
 
   half_diagonal_ = 0.5 * std::sqrt(3.0) * buckets_.cell_size();
@@ -39,9 +43,11 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
   list_end_.assign(cells, 0);
 
   uint32_t hint = kNoTriangle;  // the last cell's nearest: the next is beside it
-  for (uint32_t c = 0; c < cells; ++c)
+  for (uint32_t c = 0; c < cells; ++c) {
+    progress.check();
     if (buckets_.begin(c) != buckets_.end(c))
-      settle_cell(c, positions, buckets_.begin(c), buckets_.end(c), hint);
+      settle_cell(c, positions, buckets_.begin(c), buckets_.end(c), hint, progress);
+  }
 
   if (surface.closed()) return;
   double deepest = 0;
@@ -51,6 +57,7 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
   // A deep cut: decide every far vertex by its true closest point.
   const double unbounded = std::numeric_limits<double>::infinity();
   for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
     if (found(v)) continue;
     const SurfaceHit h = surface.closest(positions[v], unbounded, hint);
     if (!h.found()) continue;
@@ -62,7 +69,8 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
 }
 
 void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d>& positions,
-                                const uint32_t* first, const uint32_t* last, uint32_t& hint) {
+                                const uint32_t* first, const uint32_t* last, uint32_t& hint,
+                                const Progress& progress) {
   const SeatSurface& s = *surface_;
   const Eigen::Vector3d c = buckets_.centre_of(cell);
   const double reach = half_diagonal_ + margin_;
@@ -105,6 +113,7 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
   const double radius_sq = radius_ * radius_;
   uint32_t neighbour = kNoTriangle;  // the last vertex's closest: on this list
   for (const uint32_t* v = first; v != last; ++v) {
+    progress.check_every(static_cast<size_t>(v - first), kQueriesPerCheck);
     const Eigen::Vector3d& x = positions[*v];
     const double offset = (x - c).norm();
     double nearest_sq;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "geometry/seat_surface_query.h"
 #include "geometry/vertex_buckets.h"
 
@@ -29,8 +30,9 @@ namespace seat {
 // queries so the cut is measured in full.
 class BodyProximity {
  public:
+  // progress: a cancel point per cell and in the deep-cut pass (docs/cancel.md).
   BodyProximity(const SeatSurface& surface, const std::vector<Eigen::Vector3d>& positions,
-                double radius, double margin);
+                double radius, double margin, const Progress& progress);
 
   double radius() const { return radius_; }
   size_t size() const { return triangle_.size(); }
@@ -52,7 +54,8 @@ class BodyProximity {
 
  private:
   void settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d>& positions,
-                   const uint32_t* first, const uint32_t* last, uint32_t& hint);
+                   const uint32_t* first, const uint32_t* last, uint32_t& hint,
+                   const Progress& progress);
 
   const SeatSurface* surface_;
   double radius_, margin_;

@@ -11,13 +11,16 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace seat {
 
 class VertexBuckets {
  public:
   // Cells of `cell` across, bigger where the points span more than
   // max_cells_per_axis of them, so the dense cell array stays small.
-  VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell, double max_cells_per_axis);
+  VertexBuckets(const std::vector<Eigen::Vector3d>& points, double cell, double max_cells_per_axis,
+                const Progress& progress);
 
   bool empty() const { return cell_of_.empty(); }
   uint32_t cells() const { return static_cast<uint32_t>(start_.size() - 1); }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/checked_fill.h"
 #include "core/error.h"
 
 namespace seat {
@@ -115,6 +116,7 @@ Matrix6d all_active_hessian(const DualProblem& problem) {
   HessianSums sums;
   const auto& points = *problem.points;
   for (size_t i = 0; i < points.size(); ++i) {
+    check_cancel_every(problem.progress, i);
     double alpha, beta;
     full_moment_weights(problem.pyramid, problem.weight[i], alpha, beta);
     sums.add_full(points[i], alpha, beta);
@@ -143,6 +145,7 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active, 
   double penalty = 0;
   Matrix6d correction = Matrix6d::Zero();
   for (size_t i = 0; i < points.size(); ++i) {
+    check_cancel_every(problem.progress, i);
     const SupportPoint& p = points[i];
     const PointActivation a = activation_of(p, l);
     // Over the active generators v_j = (1, mu cos, mu sin): sum s_j v_j,
@@ -227,7 +230,9 @@ bool certifies_unbounded(const DualProblem& problem, const Vector6d& d) {
   if (!(problem.wrench.dot(d) > 0)) return false;
   const FrictionPyramid& f = problem.pyramid;
   const auto& points = *problem.points;
-  for (const SupportPoint& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    check_cancel_every(problem.progress, i);
+    const SupportPoint& p = points[i];
     const PointActivation a = activation_of(p, d);
     // |a_g| <= (1 + |r|) for unit e_j, so this bounds the angle to the cone.
     const double slack = 1e-9 * (1.0 + p.lever.norm());
@@ -266,7 +271,11 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
   Vector6d l = Vector6d::Zero();
   const Matrix6d all_active = all_active_hessian(problem);
   // accepted: the forces at l; scratch: those of the trial point.
-  std::vector<PointForce> accepted(problem.points->size()), scratch(accepted.size());
+  const Progress none;
+  const Progress& progress = problem.progress != nullptr ? *problem.progress : none;
+  const PointForce zero{Eigen::Vector3d::Zero(), 0.0};
+  std::vector<PointForce> accepted = filled_checked(problem.points->size(), zero, progress);
+  std::vector<PointForce> scratch = filled_checked(accepted.size(), zero, progress);
   Linearisation lin = linearise(problem, all_active, l, &accepted);
   int stagnant = 0;
   const auto finish = [&](uint32_t iterations) {
@@ -274,7 +283,7 @@ DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_ite
     out.residual = lin.residual;
     out.iterations = iterations;
     out.points = std::move(accepted);
-    return out;
+    return std::move(out);  // not a copy of the forces: out is the solver's, not the lambda's
   };
   for (uint32_t it = 0;; ++it) {
     if (converged(lin.residual)) return finish(it);

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "importance/support_candidates.h"
 
 namespace seat {
@@ -44,6 +45,7 @@ struct DualProblem {
   // far inside the 1e-6 of M g and 1e-6 N m the map promises.
   double acceptable_force = 1e-9;
   double acceptable_torque = 1e-9;
+  const Progress* progress = nullptr;  // cancel points in each pass (docs/cancel.md)
 };
 
 // The force a point receives at the solution (normalised units), and its

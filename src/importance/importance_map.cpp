@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "body/body_stats.h"
+#include "core/checked_fill.h"
 #include "importance/equilibrium_dual.h"
 #include "importance/support_candidates.h"
 
@@ -13,8 +14,9 @@ namespace {
 constexpr double kNumericalZero = 1e-9;
 
 DualProblem make_problem(const SupportCandidates& candidates, const ImportanceSettings& s,
-                         double body_weight) {
+                         double body_weight, const Progress& progress) {
   DualProblem problem;
+  problem.progress = &progress;
   // torques are in units of M g x 1 m: 1e-8 N m is far inside the promised 1e-6
   problem.acceptable_torque = std::min(1e-9, 1e-8 / body_weight);
   problem.points = &candidates.points;
@@ -23,6 +25,7 @@ DualProblem make_problem(const SupportCandidates& candidates, const ImportanceSe
   double total = 0;
   for (const SupportPoint& p : candidates.points) total += p.stiffness * p.area;
   for (const SupportPoint& p : candidates.points) {
+    progress.check_every(problem.weight.size());
     problem.weight.push_back(p.stiffness * p.area / total / problem.pyramid.edges);
   }
   problem.wrench << 0, 0, 1, 0, 0, 0;  // lift M g, no torque about the centre of mass
@@ -50,9 +53,11 @@ double positive_area(const double s[3], double area) {
 }
 
 double loaded_area(const PosedBody& body, const std::vector<double>& activation,
-                   const std::vector<bool>& candidate) {
+                   const std::vector<bool>& candidate, const Progress& progress) {
   double total = 0;
-  for (const auto& t : body.triangles) {
+  for (size_t i = 0; i < body.triangles.size(); ++i) {
+    progress.check_every(i);
+    const auto& t = body.triangles[i];
     double s[3];
     double largest = 0;
     for (int c = 0; c < 3; ++c) largest = std::max(largest, activation[t[c]]);
@@ -81,9 +86,10 @@ void add_role_loads(const PosedBody& body, const ImportanceSettings& s, size_t v
 
 }  // namespace
 
-ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSettings& s) {
-  const SupportCandidates candidates = select_support_candidates(body, s);
-  const DualProblem problem = make_problem(candidates, s, body.stats.mass_kg * kGravity);
+ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSettings& s,
+                                     const Progress& progress) {
+  SupportCandidates candidates = select_support_candidates(body, s, progress);
+  const DualProblem problem = make_problem(candidates, s, body.stats.mass_kg * kGravity, progress);
   const DualSolution solution = solve_equilibrium_dual(problem, s.max_iterations);
 
   const size_t n = body.positions.size();
@@ -92,14 +98,15 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
   sum.iterations = solution.iterations;
   sum.candidate_vertices = candidates.points.size();
   sum.body_weight = body.stats.mass_kg * kGravity;
-  map.pressure.assign(n, 0.0);
-  map.force.assign(n, Eigen::Vector3d::Zero());
-  std::vector<double> activation(n, 0.0);
+  assign_checked(map.pressure, n, 0.0, progress);
+  assign_checked(map.force, n, Eigen::Vector3d(Eigen::Vector3d::Zero()), progress);
+  std::vector<double> activation = filled_checked(n, 0.0, progress);
   std::vector<bool> candidate(n, false);
 
   Eigen::Vector3d force_sum = Eigen::Vector3d::Zero(), torque_sum = Eigen::Vector3d::Zero();
   double tangential = 0, magnitude = 0;
   for (size_t i = 0; i < candidates.points.size(); ++i) {
+    progress.check_every(i);
     const SupportPoint& p = candidates.points[i];
     const PointForce& pf = solution.points[i];
     const Eigen::Vector3d f = sum.body_weight * pf.force;
@@ -131,11 +138,12 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
   sum.force_residual = (force_sum - Eigen::Vector3d(0, 0, sum.body_weight)).norm();
   sum.torque_residual = torque_sum.norm();
   sum.friction_share = magnitude > 0 ? tangential / magnitude : 0.0;
-  sum.loaded_area = loaded_area(body, activation, candidate);
+  sum.loaded_area = loaded_area(body, activation, candidate, progress);
   sum.mean_pressure = sum.loaded_area > 0 ? sum.total_normal_force / sum.loaded_area : 0.0;
-  map.importance = s.host_importance.empty() ? map.pressure : s.host_importance;
-  map.vertex_area = candidates.vertex_area;
-  map.vertex_stiffness = candidates.vertex_stiffness;
+  map.importance =
+      copy_checked(s.host_importance.empty() ? map.pressure : s.host_importance, progress);
+  map.vertex_area = std::move(candidates.vertex_area);
+  map.vertex_stiffness = std::move(candidates.vertex_stiffness);
   return map;
 }
 

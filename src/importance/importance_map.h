@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "importance/importance_settings.h"
 
 namespace seat {
@@ -43,6 +44,8 @@ struct ImportanceMap {
 // Standard gravity, m/s^2.
 constexpr double kGravity = 9.81;
 
-ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSettings& settings);
+// progress: cancel points in the long loops (docs/cancel.md).
+ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSettings& settings,
+                                     const Progress& progress);
 
 }  // namespace seat

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/checked_fill.h"
+
 namespace seat {
 namespace {
 
@@ -22,6 +24,8 @@ constexpr int kMaxCellsPerAxis = 128;
 constexpr double kCellSlack = 1e-9;
 // How much wider the single-precision screen is than the exact range (m).
 constexpr float kScreenSlack = 1e-3f;
+// A ray walks tens of cells: a cancel point every 64 of them.
+constexpr size_t kRaysPerCheck = 64;
 
 // The role of a vertex's largest skinning weight: the part it belongs to
 // (role values fit the cells' 32-bit masks: SEAT_ROLE_CAPACITY).
@@ -40,24 +44,33 @@ uint8_t strongest_role(const PosedBody& body, size_t v) {
 
 class TriangleGrid {
  public:
-  explicit TriangleGrid(const PosedBody& body) : body_(body) {
+  TriangleGrid(const PosedBody& body, const Progress& progress) : body_(body) {
     const auto& x = body.positions;
     lo_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector3d hi = -lo_;
-    for (const Eigen::Vector3d& p : x) {
-      lo_ = lo_.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+    for (size_t v = 0; v < x.size(); ++v) {
+      progress.check_every(v);
+      lo_ = lo_.cwiseMin(x[v]);
+      hi = hi.cwiseMax(x[v]);
     }
     const Eigen::Vector3d extent = hi - lo_;
     double edge = 0;
-    for (const auto& t : body.triangles) edge += (x[t[1]] - x[t[0]]).norm();
+    for (size_t i = 0; i < body.triangles.size(); ++i) {
+      progress.check_every(i);
+      const auto& t = body.triangles[i];
+      edge += (x[t[1]] - x[t[0]]).norm();
+    }
     edge /= static_cast<double>(std::max<size_t>(1, body.triangles.size()));
     cell_ = std::max({kMinCell, 2 * edge, extent.maxCoeff() / kMaxCellsPerAxis});
     inverse_cell_ = 1.0 / cell_;
     role_.resize(x.size());
-    for (size_t v = 0; v < x.size(); ++v) role_[v] = strongest_role(body, v);
+    for (size_t v = 0; v < x.size(); ++v) {
+      progress.check_every(v);
+      role_[v] = strongest_role(body, v);
+    }
     for (int a = 0; a < 3; ++a) size_[a] = static_cast<int>(extent[a] / cell_) + 1;
-    fill_cells();
+    progress.check();
+    fill_cells(progress);
   }
 
   // The nearest distance in (lo, hi] at which the ray from vertex v along
@@ -134,22 +147,24 @@ class TriangleGrid {
 
   // Counting sort of (cell, triangle) pairs by the triangles' boxes; each
   // triangle's unit plane and part kept once.
-  void fill_cells() {
+  void fill_cells(const Progress& progress) {
     const auto& x = body_.positions;
     const size_t triangles = body_.triangles.size();
     const size_t cells = static_cast<size_t>(size_[0]) * size_[1] * size_[2];
-    begin_.assign(cells + 1, 0);
+    assign_checked<uint32_t>(begin_, cells + 1, 0, progress);
     for (size_t t = 0; t < triangles; ++t) {
+      progress.check_every(t);
       for_cells(box_of(t), [&](size_t c) { ++begin_[c + 1]; });
     }
     for (size_t c = 0; c < cells; ++c) begin_[c + 1] += begin_[c];
     const size_t entries = begin_[cells];
-    triangle_.resize(entries);
-    cell_roles_.assign(cells, 0);
-    screen_.resize(triangles);
-    triangle_role_.resize(triangles);
-    std::vector<uint32_t> fill(begin_.begin(), begin_.end() - 1);
+    assign_checked<uint32_t>(triangle_, entries, 0, progress);
+    assign_checked<uint32_t>(cell_roles_, cells, 0, progress);
+    assign_checked(screen_, triangles, Screen{}, progress);
+    assign_checked<uint8_t>(triangle_role_, triangles, 0, progress);
+    std::vector<uint32_t> fill = copy_checked(begin_, progress);
     for (uint32_t t = 0; t < triangles; ++t) {
+      progress.check_every(t);
       const auto& tri = body_.triangles[t];
       Eigen::Vector3d n = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
       if (n.norm() > 0) n.normalize();
@@ -226,11 +241,13 @@ class TriangleGrid {
 }  // namespace
 
 std::vector<double> distance_to_body(const PosedBody& body, const std::vector<uint8_t>& ask,
-                                     double reach) {
-  std::vector<double> distance(body.positions.size(), std::numeric_limits<double>::infinity());
+                                     double reach, const Progress& progress) {
+  std::vector<double> distance =
+      filled_checked(body.positions.size(), std::numeric_limits<double>::infinity(), progress);
   if (body.triangles.empty()) return distance;
-  const TriangleGrid grid(body);
+  const TriangleGrid grid(body, progress);
   for (uint32_t v = 0; v < body.positions.size(); ++v) {
+    progress.check_every(v, kRaysPerCheck);
     if (ask[v]) distance[v] = grid.first_hit(v, body.normals[v], kCoverMinDistance, reach);
   }
   return distance;

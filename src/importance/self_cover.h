@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 
 namespace seat {
 
@@ -23,7 +24,7 @@ namespace seat {
 // per asked vertex, stopping at the first cell with a hit; cells holding
 // only v's own part are passed over.
 std::vector<double> distance_to_body(const PosedBody& body, const std::vector<uint8_t>& ask,
-                                     double reach);
+                                     double reach, const Progress& progress);
 
 // Hits nearer than this (m) are the vertex's own neighbourhood seen along a
 // noisy normal, not another part.

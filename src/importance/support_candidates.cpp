@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "body/mesh_geometry.h"
+#include "core/checked_fill.h"
 #include "core/error.h"
 #include "importance/self_cover.h"
 
@@ -50,14 +51,17 @@ void tangent_basis(const Eigen::Vector3d& m, Eigen::Vector3d& t1, Eigen::Vector3
 
 // A share per point: 0 for a part of the body nearer than kCoverFull in
 // front of it, growing to 1 at kCoverReach and beyond.
-std::vector<double> cover_shares(const PosedBody& body, const SupportCandidates& out) {
-  std::vector<uint8_t> ask(body.positions.size(), 0);
+std::vector<double> cover_shares(const PosedBody& body, const SupportCandidates& out,
+                                 const Progress& progress) {
+  std::vector<uint8_t> ask = filled_checked<uint8_t>(body.positions.size(), 0, progress);
   for (const SupportPoint& p : out.points)
     ask[p.vertex] = p.direction == -body.normals[p.vertex] ? 1 : 0;
-  const std::vector<double> distance = distance_to_body(body, ask, kCoverReach);
+  const std::vector<double> distance = distance_to_body(body, ask, kCoverReach, progress);
   std::vector<double> share;
   share.reserve(out.points.size());
+  progress.check();
   for (const SupportPoint& p : out.points) {
+    progress.check_every(share.size());
     share.push_back(
         std::clamp((distance[p.vertex] - kCoverFull) / (kCoverReach - kCoverFull), 0.0, 1.0));
   }
@@ -65,32 +69,37 @@ std::vector<double> cover_shares(const PosedBody& body, const SupportCandidates&
 }
 
 // The floor's points push straight up from below the soles and are never
-// covered; the others keep their cover share of their stiffness.
-void soften_covered_points(const PosedBody& body, SupportCandidates& out) {
-  const std::vector<double> share = cover_shares(body, out);
-  std::vector<SupportPoint> kept;
-  kept.reserve(out.points.size());
+// covered; the others keep their cover share of their stiffness, in order,
+// in place (a second array of points is the stage's largest allocation and
+// free: docs/cancel.md, "Fresh memory").
+void soften_covered_points(const PosedBody& body, SupportCandidates& out,
+                           const Progress& progress) {
+  const std::vector<double> share = cover_shares(body, out, progress);
+  size_t kept = 0;
   for (size_t i = 0; i < out.points.size(); ++i) {
+    progress.check_every(i);
     if (share[i] <= 0) continue;
-    SupportPoint p = out.points[i];
-    p.stiffness *= share[i];
-    kept.push_back(p);
+    out.points[kept] = out.points[i];
+    out.points[kept].stiffness *= share[i];
+    ++kept;
   }
-  out.points = std::move(kept);
+  out.points.resize(kept);
 }
 
 }  // namespace
 
-SupportCandidates select_support_candidates(const PosedBody& body, const ImportanceSettings& s) {
+SupportCandidates select_support_candidates(const PosedBody& body, const ImportanceSettings& s,
+                                            const Progress& progress) {
   SupportCandidates out;
-  out.vertex_area = vertex_areas(body.positions, body.triangles);
+  out.vertex_area = vertex_areas(body.positions, body.triangles, progress);
   const size_t n = body.positions.size();
-  out.vertex_stiffness.assign(n, 0.0);
+  assign_checked(out.vertex_stiffness, n, 0.0, progress);
 
   // The floor carries the feet at their lowest vertex (issue 4, point 2).
   double floor_z = std::numeric_limits<double>::infinity();
-  std::vector<double> foot_share(n, 0.0);
+  std::vector<double> foot_share = filled_checked(n, 0.0, progress);
   for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
     vertex_stiffness_and_foot_share(body, s, v, out.vertex_stiffness[v], foot_share[v]);
     if (foot_share[v] > 0.5) floor_z = std::min(floor_z, body.positions[v].z());
     out.supportable_vertices += out.vertex_stiffness[v] > 0 && out.vertex_area[v] > 0;
@@ -99,6 +108,7 @@ SupportCandidates select_support_candidates(const PosedBody& body, const Importa
   const Eigen::Vector3d& centre = body.stats.centre_of_mass;
   out.points.reserve(out.supportable_vertices);
   for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
     const double k = out.vertex_stiffness[v];
     if (!(k > 0) || !(out.vertex_area[v] > 0)) continue;
     SupportPoint p;
@@ -121,7 +131,7 @@ SupportCandidates select_support_candidates(const PosedBody& body, const Importa
     tangent_basis(p.direction, p.tangent1, p.tangent2);
     out.points.push_back(p);
   }
-  if (!s.through_body) soften_covered_points(body, out);
+  if (!s.through_body) soften_covered_points(body, out, progress);
 
   if (out.supportable_vertices == 0) {
     fail(SEAT_ERR_UNSUPPORTABLE,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "importance/importance_settings.h"
 
 namespace seat {
@@ -31,6 +32,7 @@ struct SupportCandidates {
 
 // Throws SEAT_ERR_UNSUPPORTABLE when no vertex qualifies, with the reason.
 SupportCandidates select_support_candidates(const PosedBody& body,
-                                            const ImportanceSettings& settings);
+                                            const ImportanceSettings& settings,
+                                            const Progress& progress);
 
 }  // namespace seat

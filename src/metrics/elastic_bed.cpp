@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/checked_fill.h"
 #include "core/error.h"
 
 namespace seat {
@@ -73,6 +74,7 @@ struct BedInput {
   const SeatSurface& surface;
   const BodyProximity& proximity;
   const ElasticBedSettings& settings;
+  const Progress& progress;
 };
 
 // m is the closest face's normal where the closest point is inside a face,
@@ -102,12 +104,16 @@ Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
 std::vector<Spring> first_springs(const BedInput& in) {
   const double band = in.settings.band;
   std::vector<uint32_t> band_vertices;
-  for (uint32_t v = 0; v < in.positions.size(); ++v)
+  band_vertices.reserve(in.positions.size());  // reserved, not grown: see later_springs
+  for (uint32_t v = 0; v < in.positions.size(); ++v) {
+    in.progress.check_every(v);
     if (in.proximity.found(v) && in.proximity.distance(v) <= band && in.area[v] > 0)
       band_vertices.push_back(v);
+  }
   std::vector<Spring> springs;
   springs.reserve(band_vertices.size());
   for (uint32_t v : band_vertices) {
+    in.progress.check_every(springs.size());
     const SurfaceHit hit = in.surface.closest_on(in.positions[v], in.proximity.triangle(v));
     springs.push_back(make_spring(in, v, in.positions[v], in.centre, hit, in.proximity.inside(v)));
   }
@@ -130,11 +136,12 @@ struct Track {
 Track start_track(const BedInput& in) {
   const size_t n = in.positions.size();
   Track t;
-  t.signed_low.resize(n);
-  t.clear.resize(n);
-  t.inside.resize(n);
-  t.lever.resize(n);
+  assign_checked(t.signed_low, n, 0.0, in.progress);
+  assign_checked(t.clear, n, 0.0, in.progress);
+  assign_checked<uint8_t>(t.inside, n, 0, in.progress);
+  assign_checked(t.lever, n, 0.0, in.progress);
   for (size_t v = 0; v < n; ++v) {
+    in.progress.check_every(v);
     t.lever[v] = (in.positions[v] - in.centre).norm();
     const double d = in.proximity.distance(v);
     t.inside[v] = in.proximity.inside(v);
@@ -156,9 +163,9 @@ Track start_track(const BedInput& in) {
 // cell's reach use its list; the rest (a body that moved far) get a
 // proximity of their own.
 std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Vector6d& step,
-                                  size_t expected, double later, Track& track) {
+                                  double later, Track& track) {
   std::vector<Spring> springs;
-  springs.reserve(expected);
+  springs.reserve(in.positions.size());  // a bound, reserved rather than grown: see far below
   const Eigen::Vector3d moved_centre = in.centre + pose.translation;
   const Eigen::Vector3d last_centre = in.centre + track.pose.translation;
   const double floor_z = in.surface.floor_z();
@@ -168,8 +175,12 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
     double reach;
     bool kept;
   };
+  // Reserved, not grown: a growing array is copied into fresh memory, in one
+  // piece no cancel point can divide (docs/cancel.md).
   std::vector<Far> far;
   std::vector<Eigen::Vector3d> far_positions;
+  far.reserve(in.positions.size());
+  far_positions.reserve(in.positions.size());
   double far_reach = later;
   // Settles vertex v at x from hit (the closest within reach, or none).
   auto settle = [&](uint32_t v, const Eigen::Vector3d& x, const SurfaceHit& hit, double reach,
@@ -189,6 +200,7 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
   };
   const double step_t = step.head<3>().norm(), step_theta = step.tail<3>().norm();
   for (uint32_t v = 0; v < in.positions.size(); ++v) {
+    in.progress.check_every(v);
     if (!(in.area[v] > 0)) continue;
     // The cheap bound settles the far vertices; the rest are moved exactly.
     const double most = step_t + step_theta * track.lever[v];
@@ -219,8 +231,9 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
     }
   }
   if (!far.empty()) {
-    const BodyProximity local(in.surface, far_positions, far_reach, 0.0);
+    const BodyProximity local(in.surface, far_positions, far_reach, 0.0, in.progress);
     for (size_t k = 0; k < far.size(); ++k) {
+      in.progress.check_every(k);
       const SurfaceHit hit = local.found(k)
                                  ? in.surface.closest_on(far_positions[k], local.triangle(k))
                                  : SurfaceHit{};
@@ -304,7 +317,7 @@ bool runs_away(const Pose& pose, const Vector6d& xi, const ElasticBedSettings& s
 }
 
 PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Pose& pose,
-                     const ElasticBedSettings& s) {
+                     const ElasticBedSettings& s, const Progress& progress) {
   PassOutcome out;
   // The all-active diagonal: the scale of each direction's stiffness, in its
   // own units (N/m for translations, N m for rotations).
@@ -317,9 +330,11 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
   const double largest = scale.maxCoeff();
   if (!(largest > 0)) return out;  // no spring: nothing can hold the body
   scale.array() += kFreeFloor * largest;
+  progress.check();
 
   Linearisation now = potential(springs, weight, out.xi);
   while (out.iterations < s.max_newton_iterations) {
+    progress.check();
     if (balanced(now.g, weight, kTolerance)) {
       out.held = true;
       return out;
@@ -405,7 +420,8 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
                                        const std::vector<double>& area,
                                        const Eigen::Vector3d& centre_of_mass, double weight,
                                        const SeatSurface& surface, const BodyProximity& proximity,
-                                       const ElasticBedSettings& settings) {
+                                       const ElasticBedSettings& settings,
+                                       const Progress& progress) {
   ElasticBedResult out;
   if (surface.empty() || positions.empty() || !(weight > 0)) return out;
   if (proximity.size() != positions.size() || proximity.radius() < settings.band ||
@@ -413,17 +429,15 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
     fail(SEAT_ERR_INTERNAL,
          "elastic bed: proximity of %zu vertices within %g m for %zu within %g m", proximity.size(),
          proximity.radius(), positions.size(), settings.band);
-  const BedInput in{positions, stiffness, area, centre_of_mass, surface, proximity, settings};
+  const BedInput in{positions, stiffness, area,     centre_of_mass,
+                    surface,   proximity, settings, progress};
   Pose pose;
-  size_t expected = 0;
   Track track = start_track(in);
   Vector6d step = Vector6d::Zero();  // the last pass's motion
   for (uint32_t pass = 0; pass < std::max(1u, settings.passes); ++pass) {
     const std::vector<Spring> springs =
-        pass == 0 ? first_springs(in)
-                  : later_springs(in, pose, step, expected, settings.later_band, track);
-    const PassOutcome o = minimise(springs, weight, pose, settings);
-    expected = springs.size();
+        pass == 0 ? first_springs(in) : later_springs(in, pose, step, settings.later_band, track);
+    const PassOutcome o = minimise(springs, weight, pose, settings, progress);
     ++out.passes;
     out.iterations += o.iterations;
     out.springs = springs.size();
@@ -441,8 +455,7 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
   out.rotation = angle_of(pose.rotation);
   out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved
   if (settings.measure_final_residual) {
-    const std::vector<Spring> springs =
-        later_springs(in, pose, step, expected, settings.later_band, track);
+    const std::vector<Spring> springs = later_springs(in, pose, step, settings.later_band, track);
     ElasticBedResult scratch;
     report(springs, weight, Vector6d::Zero(), scratch, out.final_force_residual,
            out.final_torque_residual);

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
 
@@ -72,6 +73,7 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
                                        const std::vector<double>& area,
                                        const Eigen::Vector3d& centre_of_mass, double weight,
                                        const SeatSurface& surface, const BodyProximity& proximity,
-                                       const ElasticBedSettings& settings);
+                                       const ElasticBedSettings& settings,
+                                       const Progress& progress);
 
 }  // namespace seat

@@ -54,7 +54,7 @@ void check_grid(const SeatGrid& grid) {
 }  // namespace
 
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings) {
+                          const MetricsSettings& settings, const Progress& progress) {
   const size_t n = body.positions.size();
   check_grid(grid);
   check_per_vertex(settings.softness.size(), n, "softness");
@@ -63,12 +63,14 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   check_per_vertex(map.vertex_area.size(), n, "vertex_area");
   check_per_vertex(map.vertex_stiffness.size(), n, "vertex_stiffness");
 
-  const std::vector<double> softness =
-      settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
-  const std::vector<double> area =
-      map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles) : map.vertex_area;
-  const std::vector<double> stiffness =
-      map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
+  // The inputs themselves, not copies: fresh memory costs cancel latency
+  // (docs/cancel.md); a map or settings without them gets its own.
+  std::vector<double> zero, own_area;
+  if (settings.softness.empty() || map.vertex_stiffness.empty()) zero.assign(n, 0.0);
+  if (map.vertex_area.empty()) own_area = vertex_areas(body.positions, body.triangles, progress);
+  const std::vector<double>& softness = settings.softness.empty() ? zero : settings.softness;
+  const std::vector<double>& area = map.vertex_area.empty() ? own_area : map.vertex_area;
+  const std::vector<double>& stiffness = map.vertex_stiffness.empty() ? zero : map.vertex_stiffness;
   // The map's M g; a map without one (built by hand) falls back to the
   // body's mass, so the shares stay meaningful.
   const double weight =
@@ -89,26 +91,28 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   PenetrationMeasure sheet_penetration;
   for (const DetachedArmrest& a : grid.detached) {
     const SeatGrid sheet = detached_sheet(grid, a);
-    const SupportMeasure s = measure_total_support(body, map.importance, map.force, weight, sheet,
-                                                   settings.supporting_distance, softness);
+    const SupportMeasure s =
+        measure_total_support(body, map.importance, map.force, weight, sheet,
+                              settings.supporting_distance, softness, progress);
     for (size_t v = 0; v < n; ++v) sheet_supported[v] |= s.supported[v];
     const SeatSurface sheet_surface(grid_surface(sheet));
-    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0);
-    const PenetrationMeasure p =
-        measure_penetration(body.positions, softness, sheet_surface, sheet_proximity, &cut);
+    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0, progress);
+    const PenetrationMeasure p = measure_penetration(body.positions, softness, sheet_surface,
+                                                     sheet_proximity, progress, &cut);
     sheet_penetration.penetrating_vertices += p.penetrating_vertices;
     sheet_penetration.penetration = std::max(sheet_penetration.penetration, p.penetration);
   }
 
   const SeatSurface surface(grid_surface(grid));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
+  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
   // Zero-area triangles take no part in the distances, so the bounds would
   // not cover their faces.
   const std::vector<double>* bounds =
       surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
   SupportMeasure support = measure_total_support(
-      body, map.importance, map.force, weight, grid, settings.supporting_distance, softness, bounds,
-      surface.empty() ? nullptr : &proximity.triangles(), detached ? &sheet_supported : nullptr);
+      body, map.importance, map.force, weight, grid, settings.supporting_distance, softness,
+      progress, bounds, surface.empty() ? nullptr : &proximity.triangles(),
+      detached ? &sheet_supported : nullptr);
   m.supported_vertices = support.supported_vertices;
   m.supported = std::move(support.supported);
   m.total_support = support.total_support;
@@ -116,8 +120,8 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   m.supported_weight_share = support.supported_weight_share;
   m.supported_force_share = support.supported_force_share;
 
-  const PenetrationMeasure penetration =
-      measure_penetration(body.positions, softness, surface, proximity, detached ? &cut : nullptr);
+  const PenetrationMeasure penetration = measure_penetration(
+      body.positions, softness, surface, proximity, progress, detached ? &cut : nullptr);
   m.penetrating_vertices =
       penetration.penetrating_vertices + sheet_penetration.penetrating_vertices;
   m.penetration = std::max(penetration.penetration, sheet_penetration.penetration);
@@ -127,7 +131,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   bed_settings.band = kBand;
   const ElasticBedResult bed =
       settle_on_elastic_bed(body.positions, stiffness, area, body.stats.centre_of_mass, weight,
-                            surface, proximity, bed_settings);
+                            surface, proximity, bed_settings, progress);
   m.contact_iterations = bed.iterations;
   m.contact_load = bed.load;
   m.contact_weight_share = bed.weight_share;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "grid/seat_grid.h"
 #include "importance/importance_map.h"
@@ -47,7 +48,8 @@ struct SeatMetrics {
   double contact_sink = 0;           // m, the body's settling into the springs
 };
 
+// progress: cancel points in the passes over the body (docs/cancel.md).
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings);
+                          const MetricsSettings& settings, const Progress& progress);
 
 }  // namespace seat

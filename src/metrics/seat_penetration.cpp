@@ -10,10 +10,11 @@ namespace seat {
 PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& softness,
                                        const SeatSurface& surface, const BodyProximity& proximity,
-                                       std::vector<uint8_t>* cut) {
+                                       const Progress& progress, std::vector<uint8_t>* cut) {
   PenetrationMeasure out;
   uint32_t hint = kNoTriangle;
   for (size_t v = 0; v < positions.size(); ++v) {
+    progress.check_every(v);
     if (!proximity.inside(v)) continue;
     double depth = proximity.distance(v);
     if (!proximity.found(v)) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
 
@@ -23,6 +24,7 @@ struct PenetrationMeasure {
 PenetrationMeasure measure_penetration(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& softness,
                                        const SeatSurface& surface, const BodyProximity& proximity,
+                                       const Progress& progress,
                                        std::vector<uint8_t>* cut = nullptr);
 
 }  // namespace seat

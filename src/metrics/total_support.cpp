@@ -56,7 +56,7 @@ bool inside_polygon(const std::array<Eigen::Vector2d, 4>& c, const Eigen::Vector
 SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
-                                     const std::vector<double>& softness,
+                                     const std::vector<double>& softness, const Progress& progress,
                                      const std::vector<double>* distance_lower_bound,
                                      const std::vector<uint32_t>* closest_triangle,
                                      const std::vector<uint8_t>* supported_elsewhere) {
@@ -124,6 +124,7 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
 
   double force_total = 0, force_supported = 0, vertical_supported = 0;
   for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
     const Eigen::Vector3d& x = body.positions[v];
     const double soft = softness[v];
     auto supports = [&](uint32_t f) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "grid/seat_grid.h"
 #include "importance/importance_map.h"
 
@@ -34,7 +35,7 @@ struct SupportMeasure {
 SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
-                                     const std::vector<double>& softness,
+                                     const std::vector<double>& softness, const Progress& progress,
                                      const std::vector<double>* distance_lower_bound = nullptr,
                                      const std::vector<uint32_t>* closest_triangle = nullptr,
                                      const std::vector<uint8_t>* supported_elsewhere = nullptr);

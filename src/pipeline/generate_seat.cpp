@@ -23,8 +23,8 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map
   const ImportanceMap& map = importance_stage(body, host_map, s.importance, progress, own);  // 3.5
   const auto start = std::chrono::steady_clock::now();
   progress.report(SEAT_STAGE_FIT, 0.0);
-  screen_pose(body, map);                 // 4.3.1: a pose the template can seat
-  SeatJudge judge(body, map, s.metrics);  // 7.1.1: every grid scored the same way
+  screen_pose(body, map);                           // 4.3.1: a pose the template can seat
+  SeatJudge judge(body, map, s.metrics, progress);  // 7.1.1: every grid scored the same way
   GeneratedSeat out;
   const SeatGrid fitted = fit_template(body, map, s, progress);             // 4.2-4.3.3
   finish_seat(body, map, s, fitted, s.fit.armrests, judge, progress, out);  // 4.3.4, repair

@@ -34,13 +34,14 @@ bool broken(const SeatMetrics& m) { return m.penetrating_vertices > 0 || m.valid
 // The advanced model's armrests become grid columns (4.3.4); the initial
 // model's stay apart and are joined last, to the finished seat face (4.2.4).
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
-                    const std::vector<double>& softness, SeatGrid grid, bool armrests) {
+                    const std::vector<double>& softness, SeatGrid grid, bool armrests,
+                    const Progress& progress) {
   const bool detached = settings.model == SEAT_MODEL_INITIAL;
   std::array<ArmrestFit, 2> fits;
   if (armrests) {
     for (int side : {-1, +1}) {
       ArmrestFit& arm = fits[side < 0 ? 0 : 1];
-      arm = fit_armrest(body, map.importance, softness, settings, grid, side);
+      arm = fit_armrest(body, map.importance, softness, settings, grid, side, progress);
       if (arm.accepted && !detached) grid = add_armrest_columns(grid, arm, side);
     }
   }
@@ -50,7 +51,7 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
-  if (armrests && detached) attach_detached_armrests(body, softness, fits, grid);
+  if (armrests && detached) attach_detached_armrests(body, softness, fits, grid, progress);
   return grid;
 }
 
@@ -108,7 +109,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
 
 SeatMetrics SeatJudge::score(const SeatGrid& grid) {
   const auto start = std::chrono::steady_clock::now();
-  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_);
+  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_, progress_);
   seconds_ += seconds_since(start);
   return m;
 }
@@ -118,7 +119,7 @@ const ImportanceMap& importance_stage(const PosedBody& body, const ImportanceMap
                                       ImportanceMap& own) {
   if (host_map != nullptr) return *host_map;
   progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
-  own = compute_importance_map(body, settings);
+  own = compute_importance_map(body, settings, progress);
   progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
   return own;
 }
@@ -127,10 +128,10 @@ SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const Sea
                       const Progress& progress) {
   const std::vector<double>& softness = s.metrics.softness;
   SeatGrid grid = s.fit.model == SEAT_MODEL_INITIAL
-                      ? build_initial_template(body, map.importance, softness, s.fit)
-                      : build_advanced_template(body, map.importance, softness, s.fit);
+                      ? build_initial_template(body, map.importance, softness, s.fit, progress)
+                      : build_advanced_template(body, map.importance, softness, s.fit, progress);
   progress.report(SEAT_STAGE_FIT, kFitTemplateBuilt);
-  push_faces_out_of_body(body, softness, grid);
+  push_faces_out_of_body(body, softness, grid, progress);
   progress.report(SEAT_STAGE_FIT, kFitPushedOut);
   return grid;
 }
@@ -142,14 +143,14 @@ void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSett
                  const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
                  GeneratedSeat& out) {
   const std::vector<double>& softness = s.metrics.softness;
-  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests);
+  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests, progress);
   progress.report(SEAT_STAGE_FIT, kFitRingsBuilt);
   out.metrics = judge.score(out.grid);
   progress.report(SEAT_STAGE_FIT, kFitScored);
   if (out.metrics.penetrating_vertices == 0) return;
   const std::vector<uint8_t> floor = s.fit.border ? outer_ring(out.grid) : std::vector<uint8_t>();
-  const bool moved =
-      clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, &out.metrics.face_cuts);
+  const bool moved = clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, progress,
+                                &out.metrics.face_cuts);
   if (moved) out.metrics = judge.score(out.grid);
 }
 

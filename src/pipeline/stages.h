@@ -16,8 +16,9 @@ namespace seat {
 // keeps the time spent scoring, which the fit's time leaves out.
 class SeatJudge {
  public:
-  SeatJudge(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings)
-      : body_(body), map_(map), settings_(settings) {}
+  SeatJudge(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
+            const Progress& progress)
+      : body_(body), map_(map), settings_(settings), progress_(progress) {}
   SeatMetrics score(const SeatGrid& grid);
   double seconds() const { return seconds_; }
 
@@ -25,6 +26,7 @@ class SeatJudge {
   const PosedBody& body_;
   const ImportanceMap& map_;
   const MetricsSettings& settings_;
+  const Progress& progress_;
   double seconds_ = 0;
 };
 

@@ -30,7 +30,8 @@ std::vector<PoseSeat> library_seats() {
     s.body = seat::make_manikin(in);
     seat_importance_params_t ip;
     seat_importance_params_init(&ip);
-    s.map = seat::compute_importance_map(s.body, seat::validate_importance_params(ip, s.body));
+    s.map = seat::compute_importance_map(s.body, seat::validate_importance_params(ip, s.body),
+                                         seat::Progress());
     seat_generate_params_t gp;
     seat_generate_params_init(&gp);
     gp.flags |= SEAT_GENERATE_NO_OPTIMIZE;  // test_optimize runs the optimisation itself

@@ -399,7 +399,8 @@ void test_pose_library_figures(void**) {
     s.automatic_derivatives = true;
     const double ms_ad = solve_ms(p.seat.grid, s, r_ad);
     const seat::SeatMetrics& m0 = p.seat.metrics;
-    const seat::SeatMetrics m1 = seat::evaluate_seat(p.body, p.map, r.grid, p.metrics);
+    const seat::SeatMetrics m1 =
+        seat::evaluate_seat(p.body, p.map, r.grid, p.metrics, seat::Progress());
     const double drop = 100 * (m0.supported_weight_share - m1.supported_weight_share);
     ratio_sum += r.visual_error_after / r.visual_error_before;
     worst_drop = std::max(worst_drop, drop);
