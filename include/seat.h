@@ -41,6 +41,8 @@
  *             (smaller struct_size) gets defaults for the fields it lacks, and a
  *             newer caller (larger struct_size) is accepted when the bytes the
  *             library does not know are zero. reserved[] bytes must be zero.
+ *             A struct_size above SEAT_MAX_STRUCT_SIZE is rejected before any
+ *             byte past the first four is read or written (0.7.0).
  * Types.      Only fixed-width integers, float, double and pointers cross the
  *             ABI: no bool, long, size_t or enum-typed fields, so P/Invoke,
  *             Rust and ctypes declarations are one-to-one.
@@ -58,9 +60,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* The largest struct_size any struct may give (64 KiB, 0.7.0). */
+#define SEAT_MAX_STRUCT_SIZE 65536u
+
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 6
+#define SEAT_VERSION_MINOR 7
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -119,9 +124,12 @@ enum {
   SEAT_ERR_OUT_OF_RANGE = 24,       /* a parameter outside its documented range */
   SEAT_ERR_UNSUPPORTABLE = 25,      /* no support of the allowed kind can hold
                                        the body in equilibrium */
-  SEAT_ERR_UNSUPPORTED_POSE = 26    /* the template model cannot seat this pose
+  SEAT_ERR_UNSUPPORTED_POSE = 26,   /* the template model cannot seat this pose
                                        (sideways, feet under the body, no seat
                                        contact, ...): the message says why */
+  SEAT_ERR_ROTATED = 27             /* 0.7.0: the skeleton points along other axes than up_axis
+                                       and forward_axis say; the message names the axes it
+                                       appears to have */
 };
 
 /* The name of a status code ("SEAT_ERR_NOT_FINITE"); "SEAT_ERR_UNKNOWN" for a
@@ -251,7 +259,9 @@ typedef struct seat_body seat_body_t;
  *   positions      V x 3, f32|f64, required; V in 3 .. 50 000 000.
  *   normals        V x 3, f32|f64, optional: when absent they are computed
  *                  area-weighted from the triangles. Given normals are
- *                  normalised; a zero-length one is rejected.
+ *                  normalised; a zero-length one is rejected, and so are
+ *                  normals more than half of which point into the body
+ *                  (SEAT_ERR_INVERTED_MESH); fewer are counted in the stats.
  *   triangles      T x 3, i32|u32, required, counter-clockwise seen from
  *                  outside; T in 1 .. 100 000 000. Degenerate triangles (a
  *                  repeated index or zero area) are counted in the stats.
@@ -260,7 +270,7 @@ typedef struct seat_body seat_body_t;
  *                  influences (skin_joints given): k components, the weights
  *                  of the joints named by the same row of skin_joints.
  *                  Rows are relative: each is divided by its sum, which must
- *                  be positive; weights must be >= 0. An influence whose
+ *                  be positive and finite; weights must be >= 0. An influence whose
  *                  weight is exactly 0 is ignored whatever its joint index
  *                  (so -1 padding is allowed).
  *   skin_joints    V x k, i32|u32, optional (selects the influence layout).
@@ -281,7 +291,8 @@ typedef struct seat_body seat_body_t;
  *                  The axes are read as a right-handed frame: the person's left
  *                  is up x forward. Left-role joints found on the right are
  *                  rejected (SEAT_ERR_MIRRORED), never mirrored silently.
- * mass_kg          the body's mass; 0 = enclosed volume x 1010 kg/m^3.
+ * mass_kg          the body's mass, 1 .. 1000 kg; 0 = enclosed volume x
+ *                  1010 kg/m^3.
  * The body's size (the largest extent of its bounding box) must lie within
  * 0.5 .. 2.6 m after unit conversion.
  */
@@ -333,6 +344,10 @@ typedef struct seat_body_stats_s {
   uint64_t role_vertex_count[SEAT_ROLE_CAPACITY];
   uint32_t max_influences; /* the most non-zero skinning weights of a vertex */
   uint32_t reserved0;
+  /* 0.7.0: given normals that point into the body at their vertex, against
+     its outward-wound triangles (a warning; more than half of them are
+     rejected with SEAT_ERR_INVERTED_MESH). 0 without given normals. */
+  uint64_t inward_normal_count;
 } seat_body_stats_t;
 
 /* Fills *stats up to stats->struct_size (which must cover at least up to
@@ -542,9 +557,11 @@ enum {
  *                    support under that part (the thesis's softness); pressure
  *                    goes preferentially to stiffer parts. Only ratios matter
  *                    here. Entries >= SEAT_ROLE_COUNT must be 0.
- *   importance       optional, V x 1, f32|f64, finite, >= 0, not all 0: the
- *                    host's own per-vertex importance, which then replaces the
- *                    pressure as the weight the fitting uses. The pressure and
+ *   importance       optional, V x 1, f32|f64, finite, >= 0, at most 1e150,
+ *                    not all 0: the host's own per-vertex importance, which
+ *                    then replaces the pressure as the weight the fitting
+ *                    uses. Only its ratios matter: any scale gives the same
+ *                    seat, and total support scales with it. The pressure and
  *                    forces are still computed, for the metrics.
  */
 typedef struct seat_importance_params_s {
@@ -895,6 +912,11 @@ enum {
  *   contact_*              the elastic bed (algorithms.md 6.3): the body
  *                          rests on the seat as on springs of the role
  *                          stiffness; load_n is the force the seat carries.
+ *   contact_held           (0.7.0) 1 when the bed carried the body: its last
+ *                          pass balanced the body's weight and torque without
+ *                          the body sinking or turning away (0.2 m, 0.5 rad);
+ *                          0 when the contact_* figures describe a body the
+ *                          seat did not hold (docs/metrics.md, "Elastic bed").
  *   rows                   rows of the fitted grid kept (7, or fewer for a stool).
  * Since 0.5.0, the mesh optimisation (docs/optimize.md):
  *   optimize_status        SEAT_OPTIMIZE_*. For OFF and SKIPPED_BROKEN (the
@@ -958,6 +980,9 @@ typedef struct seat_metrics_s {
   uint32_t order_violations;
   uint32_t reserved_0_5;   /* 0 */
   double optimize_seconds; /* wall time of the solve, not deterministic */
+  /* 0.7.0 */
+  uint32_t contact_held; /* 1: the elastic bed carried the body (see above) */
+  uint32_t reserved_0_7; /* 0 */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

@@ -475,8 +475,115 @@ static void every_params_error_has_its_status_and_message(void** state) {
   seat_body_destroy(body);
 }
 
+/* contact_held says whether the elastic bed carried the body: a held body's
+   weight is carried (within 2 %), and a bed that carries less than half of
+   it is never called held (a seat once reported a contact load of 0.6 N for
+   a 70 kg body with status OK and nothing to tell it apart). The default
+   upright seat is held. */
+static void contact_held_tells_whether_the_bed_carried_the_body(void** state) {
+  seat_context_t* ctx = *state;
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_ALLOW_INVALID;
+  int held = 0, dropped = 0;
+  for (int32_t pose = 0; pose < SEAT_POSE_STANDING; ++pose) {
+    seat_body_t* body = manikin(ctx, pose, 0, 0, 0, 0);
+    seat_result_t* r = NULL;
+    if (seat_generate(ctx, body, NULL, &p, &r) == SEAT_OK) {
+      seat_metrics_t m;
+      m.struct_size = sizeof m;
+      assert_int_equal(seat_result_metrics(r, &m), SEAT_OK);
+      assert_true(m.contact_held == 0 || m.contact_held == 1);
+      if (m.contact_held && fabs(m.contact_weight_share - 1) > 0.02)
+        fail_msg("pose %d: held, but the bed carries %.3f of the weight", pose,
+                 m.contact_weight_share);
+      if (m.contact_weight_share < 0.5 && m.contact_held)
+        fail_msg("pose %d: %.1f N carried, yet held", pose, m.contact_load_n);
+      if (pose == SEAT_POSE_UPRIGHT) assert_int_equal(m.contact_held, 1);
+      held += (int)m.contact_held;
+      dropped += m.contact_weight_share < 0.5;
+    }
+    seat_result_destroy(r);
+    seat_body_destroy(body);
+  }
+  print_message("# contact_held: %d seats held, %d carried under half the weight\n", held, dropped);
+}
+
+/* The seat of a host importance of pressure x scale, generated through a
+   map of its own. */
+static seat_copy seat_of_scaled_importance(seat_context_t* ctx, const seat_body_t* body,
+                                           const double* pressure, uint64_t n, double scale,
+                                           seat_status_t expected) {
+  double* mine = malloc(sizeof(double) * n);
+  for (uint64_t v = 0; v < n; ++v) mine[v] = pressure[v] * scale;
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  const seat_array_t a = {mine, n, 0, SEAT_SCALAR_F64, 1};
+  p.importance = a;
+  seat_importance_t* map = NULL;
+  expect_status(ctx, seat_importance_compute(ctx, body, &p, &map), SEAT_OK, NULL);
+  seat_result_t* r = NULL;
+  seat_copy c;
+  memset(&c, 0, sizeof c);
+  const seat_status_t s = seat_generate(ctx, body, map, NULL, &r);
+  if (s != expected)
+    fail_msg("scale %g: %s: %s", scale, seat_status_string(s), seat_context_last_error(ctx));
+  if (s == SEAT_OK) c = read_seat(r);
+  seat_result_destroy(r);
+  seat_importance_destroy(map);
+  free(mine);
+  return c;
+}
+
+/* Only the ratios of the host's importance matter: any scale up to the
+   stated maximum gives the same seat, byte for byte, and the importance
+   figures scale with it; above the maximum it is rejected (1e308 at every
+   vertex once gave "the template produced a non-finite vertex"). */
+static void host_importance_is_scale_free(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_importance_t* map = NULL;
+  expect_status(ctx, seat_importance_compute(ctx, body, NULL, &map), SEAT_OK, NULL);
+  uint64_t n = 0;
+  assert_int_equal(seat_importance_copy_pressure(map, NULL, 0, &n), SEAT_OK);
+  double* pressure = malloc(sizeof(double) * n);
+  assert_int_equal(seat_importance_copy_pressure(map, pressure, n, &n), SEAT_OK);
+  seat_importance_destroy(map);
+  seat_copy base = seat_of_scaled_importance(ctx, body, pressure, n, 1.0, SEAT_OK);
+  static const int exponents[] = {-600, -40, 300};
+  for (int k = 0; k < 3; ++k) {
+    const double scale = ldexp(1.0, exponents[k]);
+    seat_copy c = seat_of_scaled_importance(ctx, body, pressure, n, scale, SEAT_OK);
+    if (!same_vertices(&base, &c)) fail_msg("importance x 2^%d moved the seat", exponents[k]);
+    assert_true(c.m.total_support == base.m.total_support * scale);
+    assert_int_equal(c.plane_count, base.plane_count);
+    for (uint64_t i = 0; i < c.plane_count; ++i)
+      assert_true(c.planes[i].supported_weight == base.planes[i].supported_weight * scale);
+    free_seat(&c);
+  }
+  /* the largest allowed importance at every vertex is a valid seat */
+  for (uint64_t v = 0; v < n; ++v) pressure[v] = 1.0;
+  seat_copy top = seat_of_scaled_importance(ctx, body, pressure, n, 1e150, SEAT_OK);
+  assert_true(isfinite(top.m.total_support) && isfinite(top.m.support_fraction));
+  free_seat(&top);
+  /* above it, rejected where the map is made */
+  seat_importance_params_t p;
+  seat_importance_params_init(&p);
+  for (uint64_t v = 0; v < n; ++v) pressure[v] = 1e308;
+  const seat_array_t a = {pressure, n, 0, SEAT_SCALAR_F64, 1};
+  p.importance = a;
+  expect_status(ctx, seat_importance_compute(ctx, body, &p, &map), SEAT_ERR_OUT_OF_RANGE,
+                "importance[0] 1e+308 is above 1e+150: only the ratios matter, so scale it down");
+  assert_null(map);
+  free_seat(&base);
+  free(pressure);
+  seat_body_destroy(body);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(host_importance_is_scale_free),
+      cmocka_unit_test(contact_held_tells_whether_the_bed_carried_the_body),
       cmocka_unit_test(default_manikin_gets_a_valid_chair),
       cmocka_unit_test(library_poses_and_shapes_get_valid_seats),
       cmocka_unit_test(special_cases_can_be_switched_off),

@@ -124,7 +124,8 @@ static void version_and_names(void** state) {
   assert_string_equal(seat_status_string(SEAT_ERR_OUT_OF_RANGE), "SEAT_ERR_OUT_OF_RANGE");
   assert_string_equal(seat_status_string(SEAT_ERR_UNSUPPORTABLE), "SEAT_ERR_UNSUPPORTABLE");
   assert_string_equal(seat_status_string(SEAT_ERR_UNSUPPORTED_POSE), "SEAT_ERR_UNSUPPORTED_POSE");
-  assert_string_equal(seat_status_string(SEAT_ERR_UNSUPPORTED_POSE + 1), "SEAT_ERR_UNKNOWN");
+  assert_string_equal(seat_status_string(SEAT_ERR_ROTATED), "SEAT_ERR_ROTATED");
+  assert_string_equal(seat_status_string(SEAT_ERR_ROTATED + 1), "SEAT_ERR_UNKNOWN");
   assert_string_equal(seat_status_string(-1), "SEAT_ERR_UNKNOWN");
   assert_string_equal(seat_role_name(SEAT_ROLE_THIGH_L), "thigh_l");
   assert_string_equal(seat_role_name(SEAT_ROLE_OTHER), "other");

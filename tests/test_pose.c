@@ -274,6 +274,28 @@ static void pose_errors(void** state) {
   assert_null(out);
 }
 
+/* Turning the whole body upside down (the pelvis, the root, 180 degrees
+   about X) is a rotation, not a mirror image: the message says so. */
+static void upside_down_pose_is_rotated_not_mirrored(void** state) {
+  fixture* f = *state;
+  double q[J][4];
+  identity(q);
+  int root = -1;
+  for (int j = 0; j < J; ++j) {
+    if (f->joints[j].role == SEAT_ROLE_PELVIS) root = j;
+  }
+  assert_true(root >= 0 && f->joints[root].parent < 0);
+  q[root][0] = 1.0; /* (x, y, z, w) = (1, 0, 0, 0): half a turn about X */
+  q[root][3] = 0.0;
+  seat_pose_t pose;
+  seat_pose_init(&pose);
+  pose.rotations = (seat_array_t){q, J, 0, SEAT_SCALAR_F64, 4};
+  seat_body_t* out = NULL;
+  expect_status(f->ctx, seat_body_pose(f->ctx, f->rest, &pose, &out), SEAT_ERR_ROTATED,
+                "the body looks rotated: its up axis appears to be -Z; set up_axis (it is +Z)");
+  assert_null(out);
+}
+
 #define T(name) cmocka_unit_test_setup_teardown(name, setup, teardown)
 
 int main(void) {
@@ -284,6 +306,7 @@ int main(void) {
       T(root_translation_moves_everything),
       T(rotations_are_in_the_callers_axes),
       T(pose_errors),
+      T(upside_down_pose_is_rotated_not_mirrored),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

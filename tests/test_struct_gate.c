@@ -1,8 +1,11 @@
 /* The struct_size gate of every caller struct: older (smaller) callers get
    defaults for the fields they lack, newer (larger) callers are accepted when
    the tail the library does not know is zero, and reserved bytes must be 0. */
+#define _DEFAULT_SOURCE /* mmap's MAP_ANONYMOUS */
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "support/expect.h"
 #include "support/test_bodies.h"
@@ -158,8 +161,118 @@ static void stats_gate(void** state) {
   seat_body_destroy(body);
 }
 
+/* `size` bytes that end where an inaccessible page begins: a library that
+   reads or writes past them crashes the test. */
+typedef struct {
+  uint8_t* pages;
+  size_t page;
+} guarded;
+
+static void* guarded_alloc(guarded* g, size_t size) {
+  g->page = (size_t)sysconf(_SC_PAGESIZE);
+  const size_t usable = (size + g->page - 1) / g->page * g->page;
+  g->pages =
+      mmap(NULL, usable + g->page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  assert_true(g->pages != MAP_FAILED);
+  assert_int_equal(mprotect(g->pages + usable, g->page, PROT_NONE), 0);
+  g->page = usable + g->page; /* from now on: the whole mapping's length */
+  memset(g->pages, 0, usable);
+  return g->pages + usable - size;
+}
+
+static void guarded_free(guarded* g) { munmap(g->pages, g->page); }
+
+#define GARBAGE_SIZE 0xDEADBEEFu
+
+/* A garbage struct_size (0xDEADBEEF) is rejected before any byte past the
+   first four is read or written, input and output structs alike; the
+   largest accepted is SEAT_MAX_STRUCT_SIZE. */
+static void garbage_struct_size_is_rejected_before_any_access(void** state) {
+  fixture* f = *state;
+  guarded g;
+  seat_body_t* body = NULL;
+  seat_body_desc_t* d = guarded_alloc(&g, sizeof *d);
+  *d = f->body.desc;
+  d->struct_size = GARBAGE_SIZE;
+  expect_status(f->ctx, seat_body_create(f->ctx, d, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_body_desc_t.struct_size 3735928559 is larger than any struct may be "
+                "(SEAT_MAX_STRUCT_SIZE, 65536)");
+  assert_null(body);
+  d->struct_size = SEAT_MAX_STRUCT_SIZE + 1;
+  expect_status(f->ctx, seat_body_create(f->ctx, d, &body), SEAT_ERR_INVALID_ARGUMENT,
+                "struct_size 65537 is larger than any struct may be");
+  guarded_free(&g);
+
+  body = seat_test_manikin(f->ctx, SEAT_POSE_UPRIGHT);
+  seat_generate_params_t* gp = guarded_alloc(&g, sizeof *gp);
+  seat_generate_params_init(gp);
+  gp->struct_size = GARBAGE_SIZE;
+  seat_result_t* r = NULL;
+  expect_status(f->ctx, seat_generate(f->ctx, body, NULL, gp, &r), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_generate_params_t.struct_size 3735928559");
+  guarded_free(&g);
+  seat_importance_params_t* ip = guarded_alloc(&g, sizeof *ip);
+  seat_importance_params_init(ip);
+  ip->struct_size = GARBAGE_SIZE;
+  seat_importance_t* map = NULL;
+  expect_status(f->ctx, seat_importance_compute(f->ctx, body, ip, &map), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_importance_params_t.struct_size 3735928559");
+  guarded_free(&g);
+  seat_manikin_params_t* mp = guarded_alloc(&g, sizeof *mp);
+  seat_manikin_params_init(mp);
+  mp->struct_size = GARBAGE_SIZE;
+  seat_body_t* other = NULL;
+  expect_status(f->ctx, seat_manikin_create(f->ctx, mp, &other), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_manikin_params_t.struct_size 3735928559");
+  guarded_free(&g);
+  seat_pose_t* pose = guarded_alloc(&g, sizeof *pose);
+  seat_pose_init(pose);
+  pose->struct_size = GARBAGE_SIZE;
+  expect_status(f->ctx, seat_body_pose(f->ctx, body, pose, &other), SEAT_ERR_INVALID_ARGUMENT,
+                "seat_pose_t.struct_size 3735928559");
+  guarded_free(&g);
+  seat_context_desc_t* cd = guarded_alloc(&g, sizeof *cd);
+  seat_context_desc_init(cd);
+  cd->struct_size = GARBAGE_SIZE;
+  seat_context_t* ctx = NULL;
+  assert_int_equal(seat_context_create(cd, &ctx), SEAT_ERR_INVALID_ARGUMENT);
+  assert_null(ctx);
+  guarded_free(&g);
+
+  /* the output structs */
+  expect_status(f->ctx, seat_generate(f->ctx, body, NULL, NULL, &r), SEAT_OK, NULL);
+  expect_status(f->ctx, seat_importance_compute(f->ctx, body, NULL, &map), SEAT_OK, NULL);
+  seat_body_stats_t* bs = guarded_alloc(&g, sizeof *bs);
+  bs->struct_size = GARBAGE_SIZE;
+  assert_int_equal(seat_body_stats(body, bs), SEAT_ERR_INVALID_ARGUMENT);
+  guarded_free(&g);
+  seat_metrics_t* m = guarded_alloc(&g, sizeof *m);
+  m->struct_size = GARBAGE_SIZE;
+  assert_int_equal(seat_result_metrics(r, m), SEAT_ERR_INVALID_ARGUMENT);
+  guarded_free(&g);
+  seat_importance_summary_t* is = guarded_alloc(&g, sizeof *is);
+  is->struct_size = GARBAGE_SIZE;
+  assert_int_equal(seat_importance_summary(map, is), SEAT_ERR_INVALID_ARGUMENT);
+  guarded_free(&g);
+  /* the largest struct_size is accepted, and the tail past the library's
+     struct comes back zero */
+  uint8_t* big = guarded_alloc(&g, SEAT_MAX_STRUCT_SIZE);
+  memset(big, 0xCD, SEAT_MAX_STRUCT_SIZE);
+  ((seat_metrics_t*)big)->struct_size = SEAT_MAX_STRUCT_SIZE;
+  assert_int_equal(seat_result_metrics(r, (seat_metrics_t*)big), SEAT_OK);
+  assert_int_equal(big[SEAT_MAX_STRUCT_SIZE - 1], 0);
+  ((seat_metrics_t*)big)->struct_size = SEAT_MAX_STRUCT_SIZE + 1;
+  assert_int_equal(seat_result_metrics(r, (seat_metrics_t*)big), SEAT_ERR_INVALID_ARGUMENT);
+  guarded_free(&g);
+  seat_importance_destroy(map);
+  seat_result_destroy(r);
+  seat_body_destroy(body);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test_setup_teardown(garbage_struct_size_is_rejected_before_any_access, setup,
+                                      teardown),
       cmocka_unit_test(desc_init_sets_size_and_defaults),
       cmocka_unit_test_setup_teardown(too_small_struct_is_rejected, setup, teardown),
       cmocka_unit_test_setup_teardown(older_struct_gets_defaults_for_missing_fields, setup,

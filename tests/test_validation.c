@@ -59,7 +59,19 @@ static void array_types(void** state) {
   expect_rejected(f, SEAT_ERR_BAD_ARRAY_TYPE, "joint_parents.scalar_type 4");
   tb_update_desc(&f->body);
   f->body.desc.skin_weights.components = TB_JOINTS - 1; /* dense needs J */
-  expect_rejected(f, SEAT_ERR_BAD_ARRAY_TYPE, "skin_weights.components is 8; it must be 9");
+  expect_rejected(f, SEAT_ERR_BAD_ARRAY_TYPE,
+                  "skin_weights needs one weight per joint (9), but it has 8");
+}
+
+/* Influence-layout weights without their joints: the message names what is
+   missing, not a component count the caller never meant. */
+static void missing_skin_joints_says_so(void** state) {
+  fixture* f = *state;
+  f->body.desc.skin_weights.components = 4;
+  f->body.desc.skin_weights.stride_bytes = sizeof(double) * TB_JOINTS;
+  expect_rejected(f, SEAT_ERR_BAD_ARRAY_TYPE,
+                  "skin_joints is not given, so skin_weights needs one weight per joint (9), but "
+                  "it has 4: give skin_joints");
 }
 
 static void counts(void** state) {
@@ -361,13 +373,121 @@ static void mirrored_bodies(void** state) {
   /* Swapped labels. */
   b->roles[TB_THIGH_L] = SEAT_ROLE_THIGH_R;
   b->roles[TB_THIGH_R] = SEAT_ROLE_THIGH_L;
-  expect_rejected(f, SEAT_ERR_MIRRORED, "left/right roles or forward_axis may be swapped");
+  expect_rejected(f, SEAT_ERR_MIRRORED, "the left/right roles may be swapped");
   b->roles[TB_THIGH_L] = SEAT_ROLE_THIGH_L;
   b->roles[TB_THIGH_R] = SEAT_ROLE_THIGH_R;
-  /* A person facing +X declared as facing -X. */
+  /* A person facing +X declared as facing -X: turned, not mirrored. */
   tb_to_frame(b, SEAT_AXIS_POS_Z, SEAT_AXIS_POS_X, 1.0);
   b->desc.forward_axis = SEAT_AXIS_NEG_X;
-  expect_rejected(f, SEAT_ERR_MIRRORED, "forward_axis -X");
+  expect_rejected(f, SEAT_ERR_ROTATED,
+                  "joint_heads: the body looks rotated: it faces +X; set forward_axis (it is -X)");
+}
+
+/* Degenerate triangles enclose no volume; that is what the message says,
+   not that they are wound clockwise. */
+static void degenerate_triangles_say_so(void** state) {
+  fixture* f = *state;
+  for (uint32_t t = 0; t < f->body.triangle_count; ++t) {
+    f->body.triangles[3 * t + 2] = f->body.triangles[3 * t + 1];
+  }
+  expect_rejected(f, SEAT_ERR_INVALID_INPUT,
+                  "triangles: 12 of the 12 triangles are degenerate (no area: repeated or "
+                  "collinear corners), so the mesh encloses no volume");
+}
+
+/* Proper rotations (wrong axes, a body turned) are not mirror images: the
+   message names the axes the body appears to have. */
+static void rotated_bodies_are_not_mirrored(void** state) {
+  fixture* f = *state;
+  tb_body* b = &f->body;
+  /* Upside down: Z-up data declared with up_axis -Z. */
+  b->desc.up_axis = SEAT_AXIS_NEG_Z;
+  expect_rejected(f, SEAT_ERR_ROTATED,
+                  "joint_heads: the body looks rotated: its up axis appears to be +Z; set "
+                  "up_axis (it is -Z)");
+  /* A Y-up glTF body (facing +Z) given with the default axes. */
+  tb_to_frame(b, SEAT_AXIS_POS_Y, SEAT_AXIS_POS_Z, 1.0);
+  b->desc.up_axis = SEAT_AXIS_DEFAULT;
+  b->desc.forward_axis = SEAT_AXIS_DEFAULT;
+  expect_rejected(f, SEAT_ERR_ROTATED,
+                  "the body looks rotated: its up axis appears to be +Y; set up_axis");
+  /* and with them set, it is accepted */
+  b->desc.up_axis = SEAT_AXIS_POS_Y;
+  b->desc.forward_axis = SEAT_AXIS_POS_Z;
+  seat_body_t* body = NULL;
+  expect_status(f->ctx, seat_body_create(f->ctx, &b->desc, &body), SEAT_OK, NULL);
+  seat_body_destroy(body);
+}
+
+static uint64_t inward_normal_count(fixture* f) {
+  seat_body_t* body = NULL;
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_OK, NULL);
+  seat_body_stats_t s;
+  memset(&s, 0, sizeof s);
+  s.struct_size = sizeof s;
+  assert_int_equal(seat_body_stats(body, &s), SEAT_OK);
+  seat_body_destroy(body);
+  return s.inward_normal_count;
+}
+
+/* Given normals against the outward-wound triangles: a few pointing inwards
+   are a warning count in the stats; mostly inwards is an error of its own. */
+static void given_normals_are_compared_with_the_triangles(void** state) {
+  fixture* f = *state;
+  tb_body* b = &f->body;
+  b->normals = calloc(3 * b->vertex_count, sizeof(double));
+  for (uint32_t i = 0; i < b->vertex_count; ++i) { /* a box corner's: away from its centre */
+    b->normals[3 * i] = b->positions[3 * i];
+    b->normals[3 * i + 1] = b->positions[3 * i + 1];
+    b->normals[3 * i + 2] = b->positions[3 * i + 2] - 0.6;
+  }
+  tb_update_desc(b);
+  assert_int_equal(inward_normal_count(f), 0);
+  for (int c = 0; c < 3; ++c) b->normals[3 * 5 + c] *= -1;
+  assert_int_equal(inward_normal_count(f), 1);
+  for (uint32_t i = 0; i < 3 * b->vertex_count; ++i) b->normals[i] *= -1;
+  expect_rejected(f, SEAT_ERR_INVERTED_MESH,
+                  "normals: 7 of 8 given normals point into the body, against its outward-wound "
+                  "triangles: negate the normals");
+  /* without normals there is nothing to count */
+  b->desc.normals.data = NULL;
+  assert_int_equal(inward_normal_count(f), 0);
+}
+
+/* A given mass has a range (a person's), checked like every other field. */
+static void mass_has_a_range(void** state) {
+  fixture* f = *state;
+  f->body.desc.mass_kg = 1e300;
+  expect_rejected(f, SEAT_ERR_OUT_OF_RANGE, "mass_kg 1e+300 is outside 1-1000 kg");
+  f->body.desc.mass_kg = 0.5;
+  expect_rejected(f, SEAT_ERR_OUT_OF_RANGE, "mass_kg 0.5 is outside 1-1000 kg");
+  f->body.desc.mass_kg = 1000.5;
+  expect_rejected(f, SEAT_ERR_OUT_OF_RANGE, "mass_kg 1000.5 is outside 1-1000 kg");
+  f->body.desc.mass_kg = 1000;
+  seat_body_t* body = NULL;
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_OK, NULL);
+  seat_body_destroy(body);
+}
+
+/* A weight row whose sum overflows would become all zeros: rejected, while
+   the same ratios at a finite scale are kept. */
+static void weight_rows_must_sum_to_a_finite_value(void** state) {
+  fixture* f = *state;
+  double* row = f->body.weights + 5 * TB_JOINTS;
+  row[0] = 1e308;
+  row[1] = 1e308;
+  expect_rejected(f, SEAT_ERR_NOT_FINITE,
+                  "skin_weights[5] sums to infinity (its weights overflow double precision)");
+  row[0] = row[1] = 1e300;
+  seat_body_t* body = NULL;
+  expect_status(f->ctx, seat_body_create(f->ctx, &f->body.desc, &body), SEAT_OK, NULL);
+  int32_t joints[8][2];
+  double weights[8][2];
+  uint64_t rows = 0;
+  assert_int_equal(seat_body_copy_influences(body, 2, &joints[0][0], &weights[0][0], 8, &rows),
+                   SEAT_OK);
+  assert_true(weights[5][0] == 0.5 && weights[5][1] == 0.5);
+  seat_body_destroy(body);
 }
 
 static void inverted_winding(void** state) {
@@ -430,6 +550,12 @@ int main(void) {
       T(scale_without_a_plausible_unit),
       T(mirrored_bodies),
       T(inverted_winding),
+      T(missing_skin_joints_says_so),
+      T(degenerate_triangles_say_so),
+      T(rotated_bodies_are_not_mirrored),
+      T(given_normals_are_compared_with_the_triangles),
+      T(mass_has_a_range),
+      T(weight_rows_must_sum_to_a_finite_value),
       T(axes_and_units_arguments),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

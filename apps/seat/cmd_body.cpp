@@ -64,6 +64,7 @@ void print_json(const std::vector<BodyRow>& rows) {
          {"vertices", s.vertex_count},
          {"triangles", s.triangle_count},
          {"degenerate_triangles", s.degenerate_triangle_count},
+         {"inward_normals", s.inward_normal_count},
          {"joints", s.joint_count},
          {"height", s.height},
          {"size", s.size},

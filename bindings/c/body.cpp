@@ -71,7 +71,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_
   if (body == nullptr || stats == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const uint32_t size = stats->struct_size;
   constexpr uint32_t min_size = offsetof(seat_body_stats_t, bbox_min);
-  if (size < min_size) return SEAT_ERR_INVALID_ARGUMENT;
+  if (!capi::output_struct_size_ok(size, min_size)) return SEAT_ERR_INVALID_ARGUMENT;
 
   const PosedBody& b = body->body;
   const BodyStats& s = b.stats;
@@ -96,6 +96,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_
   put3(out.bbox_min, a.cwiseMin(c));
   put3(out.bbox_max, a.cwiseMax(c));
   for (int r = 0; r < SEAT_ROLE_COUNT; ++r) out.role_vertex_count[r] = s.role_vertices[r];
+  out.inward_normal_count = s.inward_normals;
   for (size_t v = 0; v + 1 < b.influence_begin.size(); ++v) {
     const uint64_t n = b.influence_begin[v + 1] - b.influence_begin[v];
     out.max_influences = std::max(out.max_influences, static_cast<uint32_t>(n));

@@ -90,6 +90,7 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   out.contact_mean_pressure_pa = m.contact_mean_pressure;
   out.contact_peak_pressure_pa = m.contact_peak_pressure;
   out.contact_sink_m = m.contact_sink;
+  out.contact_held = m.contact_held ? 1 : 0;
   out.fit_seconds = g.fit_seconds;
   out.metrics_seconds = g.metrics_seconds;
   const OptimizeReport& o = g.optimize;
@@ -258,7 +259,7 @@ SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_met
   if (result == nullptr || metrics == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const uint32_t size = metrics->struct_size;
   constexpr uint32_t min_size = offsetof(seat_metrics_t, total_support);
-  if (size < min_size) return SEAT_ERR_INVALID_ARGUMENT;
+  if (!capi::output_struct_size_ok(size, min_size)) return SEAT_ERR_INVALID_ARGUMENT;
   seat_metrics_t out;
   std::memset(&out, 0, sizeof out);
   out.struct_size = size;

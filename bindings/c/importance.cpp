@@ -94,7 +94,7 @@ SEAT_API seat_status_t seat_importance_summary(const seat_importance_t* map,
   if (map == nullptr || summary == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const uint32_t size = summary->struct_size;
   constexpr uint32_t min_size = offsetof(seat_importance_summary_t, friction_share);
-  if (size < min_size) return SEAT_ERR_INVALID_ARGUMENT;
+  if (!capi::output_struct_size_ok(size, min_size)) return SEAT_ERR_INVALID_ARGUMENT;
   seat_importance_summary_t out;
   std::memset(&out, 0, sizeof out);
   out.struct_size = size;

@@ -11,11 +11,27 @@
 
 namespace seat::capi {
 
+// A struct_size that is garbage (0xDEADBEEF) must not make the library read
+// or write gigabytes past the caller's struct: checked before anything else.
+inline bool struct_size_within_limit(uint32_t size) { return size <= SEAT_MAX_STRUCT_SIZE; }
+
+// An output struct's struct_size: at least min_size, at most the limit. The
+// copy-outs return only a status, so this is the whole answer.
+inline bool output_struct_size_ok(uint32_t size, uint32_t min_size) {
+  return size >= min_size && struct_size_within_limit(size);
+}
+
 template <typename T>
 T gate_struct(const T* caller, uint32_t min_size, const char* type_name) {
   if (caller == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "%s is NULL", type_name);
   uint32_t size = 0;
   std::memcpy(&size, caller, sizeof size);
+  if (!struct_size_within_limit(size)) {
+    fail(SEAT_ERR_INVALID_ARGUMENT,
+         "%s.struct_size %u is larger than any struct may be (SEAT_MAX_STRUCT_SIZE, %u): set it "
+         "to sizeof or call the *_init() function",
+         type_name, size, SEAT_MAX_STRUCT_SIZE);
+  }
   if (size < min_size) {
     fail(SEAT_ERR_INVALID_ARGUMENT,
          "%s.struct_size %u is smaller than the smallest supported (%u); call "

@@ -43,6 +43,7 @@ SEAT_API const char* seat_status_string(seat_status_t status) {
       "SEAT_ERR_OUT_OF_RANGE",
       "SEAT_ERR_UNSUPPORTABLE",
       "SEAT_ERR_UNSUPPORTED_POSE",
+      "SEAT_ERR_ROTATED",
   };
   const int32_t count = static_cast<int32_t>(sizeof names / sizeof names[0]);
   return status >= 0 && status < count ? names[status] : "SEAT_ERR_UNKNOWN";

@@ -37,6 +37,9 @@ struct BodyStats {
   Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d bbox_max = Eigen::Vector3d::Zero();
   std::array<uint64_t, SEAT_ROLE_COUNT> role_vertices{};
+  // Given normals pointing into the body at their vertex (a warning: fewer
+  // than half of them, or validate_body rejects the body).
+  uint64_t inward_normals = 0;
 };
 
 struct PosedBody {

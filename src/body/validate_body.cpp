@@ -7,6 +7,7 @@
 #include "body/body_stats.h"
 #include "body/mesh_geometry.h"
 #include "body/roles.h"
+#include "body/skeleton_axes.h"
 #include "core/error.h"
 
 namespace seat {
@@ -14,6 +15,11 @@ namespace {
 
 constexpr double kMinBodySize = 0.5;  // metres, issue 2 point 4
 constexpr double kMaxBodySize = 2.6;
+// A given mass outside this range is not a person's (docs/validation.md).
+constexpr double kMinMassKg = 1.0;
+constexpr double kMaxMassKg = 1000.0;
+// The measured left (skeleton_axes.h) within 60 degrees of the frame's left.
+constexpr double kLeftCos = 0.5;
 
 Eigen::Vector3d read_vec3(const ArrayView& v, uint64_t i) {
   return Eigen::Vector3d(v.f64(i, 0), v.f64(i, 1), v.f64(i, 2));
@@ -57,6 +63,12 @@ Layouts check_layouts(BodyInput& in) {
   layouts.dense_weights = !in.skin_joints.given();
   if (layouts.dense_weights) {
     const int32_t j = static_cast<int32_t>(joints);
+    if (in.skin_weights.components != j && in.skin_weights.components <= kMaxInfluences) {
+      fail(SEAT_ERR_BAD_ARRAY_TYPE,
+           "skin_joints is not given, so skin_weights needs one weight per joint (%d), but it "
+           "has %d: give skin_joints, the joint of each weight, or a weight for every joint",
+           j, in.skin_weights.components);
+    }
     check_layout(in.skin_weights, {kFloatTypes, j, j, 1, kMaxVertices});
   } else {
     check_layout(in.skin_weights, {kFloatTypes, 1, kMaxInfluences, 1, kMaxVertices});
@@ -199,6 +211,13 @@ void read_weights(const BodyInput& in, bool dense, PosedBody& body) {
     if (!(row_sum > 0.0)) {
       fail(SEAT_ERR_ZERO_WEIGHT_SUM, "skin_weights[%" PRIu64 "] sums to zero", v);
     }
+    if (!std::isfinite(row_sum)) {
+      fail(SEAT_ERR_NOT_FINITE,
+           "skin_weights[%" PRIu64
+           "] sums to infinity (its weights overflow double "
+           "precision): scale the row down, only its ratios matter",
+           v);
+    }
     // Rows are relative weights (documented in seat.h); the sum is kept as 1.
     for (uint64_t k = body.influence_begin.back(); k < body.influences.size(); ++k) {
       body.influences[k].weight /= row_sum;
@@ -263,41 +282,46 @@ void check_scale(const PosedBody& body) {
        unit_suggestions(caller_size, units).c_str());
 }
 
-// Mean internal y of the heads of joints with `role` (NaN when there are none).
-double mean_head_y(const std::vector<Joint>& joints, int32_t role) {
-  double sum = 0;
-  int n = 0;
-  for (const Joint& joint : joints) {
-    if (joint.role == role) {
-      sum += joint.head.y();
-      ++n;
-    }
-  }
-  return n ? sum / n : NAN;
-}
-
-// The proximal left/right pairs (hips always, shoulders when mapped) must put
-// left at -Y. Legs and arms may cross, hips and shoulders cannot.
+// Left-role joints on the body's right are a mirror image or a rotation. A
+// proper rotation keeps the skeleton's handedness, so the trunk or the knees
+// and toes point along other axes than the frame's: the message names the
+// axes the body appears to have (docs/frames.md, "Rotated or mirrored").
 void check_handedness(const PosedBody& body) {
-  static const int32_t pairs[][2] = {{SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R},
-                                     {SEAT_ROLE_CLAVICLE_L, SEAT_ROLE_CLAVICLE_R},
-                                     {SEAT_ROLE_UPPER_ARM_L, SEAT_ROLE_UPPER_ARM_R}};
-  double left_minus_right = 0;
-  for (const auto& pair : pairs) {
-    const double difference = mean_head_y(body.joints, pair[0]) - mean_head_y(body.joints, pair[1]);
-    if (!std::isnan(difference)) left_minus_right += difference;
+  const SkeletonAxes axes = measure_skeleton_axes(body.joints);
+  if (axes.left.y() < -kLeftCos * axes.left.norm()) return;
+  const Frame& f = body.frame;
+  const int32_t up = nearest_caller_axis(f, axes.up);
+  if (axes.up.norm() > 0 && up != f.up_axis()) {
+    fail(SEAT_ERR_ROTATED,
+         "joint_heads: the body looks rotated: its up axis appears to be %s; set up_axis "
+         "(it is %s) and forward_axis to the body's axes",
+         axis_name(up), axis_name(f.up_axis()));
   }
-  if (left_minus_right < 0.0) return;
+  const Eigen::Vector3d level(axes.forward.x(), axes.forward.y(), 0.0);
+  const int32_t forward = nearest_caller_axis(f, level);
+  if (level.norm() > 0 && forward != f.forward_axis()) {
+    fail(SEAT_ERR_ROTATED,
+         "joint_heads: the body looks rotated: it faces %s; set forward_axis (it is %s)",
+         axis_name(forward), axis_name(f.forward_axis()));
+  }
   fail(SEAT_ERR_MIRRORED,
        "joint_heads: the body is mirrored: its left-role joints (thigh_l, "
        "clavicle_l, upper_arm_l) lie on its right for up_axis %s and "
        "forward_axis %s (left = up x forward). The data may come from a "
-       "left-handed host, or the left/right roles or forward_axis may be swapped",
-       axis_name(body.frame.up_axis()), axis_name(body.frame.forward_axis()));
+       "left-handed host, or the left/right roles may be swapped",
+       axis_name(f.up_axis()), axis_name(f.forward_axis()));
 }
 
 void check_orientation(const PosedBody& body) {
   if (body.stats.volume > 0.0) return;
+  const uint64_t degenerate = body.stats.degenerate_triangles, all = body.triangles.size();
+  if (2 * degenerate > all) {
+    fail(SEAT_ERR_INVALID_INPUT,
+         "triangles: %" PRIu64 " of the %" PRIu64
+         " triangles are degenerate (no area: repeated or collinear corners), so the mesh "
+         "encloses no volume (%.6g m^3)",
+         degenerate, all, body.stats.volume);
+  }
   fail(SEAT_ERR_INVERTED_MESH,
        "triangles enclose a volume of %.6g m^3, which must be positive: they are "
        "wound clockwise seen from outside (reverse each triangle) or do not "
@@ -319,6 +343,29 @@ void compute_normals(PosedBody& body) {
   }
 }
 
+// Given normals against the triangles, which check_orientation has found
+// wound outwards: a normal pointing into the body at its vertex disagrees.
+// Mostly disagreeing normals are flipped as a whole; a few are counted in
+// the stats (docs/validation.md, "Given normals").
+void check_given_normals(PosedBody& body) {
+  const std::vector<Eigen::Vector3d> outward =
+      area_weighted_normal_sums(body.positions, body.triangles);
+  uint64_t compared = 0, inward = 0;
+  for (size_t v = 0; v < outward.size(); ++v) {
+    if (!(outward[v].norm() > 0.0)) continue;  // in no triangle with an area
+    ++compared;
+    inward += body.normals[v].dot(outward[v]) < 0.0;
+  }
+  if (2 * inward > compared) {
+    fail(SEAT_ERR_INVERTED_MESH,
+         "normals: %" PRIu64 " of %" PRIu64
+         " given normals point into the body, against its outward-wound triangles: negate "
+         "the normals, or leave them out to have them computed",
+         inward, compared);
+  }
+  body.stats.inward_normals = inward;
+}
+
 }  // namespace
 
 PosedBody validate_body(const BodyInput& input) {
@@ -328,6 +375,10 @@ PosedBody validate_body(const BodyInput& input) {
   if (!std::isfinite(in.mass_kg) || in.mass_kg < 0.0) {
     fail(SEAT_ERR_INVALID_ARGUMENT, "mass_kg %g must be finite and positive (0 = from the volume)",
          in.mass_kg);
+  }
+  if (in.mass_kg != 0.0 && (in.mass_kg < kMinMassKg || in.mass_kg > kMaxMassKg)) {
+    fail(SEAT_ERR_OUT_OF_RANGE, "mass_kg %g is outside %g-%g kg (0 = from the volume)", in.mass_kg,
+         kMinMassKg, kMaxMassKg);
   }
   const Layouts layouts = check_layouts(in);
 
@@ -342,7 +393,11 @@ PosedBody validate_body(const BodyInput& input) {
   check_scale(body);
   check_handedness(body);
   check_orientation(body);
-  if (!in.normals.given()) compute_normals(body);
+  if (in.normals.given()) {
+    check_given_normals(body);
+  } else {
+    compute_normals(body);
+  }
   return body;
 }
 

@@ -291,7 +291,7 @@ int Builder::kept_rows() const {
   for (int row = SEAT_ROW_LOWER_BACK; row < SEAT_ROW_COUNT; ++row) {
     const Eigen::Vector3d support = support_normal(row, 0);
     for (uint32_t v : relevant_vertices(index_, row_roles(row, 0), support, kFacingCos)) {
-      share[row] += (*index_.importance)[v] / total_importance_;
+      share[row] += weight_of(index_, v) / total_importance_;
     }
   }
   // Rows fall from the top while they and the rows above carry less than a
@@ -562,7 +562,7 @@ SeatGrid Builder::assemble() const {
           p.part = r;
           p.column = (r < kLegRows && merged_[r]) ? -1 : c;
           p.method = seg.fit.method;
-          p.supported_weight = seg.fit.supported_weight;
+          p.supported_weight = seg.fit.supported_weight / index_.importance_scale;
           face.plane = static_cast<int32_t>(g.planes.size());
           g.planes.push_back(p);
           if (r < kLegRows && merged_[r]) merged_plane = face.plane;

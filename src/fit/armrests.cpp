@@ -216,7 +216,7 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   out.plane.normal = fit.plane.normal;
   out.plane.part = side < 0 ? SEAT_PART_ARMREST_LEFT : SEAT_PART_ARMREST_RIGHT;
   out.plane.method = fit.method;
-  out.plane.supported_weight = fit.supported_weight;
+  out.plane.supported_weight = fit.supported_weight / index.importance_scale;
   out.accepted = true;
   return out;
 }

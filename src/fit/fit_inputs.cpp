@@ -1,6 +1,7 @@
 #include "fit/fit_inputs.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace seat {
 
@@ -13,10 +14,15 @@ FitInputs make_fit_inputs(const PosedBody& body, const std::vector<double>& impo
     largest = std::max(largest, w);
     in.total_importance += w;
   }
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = m 2^exponent, m in [0.5, 1)
+  const double scale = std::ldexp(1.0, -exponent);
+  in.total_importance *= scale;
   in.index.body = &body;
   in.index.importance = &importance;
   in.index.softness = &softness;
-  in.index.importance_floor = s.importance_threshold * largest;
+  in.index.importance_scale = scale;
+  in.index.importance_floor = s.importance_threshold * largest * scale;
   in.index.skin_threshold = s.skin_threshold;
   in.index.progress = &progress;
   in.controls.progress = &progress;

@@ -16,7 +16,7 @@ namespace seat {
 struct FitInputs {
   BodyIndex index;
   FitControls controls;
-  double total_importance = 0;
+  double total_importance = 0;  // of the weights (BodyIndex::importance_scale)
 };
 
 // The vectors and the progress are borrowed and must outlive the result; the

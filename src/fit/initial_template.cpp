@@ -154,7 +154,7 @@ SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>
       p.normal = fitted[strip].fit.plane.normal;
       p.part = faces[strip].part;
       p.method = fitted[strip].fit.method;
-      p.supported_weight = fitted[strip].fit.supported_weight;
+      p.supported_weight = fitted[strip].fit.supported_weight / index.importance_scale;
       face.kind = SEAT_FACE_SUPPORT;
       face.part = p.part;
       face.plane = static_cast<int32_t>(g.planes.size());

@@ -21,7 +21,7 @@ std::vector<uint32_t> relevant_vertices(const BodyIndex& index, uint32_t mask,
   const PosedBody& body = *index.body;
   for (size_t v = 0; v < body.positions.size(); ++v) {
     check_cancel_every(index.progress, v);
-    if ((*index.importance)[v] > index.importance_floor &&
+    if (weight_of(index, v) > index.importance_floor &&
         -body.normals[v].dot(support) >= facing_cos &&
         role_weight(body, v, mask) > index.skin_threshold) {
       out.push_back(static_cast<uint32_t>(v));
@@ -35,7 +35,7 @@ Selection select_relevant(const BodyIndex& index, uint32_t mask, const Eigen::Ve
   Selection sel;
   sel.ids = relevant_vertices(index, mask, support, kFacingCos);
   double weight = 0;
-  for (uint32_t v : sel.ids) weight += (*index.importance)[v];
+  for (uint32_t v : sel.ids) weight += weight_of(index, v);
   if (sel.ids.size() >= kRansacMinVertices && weight >= kRansacMinShare * total_importance) {
     return sel;
   }
@@ -60,7 +60,7 @@ std::vector<uint32_t> collision_vertices(const BodyIndex& index, uint32_t mask) 
 Eigen::Vector3d reference_normal(const BodyIndex& index, const std::vector<uint32_t>& ids) {
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero(), plain = Eigen::Vector3d::Zero();
   for (uint32_t v : ids) {
-    weighted += (*index.importance)[v] * index.body->normals[v];
+    weighted += weight_of(index, v) * index.body->normals[v];
     plain += index.body->normals[v];
   }
   if (weighted.norm() > 1e-12) return -weighted.normalized();
@@ -78,9 +78,9 @@ SegmentPoints make_segment_points(const BodyIndex& index, const std::vector<uint
   for (uint32_t v : relevant) {
     const Eigen::Vector3d& x = body.positions[v];
     p.relevant.push_back(x);
-    p.weight.push_back((*index.importance)[v]);
+    p.weight.push_back(weight_of(index, v));
     p.relevant_softness.push_back((*index.softness)[v]);
-    p.total_weight += (*index.importance)[v];
+    p.total_weight += weight_of(index, v);
     ulo = std::min(ulo, x.dot(up));
     uhi = std::max(uhi, x.dot(up));
     slo = std::min(slo, x.dot(side));

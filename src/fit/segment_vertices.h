@@ -18,10 +18,20 @@ struct BodyIndex {
   const PosedBody* body = nullptr;
   const std::vector<double>* importance = nullptr;
   const std::vector<double>* softness = nullptr;
-  double importance_floor = 0;         // tau^r times the largest importance
+  double importance_floor = 0;         // tau^r times the largest weight (below)
   double skin_threshold = 0.5;         // tau^s
   const Progress* progress = nullptr;  // cancel points in the passes over the body
+  // The power of two that brings the largest importance into [0.5, 1): the
+  // fit weighs by weight_of() below, so its planes are the same whatever the
+  // importance's scale (docs/validation.md, "Host importance"); a power of
+  // two scales exactly.
+  double importance_scale = 1;
 };
+
+// Vertex v's weight in the fit: its importance, scaled.
+inline double weight_of(const BodyIndex& index, size_t v) {
+  return index.importance_scale * (*index.importance)[v];
+}
 
 // The collision footprint leaves out this fraction of the part's length at
 // each end.

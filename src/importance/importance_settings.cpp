@@ -16,6 +16,10 @@ constexpr double kPi = 3.14159265358979323846;
 // weights' ratios and sums inside double range.
 constexpr double kMinStiffness = 1e-6;
 constexpr double kMaxStiffness = 1e12;
+// The host's importance: any scale, since only its ratios matter (the fit
+// weighs by them exactly: fit/fit_inputs.h), up to where its sum over the
+// most vertices a body may have, and its square, stay finite.
+constexpr double kMaxHostImportance = 1e150;
 
 uint32_t resolve_roles(uint32_t mask) {
   if (mask == 0) return SEAT_IMPORTANCE_DEFAULT_ROLES;
@@ -68,6 +72,10 @@ void resolve_host_importance(const seat_array_t& array, const PosedBody& body,
     if (v < 0)
       fail(SEAT_ERR_OUT_OF_RANGE, "importance[%llu] %g is negative",
            static_cast<unsigned long long>(i), v);
+    if (v > kMaxHostImportance)
+      fail(SEAT_ERR_OUT_OF_RANGE,
+           "importance[%llu] %g is above %g: only the ratios matter, so scale it down",
+           static_cast<unsigned long long>(i), v, kMaxHostImportance);
     s.host_importance[i] = v;
     sum += v;
   }

@@ -139,6 +139,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   m.contact_mean_pressure = bed.mean_pressure;
   m.contact_peak_pressure = bed.peak_pressure;
   m.contact_sink = bed.sink;
+  m.contact_held = bed.held && !bed.ran_away;
   return m;
 }
 

@@ -46,6 +46,7 @@ struct SeatMetrics {
   double contact_mean_pressure = 0;  // Pa
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs
+  bool contact_held = false;         // the bed balanced the body without it running away
 };
 
 // progress: cancel points in the passes over the body (docs/cancel.md).
