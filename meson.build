@@ -134,15 +134,31 @@ test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',
   override_options: ['warning_level=2', 'werror=true'])
 test('test_optimize', test_optimize, suite: 'internal', timeout: 120)
 
-# ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request
+# ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request.
+# The command-line tool's readers have C++ harnesses built with their sources.
+fuzz_app_sources = {
+  'fuzz_fixture': ['apps/seat/fixture_reader.cpp', 'apps/seat/bounded_lines.cpp'],
+  'fuzz_bvh': ['apps/seat/bvh.cpp', 'apps/seat/bvh_role_maps.cpp', 'apps/seat/bounded_lines.cpp'],
+}
+fuzz_json_dep = dependency('nlohmann_json', required: false)
 foreach name : list_lines['fuzz/harnesses.txt']
-  replay = executable(name + '_replay', 'fuzz' / name + '.c', 'fuzz/regression_driver.c',
-    dependencies: [seat_static_dep, m_dep], override_options: ['werror=true'])
+  harness = ['fuzz' / name + '.c']
+  harness_deps = [seat_static_dep, m_dep]
+  if name in fuzz_app_sources
+    if not fuzz_json_dep.found()
+      continue
+    endif
+    harness = ['fuzz' / name + '.cpp'] + fuzz_app_sources[name]
+    harness_deps += [fuzz_json_dep, dependency('eigen3')]
+  endif
+  replay = executable(name + '_replay', harness + ['fuzz/regression_driver.c'],
+    dependencies: harness_deps, override_options: ['werror=true'])
   test(name + '_corpus', replay, args: [meson.current_source_dir() / 'fuzz/corpus' / name],
        suite: 'fuzz')
   if get_option('fuzzing')
-    executable(name, 'fuzz' / name + '.c', dependencies: [seat_static_dep, m_dep],
-      c_args: ['-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'])
+    executable(name, harness, dependencies: harness_deps,
+      c_args: ['-fsanitize=fuzzer'], cpp_args: ['-fsanitize=fuzzer'],
+      link_args: ['-fsanitize=fuzzer'])
   endif
 endforeach
 
@@ -159,6 +175,7 @@ if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.fo
     'apps/seat/seat_run.cpp', 'apps/seat/seat_files.cpp', 'apps/seat/cmd_generate.cpp', 'apps/seat/cmd_bench_generate.cpp',
     'apps/seat/body_set.cpp', 'apps/seat/progress_bar.cpp', 'apps/seat/bench_optimize_report.cpp', 'apps/seat/cmd_bench_optimize.cpp',
     'apps/seat/subdivided_body.cpp', 'apps/seat/cmd_bench_cancel.cpp',
+    'apps/seat/bounded_lines.cpp', 'apps/seat/option_checks.cpp',
     dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')

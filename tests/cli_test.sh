@@ -129,4 +129,50 @@ grep -q '^machine: .*build: ' "$work/bench.txt" || fail "bench: no machine line"
 "$seat" bench --vertices 3000 --one-shape --repeat 1 --no-poses --fixtures "$work" --fd 2 --json | grep -q '"data_factor": 2' || fail "bench --json"
 "$seat" generate --vertices 3000 -o "" --no-optimize | grep -q '^optimisation  *off' || fail "generate --no-optimize"
 "$seat" generate --vertices 3000 -o "" --fd 2 --json | grep -q '"data_factor": 2' || fail "generate --fd: params"
+# A command that must fail with this exit status and say this.
+expect_fail() {
+  want=$1 fragment=$2
+  shift 2
+  set +e
+  "$@" > /dev/null 2> "$work/err.txt"; code=$?
+  set -e
+  [ $code -eq "$want" ] || fail "$*: exit $code, expected $want ($(cat "$work/err.txt"))"
+  grep -q -- "$fragment" "$work/err.txt" || fail "$*: message lacks \"$fragment\": $(cat "$work/err.txt")"
+}
+
+# The fixture reader checks the OBJ against its .skel.json: a truncated OBJ is
+# a file error (exit 1), not a pose the template cannot seat (exit 3); another
+# body's skeleton, other units, an empty, garbage or endless OBJ, and a parent
+# that is no whole number are refused with what is wrong.
+"$seat" body --vertices 3000 -o "$work/male" > /dev/null
+"$seat" body --vertices 3000 --sex female -o "$work/female" > /dev/null
+mkdir "$work/cut" "$work/empty" "$work/junk" "$work/endless" "$work/mm" "$work/far"
+head -n 8000 "$work/male.obj" > "$work/cut/male.obj"
+for d in cut empty junk endless mm far; do cp "$work/male.skel.json" "$work/$d/"; done
+expect_fail 1 "cut/male.obj has 2920 vertices and [0-9]* triangles, but .* says 2920 and 5844 (a truncated file" "$seat" generate "$work/cut/male" -o ""
+cp "$work/male.skel.json" "$work/female.skel.json"
+expect_fail 1 'female.skel.json describes "male.obj", not female.obj' "$seat" generate "$work/female" -o ""
+sed 's/"units": "m"/"units": "mm"/' "$work/male.skel.json" > "$work/mm/male.skel.json"
+cp "$work/male.obj" "$work/mm/"
+expect_fail 1 'units "mm": the fixture format is in metres' "$seat" body "$work/mm/male"
+: > "$work/empty/male.obj"
+expect_fail 1 "empty/male.obj has no vertices" "$seat" body "$work/empty/male"
+printf 'not an obj\nat all\n' > "$work/junk/male.obj"
+expect_fail 1 "junk/male.obj has no vertices" "$seat" body "$work/junk/male"
+ln -s /dev/zero "$work/endless/male.obj"
+expect_fail 1 "endless/male.obj:1: a line longer than 4096 bytes" timeout 60 "$seat" body "$work/endless/male"
+sed 's/"parent":-1/"parent":1e30/' "$work/male.skel.json" > "$work/far/male.skel.json"
+cp "$work/male.obj" "$work/far/"
+expect_fail 1 "parent is not a whole number" "$seat" body "$work/far/male"
+
+# Every option's range is checked: no silent default, no wrapping.
+expect_fail 2 "--mass: nan is not a finite number" "$seat" body --mass nan
+expect_fail 2 "--mass: 0 is outside (0, 1e+06]" "$seat" body --mass 0
+expect_fail 2 "--mass: -5 is outside (0, 1e+06]" "$seat" body --mass -5
+expect_fail 2 "--seed: -1 is not a whole number" "$seat" generate --seed -1 -o ""
+expect_fail 2 "--frame requires --bvh" "$seat" body --frame 2
+expect_fail 2 "--smoothing-factor: 0 is outside (0, 1e+06]" "$seat" generate --fs 0 -o ""
+expect_fail 2 "--vertices: -1 is not a whole number" "$seat" body --vertices -1
+expect_fail 2 "--optimize-iterations: -1 is not a whole number 1..1000" "$seat" generate --optimize-iterations -1 -o ""
+
 echo "cli_test: all checks passed"

@@ -1,4 +1,5 @@
 #include "body_set.h"
+#include "option_checks.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -100,7 +101,8 @@ void add_body_set_options(CLI::App* c, BodySetOptions& o) {
       ->excludes(fixtures)
       ->excludes(clips);
   c->add_flag("--no-poses", o.no_poses, "leave out the pose library");
-  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)");
+  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)")
+      ->check(whole_number(1, INT32_MAX));
 }
 
 ManikinShape default_shape() { return ManikinShape{}; }

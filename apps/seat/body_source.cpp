@@ -10,6 +10,7 @@
 
 #include "assimp_reader.h"
 #include "fixture_reader.h"
+#include "option_checks.h"
 #include "retarget.h"
 
 namespace seat_app {
@@ -56,17 +57,23 @@ void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
                 "bodies in the fixture format: NAME.obj, NAME.skel.json or NAME");
   c->add_option("--input", o.input, "a body in the fixture format: NAME.obj");
   c->add_option("--skel", o.skel, "its skeleton: NAME.skel.json");
-  c->add_option("--bvh", o.bvh, "the manikin in a frame of this BVH clip");
-  c->add_option("--frame", o.frame, "the BVH frame (0-based)");
+  CLI::Option* bvh = c->add_option("--bvh", o.bvh, "the manikin in a frame of this BVH clip");
+  c->add_option("--frame", o.frame, "the BVH frame (0-based)")
+      ->check(whole_number(0, INT32_MAX))
+      ->needs(bvh);
   c->add_option("--role-table", o.role_table,
                 "BVH joint names: auto, cmu, makehuman, mixamo, none");
   c->add_option("--role-map", o.role_map, "a file of 'JointName role' lines overriding the table");
   c->add_option("--sex", o.sex, "male, female, or 0 (male) .. 1 (female)");
-  c->add_option("--stature", o.stature, "standing height in metres (1.40-2.10)");
+  c->add_option("--stature", o.stature, "standing height in metres (1.40-2.10)")
+      ->check(finite_number(0, 1e3, true));
   c->add_option("--mass", o.mass_kg,
-                "mass in kg (manikin: 40-150, default 75; fixtures: default volume x 1010)");
+                "mass in kg (manikin: 40-150, default 75; fixtures: 1-1000, default volume x "
+                "1010)")
+      ->check(finite_number(0, 1e6, true));
   c->add_option("--pose", o.pose, "a pose of the library, by name or number");
-  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)");
+  c->add_option("--vertices", o.vertices, "manikin resolution (3000-50000)")
+      ->check(whole_number(1, INT32_MAX));
   c->add_flag("--no-normals", o.no_normals, "fixtures and models: let seat compute the normals");
   c->add_option("--model", o.model, "a rigged body: glTF, GLB, FBX or DAE (through assimp)");
   c->add_option("--model-roles", o.model_roles,

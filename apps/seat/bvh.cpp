@@ -1,5 +1,7 @@
 #include "bvh.h"
 
+#include "bounded_lines.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
@@ -27,18 +29,29 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // ---- text ------------------------------------------------------------------
 
+// A frame line holds a few numbers a channel; a clip of a few hundred
+// joints and a million frames stays far inside these.
+constexpr size_t kMaxBvhLineBytes = size_t{1} << 20;
+constexpr size_t kMaxBvhBytes = size_t{1} << 30;
+
+std::vector<std::string> read_lines(std::istream& in, const std::string& path) {
+  BoundedLines reader(in, path, kMaxBvhLineBytes);
+  std::vector<std::string> lines;
+  std::string line;
+  size_t bytes = 0;
+  while (reader.next(line)) {
+    bytes += line.size() + 1;
+    if (bytes > kMaxBvhBytes) throw std::runtime_error(path + ": larger than 1 GiB");
+    lines.push_back(line);
+  }
+  if (!lines.empty() && lines[0].rfind("\xEF\xBB\xBF", 0) == 0) lines[0].erase(0, 3);
+  return lines;
+}
+
 std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
-    lines.push_back(line);
-  }
-  if (in.bad()) throw std::runtime_error(path + ": read error");
-  if (!lines.empty() && lines[0].rfind("\xEF\xBB\xBF", 0) == 0) lines[0].erase(0, 3);
-  return lines;
+  return read_lines(in, path);
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
@@ -615,7 +628,13 @@ int BvhClip::channel_count() const {
 }
 
 BvhClip read_bvh(const std::string& path) {
-  const std::vector<std::string> lines = read_lines(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  return read_bvh(in, path);
+}
+
+BvhClip read_bvh(std::istream& in, const std::string& path) {
+  const std::vector<std::string> lines = read_lines(in, path);
   Lexer lex(path, lines);
   BvhClip clip;
   HierarchyParser{lex, clip, {}}.roots();

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,10 @@ struct BvhClip {
 // duplicate joint names, a frame line with the wrong number of values, a
 // number of frame lines other than "Frames:", or a token that is not a finite
 // number where one is required.
+// Lines are bounded (1 MiB a line, 1 GiB in all).
 BvhClip read_bvh(const std::string& path);
+// The same from a stream (the fuzz harness's way in); path names it in messages.
+BvhClip read_bvh(std::istream& in, const std::string& path);
 
 // Sets every joint's role from a built-in name table and an optional user map.
 // table: "auto" (the built-in table that recognises the most joint names; an

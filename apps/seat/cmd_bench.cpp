@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "option_checks.h"
 #include "seat.h"
 
 namespace seat_app {
@@ -120,10 +121,11 @@ void add_bench_manikin_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* c =
       app.add_subcommand("bench-manikin", "time and memory of manikin generation per resolution");
-  c->add_option("--resolutions", o->resolutions, "target vertex counts");
+  c->add_option("--resolutions", o->resolutions, "target vertex counts")
+      ->check(whole_number(1, INT32_MAX));
   c->add_option("--repeat", o->repeat, "runs per resolution (median reported)")
       ->check(CLI::Range(1, 100));
-  c->add_option("--pose", o->pose, "pose number");
+  c->add_option("--pose", o->pose, "pose number")->check(whole_number(0, SEAT_POSE_COUNT - 1));
   c->callback([o] { throw CLI::RuntimeError(run_bench(*o)); });
 }
 

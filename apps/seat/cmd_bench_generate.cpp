@@ -134,6 +134,7 @@ nlohmann::json row_json(const BenchRow& row) {
             {"supported_force_share", m.supported_force_share},
             {"penetration_mm", m.penetration_m * kMmPerM},
             {"penetrating_vertices", m.penetrating_vertices},
+            {"contact_held", m.contact_held != 0},
             {"contact_mean_pressure_kpa", m.contact_mean_pressure_pa / kPaPerKpa},
             {"contact_peak_pressure_kpa", m.contact_peak_pressure_pa / kPaPerKpa},
             {"validity", validity_code(m.validity)},

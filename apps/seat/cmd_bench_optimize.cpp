@@ -18,6 +18,7 @@
 #include "bench_optimize_report.h"
 #include "body_set.h"
 #include "commands.h"
+#include "option_checks.h"
 #include "progress_bar.h"
 #include "seat.h"
 #include "seat_run.h"
@@ -222,11 +223,11 @@ void add_bench_optimize_command(CLI::App& app) {
   c->add_flag("--one-shape", o->one_shape,
               "the manikin in one shape (male, 1.75 m, 75 kg), not the five of the tests");
   c->add_option("--fs", o->fs, "f_S, the smoothing factor of every table")
-      ->check(CLI::Range(1e-3, 1e3))
+      ->check(finite_number(1e-3, 1e3))
       ->capture_default_str();
   c->add_option("--fd", o->fds, "f_D, one table each (comma-separated)")
       ->delimiter(',')
-      ->check(CLI::Range(1e-3, 1e3))
+      ->check(finite_number(1e-3, 1e3))
       ->capture_default_str();
   c->add_option("--repeat", o->repeat, "runs per body and configuration (median reported)")
       ->check(CLI::Range(1, 1000))

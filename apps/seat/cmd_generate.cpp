@@ -140,6 +140,7 @@ nlohmann::json metrics_json(const seat_metrics_t& m) {
           {"penetration_mm", m.penetration_m * kMmPerM},
           {"penetrating_vertices", m.penetrating_vertices},
           {"min_edge_length_m", m.min_edge_length_m},
+          {"contact_held", m.contact_held != 0},
           {"contact_load_n", m.contact_load_n},
           {"contact_weight_share", m.contact_weight_share},
           {"contact_area_cm2", m.contact_area_m2 * kCm2PerM2},
@@ -280,9 +281,10 @@ void print_text(const GenerateOptions& o, const MadeBody& made, const BodyArrays
   std::printf("%-26s %.1f %%\n", "supported force share", 100 * m.supported_force_share);
   std::printf("%-26s %.1f mm beyond the softness, %llu vertices\n", "penetration",
               m.penetration_m * kMmPerM, (unsigned long long)m.penetrating_vertices);
-  std::printf("%-26s load %.1f N, area %.0f cm2, mean %.2f kPa, peak %.2f kPa\n",
+  std::printf("%-26s load %.1f N, area %.0f cm2, mean %.2f kPa, peak %.2f kPa%s\n",
               "contact (elastic bed)", m.contact_load_n, m.contact_area_m2 * kCm2PerM2,
-              m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa);
+              m.contact_mean_pressure_pa / kPaPerKpa, m.contact_peak_pressure_pa / kPaPerKpa,
+              m.contact_held ? "" : "; NOT HELD: the bed did not carry the body");
   std::printf("%-26s (office chairs measured 2.4 kPa mean, 6.7 kPa peak)\n", "");
   std::printf("%-26s %s\n", "validity", validity_words(m).c_str());
   print_optimisation(o.seat, run);

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "fixture_reader.h"
+#include "option_checks.h"
 #include "seat.h"
 
 namespace seat_app {
@@ -96,7 +97,8 @@ void add_pose_check_command(CLI::App& app) {
       app.add_subcommand("pose-check", "pose a rest fixture like posed fixtures and compare");
   c->add_option("rest", o->rest, "the rest fixture (BODY_rest)")->required();
   c->add_option("posed", o->posed, "posed fixtures of the same body")->required();
-  c->add_option("--tolerance", o->tolerance, "largest allowed deviation in metres (default 1e-5)");
+  c->add_option("--tolerance", o->tolerance, "largest allowed deviation in metres (default 1e-5)")
+      ->check(finite_number(0, 1, true));
   c->callback([o] { throw CLI::RuntimeError(run_pose_check(*o)); });
 }
 

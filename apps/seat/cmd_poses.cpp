@@ -6,6 +6,7 @@
 
 #include "body_io.h"
 #include "commands.h"
+#include "option_checks.h"
 #include "seat.h"
 
 namespace seat_app {
@@ -59,10 +60,12 @@ void add_poses_command(CLI::App& app) {
   auto o = std::make_shared<PosesOptions>();
   CLI::App* c = app.add_subcommand("poses", "render every pose of the library to PNG");
   c->add_option("--out", o->out_dir, "folder for NAME.png (default docs/poses)");
-  c->add_option("--female", o->female, "0 = male .. 1 = female");
-  c->add_option("--stature", o->stature, "standing height in metres");
-  c->add_option("--mass", o->mass, "mass in kg");
-  c->add_option("--vertices", o->vertices, "target vertex count");
+  c->add_option("--female", o->female, "0 = male .. 1 = female")->check(finite_number(0, 1));
+  c->add_option("--stature", o->stature, "standing height in metres")
+      ->check(finite_number(0, 1e3, true));
+  c->add_option("--mass", o->mass, "mass in kg")->check(finite_number(0, 1e6, true));
+  c->add_option("--vertices", o->vertices, "target vertex count")
+      ->check(whole_number(1, INT32_MAX));
   c->callback([o] { throw CLI::RuntimeError(run_poses(*o)); });
 }
 

@@ -16,6 +16,7 @@
 #include "body_io.h"
 #include "body_source.h"
 #include "commands.h"
+#include "option_checks.h"
 #include "pressure_map.h"
 #include "seat.h"
 
@@ -350,7 +351,7 @@ void add_pressure_command(CLI::App& app) {
   c->add_option("--png", o->png, "write a picture coloured by pressure");
   c->add_option("--scale-kpa", o->scale_kpa,
                 "pressure at the top of the colour ramp (default: the peak)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, 1e6, true));
   c->callback([o] { throw CLI::RuntimeError(run_pressure(*o)); });
 }
 
@@ -363,7 +364,8 @@ void add_bench_pressure_command(CLI::App& app) {
   add_importance_options(c, o->importance);
   c->add_option("--repeat", o->repeat, "runs per body (median reported)")
       ->check(CLI::Range(1, 1000));
-  c->add_option("--vertices", o->vertices, "manikin resolution (3000-50000)");
+  c->add_option("--vertices", o->vertices, "manikin resolution (3000-50000)")
+      ->check(whole_number(1, INT32_MAX));
   c->add_flag("--no-poses", o->no_poses, "leave out the pose library (fixtures only)");
   c->add_flag("--json", o->json, "print the rows as JSON");
   c->callback([o] { throw CLI::RuntimeError(run_bench_pressure(*o)); });

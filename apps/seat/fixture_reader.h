@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,16 @@ struct FixtureBody {
 };
 
 // stem is the path without extension ("…/fixtures/male_rest"), or the path of
-// either file. Throws std::runtime_error with file and line on bad input.
+// either file. Throws std::runtime_error with file and line on bad input:
+// besides the syntax, an OBJ other than the one its JSON describes (its
+// name, vertex and triangle counts; units "m"), an empty or garbage OBJ
+// ("X.obj has no vertices"), a line longer than 4 KiB, a JSON over 1 GiB.
 FixtureBody read_fixture(const std::string& path);
+
+// The same from two streams (the fuzz harness's way in); the names are the
+// files', for the messages and the obj-name check.
+void parse_fixture(std::istream& json, const std::string& json_file, std::istream& obj,
+                   const std::string& obj_file, FixtureBody& body);
 
 // A seat_array_t over count rows of a host array (packed; data NULL when
 // count is 0), as the body readers hand their arrays to seat_body_create.

@@ -1,4 +1,5 @@
 #include "pressure_map.h"
+#include "option_checks.h"
 
 #include <algorithm>
 #include <array>
@@ -79,16 +80,16 @@ std::string ramp_description(double scale_pa) {
 void add_importance_options(CLI::App* c, ImportanceOptions& o) {
   c->add_flag("--frictionless", o.frictionless, "normal forces only (no Coulomb friction)");
   c->add_option("--mu", o.mu, "friction coefficient (0-2], default 0.5")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, 2, true));
   c->add_option("--edges", o.edges, "edges of the friction pyramid (3-64), default 8")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(3, 64));
   c->add_flag("--floor", o.floor, "the feet stand on a floor, which carries them straight up");
   c->add_flag("--front-support", o.front_support,
               "let the support push from in front too (chest, shins, knees)");
   c->add_flag("--through-body", o.through_body,
               "support vertices the body covers itself too (a hand on the lap)");
   c->add_option("--cone", o.cone_deg, "support cone in degrees from up (0-180], default 100")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, 180, true));
   c->add_option("--roles", o.roles,
                 "roles that may be supported: comma-separated role names, none, or default");
 }

@@ -1,4 +1,5 @@
 #include "seat_run.h"
+#include "option_checks.h"
 
 #include <chrono>
 
@@ -73,7 +74,8 @@ std::string counted(uint32_t n, const char* one, const char* many) {
 }  // namespace
 
 void add_seat_options(CLI::App* c, SeatOptions& o) {
-  c->add_option("--seed", o.seed, "RANSAC sampling seed (default 0)");
+  c->add_option("--seed", o.seed, "RANSAC sampling seed (default 0)")
+      ->check(whole_number(0, UINT64_MAX));
   c->add_option("--model-variant", o.model_variant,
                 "advanced (the 3 x 7 grid) or initial (one strip of faces)")
       ->check(CLI::IsMember({"advanced", "initial"}));
@@ -90,13 +92,13 @@ void add_optimize_options(CLI::App* c, SeatOptions& o) {
               "skip the mesh optimisation (thesis chapter 5): the fitted grid");
   c->add_option("--smoothing-factor,--fs", o.smoothing_factor,
                 "f_S, the weight of the smoothness terms (default 1)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_number(0.0, 1e6, true));
   c->add_option("--data-factor,--fd", o.data_factor,
                 "f_D, the weight of the data terms (default 5; the thesis's alternative is 2)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_number(0.0, 1e6, true));
   c->add_option("--optimize-iterations", o.optimize_iterations,
                 "the solver's iteration budget (1-1000, default 15)")
-      ->check(CLI::Range(1, 1000));
+      ->check(whole_number(1, 1000));
 }
 
 seat_generate_params_t generate_params(const SeatOptions& o) {
