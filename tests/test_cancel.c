@@ -2,9 +2,13 @@
    second thread when a stage has started, that thread asks to cancel at a
    point inside it, and the call must return within a small share of the
    stage's own duration, so a stage with a long stretch between cancel points
-   fails wherever the machine's speed. The table at 200k and 850k vertices is
-   `seat bench-cancel`'s, not a test's. Through seat.h only. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime, nanosleep */
+   fails wherever the machine's speed. Both are measured in the generating
+   thread's CPU time, which a busy machine's other work does not stretch (the
+   time between the request and the return that the thread spent running:
+   the work it did before it saw the request, and the unwinding). The table
+   at 200k and 850k vertices, in wall time, is `seat bench-cancel`'s, not a
+   test's. Through seat.h only. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, nanosleep, pthread_getcpuclockid */
 #include <pthread.h>
 #include <stdio.h>
 #include <time.h>
@@ -17,14 +21,16 @@ enum { kStages = 4, kRuns = 3 };
    hundredths; a stage without cancel points in its loops gives about the
    part of the stage still to run). */
 static const double kLatencyShare = 0.2;
-/* Below this a latency passes whatever the stage (a thread switch). */
-static const double kLatencyFloor = 0.004;
+/* Below this a latency passes whatever the stage. */
+static const double kLatencyFloor = 0.002;
 
-static double now(void) {
+static double clock_seconds(clockid_t clock) {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(clock, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+
+static double now(void) { return clock_seconds(CLOCK_MONOTONIC); }
 
 static void sleep_until(double when) {
   for (double left = when - now(); left > 0; left = when - now()) {
@@ -36,22 +42,23 @@ static void sleep_until(double when) {
 typedef struct {
   seat_context_t* ctx;
   const seat_body_t* body;
-  double started;           /* when seat_generate was called */
-  double first[kStages];    /* seconds from then to each stage's first report; -1 none */
-  int32_t awaited;          /* the stage the request waits for, -1 none */
-  double delay;             /* seconds into that stage */
-  int reached, done, sent;  /* __atomic flags */
-  double reached_at, asked; /* when the stage started; when cancel was requested */
+  clockid_t cpu;           /* the generating thread's CPU clock */
+  double started;          /* its CPU time when seat_generate was called */
+  double first[kStages];   /* CPU seconds from then to each stage's first report; -1 none */
+  int32_t awaited;         /* the stage the request waits for, -1 none */
+  double delay;            /* seconds (wall) into that stage */
+  int reached, done, sent; /* __atomic flags */
+  double reached_at;       /* wall time the stage started */
+  double asked;            /* the generating thread's CPU time at the request */
 } cancel_run;
 
 static int32_t watch_stages(void* user, int32_t stage, double fraction) {
   (void)fraction;
   cancel_run* run = user;
   if (stage < 0 || stage >= kStages) return 0;
-  const double t = now();
-  if (run->first[stage] < 0) run->first[stage] = t - run->started;
+  if (run->first[stage] < 0) run->first[stage] = clock_seconds(run->cpu) - run->started;
   if (stage == run->awaited && !__atomic_load_n(&run->reached, __ATOMIC_RELAXED)) {
-    run->reached_at = t;
+    run->reached_at = now();
     __atomic_store_n(&run->reached, 1, __ATOMIC_RELEASE);
   }
   return 0;
@@ -66,7 +73,7 @@ static void* cancel_when_asked(void* arg) {
   }
   sleep_until(run->reached_at + run->delay);
   if (__atomic_load_n(&run->done, __ATOMIC_ACQUIRE)) return NULL;
-  run->asked = now();
+  run->asked = clock_seconds(run->cpu);
   __atomic_store_n(&run->sent, 1, __ATOMIC_RELEASE);
   seat_context_request_cancel(run->ctx);
   return NULL;
@@ -85,9 +92,9 @@ static double generate(cancel_run* run) {
   gp.flags = SEAT_GENERATE_ALLOW_INVALID; /* every stage runs to its end */
   seat_result_t* r = NULL;
   assert_int_equal(seat_context_set_progress(run->ctx, watch_stages, run), SEAT_OK);
-  run->started = now();
+  run->started = clock_seconds(run->cpu);
   const seat_status_t s = seat_generate(run->ctx, run->body, NULL, &gp, &r);
-  const double returned = now();
+  const double returned = clock_seconds(run->cpu);
   __atomic_store_n(&run->done, 1, __ATOMIC_RELEASE);
   if (threaded) assert_int_equal(pthread_join(t, NULL), 0);
   assert_int_equal(seat_context_set_progress(run->ctx, NULL, NULL), SEAT_OK);
@@ -119,7 +126,7 @@ static void stage_durations(cancel_run* run, double durations[kStages]) {
   run->awaited = -1;
   for (int k = 0; k < kRuns; ++k) {
     generate(run);
-    const double total = now() - run->started;
+    const double total = clock_seconds(run->cpu) - run->started;
     for (int s = 0; s < kStages; ++s) {
       double end = total;
       for (int u = s + 1; u < kStages; ++u)
@@ -141,6 +148,7 @@ static void cancel_is_prompt_in_every_stage(void** state) {
   memset(&run, 0, sizeof run);
   run.ctx = ctx;
   run.body = body;
+  assert_int_equal(pthread_getcpuclockid(pthread_self(), &run.cpu), 0);
   double duration[kStages];
   stage_durations(&run, duration);
   static const double kPoints[] = {0.0, 0.4, 0.8};
