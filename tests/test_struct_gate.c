@@ -184,6 +184,13 @@ static void guarded_free(guarded* g) { munmap(g->pages, g->page); }
 
 #define GARBAGE_SIZE 0xDEADBEEFu
 
+/* var: a T against the guard page, set by its init function, whose
+   struct_size is then garbage. */
+#define GARBAGE_STRUCT(g, T, init, var)   \
+  T* var = guarded_alloc((g), sizeof(T)); \
+  init(var);                              \
+  var->struct_size = GARBAGE_SIZE
+
 /* A garbage struct_size (0xDEADBEEF) is rejected before any byte past the
    first four is read or written, input and output structs alike; the
    largest accepted is SEAT_MAX_STRUCT_SIZE. */
@@ -204,36 +211,26 @@ static void garbage_struct_size_is_rejected_before_any_access(void** state) {
   guarded_free(&g);
 
   body = seat_test_manikin(f->ctx, SEAT_POSE_UPRIGHT);
-  seat_generate_params_t* gp = guarded_alloc(&g, sizeof *gp);
-  seat_generate_params_init(gp);
-  gp->struct_size = GARBAGE_SIZE;
+  GARBAGE_STRUCT(&g, seat_generate_params_t, seat_generate_params_init, gp);
   seat_result_t* r = NULL;
   expect_status(f->ctx, seat_generate(f->ctx, body, NULL, gp, &r), SEAT_ERR_INVALID_ARGUMENT,
                 "seat_generate_params_t.struct_size 3735928559");
   guarded_free(&g);
-  seat_importance_params_t* ip = guarded_alloc(&g, sizeof *ip);
-  seat_importance_params_init(ip);
-  ip->struct_size = GARBAGE_SIZE;
+  GARBAGE_STRUCT(&g, seat_importance_params_t, seat_importance_params_init, ip);
   seat_importance_t* map = NULL;
   expect_status(f->ctx, seat_importance_compute(f->ctx, body, ip, &map), SEAT_ERR_INVALID_ARGUMENT,
                 "seat_importance_params_t.struct_size 3735928559");
   guarded_free(&g);
-  seat_manikin_params_t* mp = guarded_alloc(&g, sizeof *mp);
-  seat_manikin_params_init(mp);
-  mp->struct_size = GARBAGE_SIZE;
+  GARBAGE_STRUCT(&g, seat_manikin_params_t, seat_manikin_params_init, mp);
   seat_body_t* other = NULL;
   expect_status(f->ctx, seat_manikin_create(f->ctx, mp, &other), SEAT_ERR_INVALID_ARGUMENT,
                 "seat_manikin_params_t.struct_size 3735928559");
   guarded_free(&g);
-  seat_pose_t* pose = guarded_alloc(&g, sizeof *pose);
-  seat_pose_init(pose);
-  pose->struct_size = GARBAGE_SIZE;
+  GARBAGE_STRUCT(&g, seat_pose_t, seat_pose_init, pose);
   expect_status(f->ctx, seat_body_pose(f->ctx, body, pose, &other), SEAT_ERR_INVALID_ARGUMENT,
                 "seat_pose_t.struct_size 3735928559");
   guarded_free(&g);
-  seat_context_desc_t* cd = guarded_alloc(&g, sizeof *cd);
-  seat_context_desc_init(cd);
-  cd->struct_size = GARBAGE_SIZE;
+  GARBAGE_STRUCT(&g, seat_context_desc_t, seat_context_desc_init, cd);
   seat_context_t* ctx = NULL;
   assert_int_equal(seat_context_create(cd, &ctx), SEAT_ERR_INVALID_ARGUMENT);
   assert_null(ctx);
