@@ -36,11 +36,13 @@ foreach list : ['src/sources.txt', 'tests/tests.txt', 'fuzz/harnesses.txt',
   list_lines += {list: kept}
 endforeach
 
-# ---- dependencies: Ceres through its CMake package, whose SuiteSparse and
-# BLAS link libraries meson's CMake lookup drops, so they are named here.
-ceres_deps = [dependency('Ceres', method: 'cmake'), dependency('eigen3'),
+# ---- dependencies: Debian's static Ceres (the library its CMake package
+# names) and the SuiteSparse and BLAS libraries it was built with. Not glog or
+# gflags, which that package would add: libseat defines the logging calls
+# Ceres makes (src/core/silent_glog.cpp, docs/dependencies.md).
+ceres_deps = [cc.find_library('ceres', static: true), dependency('eigen3'),
               dependency('threads')]
-foreach lib : ['glog', 'gflags', 'spqr', 'cholmod', 'cxsparse', 'amd', 'camd',
+foreach lib : ['spqr', 'cholmod', 'cxsparse', 'amd', 'camd',
                'colamd', 'ccolamd', 'suitesparseconfig', 'lapack', 'f77blas',
                'atlas', 'blas']
   ceres_deps += cc.find_library(lib)
@@ -117,6 +119,8 @@ static_library('seat_header_cxx', 'tests/support/header_cxx.cpp', include_direct
 test('symbols', find_program('sh'),
   args: [files('tests/check_symbols.sh'), seat_shared, files('docs/symbols.txt')],
   suite: 'scripts')
+test('dependencies', find_program('sh'),
+  args: [files('tests/check_dependencies.sh'), seat_shared], suite: 'scripts')
 python3 = find_program('python3')
 test('layers', python3, args: [files('scripts/check_layers.py'), meson.current_source_dir()],
   suite: 'scripts')
@@ -143,15 +147,31 @@ test_thicken = executable('test_thicken', 'tests/internal/test_thicken.cpp',
   override_options: ['warning_level=2', 'werror=true'])
 test('test_thicken', test_thicken, suite: 'internal', timeout: 120)
 
-# ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request
+# ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request.
+# The command-line tool's readers have C++ harnesses built with their sources.
+fuzz_app_sources = {
+  'fuzz_fixture': ['apps/seat/fixture_reader.cpp', 'apps/seat/bounded_lines.cpp'],
+  'fuzz_bvh': ['apps/seat/bvh.cpp', 'apps/seat/bvh_role_maps.cpp', 'apps/seat/bounded_lines.cpp'],
+}
+fuzz_json_dep = dependency('nlohmann_json', required: false)
 foreach name : list_lines['fuzz/harnesses.txt']
-  replay = executable(name + '_replay', 'fuzz' / name + '.c', 'fuzz/regression_driver.c',
-    dependencies: [seat_static_dep, m_dep], override_options: ['werror=true'])
+  harness = ['fuzz' / name + '.c']
+  harness_deps = [seat_static_dep, m_dep]
+  if name in fuzz_app_sources
+    if not fuzz_json_dep.found()
+      continue
+    endif
+    harness = ['fuzz' / name + '.cpp'] + fuzz_app_sources[name]
+    harness_deps += [fuzz_json_dep, dependency('eigen3')]
+  endif
+  replay = executable(name + '_replay', harness + ['fuzz/regression_driver.c'],
+    dependencies: harness_deps, override_options: ['werror=true'])
   test(name + '_corpus', replay, args: [meson.current_source_dir() / 'fuzz/corpus' / name],
        suite: 'fuzz')
   if get_option('fuzzing')
-    executable(name, 'fuzz' / name + '.c', dependencies: [seat_static_dep, m_dep],
-      c_args: ['-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'])
+    executable(name, harness, dependencies: harness_deps,
+      c_args: ['-fsanitize=fuzzer'], cpp_args: ['-fsanitize=fuzzer'],
+      link_args: ['-fsanitize=fuzzer'])
   endif
 endforeach
 
@@ -170,6 +190,8 @@ if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.fo
     'apps/seat/body_set.cpp', 'apps/seat/progress_bar.cpp', 'apps/seat/bench_optimize_report.cpp', 'apps/seat/cmd_bench_optimize.cpp',
     'apps/seat/atomic_file.cpp', 'apps/seat/colour_scale.cpp', 'apps/seat/glb_writer.cpp', 'apps/seat/seat_surface.cpp',
     'apps/seat/seat_glb.cpp', 'apps/seat/seat_stl.cpp',
+    'apps/seat/subdivided_body.cpp', 'apps/seat/cmd_bench_cancel.cpp',
+    'apps/seat/bounded_lines.cpp', 'apps/seat/option_checks.cpp',
     dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, tinygltf_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')

@@ -142,8 +142,10 @@ int strip_face_of_row(uint32_t r) {
   return kHeadrestFace;
 }
 
+// importance_scale: the fit's weights are the importance times it
+// (BodyIndex); the reported supported weight is in the caller's importance.
 void add_strip_faces(const std::vector<Fitted>& fitted, const std::vector<StripFace>& faces,
-                     SeatGrid& g) {
+                     double importance_scale, SeatGrid& g) {
   for (uint32_t r = 0; r < g.rows; ++r) {
     GridFace face;
     face.column = 1;
@@ -154,7 +156,7 @@ void add_strip_faces(const std::vector<Fitted>& fitted, const std::vector<StripF
       p.normal = fitted[strip].fit.plane.normal;
       p.part = faces[strip].part;
       p.method = fitted[strip].fit.method;
-      p.supported_weight = fitted[strip].fit.supported_weight;
+      p.supported_weight = fitted[strip].fit.supported_weight / importance_scale;
       face.kind = SEAT_FACE_SUPPORT;
       face.part = p.part;
       face.plane = static_cast<int32_t>(g.planes.size());
@@ -167,8 +169,9 @@ void add_strip_faces(const std::vector<Fitted>& fitted, const std::vector<StripF
 }  // namespace
 
 SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>& importance,
-                                const std::vector<double>& softness, const FitSettings& s) {
-  const FitInputs in = make_fit_inputs(body, importance, softness, s);
+                                const std::vector<double>& softness, const FitSettings& s,
+                                const Progress& progress) {
+  const FitInputs in = make_fit_inputs(body, importance, softness, s, progress);
   const std::vector<StripFace> faces = strip_faces(s.headrest);
   const std::vector<Fitted> fitted = fit_strip_planes(body, in, faces, s.seed);
   // Two vertices on each intersection line at a fixed distance from the
@@ -188,7 +191,7 @@ SeatGrid build_initial_template(const PosedBody& body, const std::vector<double>
                      k < kMainFaces ? static_cast<int>(k) : -1, g);
   }
   if (head) place_headrest_rows(fitted, half, g);
-  add_strip_faces(fitted, faces, g);
+  add_strip_faces(fitted, faces, in.index.importance_scale, g);
   for (const Eigen::Vector3d& v : g.vertices) {
     if (!v.allFinite())
       fail(SEAT_ERR_INTERNAL, "the initial template produced a non-finite vertex");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "grid/seat_grid.h"
 #include "importance/importance_map.h"
@@ -45,13 +46,15 @@ struct SeatMetrics {
   double contact_mean_pressure = 0;  // Pa
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs
+  bool contact_held = false;         // the bed balanced the body without it running away
   // docs/metrics.md, "Contact pressure per vertex": Pa per body vertex, and
   // splatted onto the grid's vertices (the bed rests the body on the grid).
   std::vector<double> contact_pressure;
   std::vector<double> grid_contact_pressure;
 };
 
+// progress: cancel points in the passes over the body (docs/cancel.md).
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings);
+                          const MetricsSettings& settings, const Progress& progress);
 
 }  // namespace seat

@@ -162,7 +162,7 @@ bool vertex_supported(const FaceSlabs& f, const BoxTree& tree, const Eigen::Vect
 SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
-                                     const std::vector<double>& softness,
+                                     const std::vector<double>& softness, const Progress& progress,
                                      const SupportHints& hints) {
   const size_t n = body.positions.size();
   SupportMeasure out;
@@ -175,6 +175,7 @@ SupportMeasure measure_total_support(const PosedBody& body, const std::vector<do
 
   double force_total = 0, force_supported = 0, vertical_supported = 0;
   for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
     const bool supported = vertex_supported(slabs, tree, body.positions[v], softness[v],
                                             supporting_distance, hints, v);
     const double importance_v = importance.empty() ? 0.0 : importance[v];

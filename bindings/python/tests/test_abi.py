@@ -95,8 +95,7 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
          "SEAT_API seat_status_t seat_result_copy_surface_vertices(const seat_result_t* r, "
          "double* dst, uint64_t capacity, uint64_t* written);\n"
          "SEAT_API seat_status_t seat_result_metrics("),
-        ("  double optimize_seconds; /* wall time of the solve, not deterministic */\n}",
-         "  double optimize_seconds;\n  double surface_error_m;\n}"),
+        ("} seat_metrics_t;", "  double surface_error_m;\n} seat_metrics_t;"),
         ("  SEAT_FACE_GROUND = 4  /*", "  SEAT_FACE_SURFACE = 5,\n  SEAT_FACE_GROUND = 4  /*"),
         ("#define SEAT_ROLE_CAPACITY 32", "#define SEAT_ROLE_CAPACITY 32\n#define SEAT_X_M 1.40"),
         ("seat_result_grid_dims(const seat_result_t* result, uint32_t* rows",
@@ -113,13 +112,14 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
     report = abi_manifest.compare(abi_manifest.manifest(str(header), str(symbols)),
                                   wrapper_manifest(), "python")
     lacks = [l.split("lacks:")[1].strip() for l in report.splitlines() if "python lacks" in l]
+    metrics_size = ctypes.sizeof(_abi.seat_metrics_t)  # the new field goes at its end
     assert lacks == [
         "const SEAT_FACE_SURFACE = 5",
         "const SEAT_X_M = double:3ff6666666666666  (1.4)",
-        "field seat_metrics_t.surface_error_m @264: double",
+        "field seat_metrics_t.surface_error_m @%d: double" % metrics_size,
         "function seat_result_copy_surface_vertices: "
         "int32_t (seat_result_t*, double*, uint64_t, uint64_t*)",
         "function seat_result_grid_dims: int32_t (seat_result_t*, uint64_t*, uint32_t*)",
-        "struct seat_metrics_t: size 272",
+        "struct seat_metrics_t: size %d" % (metrics_size + 8),
     ]
-    assert "python has, seat.h lacks:   struct seat_metrics_t: size 264" in report
+    assert "python has, seat.h lacks:   struct seat_metrics_t: size %d" % metrics_size in report

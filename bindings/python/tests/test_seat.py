@@ -180,8 +180,8 @@ BODY_ERRORS = [
      seat.SEAT_ERR_MISSING_ROLE, "required role pelvis"),
     ("scale", lambda d: dict(units_per_metre=0.001),
      seat.SEAT_ERR_BODY_SCALE, "set units_per_metre = 1"),
-    ("mirrored", lambda d: dict(forward_axis=seat.SEAT_AXIS_POS_X),
-     seat.SEAT_ERR_MIRRORED, "the body is mirrored"),
+    ("rotated", lambda d: dict(forward_axis=seat.SEAT_AXIS_POS_X),
+     seat.SEAT_ERR_ROTATED, "the body looks rotated"),
     ("inverted", lambda d: dict(triangles=d["triangles"][:, ::-1]),
      seat.SEAT_ERR_INVERTED_MESH, "wound clockwise"),
     ("count",
@@ -235,7 +235,7 @@ def test_call_errors(ctx, manikin, label, call, status, message):
 
 def test_every_status_has_its_name():
     codes = {v: k for k, v in vars(seat).items() if k.startswith("SEAT_ERR_")}
-    assert len(codes) == 26
+    assert len(codes) == 27
     for code, name in codes.items():
         assert seat.SeatError(code, "m").status_name == name
     assert seat.SeatError(999, "m").status_name == "SEAT_ERR_UNKNOWN"

@@ -69,6 +69,7 @@ namespace Seat.Interop {
     public ulong[] role_vertex_count;
     public uint max_influences;
     public uint reserved0;
+    public ulong inward_normal_count;
   }
 
   [StructLayout(LayoutKind.Sequential)]
@@ -254,6 +255,8 @@ namespace Seat.Interop {
     public uint order_violations;
     public uint reserved_0_5;
     public double optimize_seconds;
+    public uint contact_held;
+    public uint reserved_0_7;
   }
 
   // ---- the printable solid (0.7.0)

@@ -151,6 +151,7 @@ abi_consts! {
     SEAT_VERSION_MAJOR: u32 = 0;
     SEAT_VERSION_MINOR: u32 = 7;
     SEAT_VERSION_PATCH: u32 = 0;
+    SEAT_MAX_STRUCT_SIZE: u32 = 65536;
     SEAT_VERSION_NUMBER: u32 =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
     // status codes
@@ -181,6 +182,7 @@ abi_consts! {
     SEAT_ERR_OUT_OF_RANGE: seat_status_t = 24;
     SEAT_ERR_UNSUPPORTABLE: seat_status_t = 25;
     SEAT_ERR_UNSUPPORTED_POSE: seat_status_t = 26;
+    SEAT_ERR_ROTATED: seat_status_t = 27;
     // stages
     SEAT_STAGE_IMPORTANCE: i32 = 0;
     SEAT_STAGE_FIT: i32 = 1;
@@ -380,6 +382,7 @@ abi_structs! {
         pub role_vertex_count: [u64; SEAT_ROLE_CAPACITY],
         pub max_influences: u32,
         pub reserved0: u32,
+        pub inward_normal_count: u64,
     }
     pub struct seat_joint_t {
         pub parent: i32,
@@ -534,6 +537,8 @@ abi_structs! {
         pub order_violations: u32,
         pub reserved_0_5: u32,
         pub optimize_seconds: f64,
+        pub contact_held: u32,
+        pub reserved_0_7: u32,
     }
     // 0.7.0: the printable solid
     pub struct seat_solid_params_t {
