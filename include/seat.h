@@ -41,6 +41,8 @@
  *             (smaller struct_size) gets defaults for the fields it lacks, and a
  *             newer caller (larger struct_size) is accepted when the bytes the
  *             library does not know are zero. reserved[] bytes must be zero.
+ *             A struct_size above SEAT_MAX_STRUCT_SIZE is rejected before any
+ *             byte past the first four is read or written (0.7.0).
  * Types.      Only fixed-width integers, float, double and pointers cross the
  *             ABI: no bool, long, size_t or enum-typed fields, so P/Invoke,
  *             Rust and ctypes declarations are one-to-one.
@@ -57,6 +59,9 @@
 
 #include <stddef.h>
 #include <stdint.h>
+
+/* The largest struct_size any struct may give (64 KiB, 0.7.0). */
+#define SEAT_MAX_STRUCT_SIZE 65536u
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
@@ -119,10 +124,13 @@ enum {
   SEAT_ERR_OUT_OF_RANGE = 24,       /* a parameter outside its documented range */
   SEAT_ERR_UNSUPPORTABLE = 25,      /* no support of the allowed kind can hold
                                        the body in equilibrium */
-  SEAT_ERR_UNSUPPORTED_POSE = 26    /* the template model cannot seat this pose
+  SEAT_ERR_UNSUPPORTED_POSE = 26,   /* the template model cannot seat this pose
                                        (since 0.7.0 only a pose without seat
                                        contact, or a seat no step of the fallback
                                        ladder makes valid): the message says why */
+  SEAT_ERR_ROTATED = 27             /* 0.7.0: the skeleton points along other axes than up_axis
+                                       and forward_axis say; the message names the axes it
+                                       appears to have */
 };
 
 /* The name of a status code ("SEAT_ERR_NOT_FINITE"); "SEAT_ERR_UNKNOWN" for a
@@ -252,7 +260,9 @@ typedef struct seat_body seat_body_t;
  *   positions      V x 3, f32|f64, required; V in 3 .. 50 000 000.
  *   normals        V x 3, f32|f64, optional: when absent they are computed
  *                  area-weighted from the triangles. Given normals are
- *                  normalised; a zero-length one is rejected.
+ *                  normalised; a zero-length one is rejected, and so are
+ *                  normals more than half of which point into the body
+ *                  (SEAT_ERR_INVERTED_MESH); fewer are counted in the stats.
  *   triangles      T x 3, i32|u32, required, counter-clockwise seen from
  *                  outside; T in 1 .. 100 000 000. Degenerate triangles (a
  *                  repeated index or zero area) are counted in the stats.
@@ -261,7 +271,7 @@ typedef struct seat_body seat_body_t;
  *                  influences (skin_joints given): k components, the weights
  *                  of the joints named by the same row of skin_joints.
  *                  Rows are relative: each is divided by its sum, which must
- *                  be positive; weights must be >= 0. An influence whose
+ *                  be positive and finite; weights must be >= 0. An influence whose
  *                  weight is exactly 0 is ignored whatever its joint index
  *                  (so -1 padding is allowed).
  *   skin_joints    V x k, i32|u32, optional (selects the influence layout).
@@ -282,7 +292,8 @@ typedef struct seat_body seat_body_t;
  *                  The axes are read as a right-handed frame: the person's left
  *                  is up x forward. Left-role joints found on the right are
  *                  rejected (SEAT_ERR_MIRRORED), never mirrored silently.
- * mass_kg          the body's mass; 0 = enclosed volume x 1010 kg/m^3.
+ * mass_kg          the body's mass, 1 .. 1000 kg; 0 = enclosed volume x
+ *                  1010 kg/m^3.
  * The body's size (the largest extent of its bounding box) must lie within
  * 0.5 .. 2.6 m after unit conversion.
  */
@@ -334,6 +345,10 @@ typedef struct seat_body_stats_s {
   uint64_t role_vertex_count[SEAT_ROLE_CAPACITY];
   uint32_t max_influences; /* the most non-zero skinning weights of a vertex */
   uint32_t reserved0;
+  /* 0.7.0: given normals that point into the body at their vertex, against
+     its outward-wound triangles (a warning; more than half of them are
+     rejected with SEAT_ERR_INVERTED_MESH). 0 without given normals. */
+  uint64_t inward_normal_count;
 } seat_body_stats_t;
 
 /* Fills *stats up to stats->struct_size (which must cover at least up to
@@ -558,9 +573,11 @@ enum {
  *                    support under that part (the thesis's softness); pressure
  *                    goes preferentially to stiffer parts. Only ratios matter
  *                    here. Entries >= SEAT_ROLE_COUNT must be 0.
- *   importance       optional, V x 1, f32|f64, finite, >= 0, not all 0: the
- *                    host's own per-vertex importance, which then replaces the
- *                    pressure as the weight the fitting uses. The pressure and
+ *   importance       optional, V x 1, f32|f64, finite, >= 0, at most 1e150,
+ *                    not all 0: the host's own per-vertex importance, which
+ *                    then replaces the pressure as the weight the fitting
+ *                    uses. Only its ratios matter: any scale gives the same
+ *                    seat, and total support scales with it. The pressure and
  *                    forces are still computed, for the metrics.
  */
 typedef struct seat_importance_params_s {
@@ -951,6 +968,11 @@ enum {
  *   contact_*              the elastic bed (docs/metrics.md): the body
  *                          rests on the seat as on springs of the role
  *                          stiffness; load_n is the force the seat carries.
+ *   contact_held           (0.7.0) 1 when the bed carried the body: its last
+ *                          pass balanced the body's weight and torque without
+ *                          the body sinking or turning away (0.2 m, 0.5 rad);
+ *                          0 when the contact_* figures describe a body the
+ *                          seat did not hold (docs/metrics.md, "Elastic bed").
  *   rows                   rows of the fitted grid kept (7, or fewer for a stool).
  * Since 0.5.0, the mesh optimisation (docs/optimize.md):
  *   optimize_status        SEAT_OPTIMIZE_*. For OFF and SKIPPED_BROKEN (the
@@ -1027,6 +1049,8 @@ typedef struct seat_metrics_s {
   uint32_t reserved_0_5;   /* 0 */
   double optimize_seconds; /* wall time of the solve, not deterministic */
   /* 0.7.0 */
+  uint32_t contact_held; /* 1: the elastic bed carried the body (see above) */
+  uint32_t reserved_0_7; /* 0 */
   uint32_t fit_step;     /* SEAT_FIT_STEP_* */
   uint32_t armrest_left; /* SEAT_ARMREST_* */
   uint32_t armrest_right;
@@ -1037,6 +1061,96 @@ typedef struct seat_metrics_s {
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);
+
+/* ---- contact pressure per vertex (since 0.7.0) ----------------------------
+ *
+ * The elastic bed's contact pressure (the contact_* metrics; docs/metrics.md,
+ * "Contact pressure per vertex"), in Pa whatever the body's units, for
+ * colouring a body or a seat. dst NULL asks for the size.
+ *
+ * Body: one value per body vertex, what its spring pushes with where the
+ * body settled, 0 where it does not touch the seat. The largest is
+ * contact_peak_pressure_pa, and the sum of pressure x vertex area (a third of
+ * the area of the triangles around it, in m^2) is contact_load_n.
+ *
+ * Seat: one value per seat vertex, the grid's (seat_result_copy_vertices)
+ * then those outside it (seat_result_copy_extra_vertices). Each pressing body
+ * vertex's force (pressure x area) and area are shared among the corners of
+ * the seat triangle it presses on (the quads split along the v(r, c) -
+ * v(r + 1, c + 1) diagonal), by the barycentric coordinates of its closest
+ * point; a seat vertex's pressure is the force it received over the area it
+ * received, 0 where nothing presses. So it is an area-weighted mean of the
+ * body pressures around it and never above the peak. The faces outside the
+ * grid get 0: the bed rests the body on the grid.
+ */
+SEAT_API seat_status_t seat_result_copy_body_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written);
+SEAT_API seat_status_t seat_result_copy_seat_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written);
+
+/* ---- the printable solid (since 0.7.0) ------------------------------------
+ *
+ * docs/solid.md. The seat surface (the grid, each quad split as above)
+ * thickened away from the body: the surface itself, its offset by the
+ * thickness along the angle-weighted vertex normals, and a rim along its
+ * boundary; a closed, oriented (counter-clockwise seen from outside),
+ * 2-manifold triangle mesh, checked to have no two triangles that meet except
+ * where they share vertices, with the exact triangle test the seat's validity
+ * uses. The faces outside the grid (the initial model's armrests) are left
+ * out: their connector shares an edge with the seat face that three faces
+ * use, which no single 2-manifold can keep; the stats count them.
+ *
+ * A thickness the surface's curvature cannot take is refused with
+ * SEAT_ERR_OUT_OF_RANGE and a message that names the largest that works
+ * (seat_solid_max_thickness gives it as a number): an offset by t collapses
+ * where the surface bends away from the body with a radius below t, measured
+ * along its edges (docs/solid.md), and any thickness whose solid is not
+ * sound is refused too. SEAT_ERR_INVALID_INPUT: no thickness works (a seat
+ * surface that intersects itself, from SEAT_GENERATE_ALLOW_INVALID).
+ */
+typedef struct seat_solid seat_solid_t;
+
+typedef struct seat_solid_params_s {
+  uint32_t struct_size; /* sizeof(seat_solid_params_t) */
+  uint32_t flags;       /* must be 0 */
+  double thickness;     /* the body's units, > 0; 0 = 0.01 m */
+  uint8_t reserved[48]; /* must be zero */
+} seat_solid_params_t;
+
+SEAT_API void seat_solid_params_init(seat_solid_params_t* params);
+/* params may be NULL for the defaults. The solid does not refer to the
+   result: either may be destroyed first. */
+SEAT_API seat_status_t seat_solid_create(seat_context_t* ctx, const seat_result_t* result,
+                                         const seat_solid_params_t* params, seat_solid_t** out);
+SEAT_API void seat_solid_destroy(seat_solid_t* solid);
+/* The largest thickness seat_solid_create accepts for this result, in the
+   body's units (the figure its refusal names); 0 when none does. */
+SEAT_API seat_status_t seat_solid_max_thickness(seat_context_t* ctx, const seat_result_t* result,
+                                                double* thickness);
+
+typedef struct seat_solid_stats_s {
+  uint32_t struct_size;    /* set by the caller: sizeof(seat_solid_stats_t) */
+  uint32_t faces_left_out; /* faces outside the grid not in the solid */
+  uint64_t vertex_count;
+  uint64_t triangle_count;
+  double thickness; /* the body's units */
+  double volume;    /* enclosed, units^3 */
+  double bbox_min[3];
+  double bbox_max[3];
+} seat_solid_stats_t;
+
+/* Fills *stats up to stats->struct_size (at least up to volume); bytes past
+   the library's own struct are zeroed. */
+SEAT_API seat_status_t seat_solid_stats(const seat_solid_t* solid, seat_solid_stats_t* stats);
+/* 3 doubles a vertex (caller's axes and units), 3 indices a triangle; dst
+   NULL asks for the size. Vertices 0 .. V-1 are the seat surface's (the
+   grid's, as seat_result_copy_vertices gives them), V .. 2V-1 their offsets. */
+SEAT_API seat_status_t seat_solid_copy_vertices(const seat_solid_t* solid, double* dst,
+                                                uint64_t capacity, uint64_t* written);
+SEAT_API seat_status_t seat_solid_copy_triangles(const seat_solid_t* solid, uint32_t* dst,
+                                                 uint64_t capacity, uint64_t* written);
 
 #ifdef __cplusplus
 }

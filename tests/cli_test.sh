@@ -1,8 +1,9 @@
 #!/bin/sh
 # The command-line tool end to end: the manikin written as OBJ, PLY and the
 # fixture JSON and read back through the ABI, the pose list, the importance
-# map, the template seat (its OBJ, JSON, fixture and glTF round trips), and
-# the exit codes and messages of bad input. Usage: cli_test.sh PATH/TO/seat
+# map, the template seat (its OBJ, JSON, fixture and glTF round trips, its
+# .glb and printable STL), and the exit codes and messages of bad input.
+# Usage: cli_test.sh PATH/TO/seat
 set -eu
 seat=$1
 case $seat in */*) seat=$(cd "$(dirname "$seat")" && pwd)/$(basename "$seat") ;; esac  # some checks cd
@@ -127,6 +128,52 @@ set -e
 grep -q 'required roles foot_l' "$work/err.txt" || fail "generate --model without a left foot: message"
 grep -q 'mixamorig:LeftPaw' "$work/err.txt" || fail "generate --model: unmapped bones not listed"
 
+# the files people open (docs/viewer.md, docs/solid.md): the README's main
+# command with --glb, the printable solid, and bad input, which leaves no file
+(cd "$work" && "$seat" generate -o main.obj --png main.png --glb main.glb > /dev/null) \
+  || fail "generate --glb: exit $?"
+for f in main.obj main.png main.glb; do test -s "$work/$f" || fail "the main command wrote no $f"; done
+[ "$(head -c 4 "$work/main.glb")" = glTF ] || fail "main.glb is not a glTF binary"
+"$seat" generate -o "" --glb "$work/again.glb" > /dev/null
+cmp -s "$work/main.glb" "$work/again.glb" || fail "generate --glb: not the same bytes twice"
+"$seat" generate -o "" --stl "$work/seat.stl" --thickness 8 --json > "$work/solid.json"
+json_field() {  # the last "NAME": NUMBER of a JSON file (the solid comes last)
+  sed -n "s/^ *\"$2\": \([-0-9.e+]*\),*\$/\1/p" "$1" | tail -1
+}
+triangles=$(json_field "$work/solid.json" triangles)
+[ -n "$triangles" ] && [ "$triangles" -gt 100 ] || fail "--stl --json: no solid triangles"
+[ "$(wc -c < "$work/seat.stl")" -eq $((84 + 50 * triangles)) ] || fail "seat.stl is not $triangles triangles of binary STL"
+[ "$(json_field "$work/solid.json" thickness_mm)" = 8.0 ] || fail "--thickness 8: the solid is not 8 mm"
+volume=$(json_field "$work/solid.json" volume_cm3)
+awk -v v="$volume" 'BEGIN { exit !(v > 1000 && v < 100000) }' || fail "the solid's volume is $volume cm3"
+grep -q '"bbox_min_mm"' "$work/solid.json" || fail "--stl --json: no bounding box"
+for bad in 0 nan -1 abc; do
+  set +e
+  "$seat" generate -o "$work/bad.obj" --stl "$work/bad.stl" --thickness "$bad" > /dev/null 2> "$work/err.txt"; code=$?
+  set -e
+  [ $code -eq 2 ] || fail "--thickness $bad: exit $code, expected 2"
+  grep -q 'must be a positive number of millimetres' "$work/err.txt" || fail "--thickness $bad: message"
+done
+set +e
+"$seat" generate -o "$work/bad.obj" --stl "$work/bad.stl" --thickness 300 > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "--thickness 300: exit $code, expected 1"
+grep -q 'SEAT_ERR_OUT_OF_RANGE: thickness 0.3 is more than the seat surface can take' "$work/err.txt" \
+  || fail "--thickness 300: message"
+grep -q 'the largest that works is .* mm' "$work/err.txt" || fail "--thickness 300: no largest thickness"
+[ ! -e "$work/bad.stl" ] && [ ! -e "$work/bad.obj" ] || fail "--thickness 300 wrote a file"
+mkdir "$work/adir"
+set +e
+"$seat" generate -o "" --glb "$work/adir" > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "--glb onto a folder: exit $code, expected 1"
+grep -q "cannot write $work/adir" "$work/err.txt" || fail "--glb onto a folder: message"
+set +e
+"$seat" generate -o "" --stl "$work/no/such/folder/x.stl" > /dev/null 2> "$work/err.txt"; code=$?
+set -e
+[ $code -eq 1 ] || fail "--stl into a missing folder: exit $code, expected 1"
+[ -z "$(ls -A "$work" | grep '^\.')" ] || fail "a temporary file was left: $(ls -A "$work" | grep '^\.')"
+
 rows=$("$seat" bench-generate --vertices 3000 --repeat 1 | grep -c -E '^[a-z_0-9]+ +(ok|unsupported|error)')
 [ "$rows" -eq 20 ] || fail "bench-generate prints $rows rows, not one a pose (20)"
 # seat bench: the thesis's Tables 7.1/7.2, one table per f_D, and the optimisation options
@@ -139,4 +186,50 @@ grep -q '^machine: .*build: ' "$work/bench.txt" || fail "bench: no machine line"
 "$seat" bench --vertices 3000 --one-shape --repeat 1 --no-poses --fixtures "$work" --fd 2 --json | grep -q '"data_factor": 2' || fail "bench --json"
 "$seat" generate --vertices 3000 -o "" --no-optimize | grep -q '^optimisation  *off' || fail "generate --no-optimize"
 "$seat" generate --vertices 3000 -o "" --fd 2 --json | grep -q '"data_factor": 2' || fail "generate --fd: params"
+# A command that must fail with this exit status and say this.
+expect_fail() {
+  want=$1 fragment=$2
+  shift 2
+  set +e
+  "$@" > /dev/null 2> "$work/err.txt"; code=$?
+  set -e
+  [ $code -eq "$want" ] || fail "$*: exit $code, expected $want ($(cat "$work/err.txt"))"
+  grep -q -- "$fragment" "$work/err.txt" || fail "$*: message lacks \"$fragment\": $(cat "$work/err.txt")"
+}
+
+# The fixture reader checks the OBJ against its .skel.json: a truncated OBJ is
+# a file error (exit 1), not a pose the template cannot seat (exit 3); another
+# body's skeleton, other units, an empty, garbage or endless OBJ, and a parent
+# that is no whole number are refused with what is wrong.
+"$seat" body --vertices 3000 -o "$work/male" > /dev/null
+"$seat" body --vertices 3000 --sex female -o "$work/female" > /dev/null
+mkdir "$work/cut" "$work/empty" "$work/junk" "$work/endless" "$work/mm" "$work/far"
+head -n 8000 "$work/male.obj" > "$work/cut/male.obj"
+for d in cut empty junk endless mm far; do cp "$work/male.skel.json" "$work/$d/"; done
+expect_fail 1 "cut/male.obj has 2920 vertices and [0-9]* triangles, but .* says 2920 and 5844 (a truncated file" "$seat" generate "$work/cut/male" -o ""
+cp "$work/male.skel.json" "$work/female.skel.json"
+expect_fail 1 'female.skel.json describes "male.obj", not female.obj' "$seat" generate "$work/female" -o ""
+sed 's/"units": "m"/"units": "mm"/' "$work/male.skel.json" > "$work/mm/male.skel.json"
+cp "$work/male.obj" "$work/mm/"
+expect_fail 1 'units "mm": the fixture format is in metres' "$seat" body "$work/mm/male"
+: > "$work/empty/male.obj"
+expect_fail 1 "empty/male.obj has no vertices" "$seat" body "$work/empty/male"
+printf 'not an obj\nat all\n' > "$work/junk/male.obj"
+expect_fail 1 "junk/male.obj has no vertices" "$seat" body "$work/junk/male"
+ln -s /dev/zero "$work/endless/male.obj"
+expect_fail 1 "endless/male.obj:1: a line longer than 4096 bytes" timeout 60 "$seat" body "$work/endless/male"
+sed 's/"parent":-1/"parent":1e30/' "$work/male.skel.json" > "$work/far/male.skel.json"
+cp "$work/male.obj" "$work/far/"
+expect_fail 1 "parent is not a whole number" "$seat" body "$work/far/male"
+
+# Every option's range is checked: no silent default, no wrapping.
+expect_fail 2 "--mass: nan is not a finite number" "$seat" body --mass nan
+expect_fail 2 "--mass: 0 is outside (0, 1e+06]" "$seat" body --mass 0
+expect_fail 2 "--mass: -5 is outside (0, 1e+06]" "$seat" body --mass -5
+expect_fail 2 "--seed: -1 is not a whole number" "$seat" generate --seed -1 -o ""
+expect_fail 2 "--frame requires --bvh" "$seat" body --frame 2
+expect_fail 2 "--smoothing-factor: 0 is outside (0, 1e+06]" "$seat" generate --fs 0 -o ""
+expect_fail 2 "--vertices: -1 is not a whole number" "$seat" body --vertices -1
+expect_fail 2 "--optimize-iterations: -1 is not a whole number 1..1000" "$seat" generate --optimize-iterations -1 -o ""
+
 echo "cli_test: all checks passed"

@@ -10,6 +10,7 @@
 
 #include "assimp_reader.h"
 #include "fixture_reader.h"
+#include "option_checks.h"
 #include "retarget.h"
 
 namespace seat_app {
@@ -104,16 +105,19 @@ void add_body_source_options(CLI::App* c, BodySourceOptions& o) {
                 "bodies in the fixture format: NAME.obj, NAME.skel.json or NAME");
   c->add_option("--input", o.input, "a body in the fixture format: NAME.obj");
   c->add_option("--skel", o.skel, "its skeleton: NAME.skel.json");
-  c->add_option("--bvh", o.bvh, "the manikin in a frame of this BVH clip");
-  c->add_option("--frame", o.frame, "the BVH frame (0-based)");
+  CLI::Option* bvh = c->add_option("--bvh", o.bvh, "the manikin in a frame of this BVH clip");
+  c->add_option("--frame", o.frame, "the BVH frame (0-based)")
+      ->check(whole_number(0, INT32_MAX))
+      ->needs(bvh);
   c->add_option("--role-table", o.role_table,
                 "BVH joint names: auto, cmu, makehuman, mixamo, none");
   c->add_option("--role-map", o.role_map, "a file of 'JointName role' lines overriding the table");
   c->add_option("--sex", o.sex, "male, female, or 0 (male) .. 1 (female)");
-  c->add_option("--stature", o.stature, manikin_stature_help());
-  c->add_option("--mass", o.mass_kg, manikin_mass_help());
+  c->add_option("--stature", o.stature, manikin_stature_help())->check(finite_number(0, 1e3, true));
+  c->add_option("--mass", o.mass_kg, manikin_mass_help())->check(finite_number(0, 1e6, true));
   c->add_option("--pose", o.pose, "a pose of the library, by name or number");
-  c->add_option("--vertices", o.vertices, manikin_vertices_help());
+  c->add_option("--vertices", o.vertices, manikin_vertices_help())
+      ->check(whole_number(1, INT32_MAX));
   c->add_option("--bone", o.bones,
                 "ROLE=X,Y,Z: turn the manikin's bone onto this direction after the pose (Z up, "
                 "facing -X, left -Y; repeatable)");

@@ -1,4 +1,5 @@
 #include "pressure_map.h"
+#include "option_checks.h"
 
 #include <algorithm>
 #include <array>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "body_source.h"
+#include "colour_scale.h"
 #include "four_views.h"
 #include "render_png.h"
 
@@ -42,28 +44,8 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Viridis (matplotlib's perceptually uniform map) sampled at 9 even stops.
-constexpr std::array<std::array<double, 3>, 9> kViridis = {{{68, 1, 84},
-                                                            {71, 44, 122},
-                                                            {59, 81, 139},
-                                                            {44, 113, 142},
-                                                            {33, 144, 141},
-                                                            {39, 173, 129},
-                                                            {92, 200, 99},
-                                                            {170, 220, 50},
-                                                            {253, 231, 37}}};
 // Mid grey: unlike any colour of the ramp, so "no load" reads as such.
 constexpr uint8_t kUnloadedGrey = 150;
-
-void viridis(double t, uint8_t* rgb) {
-  const double x = std::clamp(t, 0.0, 1.0) * (kViridis.size() - 1);
-  const size_t i = std::min(static_cast<size_t>(x), kViridis.size() - 2);
-  const double f = x - i;
-  for (int c = 0; c < 3; ++c) {
-    rgb[c] = static_cast<uint8_t>(
-        std::lround(kViridis[i][c] + f * (kViridis[i + 1][c] - kViridis[i][c])));
-  }
-}
 
 std::string ramp_description(double scale_pa) {
   char text[200];
@@ -79,16 +61,16 @@ std::string ramp_description(double scale_pa) {
 void add_importance_options(CLI::App* c, ImportanceOptions& o) {
   c->add_flag("--frictionless", o.frictionless, "normal forces only (no Coulomb friction)");
   c->add_option("--mu", o.mu, "friction coefficient (0-2], default 0.5")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, 2, true));
   c->add_option("--edges", o.edges, "edges of the friction pyramid (3-64), default 8")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(3, 64));
   c->add_flag("--floor", o.floor, "the feet stand on a floor, which carries them straight up");
   c->add_flag("--front-support", o.front_support,
               "let the support push from in front too (chest, shins, knees)");
   c->add_flag("--through-body", o.through_body,
               "support vertices the body covers itself too (a hand on the lap)");
   c->add_option("--cone", o.cone_deg, "support cone in degrees from up (0-180], default 100")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, 180, true));
   c->add_option("--roles", o.roles,
                 "roles that may be supported: comma-separated role names, none, or default");
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/fit_settings.h"
 #include "grid/seat_grid.h"
 
@@ -26,7 +27,7 @@ struct ArmrestFit {
 // side -1 left, +1 right. grid is the fitted grid (before the rings).
 ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
                        const std::vector<double>& softness, const FitSettings& settings,
-                       const SeatGrid& grid, int side);
+                       const SeatGrid& grid, int side, const Progress& progress);
 
 // seat_armrest_reason_name: "accepted", "cuts_body", ...; "unknown" otherwise.
 const char* armrest_reason_name(int32_t reason) noexcept;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "fit/armrests.h"
 #include "grid/seat_grid.h"
 
@@ -20,6 +21,7 @@ namespace seat {
 // cut the body beyond the softness; sets the structure bits of those joined
 // and marks the others SEAT_ARMREST_BLOCKED.
 void attach_detached_armrests(const PosedBody& body, const std::vector<double>& softness,
-                              std::array<ArmrestFit, 2>& fits, SeatGrid& grid);
+                              std::array<ArmrestFit, 2>& fits, SeatGrid& grid,
+                              const Progress& progress);
 
 }  // namespace seat

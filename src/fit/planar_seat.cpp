@@ -24,10 +24,10 @@ constexpr int kPlanarRounds = 3;
 
 }  // namespace
 
-std::vector<double> contact_costs(const PosedBody& body, const SeatGrid& grid,
-                                  double contact_cost) {
+std::vector<double> contact_costs(const PosedBody& body, const SeatGrid& grid, double contact_cost,
+                                  const Progress& progress) {
   std::vector<double> cost(grid.vertices.size(), 1.0);
-  const VertexBuckets buckets(body.positions, kContactReach, kMaxCellsPerAxis);
+  const VertexBuckets buckets(body.positions, kContactReach, kMaxCellsPerAxis, progress);
   const double reach_sq = kContactReach * kContactReach;
   for (size_t v = 0; v < grid.vertices.size(); ++v) {
     const Eigen::Vector3d& x = grid.vertices[v];
@@ -41,10 +41,11 @@ std::vector<double> contact_costs(const PosedBody& body, const SeatGrid& grid,
   return cost;
 }
 
-void planarize_seat(const PosedBody& body, SeatGrid& grid, bool border, double contact_cost) {
+void planarize_seat(const PosedBody& body, SeatGrid& grid, bool border, double contact_cost,
+                    const Progress& progress) {
   const std::vector<uint8_t> floor = border ? outer_ring(grid) : std::vector<uint8_t>();
   const std::vector<uint8_t>* pinned = border ? &floor : nullptr;
-  const std::vector<double> costs = contact_costs(body, grid, contact_cost);
+  const std::vector<double> costs = contact_costs(body, grid, contact_cost, progress);
   for (int round = 0; round < kPlanarRounds; ++round) {
     planarize_support_faces(grid, pinned, &costs);
     const std::vector<Eigen::Vector3d> planar = grid.vertices;

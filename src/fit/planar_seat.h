@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "grid/seat_grid.h"
 
 namespace seat {
@@ -14,12 +15,14 @@ namespace seat {
 // Per grid vertex, what moving it costs the projection
 // (grid/planar_faces.h): a corner near the body carries it, so it costs up
 // to 1 + contact_cost where it touches the body, 1 where it is far.
-std::vector<double> contact_costs(const PosedBody& body, const SeatGrid& grid, double contact_cost);
+std::vector<double> contact_costs(const PosedBody& body, const SeatGrid& grid, double contact_cost,
+                                  const Progress& progress);
 
 // The supporting faces projected onto planarity with the vertices near the
 // body held hardest, then the convexity pass (fit/penetration_repair.h),
 // which moves the corners of faces the projection left reflex; the two
 // take turns a few times. border: the ground ring is pinned.
-void planarize_seat(const PosedBody& body, SeatGrid& grid, bool border, double contact_cost);
+void planarize_seat(const PosedBody& body, SeatGrid& grid, bool border, double contact_cost,
+                    const Progress& progress);
 
 }  // namespace seat

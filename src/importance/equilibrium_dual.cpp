@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/checked_fill.h"
 #include "core/error.h"
 #include "core/numeric.h"
 
@@ -116,6 +117,7 @@ Matrix6d all_active_hessian(const DualProblem& problem) {
   HessianSums sums;
   const auto& points = *problem.points;
   for (size_t i = 0; i < points.size(); ++i) {
+    check_cancel_every(problem.progress, i);
     double alpha, beta;
     full_moment_weights(problem.pyramid, problem.weight[i], alpha, beta);
     sums.add_full(points[i], alpha, beta);
@@ -144,6 +146,7 @@ Linearisation linearise(const DualProblem& problem, const Matrix6d& all_active, 
   double penalty = 0;
   Matrix6d correction = Matrix6d::Zero();
   for (size_t i = 0; i < points.size(); ++i) {
+    check_cancel_every(problem.progress, i);
     const SupportPoint& p = points[i];
     const PointActivation a = activation_of(p, l);
     // Over the active generators v_j = (1, mu cos, mu sin): sum s_j v_j,
@@ -228,7 +231,9 @@ bool certifies_unbounded(const DualProblem& problem, const Vector6d& d) {
   if (!(problem.wrench.dot(d) > 0)) return false;
   const FrictionPyramid& f = problem.pyramid;
   const auto& points = *problem.points;
-  for (const SupportPoint& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    check_cancel_every(problem.progress, i);
+    const SupportPoint& p = points[i];
     const PointActivation a = activation_of(p, d);
     // |a_g| <= (1 + |r|) for unit e_j, so this bounds the angle to the cone.
     const double slack = 1e-9 * (1.0 + p.lever.norm());
@@ -351,8 +356,11 @@ void check_bounded(const DualProblem& problem, const Vector6d& l) {
 DualSolution solve_equilibrium_dual(const DualProblem& problem, uint32_t max_iterations) {
   const Matrix6d all_active = all_active_hessian(problem);
   NewtonState s;
-  s.accepted.resize(problem.points->size());
-  s.scratch.resize(s.accepted.size());
+  const Progress none;
+  const Progress& progress = problem.progress != nullptr ? *problem.progress : none;
+  const PointForce zero{Eigen::Vector3d::Zero(), 0.0};
+  s.accepted = filled_checked(problem.points->size(), zero, progress);
+  s.scratch = filled_checked(s.accepted.size(), zero, progress);
   s.lin = linearise(problem, all_active, s.l, &s.accepted);
   int stagnant = 0;
   uint32_t it = 0;

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
 
@@ -40,6 +41,16 @@ struct ElasticBedSettings {
   // Re-measure the springs at the final pose and report the imbalance there
   // (one more distance pass; for docs/metrics.md's figures, not the ABI).
   bool measure_final_residual = false;
+};
+
+// A body vertex the last pass found loaded, and where it presses on the
+// seat: its closest seat point, on that triangle of the surface.
+struct BedContact {
+  uint32_t vertex = 0;
+  uint32_t triangle = 0;  // SeatSurface's numbering
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double pressure = 0;  // Pa, > 0
+  double area = 0;      // m^2, the vertex's
 };
 
 struct ElasticBedResult {
@@ -62,6 +73,9 @@ struct ElasticBedResult {
   // The same with the springs re-measured at the final pose (only with
   // measure_final_residual; otherwise 0).
   double final_force_residual = 0, final_torque_residual = 0;
+  // The loaded springs of the last linearisation at its minimiser (what the
+  // load, area and pressures above sum), by ascending vertex.
+  std::vector<BedContact> contacts;
 };
 
 // stiffness and area: per vertex (stiffness <= 0 takes the default; a vertex
@@ -72,6 +86,7 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
                                        const std::vector<double>& area,
                                        const Eigen::Vector3d& centre_of_mass, double weight,
                                        const SeatSurface& surface, const BodyProximity& proximity,
-                                       const ElasticBedSettings& settings);
+                                       const ElasticBedSettings& settings,
+                                       const Progress& progress);
 
 }  // namespace seat

@@ -37,13 +37,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // model's stay apart and are joined last, to the finished seat face (4.2.4).
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
                     const std::vector<double>& softness, SeatGrid grid, bool armrests,
-                    std::array<uint32_t, 2>& codes) {
+                    std::array<uint32_t, 2>& codes, const Progress& progress) {
   const bool detached = settings.model == SEAT_MODEL_INITIAL;
   std::array<ArmrestFit, 2> fits;
   if (armrests) {
     for (int side : {-1, +1}) {
       ArmrestFit& arm = fits[side < 0 ? 0 : 1];
-      arm = fit_armrest(body, map.importance, softness, settings, grid, side);
+      arm = fit_armrest(body, map.importance, softness, settings, grid, side, progress);
       if (arm.accepted && !detached) grid = add_armrest_columns(grid, arm, side);
     }
   }
@@ -53,7 +53,7 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   }
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
-  if (armrests && detached) attach_detached_armrests(body, softness, fits, grid);
+  if (armrests && detached) attach_detached_armrests(body, softness, fits, grid, progress);
   codes = {fits[0].code, fits[1].code};
   return grid;
 }
@@ -132,13 +132,14 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
 // costing contact_cost more to move, the cuts that left cleared and the
 // faces projected again; true when it is not broken.
 bool planar_candidate(const PosedBody& body, const std::vector<double>& softness, bool border,
-                      double contact_cost, SeatJudge& judge, SeatGrid& planar, SeatMetrics& m) {
+                      double contact_cost, const Progress& progress, SeatJudge& judge,
+                      SeatGrid& planar, SeatMetrics& m) {
   const std::vector<uint8_t> floor = border ? outer_ring(planar) : std::vector<uint8_t>();
-  planarize_seat(body, planar, border, contact_cost);
+  planarize_seat(body, planar, border, contact_cost, progress);
   m = judge.score(planar);
   if (m.penetrating_vertices > 0 && m.validity == 0 &&
-      clear_cuts(body, softness, planar, border ? &floor : nullptr, &m.face_cuts)) {
-    planarize_seat(body, planar, border, contact_cost);
+      clear_cuts(body, softness, planar, border ? &floor : nullptr, progress, &m.face_cuts)) {
+    planarize_seat(body, planar, border, contact_cost, progress);
     m = judge.score(planar);
   }
   return !seat_is_broken(m);
@@ -148,7 +149,7 @@ bool planar_candidate(const PosedBody& body, const std::vector<double>& softness
 
 SeatMetrics SeatJudge::score(const SeatGrid& grid) {
   const auto start = std::chrono::steady_clock::now();
-  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_);
+  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_, progress_);
   seconds_ += seconds_since(start);
   return m;
 }
@@ -158,7 +159,7 @@ const ImportanceMap& importance_stage(const PosedBody& body, const ImportanceMap
                                       ImportanceMap& own) {
   if (host_map != nullptr) return *host_map;
   progress.report(SEAT_STAGE_IMPORTANCE, 0.0);
-  own = compute_importance_map(body, settings);
+  own = compute_importance_map(body, settings, progress);
   progress.report(SEAT_STAGE_IMPORTANCE, 1.0);
   return own;
 }
@@ -167,13 +168,13 @@ SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const Sea
                       const Progress& progress) {
   const std::vector<double>& softness = s.metrics.softness;
   SeatGrid grid = s.fit.model == SEAT_MODEL_INITIAL
-                      ? build_initial_template(body, map.importance, softness, s.fit)
-                      : build_advanced_template(body, map.importance, softness, s.fit);
+                      ? build_initial_template(body, map.importance, softness, s.fit, progress)
+                      : build_advanced_template(body, map.importance, softness, s.fit, progress);
   // Feet tucked under: a kneeling seat (docs/template.md, "Beyond the thesis").
   if (s.fit.model == SEAT_MODEL_ADVANCED && feet_under_body(body))
     lay_kneeling_pad(body, softness, grid);
   progress.report(SEAT_STAGE_FIT, kFitTemplateBuilt);
-  push_faces_out_of_body(body, softness, grid);
+  push_faces_out_of_body(body, softness, grid, progress);
   progress.report(SEAT_STAGE_FIT, kFitPushedOut);
   return grid;
 }
@@ -185,14 +186,14 @@ void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSett
                  const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
                  GeneratedSeat& out) {
   const std::vector<double>& softness = s.metrics.softness;
-  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests, out.armrests);
+  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests, out.armrests, progress);
   progress.report(SEAT_STAGE_FIT, kFitRingsBuilt);
   out.metrics = judge.score(out.grid);
   progress.report(SEAT_STAGE_FIT, kFitScored);
   if (out.metrics.penetrating_vertices == 0) return;
   const std::vector<uint8_t> floor = s.fit.border ? outer_ring(out.grid) : std::vector<uint8_t>();
-  const bool moved =
-      clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, &out.metrics.face_cuts);
+  const bool moved = clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, progress,
+                                &out.metrics.face_cuts);
   if (moved) out.metrics = judge.score(out.grid);
 }
 
@@ -238,8 +239,8 @@ void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progr
     progress.report(SEAT_STAGE_METRICS, (k + 1.0) / (kContactCosts.size() + 1.0));
     SeatGrid planar = out.grid;
     SeatMetrics m;
-    if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], judge,
-                         planar, m) &&
+    if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], progress,
+                         judge, planar, m) &&
         keeps_achievement(out.metrics, m)) {
       out.grid = std::move(planar);
       out.metrics = std::move(m);

@@ -9,6 +9,7 @@ from ctypes import (CFUNCTYPE, POINTER, Structure, c_char_p, c_double, c_int32, 
 SEAT_VERSION_MAJOR = 0
 SEAT_VERSION_MINOR = 7
 SEAT_VERSION_PATCH = 0
+SEAT_MAX_STRUCT_SIZE = 65536
 SEAT_VERSION_NUMBER = SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH
 
 # ---- status codes
@@ -40,6 +41,7 @@ SEAT_ERR_INVERTED_MESH = 23
 SEAT_ERR_OUT_OF_RANGE = 24
 SEAT_ERR_UNSUPPORTABLE = 25
 SEAT_ERR_UNSUPPORTED_POSE = 26
+SEAT_ERR_ROTATED = 27
 
 
 # ---- context
@@ -132,7 +134,8 @@ class seat_body_stats_t(Structure):
                 ("volume", c_double), ("centre_of_mass", c_double * 3), ("mass_kg", c_double),
                 ("bbox_min", c_double * 3), ("bbox_max", c_double * 3),
                 ("role_vertex_count", c_uint64 * SEAT_ROLE_CAPACITY),
-                ("max_influences", c_uint32), ("reserved0", c_uint32)]
+                ("max_influences", c_uint32), ("reserved0", c_uint32),
+                ("inward_normal_count", c_uint64)]
 
 
 class seat_joint_t(Structure):
@@ -173,6 +176,15 @@ SEAT_POSE_HALF_STANDING_WALL = 17
 SEAT_POSE_CHAISE_LYING_BACK = 18
 SEAT_POSE_STANDING = 19
 SEAT_POSE_COUNT = 20
+SEAT_MANIKIN_STATURE_DEFAULT_M = 1.75
+SEAT_MANIKIN_STATURE_MIN_M = 1.40
+SEAT_MANIKIN_STATURE_MAX_M = 2.10
+SEAT_MANIKIN_MASS_DEFAULT_KG = 75.0
+SEAT_MANIKIN_MASS_MIN_KG = 40.0
+SEAT_MANIKIN_MASS_MAX_KG = 150.0
+SEAT_MANIKIN_VERTICES_DEFAULT = 12000
+SEAT_MANIKIN_VERTICES_MIN = 3000
+SEAT_MANIKIN_VERTICES_MAX = 50000
 
 
 class seat_manikin_params_t(Structure):
@@ -355,9 +367,27 @@ class seat_metrics_t(Structure):
                 ("rectangle_deviation_m", c_double), ("order_violations", c_uint32),
                 ("reserved_0_5", c_uint32), ("optimize_seconds", c_double),
                 # 0.7.0
+                ("contact_held", c_uint32), ("reserved_0_7", c_uint32),
                 ("fit_step", c_uint32), ("armrest_left", c_uint32), ("armrest_right", c_uint32),
                 ("self_intersecting_triangle_pairs", c_uint32), ("max_planarity", c_double),
                 ("max_support_planarity", c_double)]
+
+
+# ---- the printable solid (0.7.0)
+class seat_solid_t(Structure):
+    pass  # opaque
+
+
+class seat_solid_params_t(Structure):
+    _fields_ = [("struct_size", c_uint32), ("flags", c_uint32), ("thickness", c_double),
+                ("reserved", c_uint8 * 48)]
+
+
+class seat_solid_stats_t(Structure):
+    _fields_ = [("struct_size", c_uint32), ("faces_left_out", c_uint32),
+                ("vertex_count", c_uint64), ("triangle_count", c_uint64),
+                ("thickness", c_double), ("volume", c_double), ("bbox_min", c_double * 3),
+                ("bbox_max", c_double * 3)]
 
 
 def _p(t):
@@ -433,6 +463,20 @@ FUNCTIONS = [
     # 0.7.0
     ("seat_fit_step_name", c_char_p, [c_int32]),
     ("seat_armrest_reason_name", c_char_p, [c_int32]),
+    ("seat_result_copy_body_contact_pressure", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_result_copy_seat_contact_pressure", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_solid_params_init", None, [_p(seat_solid_params_t)]),
+    ("seat_solid_create", seat_status_t,
+     [_p(seat_context_t), _p(seat_result_t), _p(seat_solid_params_t), _p(_p(seat_solid_t))]),
+    ("seat_solid_destroy", None, [_p(seat_solid_t)]),
+    ("seat_solid_max_thickness", seat_status_t,
+     [_p(seat_context_t), _p(seat_result_t), _p(c_double)]),
+    ("seat_solid_stats", seat_status_t, [_p(seat_solid_t), _p(seat_solid_stats_t)]),
+    ("seat_solid_copy_vertices", seat_status_t, [_p(seat_solid_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_solid_copy_triangles", seat_status_t,
+     [_p(seat_solid_t), _p(c_uint32), c_uint64, _u64p]),
 ]
 
 

@@ -10,6 +10,7 @@ namespace Seat.Interop {
     public const uint SEAT_VERSION_MAJOR = 0;
     public const uint SEAT_VERSION_MINOR = 7;
     public const uint SEAT_VERSION_PATCH = 0;
+    public const uint SEAT_MAX_STRUCT_SIZE = 65536;
     public const uint SEAT_VERSION_NUMBER =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
     // status codes
@@ -40,6 +41,7 @@ namespace Seat.Interop {
     public const int SEAT_ERR_OUT_OF_RANGE = 24;
     public const int SEAT_ERR_UNSUPPORTABLE = 25;
     public const int SEAT_ERR_UNSUPPORTED_POSE = 26;
+    public const int SEAT_ERR_ROTATED = 27;
     // stages
     public const int SEAT_STAGE_IMPORTANCE = 0;
     public const int SEAT_STAGE_FIT = 1;
@@ -111,6 +113,15 @@ namespace Seat.Interop {
     public const int SEAT_POSE_CHAISE_LYING_BACK = 18;
     public const int SEAT_POSE_STANDING = 19;
     public const int SEAT_POSE_COUNT = 20;
+    public const double SEAT_MANIKIN_STATURE_DEFAULT_M = 1.75;
+    public const double SEAT_MANIKIN_STATURE_MIN_M = 1.40;
+    public const double SEAT_MANIKIN_STATURE_MAX_M = 2.10;
+    public const double SEAT_MANIKIN_MASS_DEFAULT_KG = 75.0;
+    public const double SEAT_MANIKIN_MASS_MIN_KG = 40.0;
+    public const double SEAT_MANIKIN_MASS_MAX_KG = 150.0;
+    public const int SEAT_MANIKIN_VERTICES_DEFAULT = 12000;
+    public const int SEAT_MANIKIN_VERTICES_MIN = 3000;
+    public const int SEAT_MANIKIN_VERTICES_MAX = 50000;
     // importance map
     public const uint SEAT_IMPORTANCE_FRICTIONLESS = 1;
     public const uint SEAT_IMPORTANCE_FLOOR = 2;

@@ -69,6 +69,7 @@ namespace Seat.Interop {
     public ulong[] role_vertex_count;
     public uint max_influences;
     public uint reserved0;
+    public ulong inward_normal_count;
   }
 
   [StructLayout(LayoutKind.Sequential)]
@@ -255,12 +256,38 @@ namespace Seat.Interop {
     public uint reserved_0_5;
     public double optimize_seconds;
     // 0.7.0
+    public uint contact_held;
+    public uint reserved_0_7;
     public uint fit_step;
     public uint armrest_left;
     public uint armrest_right;
     public uint self_intersecting_triangle_pairs;
     public double max_planarity;
     public double max_support_planarity;
+  }
+
+  // ---- the printable solid (0.7.0)
+  [StructLayout(LayoutKind.Sequential)]
+  public struct seat_solid_params_t {
+    public uint struct_size;
+    public uint flags;
+    public double thickness;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 48)]
+    public byte[] reserved;
+  }
+
+  [StructLayout(LayoutKind.Sequential)]
+  public struct seat_solid_stats_t {
+    public uint struct_size;
+    public uint faces_left_out;
+    public ulong vertex_count;
+    public ulong triangle_count;
+    public double thickness;
+    public double volume;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)]
+    public double[] bbox_min;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)]
+    public double[] bbox_max;
   }
 
 }  // namespace Seat.Interop

@@ -151,6 +151,7 @@ abi_consts! {
     SEAT_VERSION_MAJOR: u32 = 0;
     SEAT_VERSION_MINOR: u32 = 7;
     SEAT_VERSION_PATCH: u32 = 0;
+    SEAT_MAX_STRUCT_SIZE: u32 = 65536;
     SEAT_VERSION_NUMBER: u32 =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
     // status codes
@@ -181,6 +182,7 @@ abi_consts! {
     SEAT_ERR_OUT_OF_RANGE: seat_status_t = 24;
     SEAT_ERR_UNSUPPORTABLE: seat_status_t = 25;
     SEAT_ERR_UNSUPPORTED_POSE: seat_status_t = 26;
+    SEAT_ERR_ROTATED: seat_status_t = 27;
     // stages
     SEAT_STAGE_IMPORTANCE: i32 = 0;
     SEAT_STAGE_FIT: i32 = 1;
@@ -252,6 +254,15 @@ abi_consts! {
     SEAT_POSE_CHAISE_LYING_BACK: i32 = 18;
     SEAT_POSE_STANDING: i32 = 19;
     SEAT_POSE_COUNT: i32 = 20;
+    SEAT_MANIKIN_STATURE_DEFAULT_M: f64 = 1.75;
+    SEAT_MANIKIN_STATURE_MIN_M: f64 = 1.40;
+    SEAT_MANIKIN_STATURE_MAX_M: f64 = 2.10;
+    SEAT_MANIKIN_MASS_DEFAULT_KG: f64 = 75.0;
+    SEAT_MANIKIN_MASS_MIN_KG: f64 = 40.0;
+    SEAT_MANIKIN_MASS_MAX_KG: f64 = 150.0;
+    SEAT_MANIKIN_VERTICES_DEFAULT: i32 = 12000;
+    SEAT_MANIKIN_VERTICES_MIN: i32 = 3000;
+    SEAT_MANIKIN_VERTICES_MAX: i32 = 50000;
     // importance map
     SEAT_IMPORTANCE_FRICTIONLESS: u32 = 1;
     SEAT_IMPORTANCE_FLOOR: u32 = 2;
@@ -334,7 +345,7 @@ pub const fn SEAT_ROLE_BIT(role: i32) -> u32 {
     1u32 << role
 }
 
-abi_opaque!(seat_context_t, seat_body_t, seat_importance_t, seat_result_t);
+abi_opaque!(seat_context_t, seat_body_t, seat_importance_t, seat_result_t, seat_solid_t);
 
 abi_callbacks! {
     pub type seat_progress_fn = fn(user: *mut c_void, stage: i32, fraction: f64) -> i32;
@@ -388,6 +399,7 @@ abi_structs! {
         pub role_vertex_count: [u64; SEAT_ROLE_CAPACITY],
         pub max_influences: u32,
         pub reserved0: u32,
+        pub inward_normal_count: u64,
     }
     pub struct seat_joint_t {
         pub parent: i32,
@@ -543,12 +555,31 @@ abi_structs! {
         pub reserved_0_5: u32,
         pub optimize_seconds: f64,
         // 0.7.0
+        pub contact_held: u32,
+        pub reserved_0_7: u32,
         pub fit_step: u32,
         pub armrest_left: u32,
         pub armrest_right: u32,
         pub self_intersecting_triangle_pairs: u32,
         pub max_planarity: f64,
         pub max_support_planarity: f64,
+    }
+    // 0.7.0: the printable solid
+    pub struct seat_solid_params_t {
+        pub struct_size: u32,
+        pub flags: u32,
+        pub thickness: f64,
+        pub reserved: [u8; 48],
+    }
+    pub struct seat_solid_stats_t {
+        pub struct_size: u32,
+        pub faces_left_out: u32,
+        pub vertex_count: u64,
+        pub triangle_count: u64,
+        pub thickness: f64,
+        pub volume: f64,
+        pub bbox_min: [f64; 3],
+        pub bbox_max: [f64; 3],
     }
 }
 
@@ -631,4 +662,23 @@ abi_functions! {
     // 0.7.0
     pub fn seat_fit_step_name(step: i32) -> *const c_char;
     pub fn seat_armrest_reason_name(reason: i32) -> *const c_char;
+    pub fn seat_result_copy_body_contact_pressure(result: *const seat_result_t, dst: *mut f64,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_result_copy_seat_contact_pressure(result: *const seat_result_t, dst: *mut f64,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_solid_params_init(params: *mut seat_solid_params_t);
+    pub fn seat_solid_create(ctx: *mut seat_context_t, result: *const seat_result_t,
+                             params: *const seat_solid_params_t, out: *mut *mut seat_solid_t)
+        -> seat_status_t;
+    pub fn seat_solid_destroy(solid: *mut seat_solid_t);
+    pub fn seat_solid_max_thickness(ctx: *mut seat_context_t, result: *const seat_result_t,
+                                    thickness: *mut f64) -> seat_status_t;
+    pub fn seat_solid_stats(solid: *const seat_solid_t, stats: *mut seat_solid_stats_t)
+        -> seat_status_t;
+    pub fn seat_solid_copy_vertices(solid: *const seat_solid_t, dst: *mut f64, capacity: u64,
+                                    written: *mut u64) -> seat_status_t;
+    pub fn seat_solid_copy_triangles(solid: *const seat_solid_t, dst: *mut u32, capacity: u64,
+                                     written: *mut u64) -> seat_status_t;
 }
