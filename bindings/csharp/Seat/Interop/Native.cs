@@ -211,8 +211,10 @@ namespace Seat.Interop {
     public static extern int seat_result_metrics(seat_result_t result, ref seat_metrics_t metrics);
     // 0.7.0
     [DllImport(Library, CallingConvention = C)]
+    [return:CType("char*")]
     public static extern IntPtr seat_fit_step_name(int step);
     [DllImport(Library, CallingConvention = C)]
+    [return:CType("char*")]
     public static extern IntPtr seat_armrest_reason_name(int reason);
     [DllImport(Library, CallingConvention = C)]
     public static extern int seat_result_copy_body_contact_pressure(seat_result_t result,
