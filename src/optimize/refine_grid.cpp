@@ -200,6 +200,13 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   check_grid(grid);
   OptimizeResult out;
   out.grid = grid;
+  // A cancel asked for as the stage starts stops before the validity test
+  // (every face pair, exactly: milliseconds; docs/cancel.md).
+  if (s.progress && !s.progress(0.0)) {
+    out.outcome = OptimizeOutcome::kCancelled;
+    out.cancelled = true;
+    return out;
+  }
   out.before = energy_terms(grid, grid, s);
   out.visual_error_before = out.before.visual_error();
   const GridValidity validity_before = check_grid_validity(grid, s.min_edge_length);
