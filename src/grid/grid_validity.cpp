@@ -106,7 +106,8 @@ void measure_planarity(const SeatGrid& grid, const QuadMesh& mesh, GridValidity&
 
 }  // namespace
 
-GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
+GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length,
+                                 const Progress* progress) {
   GridValidity out;
   const QuadMesh mesh = quad_mesh(grid);
   count_short_edges(grid, mesh, min_edge_length, out);
@@ -115,7 +116,8 @@ GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
                                               mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
     out.non_convex_faces += is_convex(q) ? 0 : 1;
   }
-  const TriangulatedIntersections hits = find_triangulated_intersections(mesh.vertices, mesh.quads);
+  const TriangulatedIntersections hits =
+      find_triangulated_intersections(mesh.vertices, mesh.quads, progress);
   out.self_intersecting_faces = hits.faces;
   out.self_intersecting_triangle_pairs = hits.triangle_pairs;
   out.intersecting = hits.involved;

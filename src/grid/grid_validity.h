@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "grid/seat_grid.h"
 
 namespace seat {
@@ -25,7 +26,9 @@ struct GridValidity {
   std::vector<uint8_t> intersecting;  // per face, the grid's first: 1 when it intersects another
 };
 
-GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length);
+// progress (optional): cancel points in the exact pair test (docs/cancel.md).
+GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length,
+                                 const Progress* progress = nullptr);
 
 // Whether a quad (corners in order) is convex, as the validity judges it.
 bool is_convex(const std::array<Eigen::Vector3d, 4>& quad);

@@ -61,8 +61,8 @@ uint32_t meeting_pairs(const SplitQuad& a, const SplitQuad& b, bool same) {
 }  // namespace
 
 TriangulatedIntersections find_triangulated_intersections(
-    const std::vector<Eigen::Vector3d>& vertices,
-    const std::vector<std::array<uint32_t, 4>>& quads) {
+    const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<uint32_t, 4>>& quads,
+    const Progress* progress) {
   TriangulatedIntersections out;
   const uint32_t faces = static_cast<uint32_t>(quads.size());
   std::vector<SplitQuad> split;
@@ -79,6 +79,7 @@ TriangulatedIntersections find_triangulated_intersections(
   std::vector<uint8_t>& involved = out.involved;
   involved.assign(faces, 0);
   for (size_t i = 0; i < order.size(); ++i) {
+    check_cancel(progress);
     const SplitQuad& a = split[order[i]];
     uint32_t self = meeting_pairs(a, a, true);
     if (self > 0) {

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace seat {
 
 struct TriangulatedIntersections {
@@ -22,9 +24,10 @@ struct TriangulatedIntersections {
   std::vector<uint8_t> involved;  // per quad: 1 when in an intersecting pair
 };
 
+// progress (optional): a cancel point per face of the sweep (docs/cancel.md).
 TriangulatedIntersections find_triangulated_intersections(
-    const std::vector<Eigen::Vector3d>& vertices,
-    const std::vector<std::array<uint32_t, 4>>& quads);
+    const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<uint32_t, 4>>& quads,
+    const Progress* progress = nullptr);
 
 // How far a quad is from planar: the distance between the lines of its two
 // diagonals over the mean diagonal length (0 for a planar quad).

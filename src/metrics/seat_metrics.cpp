@@ -91,8 +91,9 @@ struct VertexInputs {
   const double weight;  // M g, newtons
 };
 
-void record_validity(const SeatGrid& grid, double min_edge_length, SeatMetrics& m) {
-  const GridValidity validity = check_grid_validity(grid, min_edge_length);
+void record_validity(const SeatGrid& grid, double min_edge_length, const Progress& progress,
+                     SeatMetrics& m) {
+  const GridValidity validity = check_grid_validity(grid, min_edge_length, &progress);
   m.validity = validity.validity;
   m.self_intersecting_faces = validity.self_intersecting_faces;
   m.non_convex_faces = validity.non_convex_faces;
@@ -165,7 +166,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   check_vertex_inputs(body, map, settings);
   const VertexInputs in(body, map, settings, progress);
   SeatMetrics m;
-  record_validity(grid, settings.min_edge_length, m);
+  record_validity(grid, settings.min_edge_length, progress, m);
   SheetMeasures sheets =
       measure_sheets(body, map, grid, in, settings.supporting_distance, progress);
   const bool detached = !grid.detached.empty();

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <functional>
 
+#include "core/progress.h"
+
 namespace seat {
 
 constexpr double kDefaultSmoothingFactor = 1.0;         // lambda_S, thesis 7.2.1 "Smoothing = 1"
@@ -47,6 +49,9 @@ struct OptimizeSettings {
   // Called before the solve and after every iteration with the fraction of
   // the iteration budget spent; returning false cancels the solve.
   std::function<bool(double fraction)> progress;
+  // Cancel points outside the solve, where an exception may pass: the
+  // validity test before it (docs/cancel.md). Optional.
+  const Progress* cancel = nullptr;
 };
 
 // Throws SEAT_ERR_INVALID_ARGUMENT for a negative, NaN or infinite factor or

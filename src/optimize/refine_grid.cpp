@@ -209,7 +209,7 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   }
   out.before = energy_terms(grid, grid, s);
   out.visual_error_before = out.before.visual_error();
-  const GridValidity validity_before = check_grid_validity(grid, s.min_edge_length);
+  const GridValidity validity_before = check_grid_validity(grid, s.min_edge_length, s.cancel);
   out.validity_before = validity_before.validity;
   auto keep_input = [&](OptimizeOutcome outcome) {
     out.grid = grid;

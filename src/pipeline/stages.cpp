@@ -100,6 +100,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
   }
   OptimizeSettings run = settings;
   run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
+  run.cancel = &progress;
   const auto start = std::chrono::steady_clock::now();
   OptimizeResult solved = refine_grid(out.grid, run);
   r.seconds = seconds_since(start);
