@@ -21,12 +21,15 @@ enum { kStages = 4, kRuns = 3 };
    hundredths; a stage without cancel points in its loops gives about the
    part of the stage still to run). */
 static const double kLatencyShare = 0.2;
-/* Below this a latency passes whatever the stage: a quarter of the 20 ms
-   promised at 200k vertices (docs/cancel.md). The optimisation's cancel
-   point is Ceres's iteration callback, and one iteration on the 12k-vertex
-   manikin takes about 2 ms of CPU on a loaded machine, so a 2 ms floor
-   failed a sound library at random. */
-static const double kLatencyFloor = 0.005;
+/* Below this a latency passes whatever the stage: half of the 20 ms
+   promised at 200k vertices (docs/cancel.md). The optimisation stops only
+   between Ceres iterations, after the validity test and the problem's
+   set-up: 2-9 ms of CPU on this 50k-vertex manikin when the machine is
+   busy, so a tighter floor failed a library that meets the promise at
+   random.
+   Before the cancel points the stages' latencies were 17-26 ms at this
+   size, over this floor and over their share. */
+static const double kLatencyFloor = 0.010;
 
 static double clock_seconds(clockid_t clock) {
   struct timespec t;
