@@ -175,7 +175,12 @@ static void cancel_is_prompt_in_every_stage(void** state) {
       const double allowed = kLatencyShare * duration[stage];
       printf("# %s at %.0f%% of %.1f ms: median latency %.2f ms over %d\n", seat_stage_name(stage),
              100 * kPoints[p], 1e3 * duration[stage], 1e3 * l, cancelled);
-      if (l > kLatencyFloor && l > allowed) {
+      /* Under SEAT_TEST_QUICK (memcheck, the sanitizers: .ci/run) the cancel
+         paths run for their memory checks, but Valgrind runs one thread at a
+         time, so the requesting thread waits for the generating one to yield
+         and the latency it measures is the scheduler's; the native runs judge
+         it. */
+      if (!seat_test_quick() && l > kLatencyFloor && l > allowed) {
         fail_msg("a cancel %.0f%% into the %s stage (%.1f ms) took %.1f ms, over %.0f%% of it",
                  100 * kPoints[p], seat_stage_name(stage), 1e3 * duration[stage], 1e3 * l,
                  100 * kLatencyShare);
