@@ -362,12 +362,22 @@ typedef struct {
   seat_result_t* result;
   struct timespec returned;
   volatile int fitting; /* set by the callback once the fit has started */
+  volatile int asked;   /* set once the cancel has been requested */
 } cancel_job;
 
 static int32_t note_fit(void* user, int32_t stage, double fraction) {
   (void)fraction;
   cancel_job* job = user;
-  if (stage >= SEAT_STAGE_FIT) __atomic_store_n(&job->fitting, 1, __ATOMIC_RELEASE);
+  if (stage >= SEAT_STAGE_FIT && !__atomic_load_n(&job->fitting, __ATOMIC_ACQUIRE)) {
+    __atomic_store_n(&job->fitting, 1, __ATOMIC_RELEASE);
+    /* The fit waits (at most 10 s) for the request, so it lands inside the
+       call: under Valgrind, which runs one thread at a time, the requesting
+       thread could otherwise be left waiting until the call had returned. */
+    for (int i = 0; i < 100000 && !__atomic_load_n(&job->asked, __ATOMIC_ACQUIRE); ++i) {
+      const struct timespec pause = {0, 100000};
+      nanosleep(&pause, NULL);
+    }
+  }
   return 0;
 }
 
@@ -402,6 +412,7 @@ static void cancel_from_another_thread(void** state) {
   struct timespec asked;
   clock_gettime(CLOCK_MONOTONIC, &asked);
   assert_int_equal(seat_context_request_cancel(ctx), SEAT_OK);
+  __atomic_store_n(&job.asked, 1, __ATOMIC_RELEASE);
   assert_int_equal(pthread_join(t, NULL), 0);
   assert_int_equal(job.status, SEAT_ERR_CANCELLED);
   assert_null(job.result);
