@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "body/mesh_geometry.h"
+#include "core/checked_fill.h"
 #include "core/error.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
@@ -70,8 +71,9 @@ void check_vertex_inputs(const PosedBody& body, const ImportanceMap& map,
 struct VertexInputs {
   VertexInputs(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
                const Progress& progress)
-      : zero(settings.softness.empty() || map.vertex_stiffness.empty() ? body.positions.size() : 0,
-             0.0),
+      : zero(settings.softness.empty() || map.vertex_stiffness.empty()
+                 ? filled_checked(body.positions.size(), 0.0, progress)
+                 : std::vector<double>()),
         own_area(map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles, progress)
                                          : std::vector<double>()),
         softness(settings.softness.empty() ? zero : settings.softness),
