@@ -147,6 +147,13 @@ test_triangulated_validity = executable('test_triangulated_validity',
   dependencies: ceres_deps + [cmocka],
   override_options: ['warning_level=2', 'werror=true'])
 test('test_triangulated_validity', test_triangulated_validity, suite: 'internal')
+test_elastic_bed = executable('test_elastic_bed',
+  'tests/internal/test_elastic_bed.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_elastic_bed', test_elastic_bed, suite: 'internal')
 test_thicken = executable('test_thicken', 'tests/internal/test_thicken.cpp',
   objects: seat_shared.extract_all_objects(recursive: true),
   include_directories: [inc, core_inc, include_directories('tests/internal')],

@@ -477,7 +477,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
    weight is carried (within 2 %), and a bed that carries less than half of
    it is never called held (a seat once reported a contact load of 0.6 N for
    a 70 kg body with status OK and nothing to tell it apart). The default
-   upright seat is held. */
+   upright seat is held, and so are nearly all the poses' seats. */
 static void contact_held_tells_whether_the_bed_carried_the_body(void** state) {
   seat_context_t* ctx = *state;
   seat_generate_params_t p;
@@ -505,6 +505,11 @@ static void contact_held_tells_whether_the_bed_carried_the_body(void** state) {
     seat_body_destroy(body);
   }
   print_message("# contact_held: %d seats held, %d carried under half the weight\n", held, dropped);
+  /* With friction holding the body where it sits (docs/metrics.md,
+     "Friction") 17 of these seats are held; the frictionless bed held 7 and
+     let 7 bodies slide off under half their weight. */
+  assert_true(held >= 16);
+  assert_int_equal(dropped, 0);
 }
 
 /* The seat of a host importance of pressure x scale, generated through a

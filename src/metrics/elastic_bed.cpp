@@ -1,5 +1,7 @@
 // The Winkler elastic bed (Winkler 1867; docs/metrics.md, "Elastic
-// bed"): damped Newton on the 6-D potential, re-linearised between passes.
+// bed"): damped Newton on the 6-D potential, re-linearised between passes,
+// with Coulomb friction holding the body where it sits or sliding it at
+// friction's limit ("Friction").
 #include "metrics/elastic_bed.h"
 
 #include <Eigen/Cholesky>
@@ -58,6 +60,20 @@ struct Spring {
 struct Pose {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // of the centre of mass
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // about it
+};
+
+// How friction acts on the body (docs/metrics.md, "Friction"): not at all;
+// holding it where it sits (it sinks and tips about the pivot, the centre
+// of pressure); or at Coulomb's limit, a constant force against the slide.
+enum class Grip { kNone, kStick, kSlip };
+
+// What a pass lets the body do: the motions it may take (1) or that
+// friction holds (0), and the external loads besides its weight's pull
+// down: friction's force at the pivot and gravity's torque about it.
+struct BedMode {
+  Vector6d free = Vector6d::Ones();
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
 };
 
 Eigen::Matrix3d rotation_of(const Eigen::Vector3d& theta) {
@@ -175,6 +191,7 @@ struct FarVertex {
   uint32_t vertex;
   double reach;
   bool kept;
+  double near;  // within this of the seat it is a spring
 };
 
 // A later pass, at a moved pose (the last one's plus `step`): springs for
@@ -202,7 +219,7 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
   double far_reach = later;
   // Settles vertex v at x from hit (the closest within reach, or none).
   auto settle = [&](uint32_t v, const Eigen::Vector3d& x, const SurfaceHit& hit, double reach,
-                    bool kept) {
+                    bool kept, double near) {
     if (!hit.found() || hit.squared_distance > reach * reach) {
       mark_unreached(track, v, reach);
       return;
@@ -212,7 +229,7 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
     track.signed_low[v] = inside ? -d : d;
     track.clear[v] = d;
     track.inside[v] = inside;
-    if (inside || d <= later) springs.push_back(make_spring(in, v, x, moved_centre, hit, inside));
+    if (inside || d <= near) springs.push_back(make_spring(in, v, x, moved_centre, hit, inside));
   };
   const double step_t = step.head<3>().norm(), step_theta = step.tail<3>().norm();
   for (uint32_t v = 0; v < in.positions.size(); ++v) {
@@ -220,7 +237,10 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
     if (!(in.area[v] > 0)) continue;
     // The cheap bound settles the far vertices; the rest are moved exactly.
     const double most = step_t + step_theta * track.lever[v];
-    if (track.signed_low[v] - most > later) {
+    // The next pass may move v as far as the last one did: within that it
+    // can meet the seat, so it needs a spring.
+    const double near = std::min(band, std::max(later, most));
+    if (track.signed_low[v] - most > near) {
       track.signed_low[v] -= most;
       track.clear[v] -= most;
       continue;
@@ -234,15 +254,15 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
     const bool kept =
         in.surface.closed() && track.clear[v] > 1e-9 && (x.z() < floor_z) == (last.z() < floor_z);
     if (!kept) track.clear[v] = std::min(track.clear[v], 0.0);
-    if (track.signed_low[v] > later) continue;
+    if (track.signed_low[v] > near) continue;
     // Deeper than the band is left out, as in the first pass; but a bound
     // that a large motion lowered past the band is not a depth.
-    const double reach = std::min(band, std::max(later, -track.signed_low[v]));
+    const double reach = std::min(band, std::max(near, -track.signed_low[v]));
     SurfaceHit hit;
     if (in.proximity.closest_moved(v, x, reach * reach, hit)) {
-      settle(v, x, hit, reach, kept);
+      settle(v, x, hit, reach, kept, near);
     } else {
-      far.push_back({v, reach, kept});
+      far.push_back({v, reach, kept, near});
       far_positions.push_back(x);
       far_reach = std::max(far_reach, reach);
     }
@@ -254,7 +274,7 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
       const SurfaceHit hit = local.found(k)
                                  ? in.surface.closest_on(far_positions[k], local.triangle(k))
                                  : SurfaceHit{};
-      settle(far[k].vertex, far_positions[k], hit, far[k].reach, far[k].kept);
+      settle(far[k].vertex, far_positions[k], hit, far[k].reach, far[k].kept, far[k].near);
     }
   }
   track.pose = pose;
@@ -274,9 +294,12 @@ struct Linearisation {
 
 // U(xi), its gradient and its (semismooth) Hessian. The Hessian's blocks
 // sum w m m^T, w q m^T and w q q^T: 21 products a spring instead of 36.
-Linearisation potential(const std::vector<Spring>& springs, double weight, const Vector6d& xi) {
+Linearisation potential(const std::vector<Spring>& springs, double weight, const Vector6d& xi,
+                        const BedMode& mode) {
   Linearisation l;
-  l.u = weight * xi.z();  // -M g . t with g = (0, 0, -9.81)
+  // -M g . t with g = (0, 0, -9.81), less the external loads' work
+  const double work = mode.force.dot(xi.head<3>()) + mode.torque.dot(xi.tail<3>());
+  l.u = weight * xi.z() - work;
   l.scale = std::abs(l.u);
   l.g.z() = weight;
   const Eigen::Vector3d t = xi.head<3>(), theta = xi.tail<3>();
@@ -306,13 +329,21 @@ Linearisation potential(const std::vector<Spring>& springs, double weight, const
     qq[5] += wq.z() * sp.q.z();
     qm.noalias() += wq * sp.m.transpose();
   }
-  l.scale += l.u - weight * xi.z();
-  l.g.head<3>() -= force;
-  l.g.tail<3>() -= torque;
+  l.scale += l.u - weight * xi.z() + work;
+  l.g.head<3>() -= force + mode.force;
+  l.g.tail<3>() -= torque + mode.torque;
   Eigen::Matrix3d a, c;
   a << mm[0], mm[1], mm[2], mm[1], mm[3], mm[4], mm[2], mm[4], mm[5];
   c << qq[0], qq[1], qq[2], qq[1], qq[3], qq[4], qq[2], qq[4], qq[5];
   l.h << a, qm.transpose(), qm, c;
+  // A held motion takes no step: its row is the identity, its gradient 0.
+  for (int i = 0; i < 6; ++i) {
+    if (mode.free(i) != 0) continue;
+    l.g(i) = 0;
+    l.h.row(i).setZero();
+    l.h.col(i).setZero();
+    l.h(i, i) = 1;
+  }
   return l;
 }
 
@@ -334,7 +365,7 @@ bool runs_away(const Pose& pose, const Vector6d& xi, const ElasticBedSettings& s
 }
 
 PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Pose& pose,
-                     const ElasticBedSettings& s, const Progress& progress) {
+                     const BedMode& mode, const ElasticBedSettings& s, const Progress& progress) {
   PassOutcome out;
   // The all-active diagonal: the scale of each direction's stiffness, in its
   // own units (N/m for translations, N m for rotations).
@@ -349,7 +380,7 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
   scale.array() += kFreeFloor * largest;
   progress.check();
 
-  Linearisation now = potential(springs, weight, out.xi);
+  Linearisation now = potential(springs, weight, out.xi, mode);
   while (out.iterations < s.max_newton_iterations) {
     progress.check();
     if (balanced(now.g, weight, kTolerance)) {
@@ -379,7 +410,7 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
     if (-slope < kRoundingGain * now.scale) {
       // Below U's rounding: keep the full step only if it reduces the
       // imbalance; otherwise this is as balanced as doubles allow.
-      const Linearisation trial = potential(springs, weight, out.xi + step);
+      const Linearisation trial = potential(springs, weight, out.xi + step, mode);
       if (trial.g.norm() < now.g.norm()) {
         out.xi += step;
         now = trial;
@@ -390,7 +421,7 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
       // nearly always accepted, and then they serve the next iteration.
       double alpha = 1.0;
       for (int halving = 0; halving < kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
-        const Linearisation trial = potential(springs, weight, out.xi + alpha * step);
+        const Linearisation trial = potential(springs, weight, out.xi + alpha * step, mode);
         if (trial.u <= now.u + kArmijo * alpha * slope) {
           out.xi += alpha * step;
           now = trial;
@@ -408,9 +439,11 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
   return out;
 }
 
-// What the springs carry at xi: the metrics, and the imbalance left.
+// What the springs carry at xi: the metrics, and the imbalance left in the
+// motions the body may take (friction takes up the held ones).
 void report(const std::vector<Spring>& springs, double weight, const Vector6d& xi,
-            ElasticBedResult& out, double& force_residual, double& torque_residual) {
+            const BedMode& mode, ElasticBedResult& out, double& force_residual,
+            double& torque_residual) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   out.load = out.area = out.peak_pressure = 0;
   out.contacts.clear();
@@ -428,12 +461,162 @@ void report(const std::vector<Spring>& springs, double weight, const Vector6d& x
   }
   out.mean_pressure = out.area > 0 ? out.load / out.area : 0.0;
   out.weight_share = weight > 0 ? force.z() / weight : 0.0;
-  force_residual = (force - Eigen::Vector3d(0, 0, weight)).norm();
-  torque_residual = torque.norm();
+  force_residual =
+      (force + mode.force - Eigen::Vector3d(0, 0, weight)).cwiseProduct(mode.free.head<3>()).norm();
+  torque_residual = (torque + mode.torque).cwiseProduct(mode.free.tail<3>()).norm();
+}
+
+// The body's point where a spring presses: its vertex as measured (the
+// seat point lies off it along m, by the depth; friction acts on the body).
+Eigen::Vector3d body_point(const Spring& sp) { return sp.point + sp.d * sp.m; }
+
+// Where friction holds the body: the centre of pressure of the springs
+// loaded at the pass's start, or, with none loaded yet (a body above the
+// seat), of the body points within 1 cm of the nearest, by stiffness.
+Eigen::Vector3d pivot_of(const std::vector<Spring>& springs) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double weights = 0, nearest = std::numeric_limits<double>::infinity();
+  for (const Spring& sp : springs) {
+    if (sp.d < 0) {
+      sum += -sp.d * sp.w * body_point(sp);
+      weights += -sp.d * sp.w;
+    }
+    nearest = std::min(nearest, sp.d);
+  }
+  if (weights > 0) return sum / weights;
+  for (const Spring& sp : springs) {
+    if (sp.d > nearest + 0.01) continue;
+    sum += sp.w * body_point(sp);
+    weights += sp.w;
+  }
+  return weights > 0 ? Eigen::Vector3d(sum / weights) : Eigen::Vector3d::Zero();
+}
+
+// With friction the body turns about the pivot, not about its centre of
+// mass: each spring's lever moves there, and gravity gains a torque about
+// it. Sticking, friction holds the pivot's horizontal motion; slipping, it
+// pushes there with mu M g along `slip` (friction's direction on the body);
+// either way it holds the turn about the vertical.
+BedMode grip_about(Grip grip, const Eigen::Vector3d& pivot, const Eigen::Vector3d& centre,
+                   double weight, double mu, const Eigen::Vector3d& slip,
+                   std::vector<Spring>& springs) {
+  BedMode mode;
+  if (grip == Grip::kNone) return mode;
+  mode.free << (grip == Grip::kSlip ? 1 : 0), (grip == Grip::kSlip ? 1 : 0), 1, 1, 1, 0;
+  const Eigen::Vector3d arm = centre - pivot;
+  for (Spring& sp : springs) sp.q += arm.cross(sp.m);
+  mode.torque = arm.cross(Eigen::Vector3d(0, 0, -weight));
+  if (grip == Grip::kSlip) mode.force = mu * weight * slip;
+  return mode;
+}
+
+// What friction must do to hold the body where the springs at xi leave it:
+// take up their horizontal force and their turn about the vertical through
+// the pivot. Coulomb's limit on the whole contact: the force within mu times
+// the vertical load, the turn within mu times the load's lever about the
+// pivot.
+struct Friction {
+  double share = 0;                                        // |horizontal force| / vertical load
+  double force = std::numeric_limits<double>::infinity();  // of Coulomb's limit
+  double turn = std::numeric_limits<double>::infinity();   // likewise
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();     // friction's, on the body
+};
+
+Friction friction_needed(const std::vector<Spring>& springs, const Vector6d& xi,
+                         const Eigen::Vector3d& pivot, double mu) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  double turn = 0, lever = 0;
+  for (const Spring& sp : springs) {
+    const double f = sp.w * penetration(sp, xi);
+    if (f <= 0) continue;
+    force += f * sp.m;
+    turn += f * sp.q.z();
+    lever += f * (body_point(sp) - pivot).head<2>().norm();
+  }
+  Friction out;
+  if (!(force.z() > 0) || !(mu > 0)) return out;
+  const double sideways = force.head<2>().norm();
+  out.share = sideways / force.z();
+  out.force = out.share / mu;
+  out.turn = turn == 0 ? 0.0 : std::abs(turn) / (mu * lever);
+  if (sideways > 0) out.direction = Eigen::Vector3d(-force.x(), -force.y(), 0) / sideways;
+  return out;
+}
+
+// The motion xi about `pivot` as the centre of mass's: a body point x moves
+// to pivot + t + R (x - pivot).
+Vector6d about_centre(const Vector6d& xi, const Eigen::Vector3d& pivot,
+                      const Eigen::Vector3d& centre) {
+  Vector6d out = xi;
+  out.head<3>() += (rotation_of(xi.tail<3>()) - Eigen::Matrix3d::Identity()) * (centre - pivot);
+  return out;
+}
+
+// Friction's verdict on a balanced pass: sticking must keep both within
+// the limit; slipping is at the force's limit by construction.
+bool friction_holds(Grip grip, const Friction& f) {
+  if (grip == Grip::kNone) return true;
+  return f.turn <= 1.0 && (grip == Grip::kSlip || f.force <= 1.0);
+}
+
+// The passes of one grip: each minimises U at the springs measured where
+// the last one left the body, then moves it there.
+ElasticBedResult settle_passes(const BedInput& in, double weight, Grip grip,
+                               const Eigen::Vector3d& slip, Friction& friction) {
+  const ElasticBedSettings& settings = in.settings;
+  ElasticBedResult out;
+  Pose pose;
+  Track track = start_track(in);
+  Vector6d step = Vector6d::Zero();  // the last pass's motion, of the centre of mass
+  for (uint32_t pass = 0; pass < std::max(1u, settings.passes); ++pass) {
+    std::vector<Spring> springs =
+        pass == 0 ? first_springs(in) : later_springs(in, pose, step, settings.later_band, track);
+    const Eigen::Vector3d centre = in.centre + pose.translation;
+    const Eigen::Vector3d pivot = grip == Grip::kNone ? centre : pivot_of(springs);
+    const BedMode mode = grip_about(grip, pivot, centre, weight, settings.friction, slip, springs);
+    const PassOutcome o = minimise(springs, weight, pose, mode, settings, in.progress);
+    ++out.passes;
+    out.iterations += o.iterations;
+    out.springs = springs.size();
+    out.held = o.held;
+    out.ran_away = o.ran_away;
+    report(springs, weight, o.xi, mode, out, out.force_residual, out.torque_residual);
+    if (grip != Grip::kNone) friction = friction_needed(springs, o.xi, pivot, settings.friction);
+    step = about_centre(o.xi, pivot, centre);
+    // Move the body by the motion found: x' = c' + t + R(theta) (x - c').
+    pose.translation += step.head<3>();
+    pose.rotation = rotation_of(step.tail<3>()) * pose.rotation;
+    const bool still = step.head<3>().norm() < kStill && step.tail<3>().norm() < kStill;
+    if (!o.held || still) break;
+  }
+  out.held = out.held && !out.ran_away && friction_holds(grip, friction);
+  out.friction_share = grip == Grip::kNone ? 0.0 : friction.share;
+  out.slid = grip == Grip::kSlip;
+  // A later pass lists the vertices it measured far from their cell last.
+  std::sort(out.contacts.begin(), out.contacts.end(),
+            [](const BedContact& a, const BedContact& b) { return a.vertex < b.vertex; });
+  out.translation = pose.translation;
+  out.rotation = angle_of(pose.rotation);
+  out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved
+  if (settings.measure_final_residual) {
+    std::vector<Spring> springs = later_springs(in, pose, step, settings.later_band, track);
+    const Eigen::Vector3d centre = in.centre + pose.translation;
+    const Eigen::Vector3d pivot = grip == Grip::kNone ? centre : pivot_of(springs);
+    const BedMode mode = grip_about(grip, pivot, centre, weight, settings.friction, slip, springs);
+    ElasticBedResult scratch;
+    report(springs, weight, Vector6d::Zero(), mode, scratch, out.final_force_residual,
+           out.final_torque_residual);
+  }
+  return out;
 }
 
 }  // namespace
 
+// The body sticks where it sits while friction can hold it there; where the
+// springs push it harder than friction holds, it slides against friction at
+// its limit until they push no harder; where that finds no balance (or with
+// no friction), it slides as the frictionless bed lets it
+// (docs/metrics.md, "Friction").
 ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& stiffness,
                                        const std::vector<double>& area,
@@ -450,38 +633,20 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
          proximity.radius(), positions.size(), settings.band);
   const BedInput in{positions, stiffness, area,     centre_of_mass,
                     surface,   proximity, settings, progress};
-  Pose pose;
-  Track track = start_track(in);
-  Vector6d step = Vector6d::Zero();  // the last pass's motion
-  for (uint32_t pass = 0; pass < std::max(1u, settings.passes); ++pass) {
-    const std::vector<Spring> springs =
-        pass == 0 ? first_springs(in) : later_springs(in, pose, step, settings.later_band, track);
-    const PassOutcome o = minimise(springs, weight, pose, settings, progress);
-    ++out.passes;
-    out.iterations += o.iterations;
-    out.springs = springs.size();
-    out.held = o.held;
-    out.ran_away = o.ran_away;
-    report(springs, weight, o.xi, out, out.force_residual, out.torque_residual);
-    // Move the body by the motion found: x' = c' + t + R(theta) (x - c').
-    pose.translation += o.xi.head<3>();
-    pose.rotation = rotation_of(o.xi.tail<3>()) * pose.rotation;
-    step = o.xi;
-    const bool still = o.xi.head<3>().norm() < kStill && o.xi.tail<3>().norm() < kStill;
-    if (!o.held || still) break;
+  Friction friction;
+  if (settings.friction > 0) {
+    out = settle_passes(in, weight, Grip::kStick, Eigen::Vector3d::Zero(), friction);
+    if (out.held) return out;
+    if (friction.force > 1.0 && friction.direction.squaredNorm() > 0) {
+      Friction sliding;
+      out = settle_passes(in, weight, Grip::kSlip, friction.direction, sliding);
+      if (out.held) return out;
+    }
   }
-  // A later pass lists the vertices it measured far from their cell last.
-  std::sort(out.contacts.begin(), out.contacts.end(),
-            [](const BedContact& a, const BedContact& b) { return a.vertex < b.vertex; });
-  out.translation = pose.translation;
-  out.rotation = angle_of(pose.rotation);
-  out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved
-  if (settings.measure_final_residual) {
-    const std::vector<Spring> springs = later_springs(in, pose, step, settings.later_band, track);
-    ElasticBedResult scratch;
-    report(springs, weight, Vector6d::Zero(), scratch, out.final_force_residual,
-           out.final_torque_residual);
-  }
+  Friction none;
+  out = settle_passes(in, weight, Grip::kNone, Eigen::Vector3d::Zero(), none);
+  out.slid = settings.friction > 0;
+  out.friction_share = friction.share;  // what sticking would have needed
   return out;
 }
 

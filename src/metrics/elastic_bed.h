@@ -38,6 +38,10 @@ struct ElasticBedSettings {
   uint32_t max_newton_iterations = 50;  // per pass
   double max_translation = 0.2;         // metres: beyond, the body is not held
   double max_rotation = 0.5;            // radians: likewise
+  // Coulomb's coefficient between the seat's cover and the body: the body
+  // sticks where it sits while friction within it holds it there; 0 lets it
+  // slide (docs/metrics.md, "Friction").
+  double friction = 0.5;
   // Re-measure the springs at the final pose and report the imbalance there
   // (one more distance pass; for docs/metrics.md's figures, not the ABI).
   bool measure_final_residual = false;
@@ -56,15 +60,21 @@ struct BedContact {
 struct ElasticBedResult {
   uint32_t iterations = 0;  // Newton iterations over all passes
   uint32_t passes = 0;
-  bool held = false;         // the last pass reached force and torque balance
-  bool ran_away = false;     // stopped at max_translation / max_rotation
-  uint64_t springs = 0;      // springs the last pass measured
-  double load = 0;           // N, sum of p_i A_i
-  double weight_share = 0;   // vertical part of the seat's force / M g
-  double area = 0;           // m^2, sum of A_i where p_i > 0
-  double mean_pressure = 0;  // Pa
-  double peak_pressure = 0;  // Pa
-  double sink = 0;           // m, the centre of mass's descent
+  bool held = false;      // the last pass reached force and torque balance
+  bool ran_away = false;  // stopped at max_translation / max_rotation
+  // Friction could not hold the body where it sat: it slid against
+  // friction at its limit, or (held false) off it, frictionless.
+  bool slid = false;
+  // Friction's horizontal force over the vertical load (sticking, or at the
+  // limit); off friction, what sticking would have needed.
+  double friction_share = 0;
+  uint64_t springs = 0;                                   // springs the last pass measured
+  double load = 0;                                        // N, sum of p_i A_i
+  double weight_share = 0;                                // vertical part of the seat's force / M g
+  double area = 0;                                        // m^2, sum of A_i where p_i > 0
+  double mean_pressure = 0;                               // Pa
+  double peak_pressure = 0;                               // Pa
+  double sink = 0;                                        // m, the centre of mass's descent
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // of the centre of mass
   double rotation = 0;                                    // radians, total
   // Imbalance of the last linearisation at its minimiser: |F - M g up| (N)

@@ -9,8 +9,9 @@ target_compile_options(seat_internal_support PRIVATE -Wall -Wextra -Werror)
 
 # test_optimize: the mesh optimisation; test_thicken: the printable solid's
 # geometry, its checks compared with the seat's own triangle test pair by pair;
-# test_triangulated_validity: the exact predicates and the quad test.
-foreach(name test_optimize test_thicken test_triangulated_validity)
+# test_triangulated_validity: the exact predicates and the quad test;
+# test_elastic_bed: the bed's friction on a tilted plane.
+foreach(name test_optimize test_thicken test_triangulated_validity test_elastic_bed)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
