@@ -612,11 +612,11 @@ ElasticBedResult settle_passes(const BedInput& in, double weight, Grip grip,
 
 }  // namespace
 
-// The body sticks where it sits while friction can hold it there; where the
-// springs push it harder than friction holds, it slides against friction at
-// its limit until they push no harder; where that finds no balance (or with
-// no friction), it slides as the frictionless bed lets it
-// (docs/metrics.md, "Friction").
+// The body sticks where it sits while friction can hold it there (or tips
+// over there: not held); where the springs push it harder than friction
+// holds, it slides against friction at its limit until they push no harder;
+// where that finds no balance (or with no friction), it slides as the
+// frictionless bed lets it (docs/metrics.md, "Friction").
 ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& positions,
                                        const std::vector<double>& stiffness,
                                        const std::vector<double>& area,
@@ -636,7 +636,9 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
   Friction friction;
   if (settings.friction > 0) {
     out = settle_passes(in, weight, Grip::kStick, Eigen::Vector3d::Zero(), friction);
-    if (out.held) return out;
+    // A body that tips over while friction holds it is not held, and no
+    // slide would hold it: that is the answer.
+    if (out.held || out.ran_away) return out;
     if (friction.force > 1.0 && friction.direction.squaredNorm() > 0) {
       Friction sliding;
       out = settle_passes(in, weight, Grip::kSlip, friction.direction, sliding);
