@@ -948,7 +948,9 @@ enum {
   SEAT_OPTIMIZE_REJECTED_INVALID = 4, /* ... was not a valid grid */
   SEAT_OPTIMIZE_REJECTED_SHARE = 5,   /* ... lost more than one point of the
                                          supported share of body weight */
-  SEAT_OPTIMIZE_SOLVER_FAILED = 6     /* the solver found no step */
+  SEAT_OPTIMIZE_SOLVER_FAILED = 6,    /* the solver found no step */
+  SEAT_OPTIMIZE_REJECTED_UNHELD = 7   /* (0.7.0) the elastic bed held the body on
+                                         the fitted grid, not on the optimised one */
 };
 
 /*

@@ -155,6 +155,29 @@ static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   seat_body_destroy(body);
 }
 
+/* A body the elastic bed holds on the fitted grid is held on the grid
+   handed back (docs/optimize.md, "In the pipeline"): on the sideways
+   manikin the solve leaves a seat the body tips off, so the fitted grid is
+   handed back, with REJECTED_UNHELD; the upright one keeps its solve. */
+static void a_held_body_stays_held(void** state) {
+  seat_context_t* ctx = *state;
+  const int32_t poses[] = {SEAT_POSE_SIDEWAYS, SEAT_POSE_UPRIGHT};
+  const uint32_t expected[] = {SEAT_OPTIMIZE_REJECTED_UNHELD, SEAT_OPTIMIZE_APPLIED};
+  for (int k = 0; k < 2; ++k) {
+    seat_body_t* body = seat_test_manikin(ctx, poses[k]);
+    grid fitted = generate_fitted(ctx, body);
+    grid optimized = generate(ctx, body, NULL);
+    assert_int_equal(fitted.m.contact_held, 1);
+    assert_int_equal(optimized.m.contact_held, 1);
+    assert_int_equal(optimized.m.optimize_status, expected[k]);
+    if (expected[k] == SEAT_OPTIMIZE_REJECTED_UNHELD)
+      assert_true(optimized.m.visual_error_after == optimized.m.visual_error_before);
+    free(fitted.v);
+    free(optimized.v);
+    seat_body_destroy(body);
+  }
+}
+
 /* Every library pose (every 4th under SEAT_TEST_QUICK) that the fit seats:
    the optimized seat is valid, does not cut into the body, keeps the share
    within one point and meets 5.5 under both of the thesis's data factors;
@@ -520,6 +543,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(upright_seat_gets_smoother_and_keeps_its_support),
       cmocka_unit_test(every_seat_stays_valid_and_constrained),
+      cmocka_unit_test(a_held_body_stays_held),
       cmocka_unit_test(data_factor_holds_and_smoothing_factor_smooths),
       cmocka_unit_test(same_input_same_bytes),
       cmocka_unit_test(progress_reports_every_stage_in_order),

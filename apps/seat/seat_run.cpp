@@ -197,6 +197,8 @@ const char* optimize_status_name(uint32_t status) {
       return "rejected_share";
     case SEAT_OPTIMIZE_SOLVER_FAILED:
       return "solver_failed";
+    case SEAT_OPTIMIZE_REJECTED_UNHELD:
+      return "rejected_unheld";
     default:
       return "unknown";
   }

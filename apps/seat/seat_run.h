@@ -76,7 +76,7 @@ void keep_metrics_only(SeatRun* run);
 std::string run_status_words(const SeatRun& run);
 
 // "off", "applied", "skipped_broken", "rejected_cut", "rejected_invalid",
-// "rejected_share", "solver_failed" (SEAT_OPTIMIZE_*); "unknown" otherwise.
+// "rejected_share", "solver_failed", "rejected_unheld" (SEAT_OPTIMIZE_*); "unknown" otherwise.
 const char* optimize_status_name(uint32_t status);
 
 // "chair", "stool", with "+arms" / "+arm_l" / "+arm_r", "+merged:fst" (the

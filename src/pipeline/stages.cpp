@@ -60,7 +60,8 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
 
 // The optimised grid replaces the fitted one only when it keeps what the
 // fit achieved: no cut, a valid grid, the supported share of body weight
-// within one point (docs/optimize.md, "In the pipeline").
+// within one point, and a body the elastic bed held still held
+// (docs/optimize.md, "In the pipeline").
 constexpr double kMaxShareLoss = 0.01;
 
 // The planar candidates' contact costs (fit/planar_seat.h), tried in turn:
@@ -79,7 +80,8 @@ constexpr double kMaxBedLoss = 0.1;
 
 bool keeps_achievement(const SeatMetrics& before, const SeatMetrics& planar) {
   return before.supported_weight_share - planar.supported_weight_share <= kMaxShareLoss &&
-         std::min(before.contact_weight_share, 1.0) - planar.contact_weight_share <= kMaxBedLoss;
+         std::min(before.contact_weight_share, 1.0) - planar.contact_weight_share <= kMaxBedLoss &&
+         (planar.contact_held || !before.contact_held);
 }
 
 uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized) {
@@ -88,6 +90,7 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
   if (fitted.supported_weight_share - optimized.supported_weight_share > kMaxShareLoss) {
     return SEAT_OPTIMIZE_REJECTED_SHARE;
   }
+  if (fitted.contact_held && !optimized.contact_held) return SEAT_OPTIMIZE_REJECTED_UNHELD;
   return SEAT_OPTIMIZE_APPLIED;
 }
 

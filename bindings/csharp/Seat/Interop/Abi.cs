@@ -194,6 +194,7 @@ namespace Seat.Interop {
     public const uint SEAT_OPTIMIZE_REJECTED_INVALID = 4;
     public const uint SEAT_OPTIMIZE_REJECTED_SHARE = 5;
     public const uint SEAT_OPTIMIZE_SOLVER_FAILED = 6;
+    public const uint SEAT_OPTIMIZE_REJECTED_UNHELD = 7;
 
     /// <summary>SEAT_ROLE_BIT(role): the bit of a role in a supported_roles mask.</summary>
     public static uint SEAT_ROLE_BIT(int role) {

@@ -335,6 +335,7 @@ abi_consts! {
     SEAT_OPTIMIZE_REJECTED_INVALID: u32 = 4;
     SEAT_OPTIMIZE_REJECTED_SHARE: u32 = 5;
     SEAT_OPTIMIZE_SOLVER_FAILED: u32 = 6;
+    SEAT_OPTIMIZE_REJECTED_UNHELD: u32 = 7;
 }
 
 /// Function-like macros of the header and their arity (each is a const fn below).
