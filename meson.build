@@ -161,6 +161,7 @@ if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.fo
     'apps/seat/assimp_reader.cpp', 'apps/seat/gltf_writer.cpp', 'apps/seat/four_views.cpp', 'apps/seat/bench_info.cpp',
     'apps/seat/seat_run.cpp', 'apps/seat/seat_files.cpp', 'apps/seat/cmd_generate.cpp', 'apps/seat/cmd_bench_generate.cpp',
     'apps/seat/body_set.cpp', 'apps/seat/progress_bar.cpp', 'apps/seat/bench_optimize_report.cpp', 'apps/seat/cmd_bench_optimize.cpp',
+    'apps/seat/stability.cpp', 'apps/seat/cmd_bench_stability.cpp',
     dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')

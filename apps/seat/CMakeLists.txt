@@ -6,7 +6,7 @@ add_executable(seat_cli main.cpp cmd_body.cpp cmd_poses.cpp cmd_bench.cpp fixtur
                body_source.cpp pressure_map.cpp cmd_pressure.cpp assimp_reader.cpp gltf_writer.cpp
                four_views.cpp bench_info.cpp seat_run.cpp seat_files.cpp cmd_generate.cpp
                cmd_bench_generate.cpp body_set.cpp progress_bar.cpp bench_optimize_report.cpp
-               cmd_bench_optimize.cpp)
+               cmd_bench_optimize.cpp stability.cpp cmd_bench_stability.cpp)
 set_target_properties(seat_cli PROPERTIES OUTPUT_NAME seat)
 target_link_libraries(seat_cli PRIVATE seat nlohmann_json::nlohmann_json CLI11::CLI11 ZLIB::ZLIB
                       Eigen3::Eigen assimp::assimp)

@@ -15,5 +15,6 @@ void add_bench_pressure_command(CLI::App& app);  // cmd_pressure.cpp
 void add_generate_command(CLI::App& app);        // cmd_generate.cpp
 void add_bench_generate_command(CLI::App& app);  // cmd_bench_generate.cpp
 void add_bench_optimize_command(CLI::App& app);  // cmd_bench_optimize.cpp
+void add_bench_stability_command(CLI::App& app);  // cmd_bench_stability.cpp
 
 }  // namespace seat_app
