@@ -44,7 +44,7 @@ SEAT_API seat_status_t seat_body_pose(seat_context_t* ctx, const seat_body_t* re
     if (!p.rotations.data) fail(SEAT_ERR_INVALID_ARGUMENT, "rotations is required (data is NULL)");
     const std::vector<Eigen::Matrix3d> rotations =
         read_rotations(make_view("rotations", p.rotations), body.joints.size(), body.frame);
-    const Eigen::Vector3d translation = body.frame.point_in(
+    const Eigen::Vector3d translation = body.frame.displacement_in(
         Eigen::Vector3d(p.root_translation[0], p.root_translation[1], p.root_translation[2]));
     auto made = std::make_unique<seat_body_t>();
     made->body =

@@ -71,6 +71,10 @@ Layouts check_layouts(BodyInput& in) {
 
 void read_positions(const BodyInput& in, PosedBody& body) {
   check_finite(in.positions);
+  // Inside, points are relative to the first vertex (docs/frames.md,
+  // "Precision"): the differences of nearby doubles are exact, so a body
+  // 1e7 m from the caller's origin is worked on with the digits it has at 0.
+  body.frame.set_origin(read_vec3(in.positions, 0));
   body.positions.resize(in.positions.count);
   for (uint64_t i = 0; i < in.positions.count; ++i) {
     body.positions[i] = body.frame.point_in(read_vec3(in.positions, i));

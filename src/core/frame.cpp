@@ -26,6 +26,12 @@ Eigen::Vector3d axis_vector(int32_t axis) {
   }
 }
 
+// A signed axis picks one coordinate exactly: no products, no rounding.
+double Frame::axis_vector_dot(int32_t axis, const Eigen::Vector3d& p) {
+  const int k = (axis - 1) / 2;
+  return axis % 2 == 1 ? p[k] : -p[k];
+}
+
 const char* axis_name(int32_t axis) {
   static const char* const names[] = {"default", "+X", "-X", "+Y", "-Y", "+Z", "-Z"};
   return axis >= 0 && axis <= SEAT_AXIS_NEG_Z ? names[axis] : "?";

@@ -2,7 +2,9 @@
 // library's internal frame: metres, right-handed, Z up, the person facing -X,
 // the person's left at -Y (docs/frames.md explains why this differs from the
 // thesis, 4.2.1). Axes are signed coordinate axes, so the rotation is a signed
-// permutation and converts exactly; only the unit scale rounds.
+// permutation and converts exactly; only the unit scale rounds. Points are
+// taken relative to an origin on the body (docs/frames.md, "Precision"), so
+// the library works with the same digits wherever the body lies.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,14 +19,23 @@ class Frame {
   Frame() : Frame(0, 0, 1.0) {}
 
   Eigen::Vector3d point_in(const Eigen::Vector3d& caller) const {
+    return to_internal_ * (caller - origin_) / units_per_metre_;
+  }
+  // A difference of two points (a translation): no origin.
+  Eigen::Vector3d displacement_in(const Eigen::Vector3d& caller) const {
     return to_internal_ * caller / units_per_metre_;
   }
   Eigen::Vector3d direction_in(const Eigen::Vector3d& caller) const {
     return to_internal_ * caller;
   }
   Eigen::Vector3d point_out(const Eigen::Vector3d& internal) const {
-    return to_internal_.transpose() * internal * units_per_metre_;
+    return to_internal_.transpose() * internal * units_per_metre_ + origin_;
   }
+  // A height along the caller's up axis and the internal z of that level.
+  double height_in(double caller) const {
+    return (caller - axis_vector_dot(up_, origin_)) / units_per_metre_;
+  }
+  double height_out(double z) const { return z * units_per_metre_ + axis_vector_dot(up_, origin_); }
   Eigen::Vector3d direction_out(const Eigen::Vector3d& internal) const {
     return to_internal_.transpose() * internal;
   }
@@ -32,12 +43,17 @@ class Frame {
   double units_per_metre() const { return units_per_metre_; }
   int32_t up_axis() const { return up_; }
   int32_t forward_axis() const { return forward_; }
+  // The caller's point that becomes the internal origin (caller units).
+  void set_origin(const Eigen::Vector3d& caller) { origin_ = caller; }
+  const Eigen::Vector3d& origin() const { return origin_; }
 
  private:
   int32_t up_;
   int32_t forward_;
   double units_per_metre_;
   Eigen::Matrix3d to_internal_;  // rows: internal X, Y, Z in caller axes
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  static double axis_vector_dot(int32_t axis, const Eigen::Vector3d& p);
 };
 
 // Unit vector of a SEAT_AXIS_* value (1..6).

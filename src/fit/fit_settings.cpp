@@ -56,12 +56,12 @@ void resolve_softness(const seat_generate_params_t& p, const PosedBody& body, Fi
 double resolve_floor(const seat_generate_params_t& p, const PosedBody& body) {
   if (!(p.flags & SEAT_GENERATE_FLOOR_HEIGHT)) return body.stats.bbox_min.z();
   check_finite_value("floor_height", p.floor_height);
-  const double z = p.floor_height / body.frame.units_per_metre();
-  // Up is a signed axis: a caller's height h is internal z = h (the frame maps
-  // the up axis onto +Z exactly).
+  // Up is a signed axis: the frame maps it onto +Z exactly, and a caller's
+  // height is taken from the body's origin as its points are.
+  const double z = body.frame.height_in(p.floor_height);
   if (z > body.stats.bbox_min.z() + 1e-9) {
     fail(SEAT_ERR_OUT_OF_RANGE, "floor_height %g is above the body's lowest point %g (body units)",
-         p.floor_height, body.frame.length_out(body.stats.bbox_min.z()));
+         p.floor_height, body.frame.height_out(body.stats.bbox_min.z()));
   }
   if (z < body.stats.bbox_min.z() - body.stats.size) {
     fail(SEAT_ERR_OUT_OF_RANGE,
