@@ -109,7 +109,7 @@ PosedBody pose_body(const PosedBody& rest, const std::vector<Matrix3d>& rotation
       internal_view("joint_tails", tails.data(), jc, sizeof(Vector3d), SEAT_SCALAR_F64, 3);
   in.mass_kg = rest.stats.mass_kg;
   PosedBody posed = validate_body(in);
-  posed.frame = rest.frame;
+  posed.frame = rest.frame.with_origin_of(posed.frame);
   return posed;
 }
 

@@ -200,7 +200,7 @@ PosedBody make_manikin(const ManikinInput& input) {
   ManikinMesh mesh = build_manikin_mesh(model, pose, calibrated.spacing, Weights::kWith, work);
   place(mesh, pose, model);
   PosedBody body = to_body(mesh, pose, model, r.mass);
-  body.frame = frame;
+  body.frame = frame.with_origin_of(body.frame);
   return body;
 }
 

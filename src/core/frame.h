@@ -45,6 +45,14 @@ class Frame {
   int32_t forward_axis() const { return forward_; }
   // The caller's point that becomes the internal origin (caller units).
   void set_origin(const Eigen::Vector3d& caller) { origin_ = caller; }
+  // This frame, for a body built in `inner`'s internal coordinates (the
+  // manikin's, a posed body's) that validation then re-based on its own
+  // origin: the caller's point of that origin becomes this frame's.
+  Frame with_origin_of(const Frame& inner) const {
+    Frame f = *this;
+    f.origin_ = point_out(inner.origin());
+    return f;
+  }
   const Eigen::Vector3d& origin() const { return origin_; }
 
  private:
