@@ -25,6 +25,28 @@ constexpr double kFootprintMargin = 0.03;
 // The outer columns' least width, and how far past the part's edge they go (m).
 constexpr double kMinOuterWidth = 0.04;
 constexpr double kEdgeMargin = 0.02;
+// The centre and outer columns share the vertices within this of the line
+// between them (m; docs/stability.md).
+constexpr double kColumnFade = 0.01;
+
+// The column split of figure 4.7 with a soft edge: a vertex's share of the
+// centre column falls from 1 to 0 across kColumnFade each side of the line
+// at half_inner, and the outer column weighs it by the rest. On the
+// manikin's regular mesh whole rows of vertices lie on that line to the
+// last digit, and a hard split flipped them, and the planes, at random.
+double centre_share(double sd, double half_inner) {
+  const double x =
+      std::clamp((half_inner + kColumnFade - std::abs(sd)) / (2 * kColumnFade), 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+void scale_weights(SegmentPoints& points, const std::vector<double>& share) {
+  points.total_weight = 0;
+  for (size_t i = 0; i < points.weight.size(); ++i) {
+    points.weight[i] *= share[i];
+    points.total_weight += points.weight[i];
+  }
+}
 
 // Eq. 4.2: every vertex with any skinning weight on the segment's roles, so
 // the blended skin around the joints (the knee, the hip) counts too. Whole
@@ -333,12 +355,19 @@ void Builder::fit_upper_centres() {
     // The centre column's share of the row (figure 4.7).
     const double half_inner = rough.width * s_.inner_width_fraction;
     std::vector<uint32_t> centre_ids;
+    std::vector<double> share;
     for (uint32_t v : ids) {
       const double sd = (body_.positions[v] - rough.centre).dot(rough.side);
-      if (std::abs(sd) <= half_inner) centre_ids.push_back(v);
+      if (std::abs(sd) >= half_inner + kColumnFade) continue;
+      centre_ids.push_back(v);
+      share.push_back(centre_share(sd, half_inner));
     }
-    if (centre_ids.size() < 3) centre_ids = ids;
+    if (centre_ids.size() < 3) {
+      centre_ids = ids;
+      share.assign(ids.size(), 1.0);
+    }
     SegmentPoints centre = points_for(centre_ids, collision_roles(row, 0), dir, lat);
+    scale_weights(centre, share);
     centre.collision = all.collision;
     centre.collision_softness = all.collision_softness;
     centre.reference = all.reference;
@@ -465,9 +494,12 @@ void Builder::fit_upper_outer(int row, int side) {
   const RowFrame& f = upper_frame_[row];
   const double half_inner = f.width * s_.inner_width_fraction;
   std::vector<uint32_t> ids;
+  std::vector<double> share;
   for (uint32_t v : row_relevant_[row]) {
     const double sd = (body_.positions[v] - f.centre).dot(f.side);
-    if (side * sd > half_inner) ids.push_back(v);
+    if (side * sd <= half_inner - kColumnFade) continue;
+    ids.push_back(v);
+    share.push_back(1.0 - centre_share(sd, half_inner));
   }
   Segment& seg = seg_[row][col];
   seg.fitted = true;
@@ -479,6 +511,7 @@ void Builder::fit_upper_outer(int row, int side) {
   }
   const Eigen::Vector3d dir = row_direction(row, 0);
   SegmentPoints pts = points_for(ids, collision_roles(row, 0), dir, f.side);
+  scale_weights(pts, share);
   pts.reference = seg_[row][1].fit.plane.normal;
   PlaneContext ctx;
   const Segment& previous = seg_[row - 1][col];

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/numeric.h"
+#include "fit/plane_refinement.h"
 #include "seat.h"
 
 namespace seat {
@@ -16,41 +17,57 @@ namespace {
 
 // Rounds of the local optimisation after the sampling (fit_plane_ransac).
 constexpr int kRefineRounds = 3;
-
-// The normal search's first grid over the reference cone, and the step at
-// which its refinement stops (search_normals, docs/template.md).
-constexpr double kNormalGridStep = radians(9.0);
-constexpr double kNormalFinestStep = radians(0.25);
-constexpr int kNormalNeighbours = 8;
-// Candidate planes of the fixed RANSAC closer than this about the locked axis
-// are the same plane to within the mesh's resolution (docs/template.md).
-constexpr double kFixedAngleStep = radians(0.25);
-constexpr int kWidenings = 3;
+// In the smooth score (plane_refinement.h) a plane whose intersection with
+// its parent lies within this share of the span of either centre fades out
+// towards the rejection there.
+constexpr double kBetweenFade = 0.1;
 
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-// Eq. 4.7.
+// An angle with its kink at 0 rounded over `rounding` (docs/template.md,
+// "Refinement"): sqrt(a^2 + r^2) - r, the angle itself for r = 0.
+double rounded(double angle, double rounding) {
+  if (rounding <= 0) return angle;
+  return std::sqrt(angle * angle + rounding * rounding) - rounding;
+}
+
 double reference_factor(const Eigen::Vector3d& normal, const SegmentPoints& points,
                         const FitControls& c) {
-  const double delta = std::abs(angle_between(normal, points.reference));
+  return seat::reference_factor(normal, points.reference, c);
+}
+
+// 1 where t lies in [kBetweenFade, 1 - kBetweenFade], falling smoothly (C1)
+// to 0 at 0 and 1: the smooth score rejects what eq. 4.10's test rejects.
+double between_fade(double t) {
+  const double in = std::min(t, 1.0 - t) / kBetweenFade;
+  if (in >= 1) return 1.0;
+  if (in <= 0) return 0.0;
+  return in * in * (3.0 - 2.0 * in);
+}
+
+}  // namespace
+
+double reference_factor(const Eigen::Vector3d& normal, const Eigen::Vector3d& reference,
+                        const FitControls& c, double rounding) {
+  const double delta = rounded(std::abs(angle_between(normal, reference)), rounding);
   const double p = 1.0 - std::min(delta / c.reference_angle, 1.0);
   return 1.0 - c.reference_penalty + p * c.reference_penalty;
 }
 
-// Eq. 4.8 / 4.10 and the "between the centres" rejection; returns a negative
-// factor for a rejected plane.
-double parent_factor(const Plane& plane, const PlaneContext& ctx, const FitControls& c) {
+double parent_factor(const Plane& plane, const PlaneContext& ctx, const FitControls& c,
+                     double rounding) {
   if (!ctx.has_parent) return 1.0;
-  double alpha = 0;
+  double alpha = 0, between = 1;
   if (ctx.has_side) {
     Line line;
     const Eigen::Vector3d mid = 0.5 * (plane.centre + ctx.parent.centre);
     if (intersect_planes(plane, ctx.parent, mid, &line)) {
       const Eigen::Vector3d span = plane.centre - ctx.parent.centre;
       const double t = (line.point - ctx.parent.centre).dot(span) / span.squaredNorm();
-      if (!(t >= 0.0 && t <= 1.0)) return -1.0;
+      between = rounding > 0 ? between_fade(t) : (t >= 0.0 && t <= 1.0 ? 1.0 : 0.0);
+      if (!(between > 0)) return -1.0;
       alpha = std::acos(std::min(1.0, std::abs(line.direction.dot(ctx.side))));
     }
   } else {
@@ -59,9 +76,11 @@ double parent_factor(const Plane& plane, const PlaneContext& ctx, const FitContr
     const double n = d1.norm() * d2.norm();
     if (n > 1e-12) alpha = std::acos(std::min(1.0, std::abs(d1.dot(d2)) / n));
   }
-  const double p = 1.0 - std::min(alpha, c.parent_angle) / c.parent_angle;
-  return 1.0 - c.angle_penalty + p * c.angle_penalty;
+  const double p = 1.0 - std::min(rounded(alpha, rounding), c.parent_angle) / c.parent_angle;
+  return between * (1.0 - c.angle_penalty + p * c.angle_penalty);
 }
+
+namespace {
 
 double min_collision_margin(const SegmentPoints& points, const Plane& plane) {
   double lowest = std::numeric_limits<double>::infinity();
@@ -224,59 +243,6 @@ bool inside_reference_cone(const Eigen::Vector3d& n, const SegmentPoints& points
          std::abs(angle_between(n, points.reference)) < c.reference_angle;
 }
 
-// A deterministic search of the same score over the normal (docs/template.md,
-// "Normal search"): a grid over the reference cone, then a compass search
-// (Kolda, Lewis & Torczon 2003) that halves its step down to a quarter degree.
-// Sampled triples land near the best plane but each seed elsewhere, and the
-// grid's vertices follow the planes: the seed moved total support by up to
-// 17 %. The search lands on one plane whatever the seed.
-PlaneFit search_normals(const SegmentPoints& points, const PlaneContext& ctx,
-                        const FitControls& c) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < points.relevant.size(); ++i) {
-    centroid += points.weight[i] * points.relevant[i];
-  }
-  centroid /= points.total_weight;
-  const Eigen::Vector3d r = points.reference.normalized();
-  const Eigen::Vector3d e1 = r.unitOrthogonal(), e2 = r.cross(e1);
-  const double cap = c.reference_penalty >= 1.0 ? c.reference_angle : 0.5 * kPi;
-  PlaneFit found;
-  for (int ring = 0; ring * kNormalGridStep < cap; ++ring) {
-    const double theta = ring * kNormalGridStep;
-    const int around =
-        std::max(1, static_cast<int>(std::ceil(2 * kPi * std::sin(theta) / kNormalGridStep)));
-    for (int k = 0; k < around; ++k) {
-      const double phi = 2 * kPi * k / around;
-      const Eigen::Vector3d n =
-          std::cos(theta) * r + std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
-      if (score_bound(points, n, c) <= found.score) continue;
-      const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
-      if (fit.score > found.score) found = fit;
-    }
-  }
-  if (!(found.score > 0)) return found;
-  for (double step = 0.5 * kNormalGridStep; step >= kNormalFinestStep;) {
-    const Eigen::Vector3d n0 = found.plane.normal;
-    const Eigen::Vector3d t1 = n0.unitOrthogonal(), t2 = n0.cross(t1);
-    bool moved = false;
-    for (int k = 0; k < kNormalNeighbours && !moved; ++k) {
-      const double phi = 2 * kPi * k / kNormalNeighbours;
-      const Eigen::Vector3d n =
-          (std::cos(step) * n0 + std::sin(step) * (std::cos(phi) * t1 + std::sin(phi) * t2))
-              .normalized();
-      if (!inside_reference_cone(n, points, c)) continue;
-      if (score_bound(points, n, c) <= found.score) continue;
-      const PlaneFit fit = plane_of_normal(points, ctx, c, n, centroid);
-      if (fit.score > found.score) {
-        found = fit;
-        moved = true;
-      }
-    }
-    if (!moved) step *= 0.5;
-  }
-  return found;
-}
-
 }  // namespace
 
 PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
@@ -310,47 +276,23 @@ PlaneFit fit_plane_ransac(const SegmentPoints& points, const PlaneContext& ctx,
     if (candidate.score >= best.score && candidate.score > 0) best = candidate;
   }
   if (best.method == SEAT_FIT_RANSAC) refine_on_support(points, ctx, c, best);
-  // The search wins ties, so equal scores give the seed-independent plane.
-  const PlaneFit searched = search_normals(points, ctx, c);
-  if (searched.score > 0 && searched.score >= best.score) best = searched;
-  return best;
+  return smooth_free_fit(points, ctx, c, best);
 }
 
-namespace {
-
-bool passes_degeneration(const Plane& candidate, const Eigen::Vector3d& v1,
-                         const DegenerationGuard& g) {
-  if (!g.active) return true;
+double degeneration_cosine(const Plane& candidate, const Eigen::Vector3d& v1,
+                           const DegenerationGuard& g) {
+  if (!g.active) return 1.0;
   Line line;
-  if (!intersect_planes(candidate, g.previous, v1, &line)) return true;
+  if (!intersect_planes(candidate, g.previous, v1, &line)) return 1.0;
   Eigen::Vector3d d = line.direction;
   if (d.dot(g.d0) < 0) d = -d;
   const Eigen::Vector3d p1 = v1 + d * g.width;
   const Eigen::Vector3d p0 = g.v0 + g.d0 * g.width;
   Eigen::Vector3d d01 = p1 - p0;
   d01 -= g.previous_normal * d01.dot(g.previous_normal);
-  return d01.dot(v1 - g.v0) >= 0;
+  const double scale = d01.norm() * (v1 - g.v0).norm();
+  return scale > 0 ? d01.dot(v1 - g.v0) / scale : 1.0;
 }
-
-// The plane through the locked axis whose normal is nearest the reference:
-// the outer face continues the inner one as closely as the lock allows, and
-// the grid's repair pass (penetration_repair.h) clears any cut. Turning it
-// away from the body instead stood the seat's outer faces on end.
-PlaneFit fixed_fallback(const SegmentPoints& points, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& axis, const FitControls& c) {
-  PlaneFit fit;
-  fit.method = SEAT_FIT_FIXED_RANSAC;
-  fit.found = true;
-  Eigen::Vector3d n = points.reference - axis * points.reference.dot(axis);
-  if (n.norm() < kZeroLength) n = axis.unitOrthogonal();
-  fit.plane.centre = a;
-  fit.plane.normal = oriented(n.normalized(), points.reference);
-  fit.supported_weight = supported_weight(points, fit.plane, c.supporting_distance);
-  fit.score = 0;
-  return fit;
-}
-
-}  // namespace
 
 PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
                          const Eigen::Vector3d& b, const PlaneContext& ctx,
@@ -361,50 +303,7 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
     none.method = SEAT_FIT_FIXED_RANSAC;
     return none;
   }
-  const Eigen::Vector3d axis = axis_raw.normalized();
-  const Eigen::Vector3d mid = 0.5 * (a + b);
-  // Each relevant vertex gives one plane about the axis; candidates are
-  // listed by their angle so that planes closer than kFixedAngleStep are
-  // evaluated once.
-  Eigen::Vector3d e1 = points.reference - axis * points.reference.dot(axis);
-  if (e1.norm() < kZeroLength) e1 = axis.unitOrthogonal();
-  e1.normalize();
-  const Eigen::Vector3d e2 = axis.cross(e1);
-  std::vector<std::pair<double, Eigen::Vector3d>> candidates;
-  candidates.reserve(points.relevant.size());
-  for (const Eigen::Vector3d& p : points.relevant) {
-    Eigen::Vector3d n = axis.cross(p - a);
-    const double len = n.norm();
-    if (len < kZeroLength) continue;
-    n = oriented(n / len, points.reference);
-    candidates.emplace_back(std::atan2(n.dot(e2), n.dot(e1)), n);
-  }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
-  FitControls c = controls;
-  for (int widening = 0; widening <= kWidenings; ++widening) {
-    PlaneFit best;
-    best.method = SEAT_FIT_FIXED_RANSAC;
-    double last_angle = -1e9;
-    for (const auto& cand : candidates) {
-      if (cand.first - last_angle < kFixedAngleStep) continue;
-      last_angle = cand.first;
-      if (!inside_reference_cone(cand.second, points, c)) continue;
-      if (score_bound(points, cand.second, c) < best.score) continue;
-      PlaneFit fit;
-      fit.method = SEAT_FIT_FIXED_RANSAC;
-      fit.found = true;
-      fit.plane.centre = mid;
-      fit.plane.normal = cand.second;
-      if (min_collision_margin(points, fit.plane) < -1e-9) continue;
-      if (!passes_degeneration(fit.plane, a, guard)) continue;
-      score(points, ctx, c, fit);
-      if (fit.score > 0 && fit.score >= best.score) best = fit;
-    }
-    if (best.found) return best;
-    c.supporting_distance *= 2.0;
-  }
-  return fixed_fallback(points, a, axis, controls);
+  return smooth_fixed_fit(points, a, b, ctx, guard, controls);
 }
 
 }  // namespace seat

@@ -87,6 +87,22 @@ PlaneFit fit_plane_fixed(const SegmentPoints& points, const Eigen::Vector3d& a,
                          const Eigen::Vector3d& b, const PlaneContext& context,
                          const DegenerationGuard& guard, const FitControls& controls);
 
+// Eq. 4.11 for a candidate through the locked vertex v1 as a cosine: the
+// angle between the segment joining the two rows' outer ends (over the border
+// width) and the one joining their locked vertices; the test holds where it
+// is >= 0 (1 without a guard).
+double degeneration_cosine(const Plane& candidate, const Eigen::Vector3d& v1,
+                           const DegenerationGuard& guard);
+
+// Eq. 4.7's factor, and eq. 4.8 / 4.10's with the "between the centres"
+// rejection (negative for a rejected plane). `rounding` (rad) rounds each
+// angle's kink at 0 for the smooth refinement (plane_refinement.h); 0 is the
+// thesis's factor.
+double reference_factor(const Eigen::Vector3d& normal, const Eigen::Vector3d& reference,
+                        const FitControls& controls, double rounding = 0.0);
+double parent_factor(const Plane& plane, const PlaneContext& context, const FitControls& controls,
+                     double rounding = 0.0);
+
 // Eq. 4.5: moves the plane along its normal until the deepest collision
 // vertex sits exactly at its softness.
 void shift_out_of_collision(const SegmentPoints& points, Plane& plane);

@@ -157,6 +157,8 @@ FaceCuts cuts_by_face(const BodyProximity& proximity, const std::vector<double>&
     double& face = cuts.per_face[proximity.triangle(v) / 2];
     face = std::max(face, beyond);
     cuts.deepest = std::max(cuts.deepest, beyond);
+    cuts.vertices.push_back(static_cast<uint32_t>(v));
+    cuts.beyond.push_back(beyond);
   }
   return cuts;
 }

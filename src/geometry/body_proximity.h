@@ -80,6 +80,10 @@ class BodyProximity {
 struct FaceCuts {
   std::vector<double> per_face;
   double deepest = 0;
+  // Each such vertex and how far beyond its softness it lies (the last
+  // repair shares a cut among the faces near it, docs/stability.md).
+  std::vector<uint32_t> vertices;
+  std::vector<double> beyond;
 };
 
 FaceCuts cuts_by_face(const BodyProximity& proximity, const std::vector<double>& softness,

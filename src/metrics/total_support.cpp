@@ -15,6 +15,13 @@ namespace seat {
 namespace {
 
 constexpr uint32_t kNoSlab = 0xffffffffu;
+// A vertex within this of a slab's faces or sides counts as in it (m): the
+// fit sets a plane exactly onto its deepest vertex (eq. 4.5) and the grid's
+// edges onto the body's extremes, and on a regular mesh whole rows of
+// vertices lie there to the last digit; without the slack the host's
+// rounding (a turn by cos(pi / 2) = 6e-17) flips them in or out, and the
+// count by up to 1 % (docs/stability.md).
+constexpr double kSupportSlack = 1e-6;
 
 // A face's supporting slab: its plane, an in-plane basis, and the quad's
 // corners projected into that basis.
@@ -50,6 +57,17 @@ bool inside_polygon(const std::array<Eigen::Vector2d, 4>& c, const Eigen::Vector
     }
   }
   return inside;
+}
+
+// Inside, or within kSupportSlack of an edge.
+bool inside_or_on_polygon(const std::array<Eigen::Vector2d, 4>& c, const Eigen::Vector2d& p) {
+  if (inside_polygon(c, p)) return true;
+  for (int i = 0, j = 3; i < 4; j = i++) {
+    const Eigen::Vector2d e = c[i] - c[j];
+    const double t = std::clamp((p - c[j]).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+    if ((c[j] + t * e - p).squaredNorm() <= kSupportSlack * kSupportSlack) return true;
+  }
+  return false;
 }
 
 // The faces' supporting slabs, a box tree over them, the slab of each face
@@ -105,7 +123,7 @@ FaceSlabs face_slabs(const SeatGrid& grid, double reach) {
         off_plane = std::max(off_plane, std::abs(d.dot(s.normal)));
         box.extend(q[k]);
       }
-      box.inflate(off_plane + reach);
+      box.inflate(off_plane + reach + kSupportSlack);
       s.off_plane = off_plane;
       s.box = box;
       out.slab_of_face[r * grid.cols + c] = static_cast<uint32_t>(out.slabs.size());
@@ -132,8 +150,8 @@ bool vertex_supported(const FaceSlabs& f, const BoxTree& tree, const Eigen::Vect
     const FaceSlab& s = f.slabs[k];
     const Eigen::Vector3d d = x - s.centre;
     const double h = d.dot(s.normal);
-    if (h < -soft || h > supporting_distance) return false;
-    return inside_polygon(s.corners, Eigen::Vector2d(d.dot(s.u), d.dot(s.w)));
+    if (h < -soft - kSupportSlack || h > supporting_distance + kSupportSlack) return false;
+    return inside_or_on_polygon(s.corners, Eigen::Vector2d(d.dot(s.u), d.dot(s.w)));
   };
   // A vertex supported by face f is x = p + h n with p inside the
   // projected quad. The fan (v0, v1, v2), (v0, v2, v3) covers every point
@@ -144,7 +162,7 @@ bool vertex_supported(const FaceSlabs& f, const BoxTree& tree, const Eigen::Vect
   const double excess =
       hints.distance_lower_bound == nullptr
           ? 0.0
-          : (*hints.distance_lower_bound)[v] - std::max(supporting_distance, soft);
+          : (*hints.distance_lower_bound)[v] - std::max(supporting_distance, soft) - kSupportSlack;
   if (excess <= 0) {
     const uint32_t t = hints.closest_triangle ? (*hints.closest_triangle)[v] : kNoSlab;
     const uint32_t first =

@@ -13,3 +13,9 @@ target_link_libraries(test_optimize PRIVATE seat_internal_support ${CMOCKA_LIBRA
 target_compile_options(test_optimize PRIVATE -Wall -Wextra -Werror)
 add_test(NAME test_optimize COMMAND test_optimize)
 set_tests_properties(test_optimize PROPERTIES LABELS internal)
+
+# Where a small motion of the body grows, stage by stage (docs/stability.md):
+# a development tool, not a test.
+add_executable(stage_stability stage_stability.cpp)
+target_link_libraries(stage_stability PRIVATE seat_internal_support)
+target_compile_options(stage_stability PRIVATE -Wall -Wextra -Werror)
