@@ -110,7 +110,8 @@ PIN(offsetof(seat_body_desc_t, mass_kg) == 312);
 PIN(offsetof(seat_body_desc_t, reserved) == 320);
 PIN(SEAT_BODY_DESC_MIN_SIZE == 296);
 
-PIN(sizeof(seat_body_stats_t) == 408);
+PIN(sizeof(seat_body_stats_t) == 416);
+PIN(offsetof(seat_body_stats_t, inward_normal_count) == 408);
 PIN(offsetof(seat_body_stats_t, joint_count) == 4);
 PIN(offsetof(seat_body_stats_t, vertex_count) == 8);
 PIN(offsetof(seat_body_stats_t, triangle_count) == 16);
@@ -175,6 +176,7 @@ PIN(offsetof(seat_importance_summary_t, friction_share) == 104);
 PIN(offsetof(seat_importance_summary_t, load_per_role_n) == 112);
 PIN(offsetof(seat_importance_summary_t, vertical_load_per_role_n) == 368);
 PIN(SEAT_ERR_UNSUPPORTED_POSE == 26);
+PIN(SEAT_ERR_ROTATED == 27);
 PIN(SEAT_MODEL_ADVANCED == 0 && SEAT_MODEL_INITIAL == 1);
 PIN(SEAT_GENERATE_NO_ARMRESTS == 1 && SEAT_GENERATE_NO_BORDER == 2);
 PIN(SEAT_GENERATE_NO_SPECIAL_CASES == 4 && SEAT_GENERATE_HEADREST == 8);
@@ -213,7 +215,8 @@ PIN(offsetof(seat_generate_params_t, plane_distance_factor) == 496);
 PIN(offsetof(seat_generate_params_t, min_base_height) == 504);
 PIN(offsetof(seat_generate_params_t, optimize_iterations) == 512);
 PIN(offsetof(seat_generate_params_t, reserved_0_5) == 516);
-PIN(sizeof(seat_metrics_t) == 264);
+PIN(sizeof(seat_metrics_t) == 272);
+PIN(offsetof(seat_metrics_t, contact_held) == 264);
 PIN(offsetof(seat_metrics_t, validity) == 4);
 PIN(offsetof(seat_metrics_t, structure) == 8);
 PIN(offsetof(seat_metrics_t, rows) == 12);
@@ -241,6 +244,18 @@ PIN(offsetof(seat_plane_t, normal) == 24);
 PIN(offsetof(seat_plane_t, part) == 48);
 PIN(offsetof(seat_plane_t, method) == 56);
 PIN(offsetof(seat_plane_t, supported_weight) == 64);
+PIN(sizeof(seat_solid_params_t) == 64);
+PIN(offsetof(seat_solid_params_t, flags) == 4);
+PIN(offsetof(seat_solid_params_t, thickness) == 8);
+PIN(offsetof(seat_solid_params_t, reserved) == 16);
+PIN(sizeof(seat_solid_stats_t) == 88);
+PIN(offsetof(seat_solid_stats_t, faces_left_out) == 4);
+PIN(offsetof(seat_solid_stats_t, vertex_count) == 8);
+PIN(offsetof(seat_solid_stats_t, triangle_count) == 16);
+PIN(offsetof(seat_solid_stats_t, thickness) == 24);
+PIN(offsetof(seat_solid_stats_t, volume) == 32);
+PIN(offsetof(seat_solid_stats_t, bbox_min) == 40);
+PIN(offsetof(seat_solid_stats_t, bbox_max) == 64);
 #endif
 
 /* The run-time half: the library a host loads agrees with the header. */
@@ -257,6 +272,10 @@ static void runtime_matches_header(void** state) {
   seat_importance_params_init(&ip);
   assert_int_equal(ip.struct_size, sizeof ip);
   assert_int_equal(ip.supported_roles, SEAT_IMPORTANCE_DEFAULT_ROLES);
+  seat_solid_params_t sp;
+  seat_solid_params_init(&sp);
+  assert_int_equal(sp.struct_size, sizeof sp);
+  assert_true(sp.thickness == 0); /* the default, 0.01 m */
 }
 
 int main(void) {

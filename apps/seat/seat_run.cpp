@@ -1,8 +1,10 @@
 #include "seat_run.h"
+#include "option_checks.h"
 
 #include <chrono>
 
 #include "bench_info.h"
+#include "copy_all.h"
 #include "pressure_map.h"
 
 namespace seat_app {
@@ -20,15 +22,6 @@ bool failed(seat_status_t status, seat_context_t* ctx, const char* call, SeatRun
   out->failed_call = call;
   out->message = seat_context_last_error(ctx);
   return true;
-}
-
-template <typename T, typename Copy>
-std::vector<T> copy_all(const seat_result_t* result, Copy copy) {
-  uint64_t n = 0;
-  copy(result, nullptr, 0, &n);
-  std::vector<T> out(n);
-  copy(result, out.data(), n, &n);
-  return out;
 }
 
 void copy_result(const seat_result_t* result, SeatRun* out) {
@@ -49,6 +42,8 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->quads.insert(out->quads.end(), extra_quads.begin(), extra_quads.end());
   out->faces.insert(out->faces.end(), extra_faces.begin(), extra_faces.end());
   out->extra_faces = static_cast<uint32_t>(extra_faces.size());
+  out->body_pressure = copy_all<double>(result, seat_result_copy_body_contact_pressure);
+  out->seat_pressure = copy_all<double>(result, seat_result_copy_seat_contact_pressure);
   out->metrics.struct_size = sizeof out->metrics;
   seat_result_metrics(result, &out->metrics);
 }
@@ -73,7 +68,8 @@ std::string counted(uint32_t n, const char* one, const char* many) {
 }  // namespace
 
 void add_seat_options(CLI::App* c, SeatOptions& o) {
-  c->add_option("--seed", o.seed, "RANSAC sampling seed (default 0)");
+  c->add_option("--seed", o.seed, "RANSAC sampling seed (default 0)")
+      ->check(whole_number(0, UINT64_MAX));
   c->add_option("--model-variant", o.model_variant,
                 "advanced (the 3 x 7 grid) or initial (one strip of faces)")
       ->check(CLI::IsMember({"advanced", "initial"}));
@@ -90,13 +86,13 @@ void add_optimize_options(CLI::App* c, SeatOptions& o) {
               "skip the mesh optimisation (thesis chapter 5): the fitted grid");
   c->add_option("--smoothing-factor,--fs", o.smoothing_factor,
                 "f_S, the weight of the smoothness terms (default 1)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_number(0.0, 1e6, true));
   c->add_option("--data-factor,--fd", o.data_factor,
                 "f_D, the weight of the data terms (default 5; the thesis's alternative is 2)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_number(0.0, 1e6, true));
   c->add_option("--optimize-iterations", o.optimize_iterations,
                 "the solver's iteration budget (1-1000, default 15)")
-      ->check(CLI::Range(1, 1000));
+      ->check(whole_number(1, 1000));
 }
 
 seat_generate_params_t generate_params(const SeatOptions& o) {
@@ -156,6 +152,7 @@ bool run_seat(seat_context_t* ctx, const seat_body_t* body,
   out->optimize_ms = median(optimize_ms);
   copy_importance(map.get(), out);
   copy_result(result.get(), out);
+  out->result.reset(result.release(), ResultDeleter());
   return true;
 }
 
@@ -165,6 +162,9 @@ void keep_metrics_only(SeatRun* run) {
   run->faces = {};
   run->planes = {};
   run->importance = {};
+  run->body_pressure = {};
+  run->seat_pressure = {};
+  run->result.reset();
 }
 
 std::string run_status_words(const SeatRun& run) {

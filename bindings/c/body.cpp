@@ -32,11 +32,7 @@ BodyInput to_input(const seat_body_desc_t& d) {
   return in;
 }
 
-void put3(double* dst, const Eigen::Vector3d& v) {
-  dst[0] = v.x();
-  dst[1] = v.y();
-  dst[2] = v.z();
-}
+using capi::put3;
 
 }  // namespace
 
@@ -71,7 +67,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_
   if (body == nullptr || stats == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const uint32_t size = stats->struct_size;
   constexpr uint32_t min_size = offsetof(seat_body_stats_t, bbox_min);
-  if (size < min_size) return SEAT_ERR_INVALID_ARGUMENT;
+  if (!capi::output_struct_size_ok(size, min_size)) return SEAT_ERR_INVALID_ARGUMENT;
 
   const PosedBody& b = body->body;
   const BodyStats& s = b.stats;
@@ -96,6 +92,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_
   put3(out.bbox_min, a.cwiseMin(c));
   put3(out.bbox_max, a.cwiseMax(c));
   for (int r = 0; r < SEAT_ROLE_COUNT; ++r) out.role_vertex_count[r] = s.role_vertices[r];
+  out.inward_normal_count = s.inward_normals;
   for (size_t v = 0; v + 1 < b.influence_begin.size(); ++v) {
     const uint64_t n = b.influence_begin[v + 1] - b.influence_begin[v];
     out.max_influences = std::max(out.max_influences, static_cast<uint32_t>(n));
@@ -108,10 +105,7 @@ SEAT_API seat_status_t seat_body_stats(const seat_body_t* body, seat_body_stats_
 SEAT_API seat_status_t seat_body_copy_positions(const seat_body_t* body, double* dst,
                                                 uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = body->body.frame;
-  return capi::copy_vectors(
-      body->body.positions, [&](const Eigen::Vector3d& p) { return f.point_out(p); }, dst, capacity,
-      written);
+  return capi::copy_points(body->body.positions, body->body.frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* dst,
@@ -126,11 +120,7 @@ SEAT_API seat_status_t seat_body_copy_normals(const seat_body_t* body, double* d
 SEAT_API seat_status_t seat_body_copy_triangles(const seat_body_t* body, uint32_t* dst,
                                                 uint64_t capacity, uint64_t* written) {
   if (body == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const auto& triangles = body->body.triangles;
-  const seat_status_t status = capi::copy_out_size(3 * triangles.size(), dst, capacity, written);
-  if (status != SEAT_OK || dst == nullptr) return status;
-  std::memcpy(dst, triangles.data(), triangles.size() * sizeof triangles[0]);
-  return SEAT_OK;
+  return capi::copy_triples(body->body.triangles, dst, capacity, written);
 }
 
 }  // extern "C"

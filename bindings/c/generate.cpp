@@ -1,6 +1,7 @@
 // seat_generate and seat_result_*: gate the params, check the importance map
 // belongs to the body, run the pipeline, keep the result; read-outs convert
 // to the caller's axes and units.
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -8,21 +9,15 @@
 #include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
 #include "bindings/c/importance_handle.h"
+#include "bindings/c/result_handle.h"
 #include "bindings/c/struct_gate.h"
 #include "body/body_stats.h"
 #include "fit/fit_settings.h"
 #include "grid/extra_faces.h"
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
-#include "pipeline/generate_seat.h"
 
 using namespace seat;
-
-struct seat_result {
-  GeneratedSeat seat;
-  Frame frame;
-  ExtraFaces extra;  // the faces outside the grid, flattened once (no allocation in a copy-out)
-};
 
 namespace {
 
@@ -90,6 +85,7 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   out.contact_mean_pressure_pa = m.contact_mean_pressure;
   out.contact_peak_pressure_pa = m.contact_peak_pressure;
   out.contact_sink_m = m.contact_sink;
+  out.contact_held = m.contact_held ? 1 : 0;
   out.fit_seconds = g.fit_seconds;
   out.metrics_seconds = g.metrics_seconds;
   const OptimizeReport& o = g.optimize;
@@ -175,10 +171,7 @@ SEAT_API seat_status_t seat_result_grid_dims(const seat_result_t* result, uint32
 SEAT_API seat_status_t seat_result_copy_vertices(const seat_result_t* result, double* dst,
                                                  uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = result->frame;
-  return capi::copy_vectors(
-      result->seat.grid.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(result->seat.grid.vertices, result->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint32_t* dst,
@@ -206,10 +199,7 @@ SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_
 SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* result, double* dst,
                                                        uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = result->frame;
-  return capi::copy_vectors(
-      result->extra.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(result->extra.vertices, result->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,
@@ -254,11 +244,31 @@ SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat
   return SEAT_OK;
 }
 
+SEAT_API seat_status_t seat_result_copy_body_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  return capi::copy_scalars(result->seat.metrics.contact_pressure, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_seat_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<double>& grid = result->seat.metrics.grid_contact_pressure;
+  const size_t extra = result->extra.vertices.size();
+  const seat_status_t status = capi::copy_out_size(grid.size() + extra, dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  std::memcpy(dst, grid.data(), grid.size() * sizeof(double));
+  std::fill(dst + grid.size(), dst + grid.size() + extra, 0.0);  // the bed rests on the grid
+  return SEAT_OK;
+}
+
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics) {
   if (result == nullptr || metrics == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   const uint32_t size = metrics->struct_size;
   constexpr uint32_t min_size = offsetof(seat_metrics_t, total_support);
-  if (size < min_size) return SEAT_ERR_INVALID_ARGUMENT;
+  if (!capi::output_struct_size_ok(size, min_size)) return SEAT_ERR_INVALID_ARGUMENT;
   seat_metrics_t out;
   std::memset(&out, 0, sizeof out);
   out.struct_size = size;

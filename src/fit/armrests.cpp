@@ -218,12 +218,13 @@ bool trim_to_clear_seat(const SeatGrid& grid, int side, std::array<Eigen::Vector
 // kCutDepth below its top.
 bool cuts_other_part(const PosedBody& body, const Plane& plane,
                      const std::array<Eigen::Vector3d, 4>& corners, double supporting_distance,
-                     int side, std::string& reason) {
+                     int side, const Progress& progress, std::string& reason) {
   const uint32_t arm = bit(side < 0 ? SEAT_ROLE_FOREARM_L : SEAT_ROLE_FOREARM_R) |
                        bit(side < 0 ? SEAT_ROLE_UPPER_ARM_L : SEAT_ROLE_UPPER_ARM_R) |
                        bit(side < 0 ? SEAT_ROLE_HAND_L : SEAT_ROLE_HAND_R);
   const Eigen::Vector3d ra = corners[1] - corners[0], rb = corners[3] - corners[0];
   for (size_t i = 0; i < body.positions.size(); ++i) {
+    progress.check_every(i);
     if (role_weight(body, i, arm) >= 0.5) continue;
     const Eigen::Vector3d d = body.positions[i] - corners[0];
     const double h = d.dot(plane.normal);
@@ -243,21 +244,22 @@ bool cuts_other_part(const PosedBody& body, const Plane& plane,
 // the seat, and the cut test.
 ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importance,
                        const std::vector<double>& softness, const FitSettings& s,
-                       const SeatGrid& grid, int side) {
+                       const SeatGrid& grid, int side, const Progress& progress) {
   ArmrestFit out;
-  const FitInputs in = make_fit_inputs(body, importance, softness, s);
+  const FitInputs in = make_fit_inputs(body, importance, softness, s, progress);
   ForearmPlane arm;
   if (!fit_forearm_plane(body, in, s, side, arm, out.reason)) return out;
   if (!armrest_rectangle(arm, s.supporting_distance, side, out.corners, out.reason)) return out;
   if (!trim_to_clear_seat(grid, side, out.corners, out.reason)) return out;
-  if (cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance, side, out.reason)) {
+  if (cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance, side, progress,
+                      out.reason)) {
     return out;
   }
   out.plane.centre = arm.fit.plane.centre;
   out.plane.normal = arm.fit.plane.normal;
   out.plane.part = side < 0 ? SEAT_PART_ARMREST_LEFT : SEAT_PART_ARMREST_RIGHT;
   out.plane.method = arm.fit.method;
-  out.plane.supported_weight = arm.fit.supported_weight;
+  out.plane.supported_weight = arm.fit.supported_weight / in.index.importance_scale;
   out.accepted = true;
   return out;
 }

@@ -279,10 +279,11 @@ int make_faces_convex(SeatGrid& g, const std::vector<uint8_t>* pinned) {
 }
 
 double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& softness,
-                              SeatGrid& g, const std::vector<uint8_t>* pinned) {
+                              SeatGrid& g, const Progress& progress,
+                              const std::vector<uint8_t>* pinned) {
   double left = 0;
   const std::vector<Eigen::Vector3d> original = g.vertices;
-  const VertexBuckets buckets(body.positions, kBucketCell, kMaxBucketsPerAxis);
+  const VertexBuckets buckets(body.positions, kBucketCell, kMaxBucketsPerAxis, progress);
   // A fixed number of passes, each a continuous function of the last one's
   // grid; they end early only where nothing is left to push, where the
   // passes to come would change nothing.
@@ -292,6 +293,7 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
     left = 0;
     for (uint32_t r = 0; r < g.rows; ++r) {
       for (uint32_t c = 0; c < g.cols; ++c) {
+        progress.check();
         const FaceFrame f = face_frame(g, r, c);
         double radius = 0;
         for (const Eigen::Vector2d& p : f.corners) radius = std::max(radius, p.norm());
@@ -312,9 +314,10 @@ double push_faces_out_of_body(const PosedBody& body, const std::vector<double>& 
 namespace {
 
 // The metrics' question (docs/metrics.md) through the metrics' own code.
-FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, const SeatGrid& g) {
+FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, const SeatGrid& g,
+                 const Progress& progress) {
   const SeatSurface surface(grid_surface(g));
-  const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0);
+  const BodyProximity proximity(surface, body.positions, kCutSearchRadius, 0.0, progress);
   return cuts_by_face(proximity, softness, g.faces.size());
 }
 
@@ -322,11 +325,13 @@ FaceCuts cuts_of(const PosedBody& body, const std::vector<double>& softness, con
 // kCutShare of the vertex's closest one, wholly by that and less by the
 // farther, so a vertex in the crease between two faces does not send its
 // push to one or the other by a hair (docs/stability.md).
-std::vector<double> shared_pushes(const PosedBody& body, const SeatGrid& g, const FaceCuts& cuts) {
+std::vector<double> shared_pushes(const PosedBody& body, const SeatGrid& g, const FaceCuts& cuts,
+                                  const Progress& progress) {
   const size_t faces = g.faces.size();
   std::vector<double> push(faces, 0.0), distance(faces);
   const SeatSurface surface(grid_surface(g));
   for (size_t k = 0; k < cuts.vertices.size(); ++k) {
+    progress.check();
     const Eigen::Vector3d& x = body.positions[cuts.vertices[k]];
     double nearest = std::numeric_limits<double>::infinity();
     for (size_t f = 0; f < faces; ++f) {
@@ -350,16 +355,18 @@ std::vector<double> shared_pushes(const PosedBody& body, const SeatGrid& g, cons
 // it: no best-of, no stall rule (docs/stability.md). They end early only
 // where no cut is left, where the passes to come would change nothing.
 bool clear_cuts(const PosedBody& body, const std::vector<double>& softness, SeatGrid& g,
-                const std::vector<uint8_t>* pinned, const FaceCuts* first) {
+                const std::vector<uint8_t>* pinned, const Progress& progress,
+                const FaceCuts* first) {
   const std::vector<Eigen::Vector3d> original = g.vertices;
   for (int pass = 0; pass < kCutPasses; ++pass) {
-    const FaceCuts cuts = pass == 0 && first != nullptr ? *first : cuts_of(body, softness, g);
+    const FaceCuts cuts =
+        pass == 0 && first != nullptr ? *first : cuts_of(body, softness, g, progress);
     if (!(cuts.deepest > 0)) break;
     // No vertex moves more than kMaxDisplacement from where it began, so a
     // cut deeper than that stays (an armrest through the thigh, a seat
     // through a twisted back): the passes would only spend time on it.
     if (cuts.deepest > kMaxDisplacement) break;
-    const std::vector<double> push = shared_pushes(body, g, cuts);
+    const std::vector<double> push = shared_pushes(body, g, cuts, progress);
     std::vector<Eigen::Vector3d> move(g.vertices.size(), Eigen::Vector3d::Zero());
     for (uint32_t r = 0; r < g.rows; ++r) {
       for (uint32_t c = 0; c < g.cols; ++c) {

@@ -88,6 +88,7 @@ Local product(const Local& a, const Local& b) {
 }  // namespace
 
 bool SmoothScore::evaluate(const Chart& chart, Local& s) {
+  check_cancel(c_.progress);  // each evaluation is a pass over the segment's vertices
   Local shift;
   if (shift_) soft_shift(chart, shift, true);
   Local g;
@@ -98,6 +99,7 @@ bool SmoothScore::evaluate(const Chart& chart, Local& s) {
 }
 
 double SmoothScore::value(const Chart& chart) {
+  check_cancel(c_.progress);
   Local shift;
   if (shift_) soft_shift(chart, shift, false);
   const double g = factor(chart, shift, 0, 0);

@@ -13,6 +13,7 @@
 #include "grid/extra_faces.h"
 #include "grid/grid_surface.h"
 #include "grid/grid_validity.h"
+#include "metrics/contact_pressure.h"
 #include "metrics/elastic_bed.h"
 #include "metrics/seat_penetration.h"
 #include "metrics/total_support.h"
@@ -53,30 +54,42 @@ void check_grid(const SeatGrid& grid) {
   }
 }
 
-// Per-vertex inputs with their defaults filled in: an empty array means "not known".
-struct VertexInputs {
-  std::vector<double> softness, area, stiffness;
-  double weight = 0;  // M g, newtons
-};
-
-VertexInputs vertex_inputs(const PosedBody& body, const ImportanceMap& map,
-                           const MetricsSettings& settings) {
+void check_vertex_inputs(const PosedBody& body, const ImportanceMap& map,
+                         const MetricsSettings& settings) {
   const size_t n = body.positions.size();
   check_per_vertex(settings.softness.size(), n, "softness");
   check_per_vertex(map.importance.size(), n, "importance");
   check_per_vertex(map.force.size(), n, "force");
   check_per_vertex(map.vertex_area.size(), n, "vertex_area");
   check_per_vertex(map.vertex_stiffness.size(), n, "vertex_stiffness");
-  VertexInputs in;
-  in.softness = settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
-  in.area =
-      map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles) : map.vertex_area;
-  in.stiffness = map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
-  // The map's M g; a map without one (built by hand) falls back to the
-  // body's mass, so the shares stay meaningful.
-  in.weight = map.summary.body_weight > 0 ? map.summary.body_weight : body.stats.mass_kg * kGravity;
-  return in;
 }
+
+// Per-vertex inputs with their defaults filled in: an empty array means "not
+// known". The inputs themselves, not copies: fresh memory costs cancel
+// latency (docs/cancel.md); only a missing array gets its own.
+struct VertexInputs {
+  VertexInputs(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
+               const Progress& progress)
+      : zero(settings.softness.empty() || map.vertex_stiffness.empty() ? body.positions.size() : 0,
+             0.0),
+        own_area(map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles, progress)
+                                         : std::vector<double>()),
+        softness(settings.softness.empty() ? zero : settings.softness),
+        area(map.vertex_area.empty() ? own_area : map.vertex_area),
+        stiffness(map.vertex_stiffness.empty() ? zero : map.vertex_stiffness),
+        // The map's M g; a map without one (built by hand) falls back to
+        // the body's mass, so the shares stay meaningful.
+        weight(map.summary.body_weight > 0 ? map.summary.body_weight
+                                           : body.stats.mass_kg * kGravity) {}
+  VertexInputs(const VertexInputs&) = delete;
+  VertexInputs& operator=(const VertexInputs&) = delete;
+
+  const std::vector<double> zero, own_area;  // storage for the defaults
+  const std::vector<double>& softness;
+  const std::vector<double>& area;
+  const std::vector<double>& stiffness;
+  const double weight;  // M g, newtons
+};
 
 void record_validity(const SeatGrid& grid, double min_edge_length, SeatMetrics& m) {
   const GridValidity validity = check_grid_validity(grid, min_edge_length);
@@ -95,7 +108,8 @@ struct SheetMeasures {
 };
 
 SheetMeasures measure_sheets(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                             const VertexInputs& in, double supporting_distance) {
+                             const VertexInputs& in, double supporting_distance,
+                             const Progress& progress) {
   SheetMeasures out;
   if (grid.detached.empty()) return out;
   const size_t n = body.positions.size();
@@ -103,13 +117,14 @@ SheetMeasures measure_sheets(const PosedBody& body, const ImportanceMap& map, co
   out.cut.assign(n, 0);
   for (const DetachedArmrest& a : grid.detached) {
     const SeatGrid sheet = detached_sheet(grid, a);
-    const SupportMeasure s = measure_total_support(body, map.importance, map.force, in.weight,
-                                                   sheet, supporting_distance, in.softness);
+    const SupportMeasure s =
+        measure_total_support(body, map.importance, map.force, in.weight, sheet,
+                              supporting_distance, in.softness, progress);
     for (size_t v = 0; v < n; ++v) out.supported[v] |= s.supported[v];
     const SeatSurface sheet_surface(grid_surface(sheet));
-    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0);
-    const PenetrationMeasure p =
-        measure_penetration(body.positions, in.softness, sheet_surface, sheet_proximity, &out.cut);
+    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0, progress);
+    const PenetrationMeasure p = measure_penetration(body.positions, in.softness, sheet_surface,
+                                                     sheet_proximity, progress, &out.cut);
     out.penetration.penetrating_vertices += p.penetrating_vertices;
     out.penetration.penetration = std::max(out.penetration.penetration, p.penetration);
   }
@@ -133,6 +148,7 @@ void record_contact(const ElasticBedResult& bed, SeatMetrics& m) {
   m.contact_mean_pressure = bed.mean_pressure;
   m.contact_peak_pressure = bed.peak_pressure;
   m.contact_sink = bed.sink;
+  m.contact_held = bed.held && !bed.ran_away;
 }
 
 }  // namespace
@@ -140,16 +156,18 @@ void record_contact(const ElasticBedResult& bed, SeatMetrics& m) {
 // The metrics in the order of docs/metrics.md: validity, total support and
 // the share of body weight, penetration, the elastic bed.
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings) {
+                          const MetricsSettings& settings, const Progress& progress) {
   check_grid(grid);
-  const VertexInputs in = vertex_inputs(body, map, settings);
+  check_vertex_inputs(body, map, settings);
+  const VertexInputs in(body, map, settings, progress);
   SeatMetrics m;
   record_validity(grid, settings.min_edge_length, m);
-  SheetMeasures sheets = measure_sheets(body, map, grid, in, settings.supporting_distance);
+  SheetMeasures sheets =
+      measure_sheets(body, map, grid, in, settings.supporting_distance, progress);
   const bool detached = !grid.detached.empty();
 
   const SeatSurface surface(grid_surface(grid));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
+  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
   // Zero-area triangles take no part in the distances, so the bounds would
   // not cover their faces.
   SupportHints hints;
@@ -158,11 +176,11 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   hints.closest_triangle = surface.empty() ? nullptr : &proximity.triangles();
   hints.supported_elsewhere = detached ? &sheets.supported : nullptr;
   record_support(measure_total_support(body, map.importance, map.force, in.weight, grid,
-                                       settings.supporting_distance, in.softness, hints),
+                                       settings.supporting_distance, in.softness, progress, hints),
                  m);
 
   const PenetrationMeasure penetration = measure_penetration(
-      body.positions, in.softness, surface, proximity, detached ? &sheets.cut : nullptr);
+      body.positions, in.softness, surface, proximity, progress, detached ? &sheets.cut : nullptr);
   m.penetrating_vertices =
       penetration.penetrating_vertices + sheets.penetration.penetrating_vertices;
   m.penetration = std::max(penetration.penetration, sheets.penetration.penetration);
@@ -170,10 +188,12 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 
   ElasticBedSettings bed_settings;
   bed_settings.band = kBand;
-  record_contact(
+  const ElasticBedResult bed =
       settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
-                            in.weight, surface, proximity, bed_settings),
-      m);
+                            in.weight, surface, proximity, bed_settings, progress);
+  record_contact(bed, m);
+  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
+  m.grid_contact_pressure = splat_contact_pressure(bed.contacts, surface, grid.vertices.size());
   return m;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "grid/seat_grid.h"
 #include "importance/importance_map.h"
 
@@ -41,7 +42,7 @@ struct SupportHints {
 SupportMeasure measure_total_support(const PosedBody& body, const std::vector<double>& importance,
                                      const std::vector<Eigen::Vector3d>& force, double weight,
                                      const SeatGrid& grid, double supporting_distance,
-                                     const std::vector<double>& softness,
+                                     const std::vector<double>& softness, const Progress& progress,
                                      const SupportHints& hints = SupportHints{});
 
 }  // namespace seat

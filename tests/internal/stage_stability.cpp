@@ -38,6 +38,8 @@ struct Motion {
 };
 
 double noise_amplitude = 0;
+// No host: nothing reports, nothing cancels.
+const seat::Progress kNone;
 
 PosedBody moved(const PosedBody& body, Motion& m) {
   PosedBody out = body;
@@ -99,7 +101,7 @@ Run prepare(const PosedBody& body) {
   r.body = body;
   seat_importance_params_t ip;
   seat_importance_params_init(&ip);
-  r.map = seat::compute_importance_map(body, seat::validate_importance_params(ip, body));
+  r.map = seat::compute_importance_map(body, seat::validate_importance_params(ip, body), kNone);
   seat_generate_params_t gp;
   seat_generate_params_init(&gp);
   r.settings.fit = seat::validate_generate_params(gp, body);
@@ -121,21 +123,23 @@ void compare(Run& a, Run& b, const Motion& m) {
   std::printf("importance: largest change %.3g of the largest\n", imp / largest);
   const std::vector<double>& sa = a.settings.metrics.softness;
   const std::vector<double>& sb = b.settings.metrics.softness;
-  seat::SeatGrid ta = seat::build_advanced_template(a.body, a.map.importance, sa, a.settings.fit);
-  seat::SeatGrid tb = seat::build_advanced_template(b.body, b.map.importance, sb, b.settings.fit);
+  seat::SeatGrid ta =
+      seat::build_advanced_template(a.body, a.map.importance, sa, a.settings.fit, kNone);
+  seat::SeatGrid tb =
+      seat::build_advanced_template(b.body, b.map.importance, sb, b.settings.fit, kNone);
   report("template", grid_move(ta, tb, m), m);
   print_planes(ta, tb, m);
   {
-    seat::SeatJudge j(a.body, a.map, a.settings.metrics);
+    seat::SeatJudge j(a.body, a.map, a.settings.metrics, kNone);
     const seat::SeatMetrics mt = j.score(ta);
     std::printf("  template share %.4f cut %.3g mm validity %u SI %u\n", mt.supported_weight_share,
                 1000 * mt.penetration, mt.validity, mt.self_intersecting_faces);
   }
-  seat::push_faces_out_of_body(a.body, sa, ta);
-  seat::push_faces_out_of_body(b.body, sb, tb);
+  seat::push_faces_out_of_body(a.body, sa, ta, kNone);
+  seat::push_faces_out_of_body(b.body, sb, tb, kNone);
   report("pushed out", grid_move(ta, tb, m), m);
   {
-    seat::SeatJudge j(a.body, a.map, a.settings.metrics);
+    seat::SeatJudge j(a.body, a.map, a.settings.metrics, kNone);
     const seat::SeatMetrics mt = j.score(ta);
     std::printf("  pushed-out share %.4f cut %.3g mm validity %u SI %u\n",
                 mt.supported_weight_share, 1000 * mt.penetration, mt.validity,
@@ -150,10 +154,11 @@ void compare(Run& a, Run& b, const Motion& m) {
       if (by_role[r] > 0.001) std::printf(" %d:%.3f", r, by_role[r]);
     std::printf("\n");
   }
-  seat::SeatJudge ja(a.body, a.map, a.settings.metrics), jb(b.body, b.map, b.settings.metrics);
+  seat::SeatJudge ja(a.body, a.map, a.settings.metrics, kNone),
+      jb(b.body, b.map, b.settings.metrics, kNone);
   seat::GeneratedSeat ga, gb;
-  seat::finish_seat(a.body, a.map, a.settings, ta, true, ja, seat::Progress{}, ga);
-  seat::finish_seat(b.body, b.map, b.settings, tb, true, jb, seat::Progress{}, gb);
+  seat::finish_seat(a.body, a.map, a.settings, ta, true, ja, kNone, ga);
+  seat::finish_seat(b.body, b.map, b.settings, tb, true, jb, kNone, gb);
   report("rings, armrests, cuts", grid_move(ga.grid, gb.grid, m), m);
   std::printf("  finished share %.4f / %.4f\n", ga.metrics.supported_weight_share,
               gb.metrics.supported_weight_share);
@@ -161,8 +166,8 @@ void compare(Run& a, Run& b, const Motion& m) {
               1000 * ga.metrics.penetration, (unsigned long long)ga.metrics.penetrating_vertices,
               1000 * gb.metrics.penetration, (unsigned long long)gb.metrics.penetrating_vertices,
               ga.metrics.validity, gb.metrics.validity);
-  seat::optimize_stage(a.settings, ja, seat::Progress{}, ga);
-  seat::optimize_stage(b.settings, jb, seat::Progress{}, gb);
+  seat::optimize_stage(a.settings, ja, kNone, ga);
+  seat::optimize_stage(b.settings, jb, kNone, gb);
   std::printf("optimize status %u/%u iterations %u/%u\n", ga.optimize.status, gb.optimize.status,
               ga.optimize.iterations, gb.optimize.iterations);
   report("optimized", grid_move(ga.grid, gb.grid, m), m);

@@ -73,8 +73,8 @@ namespace Seat.Tests {
                      Abi.SEAT_ERR_MISSING_ROLE, "required role pelvis" },
       new object[] { "scale", (Action<BodyData>)(d => d.UnitsPerMetre = 0.001),
                      Abi.SEAT_ERR_BODY_SCALE, "set units_per_metre = 1" },
-      new object[] { "mirrored", (Action<BodyData>)(d => d.ForwardAxis = Abi.SEAT_AXIS_POS_X),
-                     Abi.SEAT_ERR_MIRRORED, "the body is mirrored" },
+      new object[] { "rotated", (Action<BodyData>)(d => d.ForwardAxis = Abi.SEAT_AXIS_POS_X),
+                     Abi.SEAT_ERR_ROTATED, "the body looks rotated" },
       new object[] { "inverted", (Action<BodyData>)(d => {
                        var t = (int[])d.Triangles.Clone();
                        for (int i = 0; i < t.Length; i += 3) {
@@ -155,7 +155,7 @@ namespace Seat.Tests {
     [Test]
     public void EveryStatusHasItsName() {
       var codes = typeof(Abi).GetFields().Where(f => f.Name.StartsWith("SEAT_ERR_")).ToList();
-      Assert.AreEqual(26, codes.Count);
+      Assert.AreEqual(27, codes.Count);
       foreach (var f in codes) {
         var e = new SeatException((int)f.GetRawConstantValue(), "m");
         Assert.AreEqual(f.Name, e.StatusName);

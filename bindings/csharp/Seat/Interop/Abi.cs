@@ -8,8 +8,9 @@ namespace Seat.Interop {
   public static class Abi {
     // version: the header these declarations were written against
     public const uint SEAT_VERSION_MAJOR = 0;
-    public const uint SEAT_VERSION_MINOR = 6;
+    public const uint SEAT_VERSION_MINOR = 7;
     public const uint SEAT_VERSION_PATCH = 0;
+    public const uint SEAT_MAX_STRUCT_SIZE = 65536;
     public const uint SEAT_VERSION_NUMBER =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
     // status codes
@@ -40,6 +41,7 @@ namespace Seat.Interop {
     public const int SEAT_ERR_OUT_OF_RANGE = 24;
     public const int SEAT_ERR_UNSUPPORTABLE = 25;
     public const int SEAT_ERR_UNSUPPORTED_POSE = 26;
+    public const int SEAT_ERR_ROTATED = 27;
     // stages
     public const int SEAT_STAGE_IMPORTANCE = 0;
     public const int SEAT_STAGE_FIT = 1;

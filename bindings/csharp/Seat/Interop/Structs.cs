@@ -69,6 +69,7 @@ namespace Seat.Interop {
     public ulong[] role_vertex_count;
     public uint max_influences;
     public uint reserved0;
+    public ulong inward_normal_count;
   }
 
   [StructLayout(LayoutKind.Sequential)]
@@ -254,6 +255,32 @@ namespace Seat.Interop {
     public uint order_violations;
     public uint reserved_0_5;
     public double optimize_seconds;
+    public uint contact_held;
+    public uint reserved_0_7;
+  }
+
+  // ---- the printable solid (0.7.0)
+  [StructLayout(LayoutKind.Sequential)]
+  public struct seat_solid_params_t {
+    public uint struct_size;
+    public uint flags;
+    public double thickness;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 48)]
+    public byte[] reserved;
+  }
+
+  [StructLayout(LayoutKind.Sequential)]
+  public struct seat_solid_stats_t {
+    public uint struct_size;
+    public uint faces_left_out;
+    public ulong vertex_count;
+    public ulong triangle_count;
+    public double thickness;
+    public double volume;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)]
+    public double[] bbox_min;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)]
+    public double[] bbox_max;
   }
 
 }  // namespace Seat.Interop

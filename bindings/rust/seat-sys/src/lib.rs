@@ -149,8 +149,9 @@ abi_aliases! {
 abi_consts! {
     // version: the header these declarations were written against
     SEAT_VERSION_MAJOR: u32 = 0;
-    SEAT_VERSION_MINOR: u32 = 6;
+    SEAT_VERSION_MINOR: u32 = 7;
     SEAT_VERSION_PATCH: u32 = 0;
+    SEAT_MAX_STRUCT_SIZE: u32 = 65536;
     SEAT_VERSION_NUMBER: u32 =
         SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH;
     // status codes
@@ -181,6 +182,7 @@ abi_consts! {
     SEAT_ERR_OUT_OF_RANGE: seat_status_t = 24;
     SEAT_ERR_UNSUPPORTABLE: seat_status_t = 25;
     SEAT_ERR_UNSUPPORTED_POSE: seat_status_t = 26;
+    SEAT_ERR_ROTATED: seat_status_t = 27;
     // stages
     SEAT_STAGE_IMPORTANCE: i32 = 0;
     SEAT_STAGE_FIT: i32 = 1;
@@ -326,7 +328,7 @@ pub const fn SEAT_ROLE_BIT(role: i32) -> u32 {
     1u32 << role
 }
 
-abi_opaque!(seat_context_t, seat_body_t, seat_importance_t, seat_result_t);
+abi_opaque!(seat_context_t, seat_body_t, seat_importance_t, seat_result_t, seat_solid_t);
 
 abi_callbacks! {
     pub type seat_progress_fn = fn(user: *mut c_void, stage: i32, fraction: f64) -> i32;
@@ -380,6 +382,7 @@ abi_structs! {
         pub role_vertex_count: [u64; SEAT_ROLE_CAPACITY],
         pub max_influences: u32,
         pub reserved0: u32,
+        pub inward_normal_count: u64,
     }
     pub struct seat_joint_t {
         pub parent: i32,
@@ -534,6 +537,25 @@ abi_structs! {
         pub order_violations: u32,
         pub reserved_0_5: u32,
         pub optimize_seconds: f64,
+        pub contact_held: u32,
+        pub reserved_0_7: u32,
+    }
+    // 0.7.0: the printable solid
+    pub struct seat_solid_params_t {
+        pub struct_size: u32,
+        pub flags: u32,
+        pub thickness: f64,
+        pub reserved: [u8; 48],
+    }
+    pub struct seat_solid_stats_t {
+        pub struct_size: u32,
+        pub faces_left_out: u32,
+        pub vertex_count: u64,
+        pub triangle_count: u64,
+        pub thickness: f64,
+        pub volume: f64,
+        pub bbox_min: [f64; 3],
+        pub bbox_max: [f64; 3],
     }
 }
 
@@ -613,4 +635,24 @@ abi_functions! {
                                         capacity: u64, written: *mut u64) -> seat_status_t;
     pub fn seat_result_metrics(result: *const seat_result_t, metrics: *mut seat_metrics_t)
         -> seat_status_t;
+    // 0.7.0
+    pub fn seat_result_copy_body_contact_pressure(result: *const seat_result_t, dst: *mut f64,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_result_copy_seat_contact_pressure(result: *const seat_result_t, dst: *mut f64,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_solid_params_init(params: *mut seat_solid_params_t);
+    pub fn seat_solid_create(ctx: *mut seat_context_t, result: *const seat_result_t,
+                             params: *const seat_solid_params_t, out: *mut *mut seat_solid_t)
+        -> seat_status_t;
+    pub fn seat_solid_destroy(solid: *mut seat_solid_t);
+    pub fn seat_solid_max_thickness(ctx: *mut seat_context_t, result: *const seat_result_t,
+                                    thickness: *mut f64) -> seat_status_t;
+    pub fn seat_solid_stats(solid: *const seat_solid_t, stats: *mut seat_solid_stats_t)
+        -> seat_status_t;
+    pub fn seat_solid_copy_vertices(solid: *const seat_solid_t, dst: *mut f64, capacity: u64,
+                                    written: *mut u64) -> seat_status_t;
+    pub fn seat_solid_copy_triangles(solid: *const seat_solid_t, dst: *mut u32, capacity: u64,
+                                     written: *mut u64) -> seat_status_t;
 }

@@ -252,10 +252,10 @@ const BODY_ERRORS: &[(&str, Change, i32, &str)] = &[
     ),
     ("scale", |a| a.units_per_metre = 0.001, sys::SEAT_ERR_BODY_SCALE, "set units_per_metre = 1"),
     (
-        "mirrored",
+        "rotated",
         |a| a.forward_axis = sys::SEAT_AXIS_POS_X,
-        sys::SEAT_ERR_MIRRORED,
-        "the body is mirrored",
+        sys::SEAT_ERR_ROTATED,
+        "the body looks rotated",
     ),
     (
         "inverted",
@@ -357,7 +357,7 @@ fn call_errors() {
 fn every_status_has_its_name() {
     let codes: Vec<(&str, sys::Value)> =
         sys::CONSTANTS.iter().filter(|(n, _)| n.starts_with("SEAT_ERR_")).cloned().collect();
-    assert_eq!(codes.len(), 26);
+    assert_eq!(codes.len(), 27);
     for (name, code) in codes {
         let code = match code {
             sys::Value::Integer(code) => code,
