@@ -21,12 +21,15 @@ enum { kStages = 4, kRuns = 3 };
    hundredths; a stage without cancel points in its loops gives about the
    part of the stage still to run). */
 static const double kLatencyShare = 0.2;
-/* Below this a latency passes whatever the stage: a quarter of the 20 ms
-   promised at 200k vertices (docs/cancel.md). The optimisation's cancel
-   point is Ceres's iteration callback, and one iteration on the 12k-vertex
-   manikin takes about 2 ms of CPU on a loaded machine, so a 2 ms floor
-   failed a sound library at random. */
-static const double kLatencyFloor = 0.005;
+/* Below this a latency passes whatever the stage: half of the 20 ms
+   promised at 200k vertices (docs/cancel.md). The optimisation stops only
+   between Ceres iterations, after the validity test and the problem's
+   set-up: 2-9 ms of CPU on this 50k-vertex manikin when the machine is
+   busy, so a tighter floor failed a library that meets the promise at
+   random.
+   Before the cancel points the stages' latencies were 17-26 ms at this
+   size, over this floor and over their share. */
+static const double kLatencyFloor = 0.010;
 
 static double clock_seconds(clockid_t clock) {
   struct timespec t;
@@ -172,7 +175,12 @@ static void cancel_is_prompt_in_every_stage(void** state) {
       const double allowed = kLatencyShare * duration[stage];
       printf("# %s at %.0f%% of %.1f ms: median latency %.2f ms over %d\n", seat_stage_name(stage),
              100 * kPoints[p], 1e3 * duration[stage], 1e3 * l, cancelled);
-      if (l > kLatencyFloor && l > allowed) {
+      /* Under SEAT_TEST_QUICK (memcheck, the sanitizers: .ci/run) the cancel
+         paths run for their memory checks, but Valgrind runs one thread at a
+         time, so the requesting thread waits for the generating one to yield
+         and the latency it measures is the scheduler's; the native runs judge
+         it. */
+      if (!seat_test_quick() && l > kLatencyFloor && l > allowed) {
         fail_msg("a cancel %.0f%% into the %s stage (%.1f ms) took %.1f ms, over %.0f%% of it",
                  100 * kPoints[p], seat_stage_name(stage), 1e3 * duration[stage], 1e3 * l,
                  100 * kLatencyShare);

@@ -216,16 +216,47 @@ static double largest_move(const grid* a, const grid* b) {
   return most;
 }
 
+/* The largest move of a vertex that is no corner of a supporting face. */
+static double largest_move_off_support(seat_context_t* ctx, const seat_body_t* body, const grid* a,
+                                       const grid* b) {
+  seat_result_t* r = NULL;
+  assert_int_equal(seat_generate(ctx, body, NULL, NULL, &r), SEAT_OK);
+  const uint64_t faces = (uint64_t)b->rows * b->cols;
+  seat_face_t* f = malloc(sizeof(seat_face_t) * faces);
+  uint64_t written = 0;
+  assert_int_equal(seat_result_copy_faces(r, f, faces, &written), SEAT_OK);
+  seat_result_destroy(r);
+  const uint32_t C = b->cols;
+  char* corner = calloc((size_t)(b->rows + 1) * (C + 1), 1);
+  for (uint32_t i = 0; i < b->rows; ++i)
+    for (uint32_t j = 0; j < C; ++j)
+      if (f[i * C + j].kind == SEAT_FACE_SUPPORT)
+        corner[i * (C + 1) + j] = corner[(i + 1) * (C + 1) + j] =
+            corner[(i + 1) * (C + 1) + j + 1] = corner[i * (C + 1) + j + 1] = 1;
+  double most = 0;
+  for (uint64_t i = 0; i < (uint64_t)(b->rows + 1) * (C + 1); ++i) {
+    const double d = edge(a->v + 3 * i, b->v + 3 * i);
+    if (!corner[i] && d > most) most = d;
+  }
+  free(corner);
+  free(f);
+  return most;
+}
+
 static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_RECLINED_110);
   grid fitted = generate_fitted(ctx, body);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
-  p.data_factor = 1e6; /* a huge data term: nothing may move */
+  p.data_factor = 1e6; /* a huge data term: the solver moves nothing */
   grid held = generate(ctx, body, &p);
   assert_int_equal(held.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
-  assert_true(largest_move(&fitted, &held) < 1e-4);
+  /* and the planar step after it only the supporting faces' corners, which
+     it makes planar within 1 % (docs/template.md, "Planar supporting faces") */
+  assert_true(held.m.max_support_planarity <= 0.01);
+  assert_true(fitted.m.max_support_planarity > 0.01);
+  assert_true(largest_move_off_support(ctx, body, &fitted, &held) < 1e-4);
   assert_true(fabs(held.m.visual_error_after - held.m.visual_error_before) <
               1e-3 * held.m.visual_error_before);
   /* raising f_S lowers VE, solved to convergence so only f_S decides */
@@ -362,12 +393,22 @@ typedef struct {
   seat_result_t* result;
   struct timespec returned;
   volatile int fitting; /* set by the callback once the fit has started */
+  volatile int asked;   /* set once the cancel has been requested */
 } cancel_job;
 
 static int32_t note_fit(void* user, int32_t stage, double fraction) {
   (void)fraction;
   cancel_job* job = user;
-  if (stage >= SEAT_STAGE_FIT) __atomic_store_n(&job->fitting, 1, __ATOMIC_RELEASE);
+  if (stage >= SEAT_STAGE_FIT && !__atomic_load_n(&job->fitting, __ATOMIC_ACQUIRE)) {
+    __atomic_store_n(&job->fitting, 1, __ATOMIC_RELEASE);
+    /* The fit waits (at most 10 s) for the request, so it lands inside the
+       call: under Valgrind, which runs one thread at a time, the requesting
+       thread could otherwise be left waiting until the call had returned. */
+    for (int i = 0; i < 100000 && !__atomic_load_n(&job->asked, __ATOMIC_ACQUIRE); ++i) {
+      const struct timespec pause = {0, 100000};
+      nanosleep(&pause, NULL);
+    }
+  }
   return 0;
 }
 
@@ -402,6 +443,7 @@ static void cancel_from_another_thread(void** state) {
   struct timespec asked;
   clock_gettime(CLOCK_MONOTONIC, &asked);
   assert_int_equal(seat_context_request_cancel(ctx), SEAT_OK);
+  __atomic_store_n(&job.asked, 1, __ATOMIC_RELEASE);
   assert_int_equal(pthread_join(t, NULL), 0);
   assert_int_equal(job.status, SEAT_ERR_CANCELLED);
   assert_null(job.result);

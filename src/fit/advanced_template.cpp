@@ -20,6 +20,8 @@ namespace {
 
 constexpr int kLegRows = 3;
 constexpr int kFirstUpperRow = SEAT_ROW_SEAT;
+constexpr uint32_t kMergedBit[kLegRows] = {SEAT_STRUCTURE_MERGED_FEET, SEAT_STRUCTURE_MERGED_SHINS,
+                                           SEAT_STRUCTURE_MERGED_THIGHS};
 // Collision vertices count over the relevant footprint plus this margin (m).
 constexpr double kFootprintMargin = 0.03;
 // The outer columns' least width, and how far past the part's edge they go (m).
@@ -78,12 +80,23 @@ class Builder {
   SeatGrid build();
 
  private:
+  // A leg rest's feet row runs on along the shins, under the heels.
+  int direction_row(int row) const {
+    return s_.variant.leg_rest && row == SEAT_ROW_FEET ? SEAT_ROW_SHINS : row;
+  }
   Eigen::Vector3d row_direction(int row, int side) const {
-    return seat::row_direction(body_, row, side);
+    return seat::row_direction(body_, direction_row(row), side);
   }
   Eigen::Vector3d lateral(int row) const { return lateral_axis(body_, row); }
   Eigen::Vector3d support_normal(int row, int side) const {
-    return seat::support_normal(body_, row, side);
+    return seat::support_normal(body_, direction_row(row), side);
+  }
+  // The fallback ladder's rows on the skeleton's support plane (a leg rest's
+  // shin and feet rows among them).
+  bool skeleton(int row) const {
+    const uint32_t leg_rest = (1u << SEAT_ROW_FEET) | (1u << SEAT_ROW_SHINS);
+    const uint32_t rows = s_.variant.skeleton_rows | (s_.variant.leg_rest ? leg_rest : 0u);
+    return (rows >> row) & 1u;
   }
   Selection select(uint32_t mask, const Eigen::Vector3d& support) const {
     return select_relevant(index_, mask, support, total_importance_);
@@ -99,6 +112,8 @@ class Builder {
   void fit_leg_row(int row, int side);
   void fit_merged_leg_row(int row);
   void merge_crossed_legs();
+  void merge_all_leg_rows();
+  void level_leg_rest();
   int kept_rows() const;
   void fit_upper_centres();
   void set_leg_lines(int row);
@@ -249,7 +264,7 @@ void Builder::fit_leg_row(int row, int side) {
   const Eigen::Vector3d lat = lateral(row);
   SegmentPoints pts = points_for(ids, collision_roles(row, side), dir, lat, row);
   keep_collision_between_joints(pts, row, side);
-  PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
+  PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak || skeleton(row), support);
   Segment& seg = seg_[row][side < 0 ? 0 : 2];
   seg.fitted = true;
   seg.fit = fit;
@@ -264,7 +279,7 @@ void Builder::fit_merged_leg_row(int row) {
   const Eigen::Vector3d dir = row_direction(row, 0);
   SegmentPoints pts = points_for(ids, collision_roles(row, 0), dir, lateral(row), row);
   keep_collision_between_joints(pts, row, 0);
-  const PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak, support);
+  const PlaneFit fit = fit_segment(pts, PlaneContext{}, sel.weak || skeleton(row), support);
   for (int c = 0; c < 3; ++c) {
     seg_[row][c].fitted = true;
     seg_[row][c].fit = fit;
@@ -286,8 +301,6 @@ void Builder::fit_leg_rows() {
 // the fitted planes as in the thesis: a crossed thigh's loaded vertices sit
 // near the hip, so its plane's centre says little about where the leg lies.
 void Builder::merge_crossed_legs() {
-  static constexpr uint32_t kMergedBit[kLegRows] = {
-      SEAT_STRUCTURE_MERGED_FEET, SEAT_STRUCTURE_MERGED_SHINS, SEAT_STRUCTURE_MERGED_THIGHS};
   static constexpr int32_t kBone[kLegRows][2] = {{SEAT_ROLE_FOOT_L, SEAT_ROLE_FOOT_R},
                                                  {SEAT_ROLE_SHIN_L, SEAT_ROLE_SHIN_R},
                                                  {SEAT_ROLE_THIGH_L, SEAT_ROLE_THIGH_R}};
@@ -301,6 +314,38 @@ void Builder::merge_crossed_legs() {
     if (std::abs((mr - ml).dot(across)) >= s_.crossed_legs_distance) continue;
     fit_merged_leg_row(row);
     structure_ |= kMergedBit[row];
+  }
+}
+
+// The fallback ladder's merged legs: Algorithm 6.4's one plane per row for
+// every leg row, whatever the distance between the legs.
+void Builder::merge_all_leg_rows() {
+  for (int row = 0; row < kLegRows; ++row) {
+    if (merged_[row]) continue;
+    fit_merged_leg_row(row);
+    structure_ |= kMergedBit[row];
+  }
+}
+
+// A leg rest (docs/template.md, "The fallback ladder"): the feet and shin
+// rows of each leg (or of both, merged) share the lower of their two
+// skeleton planes, which have the same normal, so one flat rest clears the
+// calf and the heel; two parallel planes would leave a step at the ankle.
+void Builder::level_leg_rest() {
+  for (int c : {0, 1, 2}) {
+    if (c == 1 && !merged_[SEAT_ROW_FEET]) continue;
+    if (c != 1 && merged_[SEAT_ROW_FEET] != merged_[SEAT_ROW_SHINS]) return;
+    Plane& feet = seg_[SEAT_ROW_FEET][c].fit.plane;
+    Plane& shins = seg_[SEAT_ROW_SHINS][c].fit.plane;
+    const Eigen::Vector3d n = shins.normal;
+    const double lower = std::min(n.dot(feet.centre), n.dot(shins.centre));
+    for (int row : {SEAT_ROW_FEET, SEAT_ROW_SHINS}) {
+      Plane& plane = seg_[row][c].fit.plane;
+      const Eigen::Vector3d shift = n * (lower - n.dot(plane.centre));
+      plane.centre += shift;
+      RowFrame& frame = merged_[row] ? upper_frame_[row] : leg_frame_[row][c == 0 ? 0 : 1];
+      if (!merged_[row] || c == 1) frame.centre += shift;
+    }
   }
 }
 
@@ -379,7 +424,7 @@ void Builder::fit_upper_centres() {
       Eigen::Vector3d side = lat - dir * lat.dot(dir);
       ctx.side = side.norm() > kZeroLength ? Eigen::Vector3d(side.normalized()) : rough.side;
     }
-    const PlaneFit fit = fit_segment(centre, ctx, sel.weak, support);
+    const PlaneFit fit = fit_segment(centre, ctx, sel.weak || skeleton(row), support);
     seg_[row][1].fitted = true;
     seg_[row][1].fit = fit;
     row_relevant_[row] = ids;
@@ -427,8 +472,8 @@ void Builder::set_upper_lines(int row, const RowFrame& f) {
   // past the part's own edge: a seat wider than the hips is sat beside by the
   // hands hanging there (docs/template.md).
   const double inner = f.width * s_.inner_width_fraction;
-  const double outer = std::min(inner + s_.border_width,
-                                std::max(inner + kMinOuterWidth, 0.5 * f.width + kEdgeMargin));
+  const double edge = s_.variant.narrow_outer ? 0.5 * f.width : 0.5 * f.width + kEdgeMargin;
+  const double outer = std::min(inner + s_.border_width, std::max(inner + kMinOuterWidth, edge));
   const std::array<double, 4> offsets = {-outer, -inner, inner, outer};
   for (int j = 0; j < 4; ++j) {
     ColumnLine& l = lines_[row][j];
@@ -451,7 +496,8 @@ void Builder::set_leg_lines(int row) {
     const RowFrame& f = leg_frame_[row][leg];
     const double towards_middle = leg == 0 ? 1.0 : -1.0;
     const double inner = towards_middle * 0.5 * f.width;
-    const double outer = inner - towards_middle * std::max(f.width, s_.border_width);
+    const double own = s_.variant.narrow_outer ? f.width : std::max(f.width, s_.border_width);
+    const double outer = inner - towards_middle * own;
     const int j_inner = leg == 0 ? 1 : 2, j_outer = leg == 0 ? 0 : 3;
     for (int pass = 0; pass < 2; ++pass) {
       ColumnLine& l = lines_[row][pass == 0 ? j_inner : j_outer];
@@ -503,7 +549,7 @@ void Builder::fit_upper_outer(int row, int side) {
   }
   Segment& seg = seg_[row][col];
   seg.fitted = true;
-  if (ids.size() < 3) {
+  if (ids.size() < 3 || skeleton(row)) {
     seg.fit = seg_[row][1].fit;  // nothing to the side: continue the centre
     seg.fit.method = SEAT_FIT_FIXED_RANSAC;
     seg.fit.supported_weight = 0;
@@ -541,6 +587,8 @@ void Builder::fit_upper_outer(int row, int side) {
 SeatGrid Builder::build() {
   fit_leg_rows();
   if (s_.special_cases) merge_crossed_legs();
+  if (s_.variant.merge_legs) merge_all_leg_rows();
+  if (s_.variant.leg_rest) level_leg_rest();
   rows_ = kept_rows();
   if (rows_ == SEAT_ROW_LOWER_BACK) structure_ |= SEAT_STRUCTURE_STOOL;
   fit_upper_centres();
@@ -576,6 +624,7 @@ SeatGrid Builder::assemble() const {
   g.cols = 3;
   g.fitted_rows = g.rows;
   g.structure = structure_;
+  if (s_.variant.leg_rest) g.structure |= SEAT_STRUCTURE_LEG_REST;
   g.floor_z = s_.floor_z;
   for (int k = 0; k <= rows_; ++k) {
     for (int j = 0; j < 4; ++j) g.vertices.push_back(vertex(k, j));

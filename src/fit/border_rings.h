@@ -17,7 +17,8 @@ SeatGrid extrude_border_ring(const SeatGrid& grid, double width);
 // vertex)) on the axis-aligned rectangle around the grid's footprint. Along
 // each side they keep the order of the vertices above them, at least
 // min_spacing apart: a small quadratic programme solved exactly (isotonic
-// regression with bounds).
+// regression with bounds). The rectangle's back edge stands behind a back
+// that leans forward over the seat (docs/template.md, "The back skirt").
 SeatGrid add_ground_ring(const SeatGrid& grid, double min_spacing);
 
 }  // namespace seat

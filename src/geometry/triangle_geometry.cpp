@@ -1,5 +1,5 @@
-// Triangle primitives for the seat metrics (docs/metrics.md, "Validity" and
-// "Penetration").
+// Triangle primitives for the seat metrics (docs/metrics.md, "Penetration") and
+// the solid's checks (docs/solid.md).
 #include "geometry/triangle_geometry.h"
 
 #include <Eigen/Geometry>

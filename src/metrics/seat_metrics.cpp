@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "body/mesh_geometry.h"
+#include "core/checked_fill.h"
 #include "core/error.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
@@ -70,8 +71,9 @@ void check_vertex_inputs(const PosedBody& body, const ImportanceMap& map,
 struct VertexInputs {
   VertexInputs(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
                const Progress& progress)
-      : zero(settings.softness.empty() || map.vertex_stiffness.empty() ? body.positions.size() : 0,
-             0.0),
+      : zero(settings.softness.empty() || map.vertex_stiffness.empty()
+                 ? filled_checked(body.positions.size(), 0.0, progress)
+                 : std::vector<double>()),
         own_area(map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles, progress)
                                          : std::vector<double>()),
         softness(settings.softness.empty() ? zero : settings.softness),
@@ -91,13 +93,18 @@ struct VertexInputs {
   const double weight;  // M g, newtons
 };
 
-void record_validity(const SeatGrid& grid, double min_edge_length, SeatMetrics& m) {
-  const GridValidity validity = check_grid_validity(grid, min_edge_length);
+void record_validity(const SeatGrid& grid, double min_edge_length, const Progress& progress,
+                     SeatMetrics& m) {
+  const GridValidity validity = check_grid_validity(grid, min_edge_length, &progress);
   m.validity = validity.validity;
   m.self_intersecting_faces = validity.self_intersecting_faces;
   m.non_convex_faces = validity.non_convex_faces;
   m.short_edges = validity.short_edges;
   m.min_edge_length = validity.min_edge_length;
+  m.self_intersecting_triangle_pairs = validity.self_intersecting_triangle_pairs;
+  m.max_planarity = validity.max_planarity;
+  m.max_support_planarity = validity.max_support_planarity;
+  m.intersecting_faces = validity.intersecting;
 }
 
 // The faces outside the grid (the initial model's armrests) are open sheets
@@ -161,7 +168,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   check_vertex_inputs(body, map, settings);
   const VertexInputs in(body, map, settings, progress);
   SeatMetrics m;
-  record_validity(grid, settings.min_edge_length, m);
+  record_validity(grid, settings.min_edge_length, progress, m);
   SheetMeasures sheets =
       measure_sheets(body, map, grid, in, settings.supporting_distance, progress);
   const bool detached = !grid.detached.empty();

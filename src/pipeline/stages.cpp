@@ -12,7 +12,11 @@
 #include "fit/border_rings.h"
 #include "fit/detached_armrests.h"
 #include "fit/initial_template.h"
+#include "fit/kneeling_pad.h"
 #include "fit/penetration_repair.h"
+#include "fit/planar_seat.h"
+#include "fit/pose_screening.h"
+#include "pipeline/fallback_ladder.h"
 
 namespace seat {
 namespace {
@@ -28,14 +32,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool broken(const SeatMetrics& m) { return m.penetrating_vertices > 0 || m.validity != 0; }
-
 // Armrests and rings on the fitted grid: the geometry, before any scoring.
 // The advanced model's armrests become grid columns (4.3.4); the initial
 // model's stay apart and are joined last, to the finished seat face (4.2.4).
 SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSettings& settings,
                     const std::vector<double>& softness, SeatGrid grid, bool armrests,
-                    const Progress& progress) {
+                    std::array<uint32_t, 2>& codes, const Progress& progress) {
   const bool detached = settings.model == SEAT_MODEL_INITIAL;
   std::array<ArmrestFit, 2> fits;
   if (armrests) {
@@ -52,6 +54,7 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
   const std::vector<uint8_t> floor = settings.border ? outer_ring(grid) : std::vector<uint8_t>();
   make_faces_convex(grid, settings.border ? &floor : nullptr);
   if (armrests && detached) attach_detached_armrests(body, softness, fits, grid, progress);
+  codes = {fits[0].code, fits[1].code};
   return grid;
 }
 
@@ -59,6 +62,25 @@ SeatGrid build_grid(const PosedBody& body, const ImportanceMap& map, const FitSe
 // fit achieved: no cut, a valid grid, the supported share of body weight
 // within one point (docs/optimize.md, "In the pipeline").
 constexpr double kMaxShareLoss = 0.01;
+
+// The planar candidates' contact costs (fit/planar_seat.h), tried in turn:
+// the corners that carry the body held hardest first, then softer, then
+// the plain least change; the first seat that is sound is kept.
+constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
+
+// A planar seat keeps what the seat it came from achieved: the supported
+// share within a point, and the share the elastic bed carries (up to all
+// the weight: where it settled carrying more, carrying all of it keeps
+// that) within a tenth of the weight. The bed settles by iterations, and
+// millimetre moves shift its share by several points either way
+// (docs/template.md, "Planar supporting faces"); the bound keeps a planar
+// seat from making it collapse.
+constexpr double kMaxBedLoss = 0.1;
+
+bool keeps_achievement(const SeatMetrics& before, const SeatMetrics& planar) {
+  return before.supported_weight_share - planar.supported_weight_share <= kMaxShareLoss &&
+         std::min(before.contact_weight_share, 1.0) - planar.contact_weight_share <= kMaxBedLoss;
+}
 
 uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized) {
   if (optimized.penetrating_vertices > 0) return SEAT_OPTIMIZE_REJECTED_CUT;
@@ -72,12 +94,13 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
 void optimize_seat(const OptimizeSettings& settings, const Progress& progress, SeatJudge& judge,
                    GeneratedSeat& out) {
   OptimizeReport& r = out.optimize;
-  if (broken(out.metrics)) {
+  if (seat_is_broken(out.metrics)) {
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
     return;
   }
   OptimizeSettings run = settings;
   run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
+  run.cancel = &progress;
   const auto start = std::chrono::steady_clock::now();
   OptimizeResult solved = refine_grid(out.grid, run);
   r.seconds = seconds_since(start);
@@ -105,6 +128,24 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
   out.metrics = std::move(m);
 }
 
+// One planar candidate of the seat (docs/template.md, "Planar supporting
+// faces"): the supporting faces projected with the corners near the body
+// costing contact_cost more to move, the cuts that left cleared and the
+// faces projected again; true when it is not broken.
+bool planar_candidate(const PosedBody& body, const std::vector<double>& softness, bool border,
+                      double contact_cost, const Progress& progress, SeatJudge& judge,
+                      SeatGrid& planar, SeatMetrics& m) {
+  const std::vector<uint8_t> floor = border ? outer_ring(planar) : std::vector<uint8_t>();
+  planarize_seat(body, planar, border, contact_cost, progress);
+  m = judge.score(planar);
+  if (m.penetrating_vertices > 0 && m.validity == 0 &&
+      clear_cuts(body, softness, planar, border ? &floor : nullptr, progress, &m.face_cuts)) {
+    planarize_seat(body, planar, border, contact_cost, progress);
+    m = judge.score(planar);
+  }
+  return !seat_is_broken(m);
+}
+
 }  // namespace
 
 SeatMetrics SeatJudge::score(const SeatGrid& grid) {
@@ -130,6 +171,9 @@ SeatGrid fit_template(const PosedBody& body, const ImportanceMap& map, const Sea
   SeatGrid grid = s.fit.model == SEAT_MODEL_INITIAL
                       ? build_initial_template(body, map.importance, softness, s.fit, progress)
                       : build_advanced_template(body, map.importance, softness, s.fit, progress);
+  // Feet tucked under: a kneeling seat (docs/template.md, "Beyond the thesis").
+  if (s.fit.model == SEAT_MODEL_ADVANCED && feet_under_body(body))
+    lay_kneeling_pad(body, softness, grid);
   progress.report(SEAT_STAGE_FIT, kFitTemplateBuilt);
   push_faces_out_of_body(body, softness, grid, progress);
   progress.report(SEAT_STAGE_FIT, kFitPushedOut);
@@ -143,7 +187,7 @@ void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSett
                  const SeatGrid& fitted, bool armrests, SeatJudge& judge, const Progress& progress,
                  GeneratedSeat& out) {
   const std::vector<double>& softness = s.metrics.softness;
-  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests, progress);
+  out.grid = build_grid(body, map, s.fit, softness, fitted, armrests, out.armrests, progress);
   progress.report(SEAT_STAGE_FIT, kFitRingsBuilt);
   out.metrics = judge.score(out.grid);
   progress.report(SEAT_STAGE_FIT, kFitScored);
@@ -152,11 +196,6 @@ void finish_seat(const PosedBody& body, const ImportanceMap& map, const SeatSett
   const bool moved = clear_cuts(body, softness, out.grid, s.fit.border ? &floor : nullptr, progress,
                                 &out.metrics.face_cuts);
   if (moved) out.metrics = judge.score(out.grid);
-}
-
-bool armrest_broke_seat(const GeneratedSeat& seat) {
-  const uint32_t armrest_bits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
-  return broken(seat.metrics) && (seat.grid.structure & armrest_bits);
 }
 
 void refuse_broken_seat(const SeatMetrics& m) {
@@ -187,6 +226,27 @@ void optimize_stage(const SeatSettings& s, SeatJudge& judge, const Progress& pro
     optimize_seat(s.optimize, progress, judge, out);
   } else {
     progress.report(SEAT_STAGE_METRICS, 0.0);
+  }
+}
+
+// The seat's supporting faces made planar, the optimisation stage's last
+// step (docs/template.md, "Planar supporting faces"): the first candidate
+// that is sound and keeps what the seat achieved is the seat; where none
+// does, the seat stays as it is.
+void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
+                  GeneratedSeat& out) {
+  if (!s.fit.optimize || seat_is_broken(out.metrics)) return;
+  for (size_t k = 0; k < kContactCosts.size(); ++k) {
+    progress.report(SEAT_STAGE_METRICS, (k + 1.0) / (kContactCosts.size() + 1.0));
+    SeatGrid planar = out.grid;
+    SeatMetrics m;
+    if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], progress,
+                         judge, planar, m) &&
+        keeps_achievement(out.metrics, m)) {
+      out.grid = std::move(planar);
+      out.metrics = std::move(m);
+      return;
+    }
   }
 }
 

@@ -255,8 +255,15 @@ namespace Seat.Interop {
     public uint order_violations;
     public uint reserved_0_5;
     public double optimize_seconds;
+    // 0.7.0
     public uint contact_held;
     public uint reserved_0_7;
+    public uint fit_step;
+    public uint armrest_left;
+    public uint armrest_right;
+    public uint self_intersecting_triangle_pairs;
+    public double max_planarity;
+    public double max_support_planarity;
   }
 
   // ---- the printable solid (0.7.0)
