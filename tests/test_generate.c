@@ -144,7 +144,7 @@ static const struct {
 } kPoseExpectations[] = {
     {SEAT_POSE_UPRIGHT, 0.6},
     {SEAT_POSE_RECLINED_100, 0.6},
-    {SEAT_POSE_RECLINED_110, 0.59}, /* 59.9 % (110 kg): the smooth plane fit */
+    {SEAT_POSE_RECLINED_110, 0.6},
     {SEAT_POSE_RECLINED_120, 0.55}, /* 55.7 % (1.95 m) */
     {SEAT_POSE_LEGS_ON_FOOTREST, 0.65},
     {SEAT_POSE_ASYMMETRIC_LEGS, 0.6},
