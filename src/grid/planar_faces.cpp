@@ -24,6 +24,12 @@ namespace {
 constexpr uint32_t kMaxIterations = 12;
 constexpr double kTarget = 0.005;
 constexpr double kDone = 0.0055;
+// A face the projection moved onto the target stays there to the last
+// digit; whether rounding leaves it a hair inside or outside must not
+// decide whether the next step holds it (a host's cos(pi / 2) = 6e-17 had
+// moved the seat 2 um, docs/stability.md). A face this close to the
+// target (relative) is held at its gap; one farther inside is free.
+constexpr double kHeldBand = 1e-6;
 // Keeps the normal equations regular where two faces share all their free
 // corners (their rows are unit-sized).
 constexpr double kRegularisation = 1e-12;
@@ -56,8 +62,8 @@ bool face_gap(const SeatGrid& g, uint32_t r, uint32_t c, Gap& out) {
   out.normal = n.normalized();
   const double gap = 0.5 * out.normal.dot((b + d) - (a + cc));
   const double allowed = kTarget * 0.5 * ((cc - a).norm() + (d - b).norm());
-  if (std::abs(gap) <= allowed) return false;
-  out.value = gap > 0 ? gap - allowed : gap + allowed;
+  if (std::abs(gap) <= allowed * (1.0 - kHeldBand)) return false;
+  out.value = gap > 0 ? std::max(gap - allowed, 0.0) : std::min(gap + allowed, 0.0);
   return true;
 }
 
