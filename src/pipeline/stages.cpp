@@ -3,6 +3,7 @@
 // their scores (7.1.1), with the progress reports that keep a cancel prompt.
 #include "pipeline/stages.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 
@@ -69,7 +70,9 @@ constexpr double kMaxShareLoss = 0.01;
 constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
 
 // A planar seat keeps what the seat it came from achieved: the supported
-// share within a point, and the share the elastic bed carries (up to all
+// share within a point, of that seat and of the fitted seat the
+// optimisation started from (the optimised seat may already have spent
+// most of its point), and the share the elastic bed carries (up to all
 // the weight: where it settled carrying more, carrying all of it keeps
 // that) within a tenth of the weight. The bed settles by iterations, and
 // millimetre moves shift its share by several points either way
@@ -77,8 +80,9 @@ constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
 // seat from making it collapse.
 constexpr double kMaxBedLoss = 0.1;
 
-bool keeps_achievement(const SeatMetrics& before, const SeatMetrics& planar) {
-  return before.supported_weight_share - planar.supported_weight_share <= kMaxShareLoss &&
+bool keeps_achievement(const SeatMetrics& before, double fitted_share, const SeatMetrics& planar) {
+  const double reference = std::max(before.supported_weight_share, fitted_share);
+  return reference - planar.supported_weight_share <= kMaxShareLoss &&
          std::min(before.contact_weight_share, 1.0) - planar.contact_weight_share <= kMaxBedLoss;
 }
 
@@ -242,7 +246,7 @@ void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progr
     SeatMetrics m;
     if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], progress,
                          judge, planar, m) &&
-        keeps_achievement(out.metrics, m)) {
+        keeps_achievement(out.metrics, out.optimize.supported_weight_share_before, m)) {
       out.grid = std::move(planar);
       out.metrics = std::move(m);
       return;
