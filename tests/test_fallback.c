@@ -149,16 +149,18 @@ static void merged_legs_step(void** state) {
   assert_int_equal(m.structure & merged, merged);
 }
 
-/* The third step: legs stretched out in front, rising 11 degrees, the feet
+/* The third step: legs stretched out in front, rising 6 degrees, the feet
    off a floor 35 cm below the buttocks (a lounge chair). The template's feet
-   row stood in front of the soles and cut 112.9 mm into the feet (19
-   self-intersecting faces), merging did not help; the leg rest, flat under
-   each calf and heel, is valid and carries the body. */
+   row stood in front of the soles and cut 116.2 mm into the feet (and
+   intersected itself), merging did not help (110.8 mm); the leg rest, flat
+   under each calf and heel, is valid and carries the body. Rising 11
+   degrees, as this body did before the smooth plane fit, the leg rest
+   intersects itself and skeleton_rows seats it (docs/template.md). */
 static void leg_rest_step(void** state) {
-  const aimed_bone_t bones[] = {{SEAT_ROLE_THIGH_L, {-1, 0, 0.2}},
-                                {SEAT_ROLE_THIGH_R, {-1, 0, 0.2}},
-                                {SEAT_ROLE_SHIN_L, {-1, 0, 0.2}},
-                                {SEAT_ROLE_SHIN_R, {-1, 0, 0.2}}};
+  const aimed_bone_t bones[] = {{SEAT_ROLE_THIGH_L, {-1, 0, 0.1}},
+                                {SEAT_ROLE_THIGH_R, {-1, 0, 0.1}},
+                                {SEAT_ROLE_SHIN_L, {-1, 0, 0.1}},
+                                {SEAT_ROLE_SHIN_R, {-1, 0, 0.1}}};
   const seat_metrics_t m = generate_aimed(*state, bones, 4, -0.35);
   check_valid(&m);
   check_step(&m, SEAT_FIT_STEP_LEG_REST);
@@ -166,15 +168,17 @@ static void leg_rest_step(void** state) {
   assert_true(m.contact_weight_share >= 0.5);
 }
 
-/* The fourth step: the arms hanging at the sides, the forearms 14 degrees
-   back from vertical. The outer columns, 2 cm wider than the trunk, cut 62.7 mm into
-   the arms (merging the leg rows did not help); no wider than the trunk,
-   they clear them. */
+/* The fourth step: the arms hanging at the sides, the forearms 22 degrees
+   back from vertical. The outer columns, 2 cm wider than the trunk, cut
+   4.7 mm into the arms (merging the leg rows did not help: 3.2 mm); no
+   wider than the trunk, they clear them. With the forearms 14 degrees back,
+   as before the smooth plane fit, the template's own seat is valid
+   (docs/template.md). */
 static void narrow_outer_step(void** state) {
   const aimed_bone_t bones[] = {{SEAT_ROLE_UPPER_ARM_L, {0, 0, -1}},
                                 {SEAT_ROLE_UPPER_ARM_R, {0, 0, -1}},
-                                {SEAT_ROLE_FOREARM_L, {0.25, 0, -1}},
-                                {SEAT_ROLE_FOREARM_R, {0.25, 0, -1}}};
+                                {SEAT_ROLE_FOREARM_L, {0.4, 0, -1}},
+                                {SEAT_ROLE_FOREARM_R, {0.4, 0, -1}}};
   const seat_metrics_t m = generate_aimed(*state, bones, 4, 0);
   check_valid(&m);
   check_step(&m, SEAT_FIT_STEP_NARROW_OUTER);
