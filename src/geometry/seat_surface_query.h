@@ -54,6 +54,11 @@ class SeatSurface {
   bool has_degenerate_triangles() const { return degenerate_; }
   // The floor polygon's plane: the lowest boundary vertex (closed grids).
   double floor_z() const { return floor_z_; }
+  // Below the floor polygon (closed grids): in the ground the seat stands
+  // on, which the solid's inside test counts as outside the seat.
+  bool in_ground(const Eigen::Vector3d& p) const {
+    return closed_ && p.z() < floor_z_ && below_floor_polygon(p);
+  }
   // Unit, towards the body (the quad's right-hand-rule side).
   const Eigen::Vector3d& normal(uint32_t triangle) const { return normals_[triangle]; }
   // A triangle's corners, as grid vertex indices, and a grid vertex.

@@ -208,7 +208,8 @@ std::vector<Spring> later_springs(const BedInput& in, const Pose& pose, const Ve
       return;
     }
     const double d = std::sqrt(hit.squared_distance);
-    const bool inside = kept ? track.inside[v] != 0 : in.surface.inside(x, hit);
+    const bool inside =
+        kept ? track.inside[v] != 0 : in.surface.inside(x, hit) || in.surface.in_ground(x);
     track.signed_low[v] = inside ? -d : d;
     track.clear[v] = d;
     track.inside[v] = inside;
