@@ -155,29 +155,6 @@ static void upright_seat_gets_smoother_and_keeps_its_support(void** state) {
   seat_body_destroy(body);
 }
 
-/* A body the elastic bed holds on the fitted grid is held on the grid
-   handed back (docs/optimize.md, "In the pipeline"): on the sideways
-   manikin the solve leaves a seat the body tips off, so the fitted grid is
-   handed back, with REJECTED_UNHELD; the upright one keeps its solve. */
-static void a_held_body_stays_held(void** state) {
-  seat_context_t* ctx = *state;
-  const int32_t poses[] = {SEAT_POSE_SIDEWAYS, SEAT_POSE_UPRIGHT};
-  const uint32_t expected[] = {SEAT_OPTIMIZE_REJECTED_UNHELD, SEAT_OPTIMIZE_APPLIED};
-  for (int k = 0; k < 2; ++k) {
-    seat_body_t* body = seat_test_manikin(ctx, poses[k]);
-    grid fitted = generate_fitted(ctx, body);
-    grid optimized = generate(ctx, body, NULL);
-    assert_int_equal(fitted.m.contact_held, 1);
-    assert_int_equal(optimized.m.contact_held, 1);
-    assert_int_equal(optimized.m.optimize_status, expected[k]);
-    if (expected[k] == SEAT_OPTIMIZE_REJECTED_UNHELD)
-      assert_true(optimized.m.visual_error_after == optimized.m.visual_error_before);
-    free(fitted.v);
-    free(optimized.v);
-    seat_body_destroy(body);
-  }
-}
-
 /* Every library pose (every 4th under SEAT_TEST_QUICK) that the fit seats:
    the optimized seat is valid, does not cut into the body, keeps the share
    within one point and meets 5.5 under both of the thesis's data factors;
@@ -237,6 +214,63 @@ static double largest_move(const grid* a, const grid* b) {
     if (d > most) most = d;
   }
   return most;
+}
+
+/* Whether the fitted seat was held, and the rule kept: a body held on the
+   fitted grid is held on the grid handed back, and where the rule refused
+   a solve the figures are the fitted grid's (its supporting faces then
+   made planar, as after any refused solve). */
+static void check_hold(seat_context_t* ctx, seat_body_t* body, const char* what, int* held,
+                       int* refused) {
+  grid fitted, optimized;
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_OPTIMIZE;
+  if (try_generate(ctx, body, &p, &fitted) == SEAT_OK) {
+    optimized = generate(ctx, body, NULL);
+    if (fitted.m.contact_held) {
+      ++*held;
+      if (!optimized.m.contact_held) fail_msg("%s: held fitted, not optimised", what);
+    }
+    if (optimized.m.optimize_status == SEAT_OPTIMIZE_REJECTED_UNHELD) {
+      ++*refused;
+      assert_true(optimized.m.visual_error_after == optimized.m.visual_error_before);
+    }
+    free(optimized.v);
+  }
+  free(fitted.v);
+  seat_body_destroy(body);
+}
+
+/* A body the elastic bed holds on the fitted grid is held on the grid
+   handed back (docs/optimize.md, "In the pipeline"): over the library poses
+   (every 4th under SEAT_TEST_QUICK), and the sideways challenge pose in the
+   1.95 m, 100 kg and 1.62 m, 62 kg female shapes, whose solves leave seats
+   the body tips off (so the rule refuses them). */
+static void a_held_body_stays_held(void** state) {
+  seat_context_t* ctx = *state;
+  const int step = getenv("SEAT_TEST_QUICK") ? 4 : 1;
+  int held = 0, refused = 0;
+  char what[64];
+  for (int32_t pose = 0; pose < SEAT_POSE_STANDING; pose += step) {
+    snprintf(what, sizeof what, "pose %d", pose);
+    check_hold(ctx, seat_test_manikin(ctx, pose), what, &held, &refused);
+  }
+  const double shapes[2][3] = {{0, 1.95, 100}, {1, 1.62, 62}};
+  for (int k = 0; k < 2; ++k) {
+    seat_manikin_params_t mp;
+    seat_manikin_params_init(&mp);
+    mp.pose = SEAT_POSE_SIDEWAYS;
+    mp.female = shapes[k][0];
+    mp.stature_m = shapes[k][1];
+    mp.mass_kg = shapes[k][2];
+    seat_body_t* body = NULL;
+    expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+    snprintf(what, sizeof what, "sideways shape %d", k);
+    check_hold(ctx, body, what, &held, &refused);
+  }
+  print_message("# %d fitted seats held, %d solves refused for losing the hold\n", held, refused);
+  assert_true(refused >= 1);
 }
 
 /* The largest move of a vertex that is no corner of a supporting face. */

@@ -19,3 +19,9 @@ foreach(name test_optimize test_thicken test_triangulated_validity test_elastic_
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS internal)
 endforeach()
+
+# Where a small motion of the body grows, stage by stage (docs/stability.md):
+# a development tool, not a test.
+add_executable(stage_stability stage_stability.cpp)
+target_link_libraries(stage_stability PRIVATE seat_internal_support)
+target_compile_options(stage_stability PRIVATE -Wall -Wextra -Werror)
