@@ -109,10 +109,11 @@ foreach name : list_lines['tests/tests.txt']
     link_with: test_support, dependencies: [seat_dep, cmocka, m_dep, dependency('threads')],
     c_args: ['-Wno-unused-parameter'],
     override_options: ['warning_level=2', 'werror=true'])
-  # 60 s: the slowest unit test takes 10 s natively; under .ci/run's Valgrind
-  # step (timeout multiplier 10) that leaves 600 s, as the heavier tests run
-  # two at a time.
-  test(name, exe, suite: 'unit', timeout: 60)
+  # 120 s: the slowest unit test takes 17 s natively (test_generate, every
+  # shape); under .ci/run's Valgrind step (timeout multiplier 10, two tests
+  # at a time) that leaves 1200 s: on a loaded 2-core machine the quick
+  # test_generate passed 600 s there.
+  test(name, exe, suite: 'unit', timeout: 120)
 endforeach
 static_library('seat_header_cxx', 'tests/support/header_cxx.cpp', include_directories: inc,
   cpp_args: ['-Wshadow', '-Wconversion'], override_options: ['warning_level=3', 'werror=true'])

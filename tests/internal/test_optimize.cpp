@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -287,7 +288,14 @@ void test_cancel_returns_the_input(void**) {
     assert_true(r.cancelled);
     assert_true(r.outcome == seat::OptimizeOutcome::kCancelled);
     assert_true(same_vertices(r.grid, grid));
-    assert_true(ms < 50.0);
+    // Natively within 50 ms; under SEAT_TEST_QUICK (memcheck, the
+    // sanitizers: .ci/run) the path runs for its memory checks and the
+    // latency, 30-50 times longer there, is printed (docs/cancel.md).
+    if (std::getenv("SEAT_TEST_QUICK") == nullptr) {
+      assert_true(ms < 50.0);
+    } else {
+      print_message("# cancel after %d calls: %.1f ms\n", cancel_at, ms);
+    }
   }
   // A progress callback that never cancels sees the fraction rise.
   std::vector<double> seen;
