@@ -28,19 +28,19 @@ constexpr double kStiffness = 2.5e5;  // N/m^3, the bed's default
 constexpr double kSide = 0.3;         // m, the block's square underside
 constexpr double kGap = 0.001;        // m, between the underside and the plane
 constexpr int kSamples = 31;          // per side of the underside
+constexpr int kCells = 4;             // quads per side of a seat's plane
 
 // The plane z = x tan(alpha), 2 m square, its quads facing up.
 seat::SeatSurface tilted_plane(double alpha) {
   seat::QuadSurface q;
-  const int n = 4;
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j) {
-      const double x = -1.0 + 2.0 * j / n, y = -1.0 + 2.0 * k / n;
+  for (int k = 0; k <= kCells; ++k)
+    for (int j = 0; j <= kCells; ++j) {
+      const double x = -1.0 + 2.0 * j / kCells, y = -1.0 + 2.0 * k / kCells;
       q.vertices.emplace_back(x, y, x * std::tan(alpha));
     }
-  auto at = [n](int k, int j) { return static_cast<uint32_t>(k * (n + 1) + j); };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
+  auto at = [](int k, int j) { return static_cast<uint32_t>(k * (kCells + 1) + j); };
+  for (int k = 0; k < kCells; ++k)
+    for (int j = 0; j < kCells; ++j)
       q.quads.push_back({at(k, j), at(k, j + 1), at(k + 1, j + 1), at(k + 1, j)});
   q.floor_z = -2.0;
   return seat::SeatSurface(q);
@@ -140,11 +140,10 @@ seat::SeatSurface floor_and_wall() {
   const double slope = std::tan(kPi / 6);  // metres back per metre up
   const double xs[] = {-1.0, -0.6, -0.2, 0.2, 0.2 + 0.25 * slope, 0.2 + 0.5 * slope};
   const double zs[] = {0, 0, 0, 0, 0.25, 0.5};
-  const int n = 4;
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j < 6; ++j) q.vertices.emplace_back(xs[j], -1.0 + 2.0 * k / n, zs[j]);
+  for (int k = 0; k <= kCells; ++k)
+    for (int j = 0; j < 6; ++j) q.vertices.emplace_back(xs[j], -1.0 + 2.0 * k / kCells, zs[j]);
   auto at = [](int k, int j) { return static_cast<uint32_t>(k * 6 + j); };
-  for (int k = 0; k < n; ++k)
+  for (int k = 0; k < kCells; ++k)
     for (int j = 0; j < 5; ++j)
       q.quads.push_back({at(k, j), at(k, j + 1), at(k + 1, j + 1), at(k + 1, j)});
   q.floor_z = -2.0;
