@@ -92,6 +92,17 @@ set +e
 set -e
 [ $code -eq 2 ] || fail "generate --model-variant fancy: exit $code, expected 2"
 set +e
+# A device as the destination is written in place, not replaced by a file.
+mkfifo "$work/pipe"
+timeout 120 cat "$work/pipe" > "$work/piped.obj" &
+reader=$!
+"$seat" generate --vertices 3000 -o "$work/pipe" > /dev/null || fail "generate -o PIPE failed"
+if [ ! -p "$work/pipe" ]; then
+  kill "$reader" 2> /dev/null
+  fail "generate -o PIPE replaced the pipe with a file"
+fi
+wait "$reader"
+grep -q '^f ' "$work/piped.obj" || fail "generate -o PIPE: no faces came through the pipe"
 "$seat" generate --pose standing -o "" > /dev/null 2> "$work/err.txt"; code=$?
 set -e
 [ $code -eq 3 ] || fail "generate --pose standing: exit $code, expected 3"

@@ -22,6 +22,15 @@ void give_default_mode(int fd) {
 }  // namespace
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+  // A destination that exists and is not a regular file (/dev/null, a
+  // pipe, a terminal) is written in place: renaming a temporary file over
+  // it would replace the device with a plain file.
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    file_ = std::fopen(path.c_str(), "wb");
+    if (file_ == nullptr) open_errno_ = errno;
+    return;
+  }
   const size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -66,6 +75,7 @@ bool AtomicFile::commit(std::string* error) {
     *error = "cannot write " + path_ + ": " + std::strerror(written ? saved : EIO);
     return false;
   }
+  if (temporary_.empty()) return true;  // written in place
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     *error = "cannot write " + path_ + ": " + std::strerror(errno);
     return false;

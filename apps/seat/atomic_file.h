@@ -1,7 +1,8 @@
 // Files written whole or not at all: the bytes go to a temporary file in the
 // destination's folder, which is renamed over the destination once it is
 // complete, so an error (a full disk, a killed process) never leaves a
-// half-written file under the name asked for.
+// half-written file under the name asked for. A destination that is not a
+// regular file (/dev/null, a pipe) is written in place instead.
 #pragma once
 
 #include <cstdio>
