@@ -493,6 +493,12 @@ Eigen::Vector3d pivot_of(const std::vector<Spring>& springs) {
   return weights > 0 ? Eigen::Vector3d(sum / weights) : Eigen::Vector3d::Zero();
 }
 
+// Without friction the body turns about its centre of mass.
+Eigen::Vector3d pivot_for(Grip grip, const Eigen::Vector3d& centre,
+                          const std::vector<Spring>& springs) {
+  return grip == Grip::kNone ? centre : pivot_of(springs);
+}
+
 // With friction the body turns about the pivot, not about its centre of
 // mass: each spring's lever moves there, and gravity gains a torque about
 // it. Sticking, friction holds the pivot's horizontal motion; slipping, it
@@ -573,7 +579,7 @@ ElasticBedResult settle_passes(const BedInput& in, double weight, Grip grip,
     std::vector<Spring> springs =
         pass == 0 ? first_springs(in) : later_springs(in, pose, step, settings.later_band, track);
     const Eigen::Vector3d centre = in.centre + pose.translation;
-    const Eigen::Vector3d pivot = grip == Grip::kNone ? centre : pivot_of(springs);
+    const Eigen::Vector3d pivot = pivot_for(grip, centre, springs);
     const BedMode mode = grip_about(grip, pivot, centre, weight, settings.friction, slip, springs);
     const PassOutcome o = minimise(springs, weight, pose, mode, settings, in.progress);
     ++out.passes;
@@ -602,8 +608,8 @@ ElasticBedResult settle_passes(const BedInput& in, double weight, Grip grip,
   if (settings.measure_final_residual) {
     std::vector<Spring> springs = later_springs(in, pose, step, settings.later_band, track);
     const Eigen::Vector3d centre = in.centre + pose.translation;
-    const Eigen::Vector3d pivot = grip == Grip::kNone ? centre : pivot_of(springs);
-    const BedMode mode = grip_about(grip, pivot, centre, weight, settings.friction, slip, springs);
+    const BedMode mode = grip_about(grip, pivot_for(grip, centre, springs), centre, weight,
+                                    settings.friction, slip, springs);
     ElasticBedResult scratch;
     report(springs, weight, Vector6d::Zero(), mode, scratch, out.final_force_residual,
            out.final_torque_residual);

@@ -81,11 +81,17 @@ constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
 // seat from making it collapse.
 constexpr double kMaxBedLoss = 0.1;
 
+// A seat the elastic bed held the body on is not given up for one it does
+// not (docs/optimize.md, "In the pipeline").
+bool loses_hold(const SeatMetrics& before, const SeatMetrics& after) {
+  return before.contact_held && !after.contact_held;
+}
+
 bool keeps_achievement(const SeatMetrics& before, double fitted_share, const SeatMetrics& planar) {
   const double reference = std::max(before.supported_weight_share, fitted_share);
   return reference - planar.supported_weight_share <= kMaxShareLoss &&
          std::min(before.contact_weight_share, 1.0) - planar.contact_weight_share <= kMaxBedLoss &&
-         (planar.contact_held || !before.contact_held);
+         !loses_hold(before, planar);
 }
 
 uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized) {
@@ -94,7 +100,7 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
   if (fitted.supported_weight_share - optimized.supported_weight_share > kMaxShareLoss) {
     return SEAT_OPTIMIZE_REJECTED_SHARE;
   }
-  if (fitted.contact_held && !optimized.contact_held) return SEAT_OPTIMIZE_REJECTED_UNHELD;
+  if (loses_hold(fitted, optimized)) return SEAT_OPTIMIZE_REJECTED_UNHELD;
   return SEAT_OPTIMIZE_APPLIED;
 }
 

@@ -71,16 +71,19 @@ Block block_on(double alpha) {
   return b;
 }
 
-seat::ElasticBedResult settle(double alpha, double friction) {
-  const seat::SeatSurface plane = tilted_plane(alpha);
-  const Block b = block_on(alpha);
+seat::ElasticBedResult settle_block(const seat::SeatSurface& seat, const Block& b,
+                                    double friction) {
   const seat::Progress progress;
-  const seat::BodyProximity proximity(plane, b.positions, 0.1, 0.2, progress);
+  const seat::BodyProximity proximity(seat, b.positions, 0.1, 0.2, progress);
   seat::ElasticBedSettings s;
   s.friction = friction;
   const std::vector<double> stiffness(b.positions.size(), kStiffness);
-  return seat::settle_on_elastic_bed(b.positions, stiffness, b.area, b.centre, kWeight, plane,
+  return seat::settle_on_elastic_bed(b.positions, stiffness, b.area, b.centre, kWeight, seat,
                                      proximity, s, progress);
+}
+
+seat::ElasticBedResult settle(double alpha, double friction) {
+  return settle_block(tilted_plane(alpha), block_on(alpha), friction);
 }
 
 // Sticking on the slope, the block sinks straight down by s: the springs
@@ -167,15 +170,7 @@ Block block_against_wall() {
 }
 
 seat::ElasticBedResult settle_against_wall(double friction) {
-  const seat::SeatSurface seat = floor_and_wall();
-  const Block b = block_against_wall();
-  const seat::Progress progress;
-  const seat::BodyProximity proximity(seat, b.positions, 0.1, 0.2, progress);
-  seat::ElasticBedSettings s;
-  s.friction = friction;
-  const std::vector<double> stiffness(b.positions.size(), kStiffness);
-  return seat::settle_on_elastic_bed(b.positions, stiffness, b.area, b.centre, kWeight, seat,
-                                     proximity, s, progress);
+  return settle_block(floor_and_wall(), block_against_wall(), friction);
 }
 
 // With enough friction the block sticks against the wall; with half what
