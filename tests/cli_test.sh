@@ -103,6 +103,7 @@ if [ ! -p "$work/pipe" ]; then
 fi
 wait "$reader"
 grep -q '^f ' "$work/piped.obj" || fail "generate -o PIPE: no faces came through the pipe"
+[ ! -e "$work/pipe.mtl" ] || fail "generate -o PIPE wrote a material file beside the pipe"
 "$seat" generate --pose standing -o "" > /dev/null 2> "$work/err.txt"; code=$?
 set -e
 [ $code -eq 3 ] || fail "generate --pose standing: exit $code, expected 3"

@@ -21,12 +21,16 @@ void give_default_mode(int fd) {
 
 }  // namespace
 
+bool is_stream_destination(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   // A destination that exists and is not a regular file (/dev/null, a
   // pipe, a terminal) is written in place: renaming a temporary file over
   // it would replace the device with a plain file.
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+  if (is_stream_destination(path)) {
     file_ = std::fopen(path.c_str(), "wb");
     if (file_ == nullptr) open_errno_ = errno;
     return;

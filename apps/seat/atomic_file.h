@@ -32,6 +32,11 @@ class AtomicFile {
   int open_errno_ = 0;
 };
 
+// True when PATH exists and is neither a regular file nor a folder (a
+// device, a pipe, a terminal): such a destination is written in place and
+// has no folder to put companion files in.
+bool is_stream_destination(const std::string& path);
+
 // The bytes as the whole of PATH. False with *error.
 bool write_file_atomically(const std::string& path, const void* data, size_t size,
                            std::string* error);

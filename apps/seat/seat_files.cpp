@@ -99,8 +99,11 @@ std::vector<RenderSegment> quad_edges(const std::vector<double>& vertices, const
 
 bool write_seat_obj(const std::string& path, const std::string& body_name, const SeatRun& seat,
                     std::string* error) {
+  // A device or a pipe has no folder beside it: its OBJ names no material
+  // file (the face groups still carry the kinds' names).
+  const bool stream = is_stream_destination(path);
   const std::string mtl = without_extension(path) + ".mtl";
-  if (!write_mtl(mtl, error)) return false;
+  if (!stream && !write_mtl(mtl, error)) return false;
   AtomicFile file(path);
   if (!file.ok()) {
     *error = file.open_error();
@@ -112,10 +115,10 @@ bool write_seat_obj(const std::string& path, const std::string& body_name, const
                "# %u x %u quads (rows from the feet to the upper back, columns from the person's\n"
                "# left to right), row-major; each quad's normal faces the body. The body's units\n"
                "# and axes. Face kinds: support, connector, armrest, border, ground.\n"
-               "# Then %u faces outside the grid (the initial model's armrests and connectors).\n"
-               "mtllib %s\no seat\n",
-               body_name.c_str(), seat_version_string(), seat.rows, seat.cols, seat.extra_faces,
-               file_name(mtl).c_str());
+               "# Then %u faces outside the grid (the initial model's armrests and connectors).\n",
+               body_name.c_str(), seat_version_string(), seat.rows, seat.cols, seat.extra_faces);
+  if (!stream) std::fprintf(f, "mtllib %s\n", file_name(mtl).c_str());
+  std::fprintf(f, "o seat\n");
   for (size_t i = 0; i + 2 < seat.vertices.size(); i += 3) {
     std::fprintf(f, "v %.6f %.6f %.6f\n", seat.vertices[i], seat.vertices[i + 1],
                  seat.vertices[i + 2]);
