@@ -19,7 +19,7 @@ def bodies_of(seat, data):
     bench = subprocess.run([seat, 'bench-generate', '--sitting-set', data, '--repeat', '1'],
                            capture_output=True, text=True, check=True).stdout
     for line in bench.splitlines():
-        # "ok" with 0 rows: a clip's calibration T-pose, skipped by the set
+        # a clip's calibration T-pose is "skipped"; the seated bodies have rows
         m = re.match(r'^(\S+)(?: ([mf])(\d\.\d\d)/(\d+))?\s+ok\s+(\d+)\s', line)
         if m and int(m.group(5)) > 0:
             yield m.groups()[:4]

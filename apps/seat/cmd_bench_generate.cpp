@@ -38,7 +38,7 @@ struct BenchRow {
   bool skipped = false;  // a clip's standing calibration frame, not a sitting one
   std::string status;    // "ok", "unsupported: REASON" (short), "error: STATUS: message"
   SeatRun run;
-  bool ok() const { return made && run.status == SEAT_OK; }
+  bool ok() const { return made && !skipped && run.status == SEAT_OK; }
 };
 
 void bench_body(seat_context_t* ctx, const BodySpec& spec, const BenchGenerateOptions& o,
