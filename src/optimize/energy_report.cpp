@@ -50,6 +50,9 @@ EnergyTerms energy_terms(const SeatGrid& g, const SeatGrid& original, const Opti
       }
       out.regular_angle += s.regular_angle * w.regular_angle[f] * (sum - 2 * kPi) * (sum - 2 * kPi);
       out.max_angle += s.max_angle * w.max_angle[f] * max_term;
+      const double flat =
+          signed_planarity(g.vertices[q[0]], g.vertices[q[1]], g.vertices[q[2]], g.vertices[q[3]]);
+      out.planarity += s.planarity * w.planarity[f] * flat * flat;
       const int32_t plane = g.faces[f].plane;
       if (plane < 0) continue;
       const FittedPlane& p = g.planes[static_cast<size_t>(plane)];

@@ -14,10 +14,11 @@ struct EnergyTerms {
   double max_angle = 0;        // second part of S_A, eq. 5.3
   double vertex_distance = 0;  // D_V, eq. 5.4
   double plane_distance = 0;   // D_P, eq. 5.5
+  double planarity = 0;        // S_P, the supporting faces' planarity (docs/optimize.md)
   double visual_error() const { return laplacian + regular_angle + max_angle; }
-  // Eq. 5.1.
+  // Eq. 5.1 with S_P in the smoothing term.
   double energy(double f_s, double f_d) const {
-    return visual_error() * f_s + (vertex_distance + plane_distance) * f_d;
+    return (visual_error() + planarity) * f_s + (vertex_distance + plane_distance) * f_d;
   }
 };
 

@@ -137,6 +137,24 @@ class PlaneDistanceAnalytic final : public ceres::SizedCostFunction<4, 3, 3, 3, 
   std::array<double, 4> offsets_, scales_;
 };
 
+class PlanarityAnalytic final : public ceres::SizedCostFunction<1, 3, 3, 3, 3> {
+ public:
+  explicit PlanarityAnalytic(double scale) : scale_(scale) {}
+  bool Evaluate(const double* const* p, double* r, double** jac) const override {
+    std::array<Vec3, 4> d;
+    r[0] = scale_ *
+           signed_planarity(block(p, 0), block(p, 1), block(p, 2), block(p, 3), jac ? &d : nullptr);
+    if (jac == nullptr) return true;
+    for (int k = 0; k < 4; ++k) {
+      if (jac[k] != nullptr) put(jac[k], scale_ * d[k]);
+    }
+    return true;
+  }
+
+ private:
+  double scale_;
+};
+
 class MinEdgeAnalytic final : public ceres::SizedCostFunction<1, 3, 3> {
  public:
   MinEdgeAnalytic(double limit, double scale) : limit_(limit), scale_(scale) {}
@@ -267,6 +285,25 @@ struct PlaneDistanceFunctor {
   }
 };
 
+// The same as signed_planarity(): 0 where the diagonals are parallel.
+struct PlanarityFunctor {
+  double scale;
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, const T* p2, const T* p3, T* r) const {
+    using std::sqrt;
+    const Vec3T<T> a = vec(p0), d1 = vec(p2) - a, d2 = vec(p3) - vec(p1);
+    const Vec3T<T> w = d1.cross(d2);
+    const T w2 = w.squaredNorm(), l1 = d1.squaredNorm(), l2 = d2.squaredNorm();
+    if (!(w2 > T(kCollinear * kCollinear) * l1 * l2) || !(l1 > T(0)) || !(l2 > T(0))) {
+      r[0] = T(0);
+      return true;
+    }
+    const T mean = T(0.5) * (sqrt(l1) + sqrt(l2));
+    r[0] = T(scale) * (vec(p1) - a).dot(w) / (sqrt(w2) * mean);
+    return true;
+  }
+};
+
 struct MinEdgeFunctor {
   double limit, scale;
   template <typename T>
@@ -333,6 +370,32 @@ double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c, Vec3* d_a, Vec3
   return alpha;
 }
 
+double signed_planarity(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                        std::array<Vec3, 4>* d_corner) {
+  const Vec3 e = b - a, d1 = c - a, d2 = d - b;
+  const Vec3 w = d1.cross(d2);
+  const double l1 = d1.norm(), l2 = d2.norm(), big_w = w.norm();
+  const bool degenerate = !(big_w > kCollinear * l1 * l2) || !(l1 > 0) || !(l2 > 0);
+  if (degenerate) {
+    if (d_corner != nullptr) d_corner->fill(Vec3::Zero());
+    return 0.0;
+  }
+  const Vec3 n = w / big_w;
+  const double mean = 0.5 * (l1 + l2), gap = e.dot(n), p = gap / mean;
+  if (d_corner == nullptr) return p;
+  // p = gap / mean: the gap's derivative by the diagonals is the triple
+  // product's over |w| less gap times |w|'s, both perpendicular to n.
+  const Vec3 off = e - gap * n;
+  const Vec3 by_e = n / mean;
+  const Vec3 by_d1 = d2.cross(off) / (big_w * mean) - p * d1 / (2 * l1 * mean);
+  const Vec3 by_d2 = off.cross(d1) / (big_w * mean) - p * d2 / (2 * l2 * mean);
+  (*d_corner)[0] = -by_e - by_d1;
+  (*d_corner)[1] = by_e - by_d2;
+  (*d_corner)[2] = by_d1;
+  (*d_corner)[3] = by_d2;
+  return p;
+}
+
 std::unique_ptr<ceres::CostFunction> laplacian_cost(Derivatives d, const std::vector<double>& w,
                                                     double scale) {
   if (d == Derivatives::kAnalytic) return std::make_unique<LaplacianAnalytic>(w, scale);
@@ -364,6 +427,11 @@ std::unique_ptr<ceres::CostFunction> plane_distance_cost(Derivatives d, const Ve
     return std::make_unique<PlaneDistanceAnalytic>(normal, offsets, scales);
   }
   return autodiff<PlaneDistanceFunctor, 4, 3, 3, 3, 3>({normal, offsets, scales});
+}
+
+std::unique_ptr<ceres::CostFunction> planarity_cost(Derivatives d, double scale) {
+  if (d == Derivatives::kAnalytic) return std::make_unique<PlanarityAnalytic>(scale);
+  return autodiff<PlanarityFunctor, 1, 3, 3, 3, 3>({scale});
 }
 
 std::unique_ptr<ceres::CostFunction> min_edge_cost(Derivatives d, double limit, double scale) {

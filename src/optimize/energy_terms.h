@@ -45,6 +45,10 @@ std::unique_ptr<ceres::CostFunction> plane_distance_cost(Derivatives d,
                                                          const std::array<double, 4>& offsets,
                                                          const std::array<double, 4>& scales);
 
+// The planarity of one quad a, b, c, d (blocks: its corners in order):
+// scale * signed_planarity(), smooth wherever the diagonals are not parallel.
+std::unique_ptr<ceres::CostFunction> planarity_cost(Derivatives d, double scale);
+
 // The minimal edge length of 5.5 as a penalty: scale * max(0, limit - |a - b|).
 std::unique_ptr<ceres::CostFunction> min_edge_cost(Derivatives d, double limit, double scale);
 
@@ -59,5 +63,14 @@ std::unique_ptr<ceres::CostFunction> min_height_cost(Derivatives d, double limit
 // derivative with respect to a and c; with respect to b it is minus their sum.
 double corner_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                     Eigen::Vector3d* d_a = nullptr, Eigen::Vector3d* d_c = nullptr);
+
+// The distance between the quad's diagonals a-c and b-d over their mean
+// length (grid/triangulated_validity.h, quad_planarity), signed: (b - a)
+// along the unit normal of both diagonals. 0 where the diagonals are
+// parallel or have no length. d_corner[k], when asked, is its derivative by
+// corner k.
+double signed_planarity(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                        std::array<Eigen::Vector3d, 4>* d_corner = nullptr);
 
 }  // namespace seat

@@ -17,9 +17,12 @@ EnergyWeights energy_weights(const SeatGrid& g) {
   w.laplacian.assign(vertices, 1.0);
   w.regular_angle.assign(faces, 1.0);
   w.max_angle.assign(faces, 1.0);
+  w.planarity.assign(faces, 0.0);
   for (uint32_t r = 0; r < g.rows; ++r) {
     for (uint32_t c = 0; c < g.cols; ++c) {
       const size_t f = static_cast<size_t>(r) * g.cols + c;
+      // The faces a host's triangles must keep flat (docs/optimize.md).
+      if (g.faces[f].kind == SEAT_FACE_SUPPORT) w.planarity[f] = 1.0;
       if (is_primary(g.faces[f])) {
         for (uint32_t v : g.quad(r, c)) w.importance[v] += kPrimaryImportance;
       }

@@ -26,6 +26,7 @@ struct EnergyWeights {
   std::vector<double> laplacian;      // w_j of eq. 5.2, per vertex
   std::vector<double> regular_angle;  // w_j^1 of eq. 5.3, per face
   std::vector<double> max_angle;      // w_j^2 of eq. 5.3, per face
+  std::vector<double> planarity;      // 1 on a SEAT_FACE_SUPPORT face, 0 elsewhere
 };
 
 EnergyWeights energy_weights(const SeatGrid& grid);

@@ -177,6 +177,8 @@ void GridProblem::add_energy(const OptimizeSettings& s) {
       const std::array<uint32_t, 4> q = g.quad(r, c);
       const std::vector<uint32_t> corners(q.begin(), q.end());
       if (regular > 0 || max > 0) add_term(face_angle_cost(derivatives_, regular, max), corners);
+      const double flat = std::sqrt(s.f_s * s.planarity * w.planarity[f]);
+      if (flat > 0) add_term(planarity_cost(derivatives_, flat), corners);
       const int32_t plane = g.faces[f].plane;
       if (plane < 0 || !(s.f_d * s.plane_distance > 0)) continue;
       const FittedPlane& p = g.planes[static_cast<size_t>(plane)];

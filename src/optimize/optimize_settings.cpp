@@ -23,6 +23,7 @@ void validate_optimize_settings(const OptimizeSettings& s) {
   check_non_negative("max_angle", s.max_angle);
   check_non_negative("vertex_distance", s.vertex_distance);
   check_non_negative("plane_distance", s.plane_distance);
+  check_non_negative("planarity", s.planarity);
   check_non_negative("min_edge_length", s.min_edge_length);
   // A base below the floor is a caller's choice (a plinth sunk into it), so
   // only finiteness is asked of it.

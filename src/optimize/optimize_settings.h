@@ -13,25 +13,33 @@
 
 namespace seat {
 
-constexpr double kDefaultSmoothingFactor = 1.0;         // lambda_S, thesis 7.2.1 "Smoothing = 1"
-constexpr double kDefaultDataFactor = 5.0;              // lambda_D, thesis 7.2.1 "Data = 5" (or 2)
-constexpr double kDefaultLaplacianFactor = 10.0;        // lambda_S^l, 1/m^2
-constexpr double kDefaultRegularAngleFactor = 1.0;      // lambda_S^A1, 1/rad^2
-constexpr double kDefaultMaxAngleFactor = 0.1;          // lambda_S^A2, 1/rad^2
-constexpr double kDefaultVertexDistanceFactor = 1e3;    // lambda_D^V, 1/m^2
-constexpr double kDefaultPlaneDistanceFactor = 1e3;     // lambda_D^P, 1/m^2
+constexpr double kDefaultSmoothingFactor = 1.0;       // lambda_S, thesis 7.2.1 "Smoothing = 1"
+constexpr double kDefaultDataFactor = 5.0;            // lambda_D, thesis 7.2.1 "Data = 5" (or 2)
+constexpr double kDefaultLaplacianFactor = 10.0;      // lambda_S^l, 1/m^2
+constexpr double kDefaultRegularAngleFactor = 1.0;    // lambda_S^A1, 1/rad^2
+constexpr double kDefaultMaxAngleFactor = 0.1;        // lambda_S^A2, 1/rad^2
+constexpr double kDefaultVertexDistanceFactor = 1e3;  // lambda_D^V, 1/m^2
+constexpr double kDefaultPlaneDistanceFactor = 1e3;   // lambda_D^P, 1/m^2
+// The supporting faces' planarity (no unit): 0, off, in the thesis's
+// energy; the pipeline's planar solve uses kPlanarSolveFactor
+// (docs/optimize.md, "Planarity").
+constexpr double kDefaultPlanarityFactor = 0.0;
+constexpr double kPlanarSolveFactor = 1e5;
 constexpr double kDefaultOptimizeMinEdgeLength = 0.01;  // m, as the fit's min_edge_length
 constexpr double kDefaultMinBaseHeight = 0.0;           // m above SeatGrid::floor_z
 constexpr uint32_t kDefaultOptimizeIterations = 15;
 
 struct OptimizeSettings {
-  double f_s = kDefaultSmoothingFactor;                    // lambda_S, eq. 5.1
-  double f_d = kDefaultDataFactor;                         // lambda_D, eq. 5.1
-  double laplacian = kDefaultLaplacianFactor;              // eq. 5.2
-  double regular_angle = kDefaultRegularAngleFactor;       // eq. 5.3, first part
-  double max_angle = kDefaultMaxAngleFactor;               // eq. 5.3, second part
-  double vertex_distance = kDefaultVertexDistanceFactor;   // eq. 5.4
-  double plane_distance = kDefaultPlaneDistanceFactor;     // eq. 5.5
+  double f_s = kDefaultSmoothingFactor;                   // lambda_S, eq. 5.1
+  double f_d = kDefaultDataFactor;                        // lambda_D, eq. 5.1
+  double laplacian = kDefaultLaplacianFactor;             // eq. 5.2
+  double regular_angle = kDefaultRegularAngleFactor;      // eq. 5.3, first part
+  double max_angle = kDefaultMaxAngleFactor;              // eq. 5.3, second part
+  double vertex_distance = kDefaultVertexDistanceFactor;  // eq. 5.4
+  double plane_distance = kDefaultPlaneDistanceFactor;    // eq. 5.5
+  // The supporting faces' planarity (5.4, "Visual quality measures";
+  // docs/optimize.md, "Planarity"): part of the smoothing term, not of VE.
+  double planarity = kDefaultPlanarityFactor;
   double min_edge_length = kDefaultOptimizeMinEdgeLength;  // m, 5.5
   // The base may sink no lower than floor_z + min_base_height (5.5); its top
   // is the lowest point of the rest of the surface.

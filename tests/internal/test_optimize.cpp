@@ -121,11 +121,15 @@ void test_gradient_matches_central_differences(void**) {
     OptimizeSettings s;
     OptimizeSettings tight = s;  // many edges on the penalty's active side
     tight.min_edge_length = 0.08;
-    for (const OptimizeSettings* settings : {&s, &tight}) {
+    OptimizeSettings flat = s;  // the planar solve's energy (docs/optimize.md, "Planarity")
+    flat.planarity = seat::kPlanarSolveFactor;
+    for (const OptimizeSettings* settings : {&s, &tight, &flat}) {
       for (seat::Derivatives d : {seat::Derivatives::kAnalytic, seat::Derivatives::kAutomatic}) {
         const double error = gradient_error(g, *settings, d);
         std::printf("gradient check: trial %d, %s, %s: relative error %.2e\n", trial,
-                    settings == &s ? "defaults" : "edge penalties active",
+                    settings == &s       ? "defaults"
+                    : settings == &tight ? "edge penalties active"
+                                         : "planarity on",
                     d == seat::Derivatives::kAnalytic ? "analytic" : "autodiff", error);
         assert_true(error < 1e-6);
       }
@@ -176,6 +180,7 @@ void test_energy_matches_its_report(void**) {
   const SeatGrid g = random_grid(rng, 7, 6);
   OptimizeSettings s;
   s.min_edge_length = 0;
+  s.planarity = seat::kPlanarSolveFactor;
   seat::GridProblem problem(g, s, seat::Derivatives::kAnalytic);
   const double expected = seat::energy_terms(g, g, s).energy(s.f_s, s.f_d);
   assert_true(std::abs(problem.energy() - expected) <= 1e-9 * expected);
@@ -203,6 +208,8 @@ void test_constraints_hold_and_valid_stays_valid(void**) {
     v[1].f_d = 2.0;  // the thesis's alternative, 7.2.1
     v[2].f_s = 20.0;
     v[3].max_iterations = 100;
+    v.push_back(OptimizeSettings{});
+    v[4].planarity = seat::kPlanarSolveFactor;  // the planar solve's energy
     return v;
   }();
   for (const auto& p : *g_seats) {
@@ -215,6 +222,23 @@ void test_constraints_hold_and_valid_stays_valid(void**) {
     }
   }
   std::printf("largest lift onto the base after a solve: %.2g m\n", g_worst_lift);
+}
+
+// The planarity term flattens the supporting faces: on every library seat
+// the planar solve leaves its least planar supporting face flatter than the
+// thesis's energy does (docs/optimize.md, "Planarity").
+void test_planarity_term_flattens_support_faces(void**) {
+  OptimizeSettings flat;
+  flat.planarity = seat::kPlanarSolveFactor;
+  for (const auto& p : *g_seats) {
+    const OptimizeResult plain = seat::refine_grid(p.seat.grid, OptimizeSettings{});
+    const OptimizeResult flattened = seat::refine_grid(p.seat.grid, flat);
+    const double before = seat::check_grid_validity(plain.grid, 0.01).max_support_planarity;
+    const double after = seat::check_grid_validity(flattened.grid, 0.01).max_support_planarity;
+    std::printf("%-28s supporting faces' planarity %.4f plain, %.4f with the term\n",
+                p.name.c_str(), before, after);
+    assert_true(after <= before);
+  }
 }
 
 void test_huge_data_factor_keeps_vertices(void**) {
@@ -460,6 +484,7 @@ int main() {
       cmocka_unit_test(test_derivative_timing),
       cmocka_unit_test(test_settings_errors),
       cmocka_unit_test(test_constraints_hold_and_valid_stays_valid),
+      cmocka_unit_test(test_planarity_term_flattens_support_faces),
       cmocka_unit_test(test_huge_data_factor_keeps_vertices),
       cmocka_unit_test(test_raising_smoothing_lowers_visual_error),
       cmocka_unit_test(test_same_input_same_bytes),
