@@ -340,6 +340,42 @@ static void data_factor_holds_and_smoothing_factor_smooths(void** state) {
   seat_body_destroy(body);
 }
 
+/* Two library seats whose supporting faces the projection after the solve
+   cannot make planar within 1 % (1.57 % and 1.09 %: pinned corners), and the
+   planar solve can, the optimisation's energy then holding the supporting
+   faces' planarity (docs/optimize.md, "Planarity"); each keeps its supported
+   share within the optimisation's point of the fitted seat's. */
+static void the_planar_solve_flattens_what_the_projection_cannot(void** state) {
+  seat_context_t* ctx = *state;
+  const struct {
+    int32_t pose;
+    double stature, mass;
+  } cases[] = {{SEAT_POSE_RECLINED_110, 1.95, 100}, {SEAT_POSE_RECLINED_120, 1.70, 110}};
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    seat_manikin_params_t mp;
+    seat_manikin_params_init(&mp);
+    mp.pose = cases[k].pose;
+    mp.stature_m = cases[k].stature;
+    mp.mass_kg = cases[k].mass;
+    seat_body_t* body = NULL;
+    expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+    grid fitted = generate_fitted(ctx, body);
+    grid g = generate(ctx, body, NULL);
+    assert_true(fitted.m.max_support_planarity > 0.01);
+    if (!(g.m.max_support_planarity <= 0.01)) {
+      fail_msg("%s %.2f m: supporting faces %.2f %% out of plane", seat_pose_name(cases[k].pose),
+               cases[k].stature, 100 * g.m.max_support_planarity);
+    }
+    assert_int_equal(g.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+    assert_int_equal(g.m.validity, 0);
+    assert_int_equal(g.m.penetrating_vertices, 0);
+    assert_true(fitted.m.supported_weight_share - g.m.supported_weight_share <= 0.01);
+    free(fitted.v);
+    free(g.v);
+    seat_body_destroy(body);
+  }
+}
+
 static void same_input_same_bytes(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_SLOUCHED);
@@ -579,6 +615,7 @@ int main(void) {
       cmocka_unit_test(every_seat_stays_valid_and_constrained),
       cmocka_unit_test(a_held_body_stays_held),
       cmocka_unit_test(data_factor_holds_and_smoothing_factor_smooths),
+      cmocka_unit_test(the_planar_solve_flattens_what_the_projection_cannot),
       cmocka_unit_test(same_input_same_bytes),
       cmocka_unit_test(progress_reports_every_stage_in_order),
       cmocka_unit_test(callback_cancels_any_stage),

@@ -35,9 +35,10 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map
       judge.seconds();
   if (!s.fit.allow_invalid) refuse_broken_seat(out.metrics);
   progress.report(SEAT_STAGE_FIT, 1.0);
-  optimize_stage(s, judge, progress, out);   // chapter 5
-  planar_stage(s, judge, progress, out);     // docs/template.md, planar supporting faces
-  progress.report(SEAT_STAGE_METRICS, 1.0);  // 7.1.1: the last grid's score is the seat's
+  const GeneratedSeat fitted_seat = out;
+  optimize_stage(s, judge, progress, out);             // chapter 5
+  planar_stage(s, judge, progress, fitted_seat, out);  // docs/template.md, planar faces
+  progress.report(SEAT_STAGE_METRICS, 1.0);            // 7.1.1: the last grid's score is the seat's
   out.metrics_seconds = judge.seconds();
   return out;
 }

@@ -70,6 +70,9 @@ constexpr double kMaxShareLoss = 0.01;
 // the plain least change; the first seat that is sound is kept.
 constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
 
+// The supporting faces' planarity the seat must keep (docs/metrics.md).
+constexpr double kMaxSupportPlanarity = 0.01;
+
 // A planar seat keeps what the seat it came from achieved: the supported
 // share within a point, of that seat and of the fitted seat the
 // optimisation started from (the optimised seat may already have spent
@@ -104,6 +107,32 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
   return SEAT_OPTIMIZE_APPLIED;
 }
 
+// refine_grid with the stage's progress and cancel; throws
+// SEAT_ERR_CANCELLED when asked to stop.
+OptimizeResult solve_grid(const SeatGrid& grid, const OptimizeSettings& settings,
+                          const Progress& progress, OptimizeReport& r) {
+  OptimizeSettings run = settings;
+  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
+  run.cancel = &progress;
+  const auto start = std::chrono::steady_clock::now();
+  OptimizeResult solved = refine_grid(grid, run);
+  r.seconds += seconds_since(start);
+  if (solved.cancelled) progress.throw_cancelled();
+  return solved;
+}
+
+// The report of the solve whose grid the seat now is.
+void take_solve(OptimizeResult& solved, SeatMetrics& m, GeneratedSeat& out) {
+  OptimizeReport& r = out.optimize;
+  r.status = SEAT_OPTIMIZE_APPLIED;
+  r.iterations = solved.iterations;
+  r.kept_share = solved.kept_share;
+  r.visual_error_after = solved.visual_error_after;
+  r.violations = solved.violations;
+  out.grid = std::move(solved.grid);
+  out.metrics = std::move(m);
+}
+
 void optimize_seat(const OptimizeSettings& settings, const Progress& progress, SeatJudge& judge,
                    GeneratedSeat& out) {
   OptimizeReport& r = out.optimize;
@@ -111,13 +140,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
     return;
   }
-  OptimizeSettings run = settings;
-  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
-  run.cancel = &progress;
-  const auto start = std::chrono::steady_clock::now();
-  OptimizeResult solved = refine_grid(out.grid, run);
-  r.seconds = seconds_since(start);
-  if (solved.cancelled) progress.throw_cancelled();
+  OptimizeResult solved = solve_grid(out.grid, settings, progress, r);
   progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
   r.iterations = solved.iterations;
   r.visual_error_before = solved.visual_error_before;
@@ -135,10 +158,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.violations = constraint_violations(out.grid, settings);
     return;
   }
-  r.visual_error_after = solved.visual_error_after;
-  r.violations = solved.violations;
-  out.grid = std::move(solved.grid);
-  out.metrics = std::move(m);
+  take_solve(solved, m, out);
 }
 
 // One planar candidate of the seat (docs/template.md, "Planar supporting
@@ -242,25 +262,66 @@ void optimize_stage(const SeatSettings& s, SeatJudge& judge, const Progress& pro
   }
 }
 
-// The seat's supporting faces made planar, the optimisation stage's last
-// step (docs/template.md, "Planar supporting faces"): the first candidate
-// that is sound and keeps what the seat achieved is the seat; where none
-// does, the seat stays as it is.
-void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
-                  GeneratedSeat& out) {
-  if (!s.fit.optimize || seat_is_broken(out.metrics)) return;
+namespace {
+
+// The first planar candidate of grid that is sound and keeps what the seat
+// as it stands (out) achieved, into out; false where none does.
+bool project_planar(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
+                    const SeatGrid& grid, GeneratedSeat& out, SeatMetrics& m) {
   for (size_t k = 0; k < kContactCosts.size(); ++k) {
     progress.report(SEAT_STAGE_METRICS, (k + 1.0) / (kContactCosts.size() + 1.0));
-    SeatGrid planar = out.grid;
-    SeatMetrics m;
+    SeatGrid planar = grid;
     if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], progress,
                          judge, planar, m) &&
         keeps_achievement(out.metrics, out.optimize.supported_weight_share_before, m)) {
       out.grid = std::move(planar);
-      out.metrics = std::move(m);
-      return;
+      return true;
     }
   }
+  return false;
+}
+
+// The planar solve (docs/optimize.md, "Planarity"): where the projection
+// left a supporting face over the 1 % the metrics allow, the fitted seat is
+// solved again with the planarity term in the energy, judged as the first
+// solve was, and projected; the result replaces the seat only when its
+// supporting faces end within 1 % and it keeps what the seat achieved.
+void planar_solve(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
+                  const GeneratedSeat& fitted, GeneratedSeat& out) {
+  if (out.metrics.max_support_planarity <= kMaxSupportPlanarity) return;
+  if (seat_is_broken(fitted.metrics)) return;
+  OptimizeSettings flat = s.optimize;
+  flat.planarity = kPlanarSolveFactor;
+  progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
+  OptimizeResult solved = solve_grid(fitted.grid, flat, progress, out.optimize);
+  progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
+  if (solved.outcome == OptimizeOutcome::kSolverFailed) return;
+  progress.report(SEAT_STAGE_METRICS, 0.0);
+  SeatMetrics m = judge.score(solved.grid);
+  if (judge_optimized(fitted.metrics, m) != SEAT_OPTIMIZE_APPLIED) return;
+  GeneratedSeat planar = out;
+  SeatMetrics pm;
+  if (!project_planar(s, judge, progress, solved.grid, planar, pm) ||
+      pm.max_support_planarity > kMaxSupportPlanarity)
+    return;
+  take_solve(solved, m, out);
+  out.grid = std::move(planar.grid);
+  out.metrics = std::move(pm);
+}
+
+}  // namespace
+
+// The seat's supporting faces made planar, the optimisation stage's last
+// step (docs/template.md, "Planar supporting faces"): the first candidate
+// that is sound and keeps what the seat achieved is the seat; where none
+// does, or none is within 1 %, the planar solve is tried; where that does
+// not hold either, the seat stays as it is.
+void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
+                  const GeneratedSeat& fitted, GeneratedSeat& out) {
+  if (!s.fit.optimize || seat_is_broken(out.metrics)) return;
+  SeatMetrics m;
+  if (project_planar(s, judge, progress, out.grid, out, m)) out.metrics = std::move(m);
+  planar_solve(s, judge, progress, fitted, out);
 }
 
 }  // namespace seat

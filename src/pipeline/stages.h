@@ -61,9 +61,12 @@ void optimize_stage(const SeatSettings& settings, SeatJudge& judge, const Progre
 
 // With the optimisation on, its last step: the supporting faces of a seat
 // that is not broken made planar within 1 % (fit/planar_seat.h) where that
-// keeps it sound, its supported share and the share the elastic bed
-// carries each within a point (docs/template.md, "Planar supporting faces").
+// keeps it sound, its supported share within a point and the share the
+// elastic bed carries within a tenth (docs/template.md, "Planar supporting
+// faces"); where the projection cannot, the fitted seat (fitted: as it was
+// before optimize_stage) solved again with the planarity term
+// (docs/optimize.md, "Planarity").
 void planar_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
-                  GeneratedSeat& out);
+                  const GeneratedSeat& fitted, GeneratedSeat& out);
 
 }  // namespace seat
