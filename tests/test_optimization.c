@@ -408,6 +408,25 @@ static int32_t log_report(void* user, int32_t stage, double fraction) {
   return stage == log->cancel_at_stage && fraction > 0;
 }
 
+/* Every stage reported, in order, each from 0 to 1 without falling. */
+static void check_reports_in_order(const report_log* log) {
+  int seen[4] = {0, 0, 0, 0};
+  for (int i = 0; i < log->count; ++i) {
+    assert_true(log->stage[i] >= SEAT_STAGE_IMPORTANCE && log->stage[i] <= SEAT_STAGE_METRICS);
+    assert_true(log->fraction[i] >= 0 && log->fraction[i] <= 1);
+    seen[log->stage[i]] = 1;
+    if (i > 0) {
+      assert_true(log->stage[i] >= log->stage[i - 1]); /* stages in order */
+      if (log->stage[i] == log->stage[i - 1]) assert_true(log->fraction[i] >= log->fraction[i - 1]);
+    }
+  }
+  assert_true(seen[0] && seen[1] && seen[2] && seen[3]);
+  assert_int_equal(log->stage[0], SEAT_STAGE_IMPORTANCE);
+  assert_true(log->fraction[0] == 0);
+  assert_int_equal(log->stage[log->count - 1], SEAT_STAGE_METRICS);
+  assert_true(log->fraction[log->count - 1] == 1);
+}
+
 static void progress_reports_every_stage_in_order(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
@@ -418,21 +437,7 @@ static void progress_reports_every_stage_in_order(void** state) {
   grid g = generate(ctx, body, NULL);
   assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
   assert_true(log.count > 8 && log.count < 256);
-  int seen[4] = {0, 0, 0, 0};
-  for (int i = 0; i < log.count; ++i) {
-    assert_true(log.stage[i] >= SEAT_STAGE_IMPORTANCE && log.stage[i] <= SEAT_STAGE_METRICS);
-    assert_true(log.fraction[i] >= 0 && log.fraction[i] <= 1);
-    seen[log.stage[i]] = 1;
-    if (i > 0) {
-      assert_true(log.stage[i] >= log.stage[i - 1]); /* stages in order */
-      if (log.stage[i] == log.stage[i - 1]) assert_true(log.fraction[i] >= log.fraction[i - 1]);
-    }
-  }
-  assert_true(seen[0] && seen[1] && seen[2] && seen[3]);
-  assert_int_equal(log.stage[0], SEAT_STAGE_IMPORTANCE);
-  assert_true(log.fraction[0] == 0);
-  assert_int_equal(log.stage[log.count - 1], SEAT_STAGE_METRICS);
-  assert_true(log.fraction[log.count - 1] == 1);
+  check_reports_in_order(&log);
   /* one report per solver iteration at least */
   int optimize_reports = 0;
   for (int i = 0; i < log.count; ++i) optimize_reports += log.stage[i] == SEAT_STAGE_OPTIMIZE;
@@ -440,6 +445,31 @@ static void progress_reports_every_stage_in_order(void** state) {
   assert_string_equal(seat_stage_name(SEAT_STAGE_OPTIMIZE), "optimize");
   assert_string_equal(seat_stage_name(SEAT_STAGE_IMPORTANCE), "importance");
   assert_string_equal(seat_stage_name(99), "unknown");
+  free(g.v);
+  seat_body_destroy(body);
+}
+
+/* The planar solve (docs/optimize.md, "Planarity") runs after the metrics
+   stage began: it holds that stage's bar rather than reporting the
+   optimisation again. reclined_110 m1.95/100 takes it. */
+static void planar_solve_keeps_the_stages_in_order(void** state) {
+  seat_context_t* ctx = *state;
+  seat_manikin_params_t mp;
+  seat_manikin_params_init(&mp);
+  mp.pose = SEAT_POSE_RECLINED_110;
+  mp.stature_m = 1.95;
+  mp.mass_kg = 100;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+  report_log log;
+  memset(&log, 0, sizeof log);
+  log.cancel_at_stage = -1;
+  assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
+  grid g = generate(ctx, body, NULL);
+  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
+  assert_true(g.m.max_support_planarity <= 0.01); /* the planar solve gave it */
+  assert_true(log.count > 8 && log.count < 256);
+  check_reports_in_order(&log);
   free(g.v);
   seat_body_destroy(body);
 }
@@ -618,6 +648,7 @@ int main(void) {
       cmocka_unit_test(the_planar_solve_flattens_what_the_projection_cannot),
       cmocka_unit_test(same_input_same_bytes),
       cmocka_unit_test(progress_reports_every_stage_in_order),
+      cmocka_unit_test(planar_solve_keeps_the_stages_in_order),
       cmocka_unit_test(callback_cancels_any_stage),
       cmocka_unit_test(cancel_from_another_thread),
       cmocka_unit_test(every_optimize_params_error_has_its_message),

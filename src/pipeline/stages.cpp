@@ -107,12 +107,16 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
   return SEAT_OPTIMIZE_APPLIED;
 }
 
-// refine_grid with the stage's progress and cancel; throws
-// SEAT_ERR_CANCELLED when asked to stop.
+// refine_grid with progress and cancel; throws SEAT_ERR_CANCELLED when asked
+// to stop. In SEAT_STAGE_OPTIMIZE the bar is the solve's; a solve in a later
+// stage (the planar solve) holds that stage's bar where it stands, so the
+// stages still come in order.
 OptimizeResult solve_grid(const SeatGrid& grid, const OptimizeSettings& settings,
-                          const Progress& progress, OptimizeReport& r) {
+                          const Progress& progress, int32_t stage, OptimizeReport& r) {
   OptimizeSettings run = settings;
-  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_OPTIMIZE, f); };
+  run.progress = [&progress, stage](double f) {
+    return progress.keep_going(stage, stage == SEAT_STAGE_OPTIMIZE ? f : 0.0);
+  };
   run.cancel = &progress;
   const auto start = std::chrono::steady_clock::now();
   OptimizeResult solved = refine_grid(grid, run);
@@ -140,7 +144,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
     return;
   }
-  OptimizeResult solved = solve_grid(out.grid, settings, progress, r);
+  OptimizeResult solved = solve_grid(out.grid, settings, progress, SEAT_STAGE_OPTIMIZE, r);
   progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
   r.iterations = solved.iterations;
   r.visual_error_before = solved.visual_error_before;
@@ -292,11 +296,8 @@ void planar_solve(const SeatSettings& s, SeatJudge& judge, const Progress& progr
   if (seat_is_broken(fitted.metrics)) return;
   OptimizeSettings flat = s.optimize;
   flat.planarity = kPlanarSolveFactor;
-  progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
-  OptimizeResult solved = solve_grid(fitted.grid, flat, progress, out.optimize);
-  progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
+  OptimizeResult solved = solve_grid(fitted.grid, flat, progress, SEAT_STAGE_METRICS, out.optimize);
   if (solved.outcome == OptimizeOutcome::kSolverFailed) return;
-  progress.report(SEAT_STAGE_METRICS, 0.0);
   SeatMetrics m = judge.score(solved.grid);
   if (judge_optimized(fitted.metrics, m) != SEAT_OPTIMIZE_APPLIED) return;
   GeneratedSeat planar = out;
