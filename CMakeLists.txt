@@ -29,6 +29,13 @@ endif()
 include(GNUInstallDirs)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
+# OpenSubdiv (Debian's libosd-dev): headers and the shared libosdCPU only.
+# Its CMake config names static libraries the package does not ship, so it
+# is found by hand; a private dependency (docs/subdivide.md, "Linking").
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/patchTableFactory.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+# nanoflann (libnanoflann-dev): header only.
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 
 set(_seat_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
                          -fno-omit-frame-pointer)
@@ -62,6 +69,8 @@ set_target_properties(seat_objects PROPERTIES
 target_include_directories(seat_objects PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_include_directories(seat_objects SYSTEM PRIVATE ${OPENSUBDIV_INCLUDE_DIR}
+                           ${NANOFLANN_INCLUDE_DIR})
 target_compile_definitions(seat_objects PRIVATE SEAT_BUILDING_SHARED)
 target_compile_options(seat_objects PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_libraries(seat_objects PRIVATE Ceres::ceres)
@@ -73,7 +82,7 @@ set_target_properties(seat PROPERTIES
 target_include_directories(seat PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(seat PRIVATE Ceres::ceres Threads::Threads)
+target_link_libraries(seat PRIVATE Ceres::ceres Threads::Threads ${OPENSUBDIV_CPU_LIBRARY})
 target_link_options(seat PRIVATE
   -Wl,--version-script=${PROJECT_SOURCE_DIR}/bindings/c/seat.map
   -Wl,--exclude-libs,ALL)
@@ -88,7 +97,7 @@ set_target_properties(seat_static PROPERTIES OUTPUT_NAME seat)
 target_include_directories(seat_static PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_definitions(seat_static INTERFACE SEAT_STATIC)
-target_link_libraries(seat_static PRIVATE Ceres::ceres Threads::Threads)
+target_link_libraries(seat_static PRIVATE Ceres::ceres Threads::Threads ${OPENSUBDIV_CPU_LIBRARY})
 
 # ---- install: header, both libraries, seat.pc, CMake package files
 set(SEAT_PREFIX "${CMAKE_INSTALL_PREFIX}")

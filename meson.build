@@ -46,6 +46,15 @@ foreach lib : ['glog', 'gflags', 'spqr', 'cholmod', 'cxsparse', 'amd', 'camd',
   ceres_deps += cc.find_library(lib)
 endforeach
 
+# OpenSubdiv (libosd-dev ships the shared libosdCPU and headers, no usable
+# CMake package) and nanoflann (header only): private dependencies.
+cpp = meson.get_compiler('cpp')
+osd_dep = cpp.find_library('osdCPU', has_headers: ['opensubdiv/far/patchTableFactory.h'])
+if not cpp.has_header('nanoflann.hpp')
+  error('nanoflann.hpp not found: install libnanoflann-dev')
+endif
+ceres_deps += osd_dep
+
 inc = include_directories('include')
 core_inc = include_directories('src', '.')
 seat_map = files('bindings/c/seat.map')

@@ -60,7 +60,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 6
+#define SEAT_VERSION_MINOR 7
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -154,13 +154,18 @@ SEAT_API const char* seat_context_last_error(const seat_context_t* ctx);
 /* ---- progress and cancel ------------------------------------------------- */
 /* Stages a long call reports, in the order they run. */
 enum {
-  SEAT_STAGE_IMPORTANCE = 0, /* the importance map (seat_importance_compute, or
-                                seat_generate without a map) */
-  SEAT_STAGE_FIT = 1,        /* the template fit, repairs, armrests and rings */
-  SEAT_STAGE_OPTIMIZE = 2,   /* the mesh optimisation (thesis chapter 5) */
-  SEAT_STAGE_METRICS = 3     /* scoring the seat that is handed back */
+  SEAT_STAGE_IMPORTANCE = 0,  /* the importance map (seat_importance_compute, or
+                                 seat_generate without a map) */
+  SEAT_STAGE_FIT = 1,         /* the template fit, repairs, armrests and rings */
+  SEAT_STAGE_OPTIMIZE = 2,    /* the mesh optimisation (thesis chapter 5) */
+  SEAT_STAGE_METRICS = 3,     /* scoring the seat that is handed back */
+  SEAT_STAGE_WEIGHTED_FIT = 4 /* since 0.7.0: the weighted fitting (docs/subdivide.md), which
+                                 runs after the optimisation and before the metrics: the
+                                 stages run in the order importance, fit, optimize,
+                                 weighted_fit, metrics */
 };
-/* "importance", "fit", "optimize", "metrics"; "unknown" otherwise. Static. */
+/* "importance", "fit", "optimize", "metrics", "weighted_fit"; "unknown"
+   otherwise. Static. */
 SEAT_API const char* seat_stage_name(int32_t stage);
 
 /* Called on the calling thread by seat_generate and seat_importance_compute
@@ -647,7 +652,14 @@ enum {
   SEAT_GENERATE_ALLOW_INVALID = 32,   /* return a seat that cuts into the body or is
                                          invalid (flagged in the metrics) instead of
                                          SEAT_ERR_UNSUPPORTED_POSE */
-  SEAT_GENERATE_NO_OPTIMIZE = 64      /* skip the mesh optimisation: the fitted grid */
+  SEAT_GENERATE_NO_OPTIMIZE = 64,     /* skip the mesh optimisation: the fitted grid */
+  /* 0.7.0: the weighted fitting (docs/subdivide.md) */
+  SEAT_GENERATE_NO_WEIGHTED_FITTING = 128, /* skip it: the surface is the control mesh itself */
+  SEAT_GENERATE_GRID_CAGE = 256,           /* fit the grid itself (the thesis's variant), not
+                                              the grid refined once */
+  SEAT_GENERATE_GENERIC_PATCH = 512        /* fit a generic rectangular patch spanning the body
+                                              instead of the optimised grid (the thesis's
+                                              comparison, 7.2.4) */
 };
 
 /* Template rows, from the floor up (thesis 4.3.1). */
@@ -766,6 +778,14 @@ typedef struct seat_generate_params_s {
   double min_base_height;
   uint32_t optimize_iterations;
   uint32_t reserved_0_5; /* must be zero */
+  /* 0.7.0: the weighted fitting */
+  uint32_t subdivision_levels;
+  uint32_t fit_iterations;
+  double fit_smoothing;
+  double fit_point_weight;
+  double fit_plane_weight;
+  double fit_penetration_weight;
+  double fit_pull_weight;
 } seat_generate_params_t;
 
 SEAT_API void seat_generate_params_init(seat_generate_params_t* params);
@@ -847,6 +867,50 @@ SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result,
 SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result, seat_face_t* dst,
                                                     uint64_t capacity, uint64_t* written);
 
+/*
+ * The smooth seat (since 0.7.0; docs/subdivide.md): what a host builds. The
+ * weighted fitting moves the control mesh (the grid the calls above hand
+ * out, which is the template grid refined once unless
+ * SEAT_GENERATE_GRID_CAGE) so that its Catmull-Clark limit surface meets
+ * the body where the importance map wants support, then samples that
+ * surface at the vertices of the grid refined subdivision_levels times. The
+ * surface is a grid too: rows x cols quads, (rows + 1) x (cols + 1)
+ * vertices, row-major, quad (r, c) the vertices (r, c), (r + 1, c),
+ * (r + 1, c + 1), (r, c + 1), its normal towards the body, like the grid's.
+ * Every quad is valid under either diagonal: no two triangles of any split
+ * intersect (sharing a vertex or an edge included) and none folds, and the
+ * surface cuts into the body nowhere past the softness, or the library
+ * falls back (seat_metrics_t.surface_status says to what). The metrics
+ * describe this surface. With SEAT_GENERATE_NO_WEIGHTED_FITTING the surface
+ * is the grid itself. Outputs are in the caller's axes and units; dst NULL
+ * asks for the size.
+ */
+/* The surface's size in quads. */
+SEAT_API seat_status_t seat_result_surface_dims(const seat_result_t* result, uint32_t* rows,
+                                                uint32_t* cols);
+/* Vertices: 3 doubles each. */
+SEAT_API seat_status_t seat_result_copy_surface_vertices(const seat_result_t* result, double* dst,
+                                                         uint64_t capacity, uint64_t* written);
+/* The limit surface's unit normals at the vertices, towards the body: 3 doubles each. */
+SEAT_API seat_status_t seat_result_copy_surface_normals(const seat_result_t* result, double* dst,
+                                                        uint64_t capacity, uint64_t* written);
+/* Quads: 4 vertex indices each. */
+SEAT_API seat_status_t seat_result_copy_surface_quads(const seat_result_t* result, uint32_t* dst,
+                                                      uint64_t capacity, uint64_t* written);
+/* Per quad, the index of the control mesh's face (seat_result_copy_faces)
+   it lies on: its kind and part are that face's. */
+SEAT_API seat_status_t seat_result_copy_surface_control_faces(const seat_result_t* result,
+                                                              uint32_t* dst, uint64_t capacity,
+                                                              uint64_t* written);
+/* Per vertex, 1 where it is locked (no free control vertex moves it: the
+   floor rectangle of the ground ring), else 0. */
+SEAT_API seat_status_t seat_result_copy_surface_locked(const seat_result_t* result, uint8_t* dst,
+                                                       uint64_t capacity, uint64_t* written);
+/* Per control-mesh vertex, 1 where the fit kept it in place (the thesis's
+   vertex colours: the floor rectangle), else 0. */
+SEAT_API seat_status_t seat_result_copy_locked(const seat_result_t* result, uint8_t* dst,
+                                               uint64_t capacity, uint64_t* written);
+
 /* seat_metrics_t.validity bits: what makes a grid invalid. */
 enum {
   SEAT_INVALID_SELF_INTERSECTION = 1, /* two faces that share no vertex intersect */
@@ -876,6 +940,37 @@ enum {
   SEAT_OPTIMIZE_REJECTED_SHARE = 5,   /* ... lost more than one point of the
                                          supported share of body weight */
   SEAT_OPTIMIZE_SOLVER_FAILED = 6     /* the solver found no step */
+};
+
+/* seat_metrics_t.contact_load_share[] (since 0.7.0): the elastic bed's load
+   by body part, as shares of contact_load_n. A body vertex counts to the part
+   of its largest skinning weight (the independent bed check's grouping). */
+enum {
+  SEAT_LOAD_SEAT_PAN = 0, /* pelvis and thighs */
+  SEAT_LOAD_BACK = 1,     /* spine and clavicles */
+  SEAT_LOAD_FEET = 2,     /* feet and toes */
+  SEAT_LOAD_SHINS = 3,
+  SEAT_LOAD_ARMS = 4,  /* upper arms and forearms */
+  SEAT_LOAD_OTHER = 5, /* head, neck, hands and unmapped joints */
+  SEAT_LOAD_GROUP_COUNT = 6
+};
+/* Capacity of the per-part arrays, larger than SEAT_LOAD_GROUP_COUNT. */
+#define SEAT_LOAD_GROUP_CAPACITY 8
+
+/* seat_metrics_t.surface_status (since 0.7.0): what became of the weighted
+   fitting, and so which surface the seat_result_copy_surface_* calls give. */
+enum {
+  SEAT_SURFACE_OFF = 0,           /* SEAT_GENERATE_NO_WEIGHTED_FITTING: the surface is the
+                                     control mesh's own quads */
+  SEAT_SURFACE_FITTED = 1,        /* the fitted limit surface */
+  SEAT_SURFACE_REFITTED = 2,      /* the same, fitted again with more smoothing where the
+                                     first fit intersected itself or cut into the body */
+  SEAT_SURFACE_LIMIT = 3,         /* no fit stayed whole: the unfitted control mesh's own
+                                     limit surface */
+  SEAT_SURFACE_CONTROL_MESH = 4,  /* even that broke: the control mesh's own quads */
+  SEAT_SURFACE_SKIPPED_BROKEN = 5 /* the control mesh cut into the body or was invalid
+                                     (SEAT_GENERATE_ALLOW_INVALID): not fitted, the
+                                     control mesh's own quads */
 };
 
 /*
@@ -916,6 +1011,25 @@ enum {
  *                          minimum, and the most a vertex was lifted after the
  *                          solve to close that; order_violations and
  *                          rectangle_deviation_m check what is built in (0).
+ * Since 0.7.0, the weighted fitting (docs/subdivide.md). The fields above
+ * describe the seat handed back, which is the smooth surface
+ * (seat_result_copy_surface_*): TS and the shares over its quads (each
+ * with its best-fit plane), the penetration into it, the elastic bed on it
+ * and its validity (the surface's: either diagonal of every quad, faces
+ * sharing a vertex included; edges shorter than 1 mm). Below:
+ *   surface_status         SEAT_SURFACE_*.
+ *   surface_iterations, surface_refits
+ *                          the fit's closest-point iterations and how often
+ *                          it was run again with more smoothing where the
+ *                          last one broke the surface.
+ *   surface_distance_before_m, surface_distance_after_m
+ *                          the importance-weighted RMS distance of the body
+ *                          vertices the map loads to the control mesh's limit
+ *                          surface before the fit and to the fitted surface.
+ *   contact_load_share     the bed's load by body part (SEAT_LOAD_*).
+ *   control_*              the same figures of the control mesh before the
+ *                          weighted fitting (the optimised grid as the
+ *                          metrics measured it), for the comparison.
  */
 typedef struct seat_metrics_s {
   uint32_t struct_size; /* sizeof(seat_metrics_t) */
@@ -958,6 +1072,27 @@ typedef struct seat_metrics_s {
   uint32_t order_violations;
   uint32_t reserved_0_5;   /* 0 */
   double optimize_seconds; /* wall time of the solve, not deterministic */
+  /* 0.7.0 */
+  uint32_t surface_status;
+  uint32_t surface_iterations;
+  uint32_t surface_refits;
+  uint32_t reserved_0_7; /* 0 */
+  double surface_distance_before_m;
+  double surface_distance_after_m;
+  double contact_load_share[SEAT_LOAD_GROUP_CAPACITY];
+  double control_total_support;
+  double control_supported_weight_share;
+  double control_penetration_m;
+  uint64_t control_penetrating_vertices;
+  uint32_t control_validity;
+  uint32_t control_self_intersecting_faces;
+  double control_contact_load_n;
+  double control_contact_area_m2;
+  double control_contact_mean_pressure_pa;
+  double control_contact_peak_pressure_pa;
+  double control_contact_sink_m;
+  double control_contact_load_share[SEAT_LOAD_GROUP_CAPACITY];
+  double surface_seconds; /* wall time of the weighted fitting, not deterministic */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git binutils
   libeigen3-dev libceres-dev libcmocka-dev meson ninja-build valgrind
+  libosd-dev libnanoflann-dev
   clang libfuzzer-14-dev libclang-rt-14-dev
   nlohmann-json3-dev libcli11-dev zlib1g-dev libassimp-dev
 )

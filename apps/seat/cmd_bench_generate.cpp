@@ -188,6 +188,7 @@ void add_bench_generate_command(CLI::App& app) {
   c->add_flag("--json", o->json, "print the rows as JSON");
   add_seat_options(c, o->seat);
   add_optimize_options(c, o->seat);
+  add_weighted_fitting_options(c, o->seat);
   c->callback([o] { throw CLI::RuntimeError(run_bench_generate(*o)); });
 }
 

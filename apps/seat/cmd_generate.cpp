@@ -28,7 +28,7 @@ struct GenerateOptions {
   BodySourceOptions source;
   ImportanceOptions importance;
   SeatOptions seat;
-  std::string out = "seat.obj", body_out, png;
+  std::string out = "seat.obj", cage_out, body_out, png;
   bool json = false, plain_body = false;
   int repeat = 1;
 };
@@ -87,15 +87,20 @@ std::string picture_title(const std::string& name, const seat_metrics_t& m) {
 bool write_outputs(const GenerateOptions& o, const MadeBody& made, const BodyArrays& body,
                    const SeatRun& run) {
   std::string error;
-  if (!o.out.empty() && !write_seat_obj(o.out, made.name, run, &error)) {
+  const SeatRun surface = surface_as_run(run);
+  if (!o.out.empty() && !write_seat_obj(o.out, made.name, surface, &error)) {
+    std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
+    return false;
+  }
+  if (!o.cage_out.empty() && !write_seat_obj(o.cage_out, made.name, run, &error)) {
     std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
     return false;
   }
   if (o.png.empty()) return true;
-  std::vector<double> seat_vertices = run.vertices;
+  std::vector<double> seat_vertices = surface.vertices;
   points_to_seat_frame(made.frame, seat_vertices);
-  if (!write_seat_picture(o.png, picture_title(made.name, run.metrics), seat_vertices, run, body,
-                          o.plain_body, &error)) {
+  if (!write_seat_picture(o.png, picture_title(made.name, run.metrics), seat_vertices, surface,
+                          body, o.plain_body, &error)) {
     std::fprintf(stderr, "seat: generate: %s\n", error.c_str());
     return false;
   }
@@ -129,6 +134,12 @@ nlohmann::json validity_json(const seat_metrics_t& m) {
           {"words", validity_words(m)}};
 }
 
+nlohmann::json load_share_json(const double* share) {
+  return {{"seat_pan", share[SEAT_LOAD_SEAT_PAN]}, {"back", share[SEAT_LOAD_BACK]},
+          {"feet", share[SEAT_LOAD_FEET]},         {"shins", share[SEAT_LOAD_SHINS]},
+          {"arms", share[SEAT_LOAD_ARMS]},         {"other", share[SEAT_LOAD_OTHER]}};
+}
+
 nlohmann::json metrics_json(const seat_metrics_t& m) {
   return {{"rows", m.rows},
           {"total_support", m.total_support},
@@ -146,7 +157,29 @@ nlohmann::json metrics_json(const seat_metrics_t& m) {
           {"contact_mean_pressure_kpa", m.contact_mean_pressure_pa / kPaPerKpa},
           {"contact_peak_pressure_kpa", m.contact_peak_pressure_pa / kPaPerKpa},
           {"contact_sink_mm", m.contact_sink_m * kMmPerM},
+          {"contact_load_share", load_share_json(m.contact_load_share)},
           {"contact_iterations", m.contact_iterations}};
+}
+
+nlohmann::json weighted_fitting_json(const seat_metrics_t& m) {
+  return {{"status", surface_status_name(m.surface_status)},
+          {"iterations", m.surface_iterations},
+          {"refits", m.surface_refits},
+          {"distance_before_mm", m.surface_distance_before_m * kMmPerM},
+          {"distance_after_mm", m.surface_distance_after_m * kMmPerM},
+          {"control_mesh",
+           {{"total_support", m.control_total_support},
+            {"supported_weight_share", m.control_supported_weight_share},
+            {"penetration_mm", m.control_penetration_m * kMmPerM},
+            {"penetrating_vertices", m.control_penetrating_vertices},
+            {"validity", m.control_validity},
+            {"self_intersecting_faces", m.control_self_intersecting_faces},
+            {"contact_load_n", m.control_contact_load_n},
+            {"contact_area_cm2", m.control_contact_area_m2 * kCm2PerM2},
+            {"contact_mean_pressure_kpa", m.control_contact_mean_pressure_pa / kPaPerKpa},
+            {"contact_peak_pressure_kpa", m.control_contact_peak_pressure_pa / kPaPerKpa},
+            {"contact_sink_mm", m.control_contact_sink_m * kMmPerM},
+            {"contact_load_share", load_share_json(m.control_contact_load_share)}}}};
 }
 
 nlohmann::json optimize_json(const seat_metrics_t& m) {
@@ -225,6 +258,7 @@ void print_json(const GenerateOptions& o, const MadeBody& made, const BodyArrays
                               {"metrics", metrics_json(m)},
                               {"validity", validity_json(m)},
                               {"optimize", optimize_json(m)},
+                              {"weighted_fitting", weighted_fitting_json(m)},
                               {"planes", planes_json(run.planes)},
                               {"times_ms",
                                {{"importance", run.importance_ms},
@@ -337,9 +371,12 @@ void add_generate_command(CLI::App& app) {
   add_body_source_options(c, o->source);
   add_seat_options(c, o->seat);
   add_optimize_options(c, o->seat);
+  add_weighted_fitting_options(c, o->seat);
   add_importance_options(c, o->importance);
   c->add_option("-o,--out", o->out, "the seat's quads as OBJ (and its .mtl); \"\" for none")
       ->capture_default_str();
+  c->add_option("--cage-out", o->cage_out,
+                "the control mesh (the grid the weighted fitting moved) as OBJ");
   c->add_option("--body-out", o->body_out,
                 "write the posed body as PREFIX.obj + PREFIX.skel.json (the fixture format)");
   c->add_flag("--json", o->json, "print every metric, the grid and the planes as JSON");

@@ -51,7 +51,30 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->extra_faces = static_cast<uint32_t>(extra_faces.size());
   out->metrics.struct_size = sizeof out->metrics;
   seat_result_metrics(result, &out->metrics);
+  seat_result_surface_dims(result, &out->surface_rows, &out->surface_cols);
+  out->surface_vertices = copy_all<double>(result, seat_result_copy_surface_vertices);
+  out->surface_normals = copy_all<double>(result, seat_result_copy_surface_normals);
+  out->surface_quads = copy_all<uint32_t>(result, seat_result_copy_surface_quads);
+  out->surface_control_faces = copy_all<uint32_t>(result, seat_result_copy_surface_control_faces);
 }
+
+}  // namespace
+
+SeatRun surface_as_run(const SeatRun& run) {
+  SeatRun s;
+  s.status = run.status;
+  s.metrics = run.metrics;
+  s.rows = run.surface_rows;
+  s.cols = run.surface_cols;
+  s.vertices = run.surface_vertices;
+  s.quads = run.surface_quads;
+  for (uint32_t f : run.surface_control_faces)
+    s.faces.push_back(f < run.faces.size() ? run.faces[f] : seat_face_t{});
+  s.importance = run.importance;
+  return s;
+}
+
+namespace {
 
 void copy_importance(const seat_importance_t* map, SeatRun* out) {
   uint64_t n = 0;
@@ -99,6 +122,35 @@ void add_optimize_options(CLI::App* c, SeatOptions& o) {
       ->check(CLI::Range(1, 1000));
 }
 
+void add_weighted_fitting_options(CLI::App* c, SeatOptions& o) {
+  c->add_flag("--no-weighted-fitting", o.no_weighted_fitting,
+              "skip the weighted fitting: the surface is the control mesh itself");
+  c->add_option("--subdiv", o.subdivision_levels,
+                "subdivision steps from the grid to the smooth surface (1-4, default 2)")
+      ->check(CLI::Range(1, 4));
+  c->add_option("--fit-iterations", o.fit_iterations,
+                "the weighted fitting's closest-point iterations (1-100, default 8)")
+      ->check(CLI::Range(1, 100));
+  c->add_option("--fit-smoothing", o.fit_smoothing,
+                "the weight of the fit's thin-plate smoothing term (default 2)")
+      ->check(CLI::Range(1e-6, 1e6));
+  c->add_flag("--grid-cage", o.grid_cage,
+              "fit the grid itself (the thesis's variant), not the grid refined once");
+  c->add_flag("--generic-patch", o.generic_patch,
+              "fit a generic rectangular patch spanning the body (the thesis's comparison)");
+  c->add_option("--fit-point-weight", o.fit_point_weight, "point-to-point distances (default 1)")
+      ->check(CLI::Range(1e-6, 1e6));
+  c->add_option("--fit-plane-weight", o.fit_plane_weight,
+                "point-to-tangent-plane distances (default 1)")
+      ->check(CLI::Range(1e-6, 1e6));
+  c->add_option("--fit-penetration-weight", o.fit_penetration_weight,
+                "the one-sided penalty past the softness (default 1000)")
+      ->check(CLI::Range(1e-6, 1e6));
+  c->add_option("--fit-pull-weight", o.fit_pull_weight,
+                "the pull beyond the supporting distance (default 1)")
+      ->check(CLI::Range(1e-6, 1e6));
+}
+
 seat_generate_params_t generate_params(const SeatOptions& o) {
   seat_generate_params_t p;
   seat_generate_params_init(&p);
@@ -112,6 +164,16 @@ seat_generate_params_t generate_params(const SeatOptions& o) {
   if (o.smoothing_factor > 0) p.smoothing_factor = o.smoothing_factor;
   if (o.data_factor > 0) p.data_factor = o.data_factor;
   if (o.optimize_iterations > 0) p.optimize_iterations = o.optimize_iterations;
+  if (o.no_weighted_fitting) p.flags |= SEAT_GENERATE_NO_WEIGHTED_FITTING;
+  if (o.grid_cage) p.flags |= SEAT_GENERATE_GRID_CAGE;
+  if (o.generic_patch) p.flags |= SEAT_GENERATE_GENERIC_PATCH;
+  if (o.subdivision_levels > 0) p.subdivision_levels = o.subdivision_levels;
+  if (o.fit_iterations > 0) p.fit_iterations = o.fit_iterations;
+  if (o.fit_smoothing > 0) p.fit_smoothing = o.fit_smoothing;
+  if (o.fit_point_weight > 0) p.fit_point_weight = o.fit_point_weight;
+  if (o.fit_plane_weight > 0) p.fit_plane_weight = o.fit_plane_weight;
+  if (o.fit_penetration_weight > 0) p.fit_penetration_weight = o.fit_penetration_weight;
+  if (o.fit_pull_weight > 0) p.fit_pull_weight = o.fit_pull_weight;
   return p;
 }
 
@@ -203,6 +265,25 @@ std::string short_reason(const std::string& message) {
     return reason.substr(0, mm) + " mm into the body";
   const size_t colon = reason.find(':');
   return colon == std::string::npos ? reason : reason.substr(0, colon);
+}
+
+const char* surface_status_name(uint32_t status) {
+  switch (status) {
+    case SEAT_SURFACE_OFF:
+      return "off";
+    case SEAT_SURFACE_FITTED:
+      return "fitted";
+    case SEAT_SURFACE_REFITTED:
+      return "refitted";
+    case SEAT_SURFACE_LIMIT:
+      return "limit";
+    case SEAT_SURFACE_CONTROL_MESH:
+      return "control_mesh";
+    case SEAT_SURFACE_SKIPPED_BROKEN:
+      return "skipped_broken";
+    default:
+      return "unknown";
+  }
 }
 
 std::string structure_code(uint32_t s) {

@@ -20,6 +20,11 @@ struct SeatOptions {
   bool no_optimize = false;
   double smoothing_factor = 0, data_factor = 0;
   uint32_t optimize_iterations = 0;
+  // the weighted fitting (docs/subdivide.md); 0 keeps the library's default
+  bool no_weighted_fitting = false, grid_cage = false, generic_patch = false;
+  uint32_t subdivision_levels = 0, fit_iterations = 0;
+  double fit_smoothing = 0, fit_point_weight = 0, fit_plane_weight = 0, fit_penetration_weight = 0,
+         fit_pull_weight = 0;
 };
 
 // Registers --seed, --model-variant, --no-armrests, --no-border and --allow-invalid.
@@ -28,6 +33,10 @@ void add_seat_options(CLI::App* command, SeatOptions& o);
 // Registers --no-optimize, --smoothing-factor/--fs, --data-factor/--fd and
 // --optimize-iterations (`seat bench` registers its own --fs and --fd list).
 void add_optimize_options(CLI::App* command, SeatOptions& o);
+
+// Registers --no-weighted-fitting, --subdiv, --fit-iterations, --fit-smoothing,
+// --grid-cage, --generic-patch and the fit's term weights.
+void add_weighted_fitting_options(CLI::App* command, SeatOptions& o);
 
 // The parameters the options ask for (CLI11 has checked the variant's name).
 seat_generate_params_t generate_params(const SeatOptions& o);
@@ -53,7 +62,16 @@ struct SeatRun {
   uint32_t extra_faces = 0;  // the last ones of faces and quads
   std::vector<seat_plane_t> planes;
   std::vector<double> importance;  // one a body vertex: what the fit weighed
+  // The smooth surface (seat.h since 0.7.0): a grid of its own.
+  uint32_t surface_rows = 0, surface_cols = 0;
+  std::vector<double> surface_vertices, surface_normals;
+  std::vector<uint32_t> surface_quads;
+  std::vector<uint32_t> surface_control_faces;  // per quad: into faces (the grid's part)
 };
+
+// The smooth surface as a SeatRun of its own (vertices, quads and, per
+// quad, its control face's record), for the writers that take one.
+SeatRun surface_as_run(const SeatRun& run);
 
 // Computes the importance map and fits the seat `repeat` times (after one
 // untimed warm-up run when repeat > 1) and copies out the last result. False
@@ -71,6 +89,10 @@ std::string run_status_words(const SeatRun& run);
 // "off", "applied", "skipped_broken", "rejected_cut", "rejected_invalid",
 // "rejected_share", "solver_failed" (SEAT_OPTIMIZE_*); "unknown" otherwise.
 const char* optimize_status_name(uint32_t status);
+
+// "off", "fitted", "refitted", "limit", "control_mesh", "skipped_broken"
+// (SEAT_SURFACE_*); "unknown" otherwise.
+const char* surface_status_name(uint32_t status);
 
 // "chair", "stool", with "+arms" / "+arm_l" / "+arm_r", "+merged:fst" (the
 // crossed-leg rows merged: feet, shins, thighs) and "+headrest" as the bits say.

@@ -15,6 +15,7 @@
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
 #include "pipeline/generate_seat.h"
+#include "subdivide/subdivide_params.h"
 
 using namespace seat;
 
@@ -45,6 +46,7 @@ SeatSettings seat_settings(const seat_generate_params_t& p, const PosedBody& bod
   s.fit = validate_generate_params(p, body);
   s.optimize = validate_optimize_params(p, body, s.fit.min_edge_length);
   s.metrics = metrics_settings_for(body, s.fit);
+  s.subdivide = validate_subdivide_params(p, s.fit.supporting_distance, s.metrics.softness);
   if (default_map) {
     seat_importance_params_t ip;
     seat_importance_params_init(&ip);
@@ -63,6 +65,28 @@ seat_status_t copy_faces_out(const std::vector<GridFace>& faces, seat_face_t* ds
     dst[i].plane = faces[i].plane;
     dst[i].column = faces[i].column;
   }
+  return SEAT_OK;
+}
+
+seat_status_t copy_grid_quads(const SeatGrid& g, uint32_t* dst, uint64_t capacity,
+                              uint64_t* written) {
+  const uint64_t needed = 4ull * g.rows * g.cols;
+  const seat_status_t status = capi::copy_out_size(needed, dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    for (uint32_t c = 0; c < g.cols; ++c) {
+      const std::array<uint32_t, 4> q = g.quad(r, c);
+      std::memcpy(dst + 4ull * (r * g.cols + c), q.data(), sizeof q);
+    }
+  }
+  return SEAT_OK;
+}
+
+seat_status_t copy_flags(const std::vector<uint8_t>& flags, uint8_t* dst, uint64_t capacity,
+                         uint64_t* written) {
+  const seat_status_t status = capi::copy_out_size(flags.size(), dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  std::memcpy(dst, flags.data(), flags.size());
   return SEAT_OK;
 }
 
@@ -106,6 +130,28 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   out.rectangle_deviation_m = o.violations.rectangle_deviation;
   out.order_violations = o.violations.order_violations;
   out.optimize_seconds = o.seconds;
+  const SurfaceReport& w = g.smooth;
+  out.surface_status = w.status;
+  out.surface_iterations = w.iterations;
+  out.surface_refits = w.refits;
+  out.surface_distance_before_m = w.distance_before;
+  out.surface_distance_after_m = w.distance_after;
+  for (int k = 0; k < SEAT_LOAD_GROUP_COUNT; ++k) out.contact_load_share[k] = m.load_share[k];
+  const SeatMetrics& c = w.control_metrics;
+  out.control_total_support = c.total_support;
+  out.control_supported_weight_share = c.supported_weight_share;
+  out.control_penetration_m = c.penetration;
+  out.control_penetrating_vertices = c.penetrating_vertices;
+  out.control_validity = c.validity;
+  out.control_self_intersecting_faces = c.self_intersecting_faces;
+  out.control_contact_load_n = c.contact_load;
+  out.control_contact_area_m2 = c.contact_area;
+  out.control_contact_mean_pressure_pa = c.contact_mean_pressure;
+  out.control_contact_peak_pressure_pa = c.contact_peak_pressure;
+  out.control_contact_sink_m = c.contact_sink;
+  for (int k = 0; k < SEAT_LOAD_GROUP_COUNT; ++k)
+    out.control_contact_load_share[k] = c.load_share[k];
+  out.surface_seconds = w.seconds;
 }
 
 }  // namespace
@@ -133,6 +179,13 @@ SEAT_API void seat_generate_params_init(seat_generate_params_t* params) {
   params->vertex_distance_factor = 1.0;
   params->plane_distance_factor = 1.0;
   params->optimize_iterations = kDefaultOptimizeIterations;
+  params->subdivision_levels = kDefaultSubdivisionLevels;
+  params->fit_iterations = kDefaultFitIterations;
+  params->fit_smoothing = kDefaultFitSmoothing;
+  params->fit_point_weight = kDefaultPointWeight;
+  params->fit_plane_weight = kDefaultPlaneWeight;
+  params->fit_penetration_weight = kDefaultPenetrationWeight;
+  params->fit_pull_weight = kDefaultPullWeight;
 }
 
 SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* body,
@@ -184,17 +237,7 @@ SEAT_API seat_status_t seat_result_copy_vertices(const seat_result_t* result, do
 SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint32_t* dst,
                                               uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const SeatGrid& g = result->seat.grid;
-  const uint64_t needed = 4ull * g.rows * g.cols;
-  const seat_status_t status = capi::copy_out_size(needed, dst, capacity, written);
-  if (status != SEAT_OK || dst == nullptr) return status;
-  for (uint32_t r = 0; r < g.rows; ++r) {
-    for (uint32_t c = 0; c < g.cols; ++c) {
-      const std::array<uint32_t, 4> q = g.quad(r, c);
-      std::memcpy(dst + 4ull * (r * g.cols + c), q.data(), sizeof q);
-    }
-  }
-  return SEAT_OK;
+  return copy_grid_quads(result->seat.grid, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_face_t* dst,
@@ -252,6 +295,61 @@ SEAT_API seat_status_t seat_result_copy_planes(const seat_result_t* result, seat
     dst[i] = out;
   }
   return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_surface_dims(const seat_result_t* result, uint32_t* rows,
+                                                uint32_t* cols) {
+  if (result == nullptr || rows == nullptr || cols == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  *rows = result->seat.surface.mesh.rows;
+  *cols = result->seat.surface.mesh.cols;
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_surface_vertices(const seat_result_t* result, double* dst,
+                                                         uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const Frame& f = result->frame;
+  return capi::copy_vectors(
+      result->seat.surface.mesh.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); },
+      dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_surface_normals(const seat_result_t* result, double* dst,
+                                                        uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const Frame& f = result->frame;
+  return capi::copy_vectors(
+      result->seat.surface.normals, [&f](const Eigen::Vector3d& n) { return f.direction_out(n); },
+      dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_surface_quads(const seat_result_t* result, uint32_t* dst,
+                                                      uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  return copy_grid_quads(result->seat.surface.mesh, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_surface_control_faces(const seat_result_t* result,
+                                                              uint32_t* dst, uint64_t capacity,
+                                                              uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<uint32_t>& faces = result->seat.surface.control_face;
+  const seat_status_t status = capi::copy_out_size(faces.size(), dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  std::memcpy(dst, faces.data(), faces.size() * sizeof(uint32_t));
+  return SEAT_OK;
+}
+
+SEAT_API seat_status_t seat_result_copy_surface_locked(const seat_result_t* result, uint8_t* dst,
+                                                       uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  return copy_flags(result->seat.surface.locked, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_locked(const seat_result_t* result, uint8_t* dst,
+                                               uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  return copy_flags(result->seat.grid_locked, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics) {

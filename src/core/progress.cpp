@@ -14,6 +14,8 @@ const char* stage_name(int32_t stage) noexcept {
       return "optimize";
     case SEAT_STAGE_METRICS:
       return "metrics";
+    case SEAT_STAGE_WEIGHTED_FIT:
+      return "weighted_fit";
     default:
       return "unknown";
   }

@@ -12,6 +12,10 @@ namespace {
 // drawing on lists of 10-20 cm blocks): a seated body fills ~250. A body
 // over 6.4 m across gets bigger cells, so the dense cell array stays small.
 constexpr double kCellSize = 0.10;
+// A fine surface (geometry/seat_surface_query.h) has many small triangles
+// within a cell's reach: smaller cells keep the lists and walks short
+// (docs/subdivide.md, "Cost").
+constexpr double kFineCellSize = 0.05;
 constexpr double kMaxCellsPerAxis = 64;
 // Distances carry rounding of about 1e-16 m per metre; this margin, far
 // above it, keeps the Lipschitz shortcuts exact.
@@ -25,7 +29,7 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
     : surface_(&surface),
       radius_(radius),
       margin_(margin),
-      buckets_(positions, kCellSize, kMaxCellsPerAxis) {
+      buckets_(positions, surface.fine() ? kFineCellSize : kCellSize, kMaxCellsPerAxis) {
   const size_t n = positions.size();
   triangle_.assign(n, kNoTriangle);
   distance_.assign(n, std::numeric_limits<double>::infinity());

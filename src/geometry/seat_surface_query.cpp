@@ -18,6 +18,18 @@ double corner_angle(const Eigen::Vector3d& at, const Eigen::Vector3d& p, const E
   return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 
+// Above this many triangles the queries go through a box tree: a seat grid
+// stays below it (so its answers keep their scan), a subdivided seat does
+// not (docs/subdivide.md, "Cost").
+constexpr size_t kTreeTriangles = 512;
+constexpr uint32_t kTreeLeaf = 4;
+
+double box_distance_sq(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                       const Eigen::Vector3d& p) {
+  const Eigen::Vector3d gap = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  return gap.squaredNorm();
+}
+
 }  // namespace
 
 SeatSurface::SeatSurface(QuadSurface surface) : vertices_(std::move(surface.vertices)) {
@@ -70,6 +82,81 @@ SeatSurface::SeatSurface(QuadSurface surface) : vertices_(std::move(surface.vert
     for (uint32_t v : boundary_) floor_z_ = std::min(floor_z_, vertices_[v].z());
   }
   build_pseudo_normals();
+  if (bounds_.size() > kTreeTriangles) build_tree();
+}
+
+// Median splits along the widest extent of the boxes' centres; the layout
+// depends on the boxes alone.
+void SeatSurface::build_tree() {
+  tree_items_.resize(bounds_.size());
+  for (uint32_t k = 0; k < tree_items_.size(); ++k) tree_items_[k] = k;
+  struct Range {
+    uint32_t node, begin, end;
+  };
+  tree_.emplace_back();
+  std::vector<Range> todo = {{0, 0, static_cast<uint32_t>(tree_items_.size())}};
+  auto centre = [&](uint32_t k, int axis) { return bounds_[k].lo[axis] + bounds_[k].hi[axis]; };
+  while (!todo.empty()) {
+    const Range r = todo.back();
+    todo.pop_back();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo, clo = lo, chi = -lo;
+    for (uint32_t k = r.begin; k < r.end; ++k) {
+      const Bound& b = bounds_[tree_items_[k]];
+      lo = lo.cwiseMin(b.lo);
+      hi = hi.cwiseMax(b.hi);
+      clo = clo.cwiseMin(b.lo + b.hi);
+      chi = chi.cwiseMax(b.lo + b.hi);
+    }
+    tree_[r.node].lo = lo;
+    tree_[r.node].hi = hi;
+    tree_[r.node].begin = r.begin;
+    tree_[r.node].end = r.end;
+    if (r.end - r.begin <= kTreeLeaf) continue;
+    int axis = 0;
+    const Eigen::Vector3d extent = chi - clo;
+    if (extent.y() > extent[axis]) axis = 1;
+    if (extent.z() > extent[axis]) axis = 2;
+    const uint32_t mid = r.begin + (r.end - r.begin) / 2;
+    std::nth_element(tree_items_.begin() + r.begin, tree_items_.begin() + mid,
+                     tree_items_.begin() + r.end, [&](uint32_t a, uint32_t b) {
+                       const double ca = centre(a, axis), cb = centre(b, axis);
+                       return ca < cb || (ca == cb && a < b);
+                     });
+    const int32_t left = static_cast<int32_t>(tree_.size());
+    tree_.emplace_back();
+    tree_.emplace_back();
+    tree_[r.node].left = left;
+    tree_[r.node].right = left + 1;
+    todo.push_back({static_cast<uint32_t>(left + 1), mid, r.end});
+    todo.push_back({static_cast<uint32_t>(left), r.begin, mid});
+  }
+}
+
+template <class Visit, class Keep, class Pruned>
+void SeatSurface::visit_near(const Eigen::Vector3d& p, Visit&& visit, Keep&& keep_sq,
+                             Pruned&& pruned) const {
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const TreeNode& n = tree_[stack[--top]];
+    const double d2 = box_distance_sq(n.lo, n.hi, p);
+    if (d2 > keep_sq()) {
+      pruned(d2);
+      continue;
+    }
+    if (n.left < 0) {
+      for (uint32_t k = n.begin; k < n.end; ++k) visit(bounds_[tree_items_[k]]);
+      continue;
+    }
+    const TreeNode& a = tree_[n.left];
+    const TreeNode& b = tree_[n.right];
+    // The nearer child last, so it is visited first and tightens keep_sq.
+    const bool left_first = box_distance_sq(a.lo, a.hi, p) <= box_distance_sq(b.lo, b.hi, p);
+    stack[top++] = static_cast<uint32_t>(left_first ? n.right : n.left);
+    stack[top++] = static_cast<uint32_t>(left_first ? n.left : n.right);
+  }
 }
 
 void SeatSurface::build_pseudo_normals() {
@@ -144,15 +231,22 @@ SurfaceHit SeatSurface::closest(const Eigen::Vector3d& p, double bound_sq, uint3
   best.squared_distance = bound_sq;
   double rejected = std::numeric_limits<double>::infinity();
   if (hint < triangles_.size() && !normals_[hint].isZero()) consider(p, hint, best, rejected);
-  for (const Bound& b : bounds_) {
-    if (b.triangle == hint) continue;
+  auto visit = [&](const Bound& b) {
+    if (b.triangle == hint) return;
     // Strictly farther than the best cannot win or tie.
     const double lower = bound_sq_of(b, p);
     if (lower > best.squared_distance) {
       rejected = std::min(rejected, lower);
-      continue;
+      return;
     }
     consider(p, b.triangle, best, rejected);
+  };
+  if (tree_.empty()) {
+    for (const Bound& b : bounds_) visit(b);
+  } else {
+    visit_near(
+        p, visit, [&] { return best.squared_distance; },
+        [&](double d2) { rejected = std::min(rejected, d2); });
   }
   if (!best.found()) best.squared_distance = std::numeric_limits<double>::infinity();
   if (lower_bound_sq) *lower_bound_sq = best.found() ? best.squared_distance : rejected;
@@ -185,11 +279,11 @@ double SeatSurface::triangles_near(const Eigen::Vector3d& p, double limit, doubl
     return keep * keep;
   };
   double keep_sq = keep_sq_of();
-  for (const Bound& b : bounds_) {
+  auto visit = [&](const Bound& b) {
     const double lower_sq = bound_sq_of(b, p);
     if (lower_sq > keep_sq) {
       unlisted_sq = std::min(unlisted_sq, lower_sq);
-      continue;
+      return;
     }
     double key_sq = lower_sq;
     if (lower_sq <= best.squared_distance) {  // it may be the nearest: measure it
@@ -202,6 +296,13 @@ double SeatSurface::triangles_near(const Eigen::Vector3d& p, double limit, doubl
       }
     }
     out.push_back({b.triangle, key_sq});  // squared for now
+  };
+  if (tree_.empty()) {
+    for (const Bound& b : bounds_) visit(b);
+  } else {
+    visit_near(
+        p, visit, [&] { return keep_sq; },
+        [&](double d2) { unlisted_sq = std::min(unlisted_sq, d2); });
   }
   for (size_t k = start; k < out.size(); ++k) out[k].distance = std::sqrt(out[k].distance);
   const double nearest = std::sqrt(best.squared_distance);
@@ -307,13 +408,32 @@ bool SeatSurface::below_floor_polygon(const Eigen::Vector3d& p) const {
 
 bool SeatSurface::inside_by_ray(const Eigen::Vector3d& p) const {
   int crossings = 0;
-  for (const Bound& b : bounds_) {
-    // The perturbed point p + (eps, eps^2) lies in a triangle only if p lies
-    // in its closed box in x and y.
-    if (p.x() < b.lo.x() || p.x() > b.hi.x() || p.y() < b.lo.y() || p.y() > b.hi.y() ||
-        p.z() > b.hi.z())
-      continue;
-    crossings += ray_crosses(b.triangle, p) ? 1 : 0;
+  // The perturbed point p + (eps, eps^2) lies in a triangle only if p lies
+  // in its closed box in x and y.
+  auto under = [&p](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    return !(p.x() < lo.x() || p.x() > hi.x() || p.y() < lo.y() || p.y() > hi.y() ||
+             p.z() > hi.z());
+  };
+  if (tree_.empty()) {
+    for (const Bound& b : bounds_)
+      if (under(b.lo, b.hi)) crossings += ray_crosses(b.triangle, p) ? 1 : 0;
+  } else {
+    uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const TreeNode& n = tree_[stack[--top]];
+      if (!under(n.lo, n.hi)) continue;
+      if (n.left >= 0) {
+        stack[top++] = static_cast<uint32_t>(n.left);
+        stack[top++] = static_cast<uint32_t>(n.right);
+        continue;
+      }
+      for (uint32_t k = n.begin; k < n.end; ++k) {
+        const Bound& b = bounds_[tree_items_[k]];
+        if (under(b.lo, b.hi)) crossings += ray_crosses(b.triangle, p) ? 1 : 0;
+      }
+    }
   }
   if (p.z() < floor_z_ && below_floor_polygon(p)) ++crossings;
   return crossings % 2 == 1;

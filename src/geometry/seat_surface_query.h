@@ -26,10 +26,12 @@ struct SurfaceHit {
 };
 
 // Queries scan the triangles against a bounding sphere and plane each: a
-// seat has a few hundred triangles, and its big slanted ring faces would
-// defeat a box tree (their boxes hold most of the body). What keeps the cost
-// linear in the body is BodyProximity, which asks once per cell of the body,
-// not once per vertex.
+// seat grid has a few hundred triangles, and its big slanted ring faces
+// would defeat a box tree (their boxes hold most of the body). A finer
+// surface (the subdivided seat, thousands of small triangles) is searched
+// through a box tree over them instead (docs/subdivide.md, "Cost"); the
+// answers are the same. What keeps the cost linear in the body is
+// BodyProximity, which asks once per cell of the body, not once per vertex.
 // A quad surface as the queries take it: geometry knows meshes, not the
 // stages that make them (grid/grid_surface.h turns a seat grid into one).
 struct QuadSurface {
@@ -56,6 +58,8 @@ class SeatSurface {
   double floor_z() const { return floor_z_; }
   // Unit, towards the body (the quad's right-hand-rule side).
   const Eigen::Vector3d& normal(uint32_t triangle) const { return normals_[triangle]; }
+  // Searched through a box tree (a fine surface): its triangles are small.
+  bool fine() const { return !tree_.empty(); }
 
   // The closest point within sqrt(bound_sq). Ties go to the lowest triangle
   // index; hint (a triangle likely to be close) only speeds the scan up.
@@ -123,6 +127,20 @@ class SeatSurface {
   bool ray_crosses(uint32_t t, const Eigen::Vector3d& p) const;
   bool below_floor_polygon(const Eigen::Vector3d& p) const;
   void build_pseudo_normals();
+  void build_tree();
+  // The leaves' bounds nearest first, skipping subtrees whose box is
+  // farther than keep_sq() (read again as it shrinks); pruned(d2) hears of
+  // each skipped box's squared distance.
+  template <class Visit, class Keep, class Pruned>
+  void visit_near(const Eigen::Vector3d& p, Visit&& visit, Keep&& keep_sq, Pruned&& pruned) const;
+
+  struct TreeNode {
+    Eigen::Vector3d lo, hi;
+    uint32_t begin = 0, end = 0;    // tree_items_[begin, end) for a leaf
+    int32_t left = -1, right = -1;  // children; -1 for a leaf
+  };
+  std::vector<TreeNode> tree_;        // empty: scan bounds_
+  std::vector<uint32_t> tree_items_;  // into bounds_
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::array<uint32_t, 3>> triangles_;

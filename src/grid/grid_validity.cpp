@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/box_tree.h"
+#include "geometry/surface_intersections.h"
 #include "geometry/triangle_geometry.h"
 #include "grid/extra_faces.h"
 
@@ -73,7 +74,7 @@ void count_short_edges(const SeatGrid& grid, const QuadMesh& mesh, double limit,
 // projection is needed. A turn within 1e-12 of its edges' product counts as
 // straight: rounding must not decide whether a quad with three collinear
 // corners is convex.
-bool is_convex(const std::array<Eigen::Vector3d, 4>& q) {
+bool is_convex_quad(const std::array<Eigen::Vector3d, 4>& q) {
   const Eigen::Vector3d n = (q[2] - q[0]).cross(q[3] - q[1]);
   const double scale = (q[2] - q[0]).norm() * (q[3] - q[1]).norm();
   if (!(n.norm() > 1e-12 * scale)) return false;  // zero area
@@ -141,21 +142,47 @@ void count_self_intersections(const QuadMesh& mesh, GridValidity& out) {
   for (uint8_t x : involved) out.self_intersecting_faces += x;
 }
 
+void count_non_convex(const QuadMesh& mesh, GridValidity& out) {
+  for (const std::array<uint32_t, 4>& qi : mesh.quads) {
+    const std::array<Eigen::Vector3d, 4> q = {mesh.vertices[qi[0]], mesh.vertices[qi[1]],
+                                              mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
+    out.non_convex_faces += is_convex_quad(q) ? 0 : 1;
+  }
+}
+
+void set_bits(GridValidity& out) {
+  if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
+  if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
+  if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;
+}
+
 }  // namespace
+
+bool quad_is_convex(const std::array<Eigen::Vector3d, 4>& q) { return is_convex_quad(q); }
 
 GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
   GridValidity out;
   const QuadMesh mesh = quad_mesh(grid);
   count_short_edges(grid, mesh, min_edge_length, out);
-  for (const std::array<uint32_t, 4>& qi : mesh.quads) {
-    const std::array<Eigen::Vector3d, 4> q = {mesh.vertices[qi[0]], mesh.vertices[qi[1]],
-                                              mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
-    out.non_convex_faces += is_convex(q) ? 0 : 1;
-  }
+  count_non_convex(mesh, out);
   count_self_intersections(mesh, out);
-  if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
-  if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
-  if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;
+  set_bits(out);
+  return out;
+}
+
+GridValidity check_surface_validity(const SeatGrid& surface, double min_edge_length) {
+  GridValidity out;
+  SeatGrid sheet = surface;
+  sheet.detached.clear();
+  const QuadMesh mesh = quad_mesh(sheet);
+  count_short_edges(sheet, mesh, min_edge_length, out);
+  count_non_convex(mesh, out);
+  Box3 all;
+  for (const Eigen::Vector3d& v : mesh.vertices) all.extend(v);
+  const double tolerance = mesh.vertices.empty() ? 0.0 : 1e-9 * (all.hi - all.lo).norm();
+  out.self_intersecting_faces = static_cast<uint32_t>(
+      find_surface_intersections(mesh.vertices, mesh.quads, tolerance).quads.size());
+  set_bits(out);
   return out;
 }
 

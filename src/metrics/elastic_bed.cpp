@@ -46,6 +46,7 @@ constexpr double kFreeFloor = 1e-3;
 constexpr double kStill = 1e-7;
 
 struct Spring {
+  uint32_t vertex;
   double d;           // signed distance, positive on the body side
   Eigen::Vector3d m;  // support direction (unit), the distance's gradient
   Eigen::Vector3d q;  // r x m
@@ -85,6 +86,7 @@ Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
   const uint32_t triangle = hit.triangle;
   const double distance = std::sqrt(hit.squared_distance);
   Spring sp;
+  sp.vertex = v;
   sp.d = inside ? -distance : distance;
   sp.m = in.surface.normal(triangle);
   if (hit.feature != TriangleFeature::kFace && distance > 1e-9)
@@ -381,10 +383,12 @@ void report(const std::vector<Spring>& springs, double weight, const Vector6d& x
             ElasticBedResult& out, double& force_residual, double& torque_residual) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   out.load = out.area = out.peak_pressure = 0;
+  std::fill(out.pressure.begin(), out.pressure.end(), 0.0);
   for (const Spring& sp : springs) {
     const double delta = penetration(sp, xi);
     if (delta <= 0) continue;
     const double p = sp.k * delta;
+    if (sp.vertex < out.pressure.size()) out.pressure[sp.vertex] = p;
     const double f = p * sp.a;
     out.load += f;
     out.area += sp.a;
@@ -414,6 +418,7 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
          "elastic bed: proximity of %zu vertices within %g m for %zu within %g m", proximity.size(),
          proximity.radius(), positions.size(), settings.band);
   const BedInput in{positions, stiffness, area, centre_of_mass, surface, proximity, settings};
+  out.pressure.assign(positions.size(), 0.0);
   Pose pose;
   size_t expected = 0;
   Track track = start_track(in);
@@ -444,6 +449,7 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
     const std::vector<Spring> springs =
         later_springs(in, pose, step, expected, settings.later_band, track);
     ElasticBedResult scratch;
+    scratch.pressure.assign(positions.size(), 0.0);
     report(springs, weight, Vector6d::Zero(), scratch, out.final_force_residual,
            out.final_torque_residual);
   }

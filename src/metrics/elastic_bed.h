@@ -62,6 +62,9 @@ struct ElasticBedResult {
   // The same with the springs re-measured at the final pose (only with
   // measure_final_residual; otherwise 0).
   double final_force_residual = 0, final_torque_residual = 0;
+  // Per body vertex: its spring's pressure at the minimiser of the last
+  // pass (Pa; 0 where it carries nothing).
+  std::vector<double> pressure;
 };
 
 // stiffness and area: per vertex (stiffness <= 0 takes the default; a vertex

@@ -4,12 +4,14 @@
 // Internal frame and SI units.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "body/posed_body.h"
 #include "geometry/body_proximity.h"
 #include "grid/seat_grid.h"
+#include "grid/smooth_surface.h"
 #include "importance/importance_map.h"
 
 namespace seat {
@@ -45,9 +47,27 @@ struct SeatMetrics {
   double contact_mean_pressure = 0;  // Pa
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs
+  // The bed's load by body part (SEAT_LOAD_*), shares of contact_load: a
+  // vertex counts to the part of its largest skinning weight.
+  std::array<double, SEAT_LOAD_GROUP_COUNT> load_share{};
+  std::vector<double> contact_pressure;  // per body vertex, Pa (the bed's)
+  std::vector<double> seat_pressure;     // per seat vertex, Pa: the same spread onto the seat
 };
 
+// The seat grid, with its validity as seat.h defines it (faces that share
+// a vertex are not compared) and its faces outside the grid.
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
                           const MetricsSettings& settings);
+
+// The smooth surface (docs/subdivide.md), measured by the same code as the
+// grid, with the surface's stricter validity; control: the control mesh,
+// whose faces outside the grid (the initial model's armrests) are measured
+// with it.
+SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
+                             const SmoothSurface& surface, const SeatGrid& control,
+                             const MetricsSettings& settings);
+
+// SEAT_LOAD_* of body vertex v's largest skinning weight.
+int32_t load_group_of(const PosedBody& body, size_t v);
 
 }  // namespace seat

@@ -34,8 +34,9 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map
       judge.seconds();
   if (!s.fit.allow_invalid) refuse_broken_seat(out.metrics);
   progress.report(SEAT_STAGE_FIT, 1.0);
-  optimize_stage(s, judge, progress, out);   // chapter 5
-  progress.report(SEAT_STAGE_METRICS, 1.0);  // 7.1.1: the last grid's score is the seat's
+  optimize_stage(s, judge, progress, out);                     // chapter 5
+  weighted_fitting_stage(body, map, s, judge, progress, out);  // 3.2, 6.2.6
+  progress.report(SEAT_STAGE_METRICS, 1.0);  // 7.1.1: the last surface's score is the seat's
   out.metrics_seconds = judge.seconds();
   return out;
 }

@@ -9,10 +9,12 @@
 #include "core/progress.h"
 #include "fit/fit_settings.h"
 #include "grid/seat_grid.h"
+#include "grid/smooth_surface.h"
 #include "importance/importance_map.h"
 #include "importance/importance_settings.h"
 #include "metrics/seat_metrics.h"
 #include "optimize/refine_grid.h"
+#include "subdivide/subdivide_settings.h"
 
 namespace seat {
 
@@ -21,6 +23,7 @@ struct SeatSettings {
   ImportanceSettings importance;  // the default map's, used when the host gives none
   FitSettings fit;
   OptimizeSettings optimize;  // used when fit.optimize is set
+  SubdivideSettings subdivide;
   MetricsSettings metrics;
 };
 
@@ -39,10 +42,22 @@ struct OptimizeReport {
   double seconds = 0;
 };
 
+// What became of the weighted fitting (seat_metrics_t's 0.7.0 fields).
+struct SurfaceReport {
+  uint32_t status = SEAT_SURFACE_OFF;  // SEAT_SURFACE_*
+  uint32_t iterations = 0, refits = 0;
+  double distance_before = 0, distance_after = 0;  // m, importance-weighted RMS
+  SeatMetrics control_metrics;                     // of the control mesh before the fit
+  double seconds = 0;
+};
+
 struct GeneratedSeat {
-  SeatGrid grid;
-  SeatMetrics metrics;
+  SeatGrid grid;                     // the control mesh (the cage the fit moved)
+  std::vector<uint8_t> grid_locked;  // per grid vertex: kept in place by the fit
+  SmoothSurface surface;             // what hosts get: the fitted limit surface
+  SeatMetrics metrics;               // of the surface
   OptimizeReport optimize;
+  SurfaceReport smooth;
   double fit_seconds = 0;
   double metrics_seconds = 0;
 };

@@ -13,6 +13,7 @@
 #include "fit/detached_armrests.h"
 #include "fit/initial_template.h"
 #include "fit/penetration_repair.h"
+#include "subdivide/smooth_seat.h"
 
 namespace seat {
 namespace {
@@ -91,7 +92,6 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.violations = constraint_violations(out.grid, settings);
     return;
   }
-  progress.report(SEAT_STAGE_METRICS, 0.0);
   SeatMetrics m = judge.score(solved.grid);
   r.status = judge_optimized(out.metrics, m);
   if (r.status != SEAT_OPTIMIZE_APPLIED) {
@@ -104,7 +104,43 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
   out.metrics = std::move(m);
 }
 
+// The fit's view of the body: the map's weights where it supports.
+FitBody fit_body(const PosedBody& body, const ImportanceMap& map) {
+  FitBody b;
+  b.positions = &body.positions;
+  b.normals = &body.normals;
+  b.importance = &map.importance;
+  b.area = &map.vertex_area;
+  return b;
+}
+
+void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
+                       const Progress& progress, GeneratedSeat& out) {
+  SurfaceReport& r = out.smooth;
+  SubdivideSettings run = s.subdivide;
+  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_WEIGHTED_FIT, f); };
+  const auto start = std::chrono::steady_clock::now();
+  SmoothSeat made = smooth_seat(out.grid, fit_body(body, map), run);
+  r.seconds = seconds_since(start);
+  if (made.cancelled) progress.throw_cancelled();
+  r.status = made.status;
+  r.iterations = made.iterations;
+  r.refits = made.refits;
+  r.distance_before = made.distance_before;
+  r.distance_after = made.distance_after;
+  out.grid = std::move(made.cage.grid);
+  out.grid_locked = std::move(made.cage.locked);
+  out.surface = std::move(made.surface);
+}
+
 }  // namespace
+
+SeatMetrics SeatJudge::score(const SmoothSurface& surface, const SeatGrid& control) {
+  const auto start = std::chrono::steady_clock::now();
+  SeatMetrics m = evaluate_surface(body_, map_, surface, control, settings_);
+  seconds_ += seconds_since(start);
+  return m;
+}
 
 SeatMetrics SeatJudge::score(const SeatGrid& grid) {
   const auto start = std::chrono::steady_clock::now();
@@ -184,9 +220,24 @@ void optimize_stage(const SeatSettings& s, SeatJudge& judge, const Progress& pro
   if (s.fit.optimize) {
     progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
     optimize_seat(s.optimize, progress, judge, out);
-  } else {
-    progress.report(SEAT_STAGE_METRICS, 0.0);
   }
+}
+
+void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
+                            SeatJudge& judge, const Progress& progress, GeneratedSeat& out) {
+  out.smooth.control_metrics = out.metrics;
+  if (!s.subdivide.enabled || broken(out.metrics)) {
+    out.smooth.status = s.subdivide.enabled ? SEAT_SURFACE_SKIPPED_BROKEN : SEAT_SURFACE_OFF;
+    out.surface = control_mesh_surface(out.grid);
+    out.grid_locked = out.surface.locked;
+    progress.report(SEAT_STAGE_METRICS, 0.0);
+    return;
+  }
+  progress.report(SEAT_STAGE_WEIGHTED_FIT, 0.0);
+  smooth_seat_stage(body, map, s, progress, out);
+  progress.report(SEAT_STAGE_WEIGHTED_FIT, 1.0);
+  progress.report(SEAT_STAGE_METRICS, 0.0);
+  out.metrics = judge.score(out.surface, out.grid);
 }
 
 }  // namespace seat

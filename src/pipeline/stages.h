@@ -19,6 +19,8 @@ class SeatJudge {
   SeatJudge(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings)
       : body_(body), map_(map), settings_(settings) {}
   SeatMetrics score(const SeatGrid& grid);
+  // The smooth surface; control: its control mesh (its faces outside the grid).
+  SeatMetrics score(const SmoothSurface& surface, const SeatGrid& control);
   double seconds() const { return seconds_; }
 
  private:
@@ -58,5 +60,12 @@ void refuse_broken_seat(const SeatMetrics& metrics);
 // achieved (docs/optimize.md, "In the pipeline").
 void optimize_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
                     GeneratedSeat& out);
+
+// The weighted fitting (thesis 3.2, 6.2.6; docs/subdivide.md) when the
+// settings ask for it: the grid becomes the fitted cage and the surface its
+// sampled limit surface, scored; otherwise the surface is the grid itself.
+void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map,
+                            const SeatSettings& settings, SeatJudge& judge,
+                            const Progress& progress, GeneratedSeat& out);
 
 }  // namespace seat

@@ -4,7 +4,9 @@
 add_library(seat_internal_support STATIC pose_seats.cpp)
 target_include_directories(seat_internal_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seat_internal_support PUBLIC seat_objects Ceres::ceres Threads::Threads)
+target_link_libraries(seat_internal_support PUBLIC seat_objects Ceres::ceres Threads::Threads
+                      ${OPENSUBDIV_CPU_LIBRARY})
+target_include_directories(seat_internal_support SYSTEM PUBLIC ${OPENSUBDIV_INCLUDE_DIR})
 target_compile_options(seat_internal_support PRIVATE -Wall -Wextra -Werror)
 
 add_executable(test_optimize test_optimize.cpp)

@@ -1,0 +1,63 @@
+// Where each body vertex meets the sampled surface (docs/subdivide.md,
+// "Correspondences"): its closest point on the surface's triangles (each
+// surface quad split along its corner 0-2 diagonal, as the metrics split
+// it), found once through a k-d tree over the samples (nanoflann) and then
+// followed from one fit iteration to the next by a walk over the
+// neighbouring quads, so a correspondence moves with the surface instead of
+// jumping.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace seat {
+
+// The sampled surface as the walk reads it: rows x cols quads, row-major
+// samples, unit normals towards the body.
+struct SampledSurface {
+  uint32_t rows = 0, cols = 0;
+  const std::vector<Eigen::Vector3d>* positions = nullptr;
+  const std::vector<Eigen::Vector3d>* normals = nullptr;
+  uint32_t sample(uint32_t i, uint32_t j) const { return i * (cols + 1) + j; }
+  // Quad q's triangle h (0: corners 0 1 2, 1: corners 0 2 3), as corner numbers.
+  static std::array<int, 3> corners(int h) {
+    return h == 0 ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 3};
+  }
+  uint32_t corner_sample(uint32_t quad, int k) const;
+};
+
+struct Correspondence {
+  uint32_t quad = 0;
+  uint8_t half = 0;                     // the triangle of the quad
+  std::array<double, 3> bary{1, 0, 0};  // over SampledSurface::corners(half)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // interpolated, unit, towards the body
+  double distance = 0;  // signed along the normal side: positive in front (the body's side)
+};
+
+// The closest point of every listed position, each walk started from the
+// quad of its nearest sample (k-d tree).
+std::vector<Correspondence> find_correspondences(const SampledSurface& surface,
+                                                 const std::vector<Eigen::Vector3d>& points);
+
+// A body vertex and where it meets the surface.
+struct Tracked {
+  uint32_t vertex = 0;
+  Correspondence c;
+};
+
+// The points within `radius` of the surface with their closest points:
+// the points are bucketed into cells, one k-d tree query per cell finds the
+// sample nearest its centre, skips a cell too far for any of its points to
+// be within radius, and starts each point's walk.
+std::vector<Tracked> track_near(const SampledSurface& surface,
+                                const std::vector<Eigen::Vector3d>& points, double radius);
+
+// Follows c to the closest point of x on the moved surface: a descent over
+// the 3 x 3 quads around c's quad, recentred until the centre wins.
+void follow_correspondence(const SampledSurface& surface, const Eigen::Vector3d& x,
+                           Correspondence& c);
+
+}  // namespace seat

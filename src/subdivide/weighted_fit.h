@@ -1,0 +1,46 @@
+// The weighted fitting (thesis 3.2, 6.2.6; docs/subdivide.md, "The fit"):
+// the free control vertices move so the limit surface meets the body where
+// the importance map wants support, alternating closest-point updates with
+// sparse least-squares solves for a fixed number of iterations.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "subdivide/control_cage.h"
+#include "subdivide/subdivide_settings.h"
+#include "subdivide/surface_sampler.h"
+
+namespace seat {
+
+// What the fit reads of the body: per vertex, all of the same length.
+struct FitBody {
+  const std::vector<Eigen::Vector3d>* positions = nullptr;
+  const std::vector<Eigen::Vector3d>* normals = nullptr;  // unit, outward
+  const std::vector<double>* importance = nullptr;        // what the fit weighs by
+  const std::vector<double>* area = nullptr;              // m^2
+};
+
+// Multipliers a refit raises where the last fit broke the surface: per cage
+// vertex on the thin-plate term, per body vertex on the penetration penalty.
+// Empty means 1 everywhere.
+struct FitScales {
+  std::vector<double> smoothing;
+  std::vector<double> penetration;
+};
+
+struct CageFit {
+  std::vector<Eigen::Vector3d> vertices;  // the cage, moved
+  uint32_t iterations = 0;
+  // sqrt of the importance-weighted mean squared distance of the loaded body
+  // vertices to the surface, at the start and after the last solve (metres)
+  double distance_before = 0, distance_after = 0;
+  bool cancelled = false;
+  bool solver_failed = false;
+};
+
+CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, const FitBody& body,
+                 const SubdivideSettings& settings, const FitScales& scales);
+
+}  // namespace seat
