@@ -163,8 +163,71 @@ bool triangles_meet(const std::vector<Vector3d>& x, const std::array<uint32_t, 3
   return true;  // the same triangle twice
 }
 
+double cross2(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool turns_left(const Vector2d& a, const Vector2d& b) {
+  return cross2(a, b) > 1e-12 * a.norm() * b.norm();
+}
+
+// e strictly outside the closed sector from d_next counter-clockwise to
+// d_prev (a convex corner's interior, under 180 degrees).
+bool outside_sector(const Vector2d& d_next, const Vector2d& d_prev, const Vector2d& e) {
+  return turns_left(e, d_next) || turns_left(d_prev, e);
+}
+
+// A sound shortcut for neighbours (docs/subdivide.md, "Never a broken
+// surface"): two quads that share a vertex or an edge, whose eight triangles
+// all face n (the sum of their normals) and whose projections along n are
+// convex and lie on either side of the shared edge, or in sectors apart at
+// the shared vertex, are the graph of one function over the plane of n, so
+// no two of their triangles meet but where they share. False means "not
+// shown", and the exact tests decide.
+bool neighbours_apart(const std::vector<Vector3d>& x, const std::array<uint32_t, 4>& p,
+                      const std::array<uint32_t, 4>& q) {
+  const Vector3d np = (x[p[2]] - x[p[0]]).cross(x[p[3]] - x[p[1]]);
+  const Vector3d nq = (x[q[2]] - x[q[0]]).cross(x[q[3]] - x[q[1]]);
+  if (!(np.norm() > 0 && nq.norm() > 0)) return false;
+  const Vector3d n = (np.normalized() + nq.normalized()).normalized();
+  if (!n.allFinite()) return false;
+  for (const std::array<uint32_t, 4>* quad : {&p, &q})
+    for (const auto& t : kTriangles) {
+      const Vector3d m =
+          (x[(*quad)[t[1]]] - x[(*quad)[t[0]]]).cross(x[(*quad)[t[2]]] - x[(*quad)[t[0]]]);
+      if (!(m.dot(n) > 1e-9 * m.norm())) return false;
+    }
+  const Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+  auto at = [&](uint32_t v) { return Vector2d(x[v].dot(u), x[v].dot(w)); };
+  int ip[2], iq[2], shared = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (p[i] == q[j]) {
+        if (shared == 2) return false;
+        ip[shared] = i;
+        iq[shared] = j;
+        ++shared;
+      }
+  if (shared == 0) return false;
+  if (shared == 1) {
+    const Vector2d v = at(p[ip[0]]);
+    const Vector2d pn = at(p[(ip[0] + 1) % 4]) - v, pp = at(p[(ip[0] + 3) % 4]) - v;
+    const Vector2d qn = at(q[(iq[0] + 1) % 4]) - v, qp = at(q[(iq[0] + 3) % 4]) - v;
+    return outside_sector(pn, pp, qn) && outside_sector(pn, pp, qp) && outside_sector(qn, qp, pn) &&
+           outside_sector(qn, qp, pp);
+  }
+  const Vector2d a = at(p[ip[0]]), e = at(p[ip[1]]) - a;
+  int p_side = 0, q_side = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (k != ip[0] && k != ip[1])
+      p_side += turns_left(e, at(p[k]) - a) ? 1 : turns_left(at(p[k]) - a, e) ? -1 : 0;
+    if (k != iq[0] && k != iq[1])
+      q_side += turns_left(e, at(q[k]) - a) ? 1 : turns_left(at(q[k]) - a, e) ? -1 : 0;
+  }
+  return (p_side == 2 && q_side == -2) || (p_side == -2 && q_side == 2);
+}
+
 bool quads_meet(const std::vector<Vector3d>& x, const std::array<uint32_t, 4>& p,
                 const std::array<uint32_t, 4>& q, double tol) {
+  if (neighbours_apart(x, p, q)) return false;
   for (const auto& a : kTriangles) {
     const std::array<uint32_t, 3> s = {p[a[0]], p[a[1]], p[a[2]]};
     for (const auto& b : kTriangles) {

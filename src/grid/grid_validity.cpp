@@ -180,8 +180,21 @@ GridValidity check_surface_validity(const SeatGrid& surface, double min_edge_len
   Box3 all;
   for (const Eigen::Vector3d& v : mesh.vertices) all.extend(v);
   const double tolerance = mesh.vertices.empty() ? 0.0 : 1e-9 * (all.hi - all.lo).norm();
-  out.self_intersecting_faces = static_cast<uint32_t>(
-      find_surface_intersections(mesh.vertices, mesh.quads, tolerance).quads.size());
+  const SurfaceIntersections hits =
+      find_surface_intersections(mesh.vertices, mesh.quads, tolerance);
+  out.self_intersecting_faces = static_cast<uint32_t>(hits.quads.size());
+  out.broken_faces = hits.quads;
+  for (uint32_t f = 0; f < mesh.quads.size(); ++f) {
+    const std::array<uint32_t, 4>& q = mesh.quads[f];
+    bool bad = !is_convex_quad(
+        {mesh.vertices[q[0]], mesh.vertices[q[1]], mesh.vertices[q[2]], mesh.vertices[q[3]]});
+    for (int k = 0; k < 4; ++k)
+      bad = bad || (mesh.vertices[q[k]] - mesh.vertices[q[(k + 1) % 4]]).norm() < min_edge_length;
+    if (bad) out.broken_faces.push_back(f);
+  }
+  std::sort(out.broken_faces.begin(), out.broken_faces.end());
+  out.broken_faces.erase(std::unique(out.broken_faces.begin(), out.broken_faces.end()),
+                         out.broken_faces.end());
   set_bits(out);
   return out;
 }

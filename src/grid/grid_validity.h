@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "grid/seat_grid.h"
 
@@ -16,7 +17,8 @@ struct GridValidity {
   uint32_t self_intersecting_faces = 0;
   uint32_t non_convex_faces = 0;
   uint32_t short_edges = 0;
-  double min_edge_length = 0;  // the shortest grid edge; 0 without edges
+  double min_edge_length = 0;          // the shortest grid edge; 0 without edges
+  std::vector<uint32_t> broken_faces;  // check_surface_validity only: every quad at fault
 };
 
 GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length);

@@ -205,10 +205,16 @@ void measure_into(const PosedBody& body, const ImportanceMap& map, const SeatGri
   m.total_importance = support.total_importance;
   m.supported_weight_share = support.supported_weight_share;
   m.supported_force_share = support.supported_force_share;
-  const PenetrationMeasure penetration = measure_penetration(
-      body.positions, in.softness, surface, proximity, detached ? &sheets.cut : nullptr);
-  m.penetrating_vertices =
-      penetration.penetrating_vertices + sheets.penetration.penetrating_vertices;
+  std::vector<uint8_t> own_cut(body.positions.size(), 0);
+  const PenetrationMeasure penetration =
+      measure_penetration(body.positions, in.softness, surface, proximity, &own_cut);
+  for (uint32_t v = 0; v < own_cut.size(); ++v)
+    if (own_cut[v]) m.cut_vertices.push_back(v);
+  // A vertex the sheets cut already counts once.
+  uint64_t own = penetration.penetrating_vertices;
+  if (detached)
+    for (uint32_t v : m.cut_vertices) own -= sheets.cut[v] ? 1 : 0;
+  m.penetrating_vertices = own + sheets.penetration.penetrating_vertices;
   m.penetration = std::max(penetration.penetration, sheets.penetration.penetration);
   m.face_cuts = cuts_by_face(proximity, in.softness, mesh.faces.size());
   bed_into(body, in, mesh, surface, proximity, m);
@@ -220,6 +226,7 @@ void validity_into(const GridValidity& validity, SeatMetrics& m) {
   m.non_convex_faces = validity.non_convex_faces;
   m.short_edges = validity.short_edges;
   m.min_edge_length = validity.min_edge_length;
+  m.broken_faces = validity.broken_faces;
 }
 
 }  // namespace

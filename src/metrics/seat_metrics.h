@@ -36,9 +36,14 @@ struct SeatMetrics {
   double supported_weight_share = 0;  // sum of F_z at supported vertices / M g
   double supported_force_share = 0;   // sum of |F| at supported vertices / sum |F|
 
-  uint64_t penetrating_vertices = 0;  // inside the seat deeper than their softness
-  double penetration = 0;             // the deepest, beyond the softness, metres
-  FaceCuts face_cuts;                 // where: per face, within the band (for the repair)
+  // The surface's quads that intersect, fold, turn non-convex or have a
+  // short edge (evaluate_surface only): where a refit must change it.
+  std::vector<uint32_t> broken_faces;
+
+  uint64_t penetrating_vertices = 0;   // inside the seat deeper than their softness
+  std::vector<uint32_t> cut_vertices;  // which (the seat's own surface), ascending
+  double penetration = 0;              // the deepest, beyond the softness, metres
+  FaceCuts face_cuts;                  // where: per face, within the band (for the repair)
 
   uint32_t contact_iterations = 0;
   double contact_load = 0;           // N, the force the seat carries

@@ -114,23 +114,68 @@ FitBody fit_body(const PosedBody& body, const ImportanceMap& map) {
   return b;
 }
 
+// Fits after the first, each with more smoothing where the last one broke
+// (docs/subdivide.md, "Never a broken surface").
+constexpr uint32_t kMaxRefits = 3;
+
+bool whole(const SeatMetrics& m) { return m.penetrating_vertices == 0 && m.validity == 0; }
+
+// Where a scored surface breaks: its broken quads and those holding a cut.
+std::vector<uint32_t> broken_quads(const SeatMetrics& m) {
+  std::vector<uint32_t> q = m.broken_faces;
+  for (uint32_t f = 0; f < m.face_cuts.per_face.size(); ++f)
+    if (m.face_cuts.per_face[f] > 0) q.push_back(f);
+  return q;
+}
+
+void take(SurfaceReport& r, const CageFit& fit, uint32_t round) {
+  r.status = round == 0 ? SEAT_SURFACE_FITTED : SEAT_SURFACE_REFITTED;
+  r.iterations = fit.iterations;
+  r.refits = round;
+  r.distance_before = fit.distance_before;
+  r.distance_after = fit.distance_after;
+}
+
+// The fit and its guard: each surface scored by the judge, whose verdict a
+// refit answers; when no fit stays whole, the cage's own limit surface, and
+// if even that breaks, the control mesh itself.
 void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
-                       const Progress& progress, GeneratedSeat& out) {
-  SurfaceReport& r = out.smooth;
+                       SeatJudge& judge, const Progress& progress, GeneratedSeat& out) {
   SubdivideSettings run = s.subdivide;
   run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_WEIGHTED_FIT, f); };
-  const auto start = std::chrono::steady_clock::now();
-  SmoothSeat made = smooth_seat(out.grid, fit_body(body, map), run);
-  r.seconds = seconds_since(start);
-  if (made.cancelled) progress.throw_cancelled();
-  r.status = made.status;
-  r.iterations = made.iterations;
-  r.refits = made.refits;
-  r.distance_before = made.distance_before;
-  r.distance_after = made.distance_after;
-  out.grid = std::move(made.cage.grid);
-  out.grid_locked = std::move(made.cage.locked);
-  out.surface = std::move(made.surface);
+  SmoothSeatFitter fitter(out.grid, fit_body(body, map), run);
+  for (uint32_t round = 0; round <= kMaxRefits; ++round) {
+    const CageFit fit = fitter.fit();
+    if (fit.cancelled) progress.throw_cancelled();
+    if (fit.solver_failed) break;
+    SmoothSurface surface = fitter.surface(fit.vertices);
+    SeatGrid cage = fitter.cage_at(fit.vertices);
+    SeatMetrics m = judge.score(surface, cage);
+    if (whole(m)) {
+      take(out.smooth, fit, round);
+      out.grid = std::move(cage);
+      out.grid_locked = fitter.cage().locked;
+      out.surface = std::move(surface);
+      out.metrics = std::move(m);
+      return;
+    }
+    fitter.raise(broken_quads(m), m.cut_vertices);
+  }
+  out.smooth.refits = kMaxRefits;
+  SmoothSurface limit = fitter.surface(fitter.cage().grid.vertices);
+  SeatMetrics m = judge.score(limit, fitter.cage().grid);
+  if (whole(m)) {
+    out.smooth.status = SEAT_SURFACE_LIMIT;
+    out.grid = fitter.cage().grid;
+    out.grid_locked = fitter.cage().locked;
+    out.surface = std::move(limit);
+    out.metrics = std::move(m);
+    return;
+  }
+  out.smooth.status = SEAT_SURFACE_CONTROL_MESH;
+  out.surface = control_mesh_surface(out.grid);
+  out.grid_locked = out.surface.locked;
+  out.metrics = judge.score(out.surface, out.grid);
 }
 
 }  // namespace
@@ -234,10 +279,12 @@ void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map, con
     return;
   }
   progress.report(SEAT_STAGE_WEIGHTED_FIT, 0.0);
-  smooth_seat_stage(body, map, s, progress, out);
+  const auto start = std::chrono::steady_clock::now();
+  const double judged = judge.seconds();
+  smooth_seat_stage(body, map, s, judge, progress, out);
+  out.smooth.seconds = seconds_since(start) - (judge.seconds() - judged);
   progress.report(SEAT_STAGE_WEIGHTED_FIT, 1.0);
   progress.report(SEAT_STAGE_METRICS, 0.0);
-  out.metrics = judge.score(out.surface, out.grid);
 }
 
 }  // namespace seat

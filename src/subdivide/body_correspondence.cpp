@@ -198,6 +198,8 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
                                 double radius) {
   std::vector<Tracked> out;
   if (points.empty() || s.rows == 0 || s.cols == 0) return out;
+  std::vector<Tracked> found(points.size());
+  std::vector<uint8_t> near(points.size(), 0);
   const SampleCloud cloud{*s.positions};
   const SampleTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   const VertexBuckets buckets(points, kCell, 256);
@@ -206,19 +208,20 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
     if (buckets.begin(cell) == buckets.end(cell)) continue;
     double centre_distance = 0;
     const uint32_t quad = start_quad(s, tree, buckets.centre_of(cell), &centre_distance);
-    // The nearest sample is no farther than the surface plus a quad's reach,
-    // so this only skips cells that are surely out of range.
+    // The nearest sample is no farther than the surface plus a quad's reach
+    // (a radius's worth, generously), so this only skips cells that are
+    // surely out of range.
     if (centre_distance - half_diagonal > 2 * radius) continue;
     for (const uint32_t* v = buckets.begin(cell); v != buckets.end(cell); ++v) {
-      Tracked t;
+      Tracked& t = found[*v];
       t.vertex = *v;
       t.c.quad = quad;
       follow_correspondence(s, points[*v], t.c);
-      if (std::abs(t.c.distance) <= radius) out.push_back(t);
+      near[*v] = std::abs(t.c.distance) <= radius;
     }
   }
-  std::sort(out.begin(), out.end(),
-            [](const Tracked& a, const Tracked& b) { return a.vertex < b.vertex; });
+  for (size_t v = 0; v < points.size(); ++v)
+    if (near[v]) out.push_back(found[v]);
   return out;
 }
 

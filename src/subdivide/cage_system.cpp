@@ -106,8 +106,8 @@ void CageSystem::gather() {
       for (int a = 0; a < 4; ++a) {
         const double w = st.weight[a][i];
         if (w == 0) continue;
-        double* row = p.g.data() + i * kPatchSize;
-        for (int j = 0; j < kPatchSize; ++j) row[j] += w * cw[a * kPatchSize + j];
+        double* row = p.g.data() + i * kPatchSize;  // the upper triangle: G is symmetric
+        for (int j = i; j < kPatchSize; ++j) row[j] += w * cw[a * kPatchSize + j];
         for (int d = 0; d < 3; ++d) p.b[i * 3 + d] += w * q.r[a * 3 + d];
       }
     }
@@ -127,7 +127,7 @@ void CageSystem::scatter(const std::vector<Eigen::Vector3d>& x) {
       const int32_t row = unknown_of_[w[a]];
       for (int k = 0; k < 3; ++k) rhs_(row, k) += p.b[a * 3 + k];
       for (int b = 0; b < kPatchSize; ++b) {
-        const double g = p.g[a * kPatchSize + b];
+        const double g = p.g[std::min(a, b) * kPatchSize + std::max(a, b)];
         if (g == 0 || w[b] < 0) continue;
         const int32_t at = slot_[f][a * kPatchSize + b];
         if (at >= 0) {

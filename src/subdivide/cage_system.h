@@ -60,7 +60,10 @@ class CageSystem {
   std::vector<std::array<int32_t, kPatchSize * kPatchSize>> slot_;
   std::vector<QuadSums> quads_;
   std::vector<Patch> patches_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+  // The unknowns are numbered row by row of the cage, so the matrix is banded
+  // (a patch spans four rows): the natural order factorises with little fill.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
+      solver_;
   bool analysed_ = false;
 };
 

@@ -6,100 +6,21 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "geometry/body_proximity.h"
-#include "geometry/box_tree.h"
-#include "geometry/seat_surface_query.h"
-#include "geometry/surface_intersections.h"
-#include "grid/grid_surface.h"
-#include "grid/grid_validity.h"
 
 namespace seat {
 namespace {
 
-// Fits after the first, each with the smoothing of the broken regions raised
-// by kRaise (docs/subdivide.md, "Never a broken surface").
-constexpr uint32_t kMaxRefits = 3;
+// A refit multiplies the thin plate by up to kRaise around a broken quad,
+// falling off over kRaiseReach cage steps, and the penalty of a cut vertex
+// by kPenaltyRaise (docs/subdivide.md, "Never a broken surface").
 constexpr double kRaise = 4.0, kPenaltyRaise = 10.0;
-constexpr double kRaiseReach = 2.0;  // cage steps
-// Body vertices this near the surface are measured for cuts; deeper ones too.
-constexpr double kBand = 0.1;
+constexpr double kRaiseReach = 2.0;
+constexpr double kMaxScale = 1e4;
 
 uint32_t per_face(uint32_t levels, bool refined) {
   const uint32_t left = refined ? (levels > 0 ? levels - 1 : 0) : levels;
   return 1u << left;
 }
-
-std::vector<std::array<uint32_t, 4>> quads_of(const SeatGrid& g) {
-  std::vector<std::array<uint32_t, 4>> q;
-  q.reserve(size_t{g.rows} * g.cols);
-  for (uint32_t r = 0; r < g.rows; ++r)
-    for (uint32_t c = 0; c < g.cols; ++c) q.push_back(g.quad(r, c));
-  return q;
-}
-
-// What is wrong with a surface: the quads that intersect (under either
-// diagonal) or hold a cut, and the body vertices cut past their softness.
-struct Damage {
-  std::vector<uint32_t> quads;
-  std::vector<uint32_t> cut_vertices;
-  bool whole() const { return quads.empty() && cut_vertices.empty(); }
-};
-
-Damage inspect(const SmoothSurface& s, const FitBody& body, const std::vector<double>& softness) {
-  Damage d;
-  Box3 all;
-  for (const Eigen::Vector3d& v : s.mesh.vertices) all.extend(v);
-  const double tolerance = 1e-9 * (all.hi - all.lo).norm();
-  const std::vector<std::array<uint32_t, 4>> quads = quads_of(s.mesh);
-  d.quads = find_surface_intersections(s.mesh.vertices, quads, tolerance).quads;
-  for (uint32_t q = 0; q < quads.size(); ++q) {
-    const std::array<Eigen::Vector3d, 4> p = {
-        s.mesh.vertices[quads[q][0]], s.mesh.vertices[quads[q][1]], s.mesh.vertices[quads[q][2]],
-        s.mesh.vertices[quads[q][3]]};
-    bool bad = !quad_is_convex(p);
-    for (int k = 0; k < 4; ++k) bad = bad || (p[k] - p[(k + 1) % 4]).norm() < kSurfaceMinEdgeLength;
-    if (bad) d.quads.push_back(q);
-  }
-  const SeatSurface surface(grid_surface(s.mesh));
-  const BodyProximity proximity(surface, *body.positions, kBand, 0.0);
-  for (uint32_t v = 0; v < body.positions->size(); ++v) {
-    if (!proximity.inside(v)) continue;
-    const double soft = softness.empty() ? 0.0 : softness[v];
-    if (proximity.found(v) && proximity.distance(v) <= soft) continue;
-    d.cut_vertices.push_back(v);
-    if (proximity.found(v)) d.quads.push_back(proximity.triangle(v) / 2);
-  }
-  std::sort(d.quads.begin(), d.quads.end());
-  d.quads.erase(std::unique(d.quads.begin(), d.quads.end()), d.quads.end());
-  return d;
-}
-
-// Raises the thin plate around the damaged quads and the penalty of the cut
-// vertices. The raise falls off smoothly with the distance (in cage steps)
-// from a damaged quad's control face, over kRaiseReach: a raise confined to
-// the patches of the damaged quads leaves a step in the stiffness that folds
-// the surface just beside them.
-void raise_scales(const Damage& d, const ControlCage& cage, const SmoothSurface& s,
-                  FitScales& scales) {
-  const SeatGrid& g = cage.grid;
-  std::vector<double> bump(g.vertices.size(), 0.0);
-  for (uint32_t q : d.quads) {
-    const uint32_t face = s.control_face[q];
-    const double fr = face / g.cols + 0.5, fc = face % g.cols + 0.5;
-    for (uint32_t r = 0; r <= g.rows; ++r)
-      for (uint32_t c = 0; c <= g.cols; ++c) {
-        const double dr = (r - fr) / kRaiseReach, dc = (c - fc) / kRaiseReach;
-        const uint32_t v = g.vertex_index(r, c);
-        bump[v] = std::max(bump[v], std::exp(-0.5 * (dr * dr + dc * dc)));
-      }
-  }
-  for (size_t v = 0; v < bump.size(); ++v)
-    scales.smoothing[v] = std::min(scales.smoothing[v] * (1 + (kRaise - 1) * bump[v]), 1e4);
-  for (uint32_t v : d.cut_vertices)
-    scales.penetration[v] = std::min(scales.penetration[v] * kPenaltyRaise, 1e4);
-}
-
-}  // namespace
 
 SmoothSurface sample_surface(const ControlCage& cage, const SurfaceSampler& sampler,
                              const std::vector<Eigen::Vector3d>& x) {
@@ -127,6 +48,8 @@ SmoothSurface sample_surface(const ControlCage& cage, const SurfaceSampler& samp
   return s;
 }
 
+}  // namespace
+
 SmoothSurface control_mesh_surface(const SeatGrid& grid) {
   SmoothSurface s;
   s.mesh = grid;
@@ -150,48 +73,60 @@ SmoothSurface control_mesh_surface(const SeatGrid& grid) {
   return s;
 }
 
-SmoothSeat smooth_seat(const SeatGrid& grid, const FitBody& body,
-                       const SubdivideSettings& settings) {
-  SmoothSeat out;
-  out.cage = make_control_cage(grid, settings.refine_cage);
-  const bool refined = out.cage.grid.rows != grid.rows;
-  const SurfaceSampler sampler(out.cage.grid.rows, out.cage.grid.cols,
-                               per_face(settings.levels, refined));
-  FitScales scales;
-  scales.smoothing.assign(out.cage.grid.vertices.size(), 1.0);
-  scales.penetration.assign(body.positions->size(), 1.0);
-  for (uint32_t round = 0; round <= kMaxRefits; ++round) {
-    const CageFit fit = fit_cage(out.cage, sampler, body, settings, scales);
-    if (fit.cancelled) {
-      out.cancelled = true;
-      return out;
-    }
-    if (fit.solver_failed) break;
-    SmoothSurface surface = sample_surface(out.cage, sampler, fit.vertices);
-    const Damage damage = inspect(surface, body, settings.softness);
-    if (damage.whole()) {
-      out.status = round == 0 ? SEAT_SURFACE_FITTED : SEAT_SURFACE_REFITTED;
-      out.cage.grid.vertices = fit.vertices;
-      out.surface = std::move(surface);
-      out.iterations = fit.iterations;
-      out.refits = round;
-      out.distance_before = fit.distance_before;
-      out.distance_after = fit.distance_after;
-      return out;
-    }
-    raise_scales(damage, out.cage, surface, scales);
-  }
-  out.refits = kMaxRefits;
-  SmoothSurface limit = sample_surface(out.cage, sampler, out.cage.grid.vertices);
-  if (inspect(limit, body, settings.softness).whole()) {
-    out.status = SEAT_SURFACE_LIMIT;
-    out.surface = std::move(limit);
-    return out;
-  }
-  out.status = SEAT_SURFACE_CONTROL_MESH;
-  out.cage = make_control_cage(grid, false);
-  out.surface = control_mesh_surface(grid);
+SmoothSeatFitter::SmoothSeatFitter(const SeatGrid& grid, const FitBody& body,
+                                   const SubdivideSettings& settings)
+    : cage_(make_control_cage(grid, settings.refine_cage)),
+      sampler_(cage_.grid.rows, cage_.grid.cols,
+               per_face(settings.levels, cage_.grid.rows != grid.rows)),
+      system_(sampler_, cage_.locked),
+      body_(body),
+      settings_(settings) {
+  scales_.smoothing.assign(cage_.grid.vertices.size(), 1.0);
+  scales_.penetration.assign(body.positions->size(), 1.0);
+}
+
+CageFit SmoothSeatFitter::fit() {
+  const bool refit = !last_.empty();
+  const uint32_t iterations = refit ? std::max(2u, settings_.iterations / 2) : settings_.iterations;
+  CageFit out = fit_cage(cage_, sampler_, system_, body_, settings_, scales_,
+                         refit ? &last_ : nullptr, iterations);
+  if (!out.cancelled && !out.solver_failed) last_ = out.vertices;
   return out;
+}
+
+SeatGrid SmoothSeatFitter::cage_at(const std::vector<Eigen::Vector3d>& x) const {
+  SeatGrid g = cage_.grid;
+  g.vertices = x;
+  return g;
+}
+
+SmoothSurface SmoothSeatFitter::surface(const std::vector<Eigen::Vector3d>& x) const {
+  return sample_surface(cage_, sampler_, x);
+}
+
+// The raise falls off smoothly with the distance (in cage steps) from a
+// broken quad's control face: a raise confined to the patches of the broken
+// quads leaves a step in the stiffness that folds the surface beside them.
+void SmoothSeatFitter::raise(const std::vector<uint32_t>& quads,
+                             const std::vector<uint32_t>& cut_vertices) {
+  const SeatGrid& g = cage_.grid;
+  std::vector<double> bump(g.vertices.size(), 0.0);
+  for (uint32_t q : quads) {
+    if (q >= size_t{sampler_.rows()} * sampler_.cols()) continue;
+    const uint32_t face = sampler_.quad(q).face;
+    const double fr = face / g.cols + 0.5, fc = face % g.cols + 0.5;
+    for (uint32_t r = 0; r <= g.rows; ++r)
+      for (uint32_t c = 0; c <= g.cols; ++c) {
+        const double dr = (r - fr) / kRaiseReach, dc = (c - fc) / kRaiseReach;
+        const uint32_t v = g.vertex_index(r, c);
+        bump[v] = std::max(bump[v], std::exp(-0.5 * (dr * dr + dc * dc)));
+      }
+  }
+  for (size_t v = 0; v < bump.size(); ++v)
+    scales_.smoothing[v] = std::min(scales_.smoothing[v] * (1 + (kRaise - 1) * bump[v]), kMaxScale);
+  for (uint32_t v : cut_vertices)
+    if (v < scales_.penetration.size())
+      scales_.penetration[v] = std::min(scales_.penetration[v] * kPenaltyRaise, kMaxScale);
 }
 
 }  // namespace seat

@@ -1,7 +1,9 @@
-// The weighted-fitting stage (thesis 3.2, 6.2.6, 7.2.4; docs/subdivide.md):
-// the control cage fitted to the body, its sampled limit surface, and the
-// guard that never hands out a surface that intersects itself or cuts into
-// the body past the softness.
+// The weighted-fitting stage's parts (thesis 3.2, 6.2.6, 7.2.4;
+// docs/subdivide.md): the control cage of a seat grid, its fits to the body
+// and their sampled limit surfaces. The pipeline scores each surface with
+// the metrics and, where one intersects itself or cuts into the body past
+// the softness, asks for a fit with more smoothing there (raise), so the
+// surface it hands out is one the metrics call whole.
 #pragma once
 
 #include <cstdint>
@@ -12,33 +14,41 @@
 #include "seat.h"
 #include "subdivide/control_cage.h"
 #include "subdivide/subdivide_settings.h"
+#include "subdivide/surface_sampler.h"
 #include "subdivide/weighted_fit.h"
 
 namespace seat {
 
-struct SmoothSeat {
-  uint32_t status = 0;  // SEAT_SURFACE_*
-  ControlCage cage;     // the control mesh: moved by the fit (unless a fallback)
-  SmoothSurface surface;
-  uint32_t iterations = 0;  // of the fit handed back
-  uint32_t refits = 0;      // fits again with more smoothing where the last one broke
-  double distance_before = 0, distance_after = 0;  // CageFit's
-  bool cancelled = false;
-};
+class SmoothSeatFitter {
+ public:
+  // The cage of `grid` (settings.refine_cage) and the stencils of its
+  // surface at settings.levels subdivision steps from the grid.
+  SmoothSeatFitter(const SeatGrid& grid, const FitBody& body, const SubdivideSettings& settings);
 
-// The sampled limit surface of cage at its vertices x.
-SmoothSurface sample_surface(const ControlCage& cage, const SurfaceSampler& sampler,
-                             const std::vector<Eigen::Vector3d>& x);
+  const ControlCage& cage() const { return cage_; }
+  // The cage moved to x, as the control mesh the ABI hands out.
+  SeatGrid cage_at(const std::vector<Eigen::Vector3d>& x) const;
+  // The first fit; then, after raise(), a refit from the last fit's cage
+  // with half the iterations.
+  CageFit fit();
+  // The sampled limit surface of the cage at x.
+  SmoothSurface surface(const std::vector<Eigen::Vector3d>& x) const;
+  // Raises the thin plate around the broken surface quads (smoothly, over a
+  // few cage steps) and the penalty of the cut body vertices.
+  void raise(const std::vector<uint32_t>& quads, const std::vector<uint32_t>& cut_vertices);
+
+ private:
+  ControlCage cage_;
+  SurfaceSampler sampler_;
+  CageSystem system_;
+  std::vector<Eigen::Vector3d> last_;  // the last fit's cage
+  FitBody body_;
+  SubdivideSettings settings_;
+  FitScales scales_;
+};
 
 // The control mesh itself as the surface (the stage skipped, or the last
 // fallback): its own quads, vertex normals from them.
 SmoothSurface control_mesh_surface(const SeatGrid& grid);
-
-// Fits the cage of `grid` (settings.refine_cage) to the body, checks the
-// surface (docs/subdivide.md, "Never a broken surface") and, where it
-// breaks, raises the smoothing there and fits again; when that cannot clear
-// it, the cage's own limit surface, and if even that breaks, the control mesh.
-SmoothSeat smooth_seat(const SeatGrid& grid, const FitBody& body,
-                       const SubdivideSettings& settings);
 
 }  // namespace seat

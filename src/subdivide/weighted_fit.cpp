@@ -21,6 +21,12 @@ constexpr double kDataNear = 0.05, kDataFar = 0.15;
 // The penalty holds the surface kSoftMargin short of the softness, and it
 // and the pull switch on smoothly over kRamp.
 constexpr double kSoftMargin = 0.005, kRamp = 0.005;
+// Behind the surface by more than kDeep (fading out over kDeepRamp) a body
+// vertex is taken to be outside the seat's solid after all (an arm beyond
+// a side wall is behind the wall but not under the seat), not cut: the
+// terms let it be. A real cut that deep is the guard's (docs/subdivide.md,
+// "Terms").
+constexpr double kDeep = 0.04, kDeepRamp = 0.02;
 // Conforming means touching, not digging in: where the surface is inside
 // the body the data terms weigh (1 + kInsideBias) times more, switched on
 // smoothly over kRamp (docs/subdivide.md, "Terms").
@@ -193,10 +199,11 @@ void add_terms(const TermContext& in, const Tracked& t, CageSystem& system) {
   const SubdivideSettings& s = in.settings;
   const double d = c.distance;
   const double soft = s.softness.empty() ? 0.0 : s.softness[v];
+  const double behind = 1 - smoothstep((-d - kDeep) / kDeepRamp);
   if (importance > 0 && in.totals.force > 0) {
     const double w = importance * area / in.totals.force * support_at(in, c) *
                      (1 - smoothstep((std::abs(d) - kDataNear) / (kDataFar - kDataNear))) *
-                     (1 + kInsideBias * smoothstep(-d / kRamp));
+                     (1 + kInsideBias * smoothstep(-d / kRamp)) * behind;
     // Point to point: onto the body vertex. Point to the body's tangent
     // plane: the surface point projected onto it (so it may slide in it).
     const Eigen::Vector3d& n = (*in.body.normals)[v];
@@ -208,9 +215,13 @@ void add_terms(const TermContext& in, const Tracked& t, CageSystem& system) {
     add(pull, x - std::min(d, s.supporting_distance) * c.normal);
   }
   if (in.totals.loaded_area > 0) {
+    // Within kRamp of the limit it switches on and holds the surface where it
+    // is; past the limit it pulls it back to the limit (the majoriser of the
+    // one-sided max(0, depth - limit)^2 at the current depth, so no step it
+    // allows can overshoot into the body).
     const double limit = std::max(soft - kSoftMargin, 0.0), depth = -d;
     const double w = s.penetration_weight * scale_at(in.scales.penetration, v) * area /
-                     in.totals.loaded_area * smoothstep((depth - limit + kRamp) / kRamp);
+                     in.totals.loaded_area * smoothstep((depth - limit + kRamp) / kRamp) * behind;
     add(w, x + std::min(depth, limit) * c.normal);
   }
 }
@@ -245,16 +256,16 @@ double weighted_distance(const std::vector<Tracked>& tracked, const FitBody& bod
 
 }  // namespace
 
-CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, const FitBody& body,
-                 const SubdivideSettings& settings, const FitScales& scales) {
+CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSystem& system,
+                 const FitBody& body, const SubdivideSettings& settings, const FitScales& scales,
+                 const std::vector<Eigen::Vector3d>* start, uint32_t iterations) {
   CageFit out;
-  out.vertices = cage.grid.vertices;
+  out.vertices = start != nullptr ? *start : cage.grid.vertices;
   std::vector<Eigen::Vector3d> positions, normals;
   sampler.evaluate(out.vertices, positions, normals);
   const SampledSurface surface{sampler.rows(), sampler.cols(), &positions, &normals};
   std::vector<Tracked> tracked = track_near(surface, *body.positions, kTrackRadius);
   out.distance_before = weighted_distance(tracked, body);
-  CageSystem system(sampler, cage.locked);
   Eigen::SparseMatrix<double> constant;
   Eigen::MatrixX3d constant_rhs;
   constant_part(cage, system, settings.smoothing, scales, constant, constant_rhs);
@@ -263,8 +274,8 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, const F
   std::vector<double> slack(tracked.size());
   for (size_t k = 0; k < tracked.size(); ++k) slack[k] = slack_of(context, tracked[k]);
   std::vector<Eigen::Vector3d> last;
-  for (uint32_t it = 0; it < settings.iterations; ++it) {
-    if (settings.progress && !settings.progress(double(it) / settings.iterations)) {
+  for (uint32_t it = 0; it < iterations; ++it) {
+    if (settings.progress && !settings.progress(double(it) / iterations)) {
       out.cancelled = true;
       return out;
     }
@@ -273,7 +284,6 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, const F
       if (slack[k] <= 0) add_terms(context, tracked[k], system);
     if (!system.solve(out.vertices)) {
       out.solver_failed = true;
-      out.vertices = cage.grid.vertices;
       return out;
     }
     last.swap(positions);

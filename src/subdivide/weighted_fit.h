@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "subdivide/cage_system.h"
 #include "subdivide/control_cage.h"
 #include "subdivide/subdivide_settings.h"
 #include "subdivide/surface_sampler.h"
@@ -40,7 +41,12 @@ struct CageFit {
   bool solver_failed = false;
 };
 
-CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, const FitBody& body,
-                 const SubdivideSettings& settings, const FitScales& scales);
+// Fits the cage, from its own vertices (the thin plate's reference) or from
+// `start` (a refit resumes from the fit before it), for `iterations`
+// closest-point updates. system: made for this cage and sampler (its
+// pattern is analysed once, whatever the weights).
+CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSystem& system,
+                 const FitBody& body, const SubdivideSettings& settings, const FitScales& scales,
+                 const std::vector<Eigen::Vector3d>* start, uint32_t iterations);
 
 }  // namespace seat
