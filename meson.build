@@ -138,6 +138,12 @@ test_optimize = executable('test_optimize', 'tests/internal/test_optimize.cpp',
   dependencies: ceres_deps + [cmocka],
   override_options: ['warning_level=2', 'werror=true'])
 test('test_optimize', test_optimize, suite: 'internal', timeout: 120)
+test_subdivide = executable('test_subdivide', 'tests/internal/test_subdivide.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc, include_directories('tests/internal')],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_subdivide', test_subdivide, suite: 'internal', timeout: 120)
 
 # ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request
 foreach name : list_lines['fuzz/harnesses.txt']

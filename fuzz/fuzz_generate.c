@@ -3,10 +3,11 @@
    not the library, holds them), with the default importance map or a
    frictionless one, and fuzzed params: every flag bit, the model, few RANSAC
    samples, seeds, supporting distance, softness per role (wild values
-   included), thresholds, angles, widths and the floor. Each input runs twice
+   included), thresholds, angles, widths, the floor and the weighted
+   fitting's levels, iterations and weights. Each input runs twice
    and must give a known status (never INTERNAL), a message exactly on
    failure, no handle on failure, the same bytes both times, and on success a
-   grid whose read-outs agree and are finite. */
+   grid and a smooth surface whose read-outs agree and are finite. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,7 +47,7 @@ static double wild_length(fuzz_producer* p) {
 /* Mostly the meaningful range of each field, sometimes anything. */
 static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
   seat_generate_params_init(gp);
-  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 255) : fuzz_u32(p, 0, 127) & ~8u;
+  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 2047) : fuzz_u32(p, 0, 1023) & ~8u;
   gp->model = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 3) : fuzz_u32(p, 0, 1);
   if (gp->model == SEAT_MODEL_INITIAL && fuzz_u32(p, 0, 1)) gp->flags |= SEAT_GENERATE_HEADREST;
   gp->ransac_iterations = fuzz_u32(p, 0, 15) == 0 ? fuzz_u32(p, 0, 200000) : fuzz_u32(p, 1, 30);
@@ -81,6 +82,16 @@ static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
   if (fuzz_u32(p, 0, 7) == 0) gp->min_base_height = wild_length(p);
   if (fuzz_u32(p, 0, 7) == 0) gp->optimize_iterations = fuzz_u32(p, 0, 1100);
   if (fuzz_u32(p, 0, 31) == 0) gp->reserved_0_5 = 1;
+  /* the weighted fitting: few iterations keep a run short */
+  if (fuzz_u32(p, 0, 3) == 0) gp->subdivision_levels = fuzz_u32(p, 0, 6);
+  gp->fit_iterations = fuzz_u32(p, 0, 15) == 0 ? fuzz_u32(p, 0, 120) : fuzz_u32(p, 1, 3);
+  double* weights[] = {&gp->fit_smoothing, &gp->fit_point_weight, &gp->fit_plane_weight,
+                       &gp->fit_penetration_weight, &gp->fit_pull_weight};
+  for (size_t i = 0; i < sizeof weights / sizeof weights[0]; ++i) {
+    if (fuzz_u32(p, 0, 5) == 0) {
+      *weights[i] = fuzz_u32(p, 0, 5) == 0 ? fuzz_bits_f64(p) : 40 * fuzz_f64(p) - 2;
+    }
+  }
 }
 
 /* Cancels at the stop-th report: the cancel path must leave no handle. */
@@ -103,6 +114,44 @@ static uint64_t fnv(uint64_t h, const void* data, size_t bytes) {
   const unsigned char* c = data;
   for (size_t i = 0; i < bytes; ++i) h = (h ^ c[i]) * 1099511628211ull;
   return h;
+}
+
+/* The smooth surface's read-outs agree with its dims and are finite. */
+static uint64_t check_surface(const seat_result_t* r, uint32_t grid_faces) {
+  uint32_t rows = 0, cols = 0;
+  if (seat_result_surface_dims(r, &rows, &cols) != SEAT_OK || rows == 0 || cols == 0) abort();
+  const uint64_t nv = (uint64_t)(rows + 1) * (cols + 1), nq = (uint64_t)rows * cols;
+  double* v = malloc(sizeof(double) * 3 * nv);
+  double* nrm = malloc(sizeof(double) * 3 * nv);
+  double* pr = malloc(sizeof(double) * nv);
+  uint32_t* q = malloc(sizeof(uint32_t) * 4 * nq);
+  uint32_t* cf = malloc(sizeof(uint32_t) * nq);
+  uint8_t* locked = malloc(nv);
+  uint64_t n = 0;
+  if (seat_result_copy_surface_vertices(r, v, 3 * nv, &n) != SEAT_OK || n != 3 * nv) abort();
+  if (seat_result_copy_surface_normals(r, nrm, 3 * nv, &n) != SEAT_OK || n != 3 * nv) abort();
+  if (seat_result_copy_surface_pressure(r, pr, nv, &n) != SEAT_OK || n != nv) abort();
+  if (seat_result_copy_surface_quads(r, q, 4 * nq, &n) != SEAT_OK || n != 4 * nq) abort();
+  if (seat_result_copy_surface_control_faces(r, cf, nq, &n) != SEAT_OK || n != nq) abort();
+  if (seat_result_copy_surface_locked(r, locked, nv, &n) != SEAT_OK || n != nv) abort();
+  for (uint64_t i = 0; i < nv; ++i) {
+    const double len = nrm[3 * i] * nrm[3 * i] + nrm[3 * i + 1] * nrm[3 * i + 1] +
+                       nrm[3 * i + 2] * nrm[3 * i + 2];
+    if (!isfinite(v[3 * i]) || !isfinite(v[3 * i + 1]) || !isfinite(v[3 * i + 2])) abort();
+    if (!(fabs(len - 1) < 1e-9 || len == 0) || !(pr[i] >= 0) || locked[i] > 1) abort();
+  }
+  for (uint64_t i = 0; i < 4 * nq; ++i)
+    if (q[i] >= nv) abort();
+  for (uint64_t i = 0; i < nq; ++i)
+    if (cf[i] >= grid_faces) abort();
+  const uint64_t sum = fnv(1469598103934665603ull, v, sizeof(double) * 3 * nv);
+  free(v);
+  free(nrm);
+  free(pr);
+  free(q);
+  free(cf);
+  free(locked);
+  return sum;
 }
 
 static void check_result(const seat_result_t* r, outcome* out) {
@@ -160,9 +209,9 @@ static void check_result(const seat_result_t* r, outcome* out) {
     abort();
   }
   out->metrics.fit_seconds = out->metrics.metrics_seconds = 0; /* wall times */
-  out->metrics.optimize_seconds = 0;
+  out->metrics.optimize_seconds = out->metrics.surface_seconds = 0;
   out->checksum =
-      fnv(fnv(1469598103934665603ull, v, sizeof(double) * nv), f, sizeof(seat_face_t) * nf);
+      fnv(fnv(check_surface(r, (uint32_t)nf), v, sizeof(double) * nv), f, sizeof(seat_face_t) * nf);
   free(v);
   free(q);
   free(f);

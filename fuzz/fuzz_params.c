@@ -49,7 +49,7 @@ static void fuzz_bytes(fuzz_producer* p, unsigned char* bytes, size_t n) {
 static void check_names(fuzz_producer* p) {
   const int32_t any = (int32_t)fuzz_u32(p, 0, UINT32_MAX);
   const char* stage = seat_stage_name(any);
-  if (stage == NULL || (strcmp(stage, "unknown") == 0) != (any < 0 || any > SEAT_STAGE_METRICS)) {
+  if (stage == NULL || (strcmp(stage, "unknown") == 0) != (any < 0 || any > SEAT_STAGE_WEIGHTED_FIT)) {
     abort();
   }
   const char* role = seat_role_name(any);

@@ -910,6 +910,15 @@ SEAT_API seat_status_t seat_result_copy_surface_locked(const seat_result_t* resu
    vertex colours: the floor rectangle), else 0. */
 SEAT_API seat_status_t seat_result_copy_locked(const seat_result_t* result, uint8_t* dst,
                                                uint64_t capacity, uint64_t* written);
+/* The elastic bed's contact pressure on the surface handed back, Pa, one a
+   surface vertex: each loaded body vertex's force spread onto the corners of
+   its closest surface triangle, over their areas (for colouring the seat). */
+SEAT_API seat_status_t seat_result_copy_surface_pressure(const seat_result_t* result, double* dst,
+                                                         uint64_t capacity, uint64_t* written);
+/* The same bed's pressure on the body, Pa, one a body vertex (0 where the
+   vertex carries nothing). */
+SEAT_API seat_status_t seat_result_copy_contact_pressure(const seat_result_t* result, double* dst,
+                                                         uint64_t capacity, uint64_t* written);
 
 /* seat_metrics_t.validity bits: what makes a grid invalid. */
 enum {

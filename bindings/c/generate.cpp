@@ -22,6 +22,7 @@ using namespace seat;
 struct seat_result {
   GeneratedSeat seat;
   Frame frame;
+  size_t body_vertices = 0;
   ExtraFaces extra;  // the faces outside the grid, flattened once (no allocation in a copy-out)
 };
 
@@ -210,6 +211,7 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
     auto made = std::make_unique<seat_result_t>();
     made->seat = generate_seat(body->body, given, settings, progress);
     made->frame = body->body.frame;
+    made->body_vertices = body->body.positions.size();
     made->extra = extra_faces(made->seat.grid);
     *out = made.release();
   });
@@ -350,6 +352,22 @@ SEAT_API seat_status_t seat_result_copy_locked(const seat_result_t* result, uint
                                                uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
   return copy_flags(result->seat.grid_locked, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_surface_pressure(const seat_result_t* result, double* dst,
+                                                         uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  std::vector<double> pressure = result->seat.metrics.seat_pressure;
+  pressure.resize(result->seat.surface.mesh.vertices.size(), 0.0);
+  return capi::copy_scalars(pressure, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_contact_pressure(const seat_result_t* result, double* dst,
+                                                         uint64_t capacity, uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  std::vector<double> pressure = result->seat.metrics.contact_pressure;
+  pressure.resize(result->body_vertices, 0.0);
+  return capi::copy_scalars(pressure, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics) {

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "subdivide/grid_topology.h"
 
 namespace seat {
 namespace {
@@ -25,8 +26,24 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 // none); the level only bounds the work should a later control mesh have them.
 constexpr int kMaxIsolation = 4;
 
-// The grid's faces as OpenSubdiv's topology: face r cols + c is the quad
-// v(r, c), v(r + 1, c), v(r + 1, c + 1), v(r, c + 1).
+void add_rows(const std::vector<int>& sizes, const std::vector<Far::Index>& offsets,
+              const std::vector<Far::Index>& indices, const double* weights, Triplets& out) {
+  for (size_t k = 0; k < sizes.size(); ++k)
+    for (int j = 0; j < sizes[k]; ++j) {
+      const size_t at = static_cast<size_t>(offsets[k]) + j;
+      if (weights[at] != 0) out.emplace_back(static_cast<int>(k), indices[at], weights[at]);
+    }
+}
+
+SparseRows to_matrix(const Triplets& t, size_t rows, size_t cols) {
+  SparseRows m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  m.setFromTriplets(t.begin(), t.end());
+  m.makeCompressed();
+  return m;
+}
+
+}  // namespace
+
 std::unique_ptr<Far::TopologyRefiner> grid_refiner(uint32_t rows, uint32_t cols) {
   if (rows == 0 || cols == 0)
     fail(SEAT_ERR_INTERNAL, "subdivide: an empty %u x %u grid", rows, cols);
@@ -55,24 +72,6 @@ std::unique_ptr<Far::TopologyRefiner> grid_refiner(uint32_t rows, uint32_t cols)
     fail(SEAT_ERR_INTERNAL, "subdivide: OpenSubdiv rejected a %u x %u grid", rows, cols);
   return refiner;
 }
-
-void add_rows(const std::vector<int>& sizes, const std::vector<Far::Index>& offsets,
-              const std::vector<Far::Index>& indices, const double* weights, Triplets& out) {
-  for (size_t k = 0; k < sizes.size(); ++k)
-    for (int j = 0; j < sizes[k]; ++j) {
-      const size_t at = static_cast<size_t>(offsets[k]) + j;
-      if (weights[at] != 0) out.emplace_back(static_cast<int>(k), indices[at], weights[at]);
-    }
-}
-
-SparseRows to_matrix(const Triplets& t, size_t rows, size_t cols) {
-  SparseRows m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-  m.setFromTriplets(t.begin(), t.end());
-  m.makeCompressed();
-  return m;
-}
-
-}  // namespace
 
 LimitStencils limit_stencils(uint32_t rows, uint32_t cols,
                              const std::vector<LimitLocation>& locations) {

@@ -15,3 +15,10 @@ target_link_libraries(test_optimize PRIVATE seat_internal_support ${CMOCKA_LIBRA
 target_compile_options(test_optimize PRIVATE -Wall -Wextra -Werror)
 add_test(NAME test_optimize COMMAND test_optimize)
 set_tests_properties(test_optimize PROPERTIES LABELS internal)
+
+add_executable(test_subdivide test_subdivide.cpp)
+target_include_directories(test_subdivide PRIVATE ${CMOCKA_INCLUDE_DIR})
+target_link_libraries(test_subdivide PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
+target_compile_options(test_subdivide PRIVATE -Wall -Wextra -Werror)
+add_test(NAME test_subdivide COMMAND test_subdivide)
+set_tests_properties(test_subdivide PROPERTIES LABELS internal)

@@ -39,6 +39,7 @@ std::vector<PoseSeat> library_seats() {
     seat::SeatSettings settings;
     settings.fit = s.fit;
     settings.metrics = s.metrics;
+    settings.subdivide.enabled = false;  // the optimisation's tests read the fitted grid
     try {
       s.seat = seat::generate_seat(s.body, &s.map, settings, seat::Progress{});
     } catch (const seat::Error& e) {
