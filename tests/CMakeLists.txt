@@ -29,7 +29,22 @@ set_tests_properties(symbols PROPERTIES LABELS script)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
                              ${PROJECT_SOURCE_DIR})
-set_tests_properties(layers PROPERTIES LABELS script)
+add_test(NAME function_length
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers function_length PROPERTIES LABELS script)
+
+# The wrappers' one source of truth reads the whole header, and its functions
+# are the library's exports (bindings/abi_manifest.py); the README's wrapper
+# examples are the files their tests run (docs/bindings.md).
+add_test(NAME abi_manifest
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bindings/abi_manifest.py
+          --library $<TARGET_FILE:seat>)
+add_test(NAME readme_examples
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_readme_examples.py
+          ${PROJECT_SOURCE_DIR}/README.md bindings/csharp/Example/Readme.cs
+          bindings/python/examples/readme.py bindings/rust/seat/examples/readme.rs)
+set_tests_properties(abi_manifest readme_examples PROPERTIES LABELS script)
 
 # seat.h must compile cleanly in C++ hosts with strict warnings too.
 add_library(seat_header_cxx OBJECT support/header_cxx.cpp)

@@ -1,4 +1,4 @@
-/* The template model (issue 5): the seat as a grid, its validity, support,
+/* The template model (thesis chapter 4): the seat as a grid, its validity, support,
    special cases, impossible poses, determinism and every params error
    (threads: test_threads.c). Through seat.h only. */
 #include <math.h>
@@ -136,7 +136,7 @@ static const double kShapes[5][3] = {
 /* The regular and special poses, each in the five shapes (12k vertices), give
    valid seats; the forward-leaning ones are stools and crossed legs share a
    plane. min_share is the supported share of body weight every shape
-   reaches, at least half (issue 5); the lowest shape's share is noted where
+   reaches, at least half; the lowest shape's share is noted where
    it is within a few points (docs/template_bench.md has the table). */
 static const struct {
   int32_t pose;
@@ -177,11 +177,17 @@ static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
     const int count = (arms & SEAT_STRUCTURE_ARMREST_LEFT ? 1 : 0) +
                       (arms & SEAT_STRUCTURE_ARMREST_RIGHT ? 1 : 0);
     assert_int_equal(arms, both);
-    assert_int_equal(c->cols, 3 + 4 + 2 * (uint32_t)count); /* armrest and bridge columns */
+    /* a fitted surface's control mesh is the grid refined once (seat.h) */
+    const uint32_t st = c->m.surface_status;
+    const uint32_t step =
+        st == SEAT_SURFACE_FITTED || st == SEAT_SURFACE_REFITTED || st == SEAT_SURFACE_LIMIT ? 2
+                                                                                             : 1;
+    /* armrest and bridge columns */
+    assert_int_equal(c->cols, step * (3 + 4 + 2 * (uint32_t)count));
     int armrests = 0;
     for (uint32_t f = 0; f < c->rows * c->cols; ++f)
       armrests += c->faces[f].kind == SEAT_FACE_ARMREST;
-    assert_int_equal(armrests, count);
+    assert_int_equal(armrests, count * (int)(step * step));
   }
 }
 
@@ -265,7 +271,7 @@ static int same_vertices(const seat_copy* a, const seat_copy* b) {
 }
 
 /* Same seed, same bytes; and over five seeds total support spreads (max - min
-   over the mean) by under 2 % (issue 5, point 6), also in the poses where the
+   over the mean) by under 2 % (docs/template.md, "Determinism"), also in the poses where the
    sampled planes alone spread it by 9-18 % (docs/template.md, "Normal
    search"). */
 static void same_seed_same_bytes_and_seeds_agree(void** state) {
@@ -415,7 +421,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
     assert_null(r);                                                               \
   } while (0)
   REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
-  REJECT(p.flags = 1u << 7, SEAT_ERR_INVALID_ARGUMENT, "flags 0x80 has bits");
+  REJECT(p.flags = 1u << 11, SEAT_ERR_INVALID_ARGUMENT, "flags 0x800 has bits");
   REJECT(p.model = 2, SEAT_ERR_INVALID_ARGUMENT, "model 2 is not a SEAT_MODEL_* value");
   REJECT(p.flags = SEAT_GENERATE_HEADREST, SEAT_ERR_INVALID_ARGUMENT,
          "SEAT_GENERATE_HEADREST needs model SEAT_MODEL_INITIAL");

@@ -1,4 +1,4 @@
-/* The initial template model (issue 5, point 5; thesis 4.2): the strip of
+/* The initial template model (thesis 4.2; docs/template.md): the strip of
    free faces on its own, its headrest, and its armrests, which stay outside
    the grid and are joined to the seat face by one connector face each
    (seat.h, "Faces outside the grid", since 0.6.0). Through seat.h only. */
@@ -51,7 +51,9 @@ static void check_valid(const seat_copy* c) {
    planes in the hierarchy's order, a valid seat that cuts into nobody. */
 static void strip_stands_on_its_own(void** state) {
   seat_context_t* ctx = *state;
-  seat_copy c = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL, 0);
+  /* the template's own strip: the weighted fitting would hand out its cage */
+  seat_copy c =
+      generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL, SEAT_GENERATE_NO_WEIGHTED_FITTING);
   assert_int_equal(c.cols, 1);
   assert_int_equal(c.rows, 5);
   assert_int_equal(c.plane_count, 5);
@@ -65,7 +67,8 @@ static void strip_stands_on_its_own(void** state) {
   assert_true(c.m.supported_weight_share > 0.6); /* 70.3 % */
   assert_int_equal(c.extra_face_count, 0);       /* upright rests no forearm */
   free_seat(&c);
-  c = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL, SEAT_GENERATE_HEADREST);
+  c = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL,
+               SEAT_GENERATE_HEADREST | SEAT_GENERATE_NO_WEIGHTED_FITTING);
   assert_int_equal(c.rows, 7);
   check_valid(&c); /* its foot above the upper back's top, not folded over it */
   assert_true(c.m.structure & SEAT_STRUCTURE_HEADREST);

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "bench_info.h"
+#include "copy_all.h"
 #include "pressure_map.h"
 
 namespace seat_app {
@@ -20,15 +21,6 @@ bool failed(seat_status_t status, seat_context_t* ctx, const char* call, SeatRun
   out->failed_call = call;
   out->message = seat_context_last_error(ctx);
   return true;
-}
-
-template <typename T, typename Copy>
-std::vector<T> copy_all(const seat_result_t* result, Copy copy) {
-  uint64_t n = 0;
-  copy(result, nullptr, 0, &n);
-  std::vector<T> out(n);
-  copy(result, out.data(), n, &n);
-  return out;
 }
 
 void copy_result(const seat_result_t* result, SeatRun* out) {
@@ -49,6 +41,8 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->quads.insert(out->quads.end(), extra_quads.begin(), extra_quads.end());
   out->faces.insert(out->faces.end(), extra_faces.begin(), extra_faces.end());
   out->extra_faces = static_cast<uint32_t>(extra_faces.size());
+  out->body_pressure = copy_all<double>(result, seat_result_copy_body_contact_pressure);
+  out->seat_pressure = copy_all<double>(result, seat_result_copy_seat_contact_pressure);
   out->metrics.struct_size = sizeof out->metrics;
   seat_result_metrics(result, &out->metrics);
   seat_result_surface_dims(result, &out->surface_rows, &out->surface_cols);
@@ -56,6 +50,7 @@ void copy_result(const seat_result_t* result, SeatRun* out) {
   out->surface_normals = copy_all<double>(result, seat_result_copy_surface_normals);
   out->surface_quads = copy_all<uint32_t>(result, seat_result_copy_surface_quads);
   out->surface_control_faces = copy_all<uint32_t>(result, seat_result_copy_surface_control_faces);
+  out->surface_pressure = copy_all<double>(result, seat_result_copy_surface_pressure);
 }
 
 }  // namespace
@@ -70,7 +65,27 @@ SeatRun surface_as_run(const SeatRun& run) {
   s.quads = run.surface_quads;
   for (uint32_t f : run.surface_control_faces)
     s.faces.push_back(f < run.faces.size() ? run.faces[f] : seat_face_t{});
+  s.seat_pressure = run.surface_pressure;
+  s.seat_pressure.resize(s.vertices.size() / 3, 0.0);
   s.importance = run.importance;
+  // The faces outside the grid follow: their own vertices after the
+  // surface's, and a grid vertex they hang on (a connector's seat edge) as
+  // the surface vertex at the same place of the grid (the limit point of
+  // that control vertex: the surface is the grid refined k times over).
+  const uint32_t grid_vertices = (run.rows + 1) * (run.cols + 1);
+  const uint32_t k = run.rows > 0 ? run.surface_rows / run.rows : 1;
+  const uint32_t own = static_cast<uint32_t>(s.vertices.size() / 3);
+  s.vertices.insert(s.vertices.end(), run.vertices.begin() + 3 * size_t{grid_vertices},
+                    run.vertices.end());
+  for (size_t i = 4 * size_t{run.rows} * run.cols; i < run.quads.size(); ++i) {
+    const uint32_t v = run.quads[i];
+    const uint32_t r = v / (run.cols + 1), c = v % (run.cols + 1);
+    s.quads.push_back(v >= grid_vertices ? own + (v - grid_vertices)
+                                         : r * k * (run.surface_cols + 1) + c * k);
+  }
+  s.faces.insert(s.faces.end(), run.faces.begin() + size_t{run.rows} * run.cols, run.faces.end());
+  s.extra_faces = run.extra_faces;
+  s.seat_pressure.resize(s.vertices.size() / 3, 0.0);
   return s;
 }
 
@@ -218,6 +233,7 @@ bool run_seat(seat_context_t* ctx, const seat_body_t* body,
   out->optimize_ms = median(optimize_ms);
   copy_importance(map.get(), out);
   copy_result(result.get(), out);
+  out->result.reset(result.release(), ResultDeleter());
   return true;
 }
 
@@ -227,6 +243,14 @@ void keep_metrics_only(SeatRun* run) {
   run->faces = {};
   run->planes = {};
   run->importance = {};
+  run->body_pressure = {};
+  run->seat_pressure = {};
+  run->surface_vertices = {};
+  run->surface_normals = {};
+  run->surface_quads = {};
+  run->surface_control_faces = {};
+  run->surface_pressure = {};
+  run->result.reset();
 }
 
 std::string run_status_words(const SeatRun& run) {

@@ -67,6 +67,12 @@ struct SeatRun {
   std::vector<double> surface_vertices, surface_normals;
   std::vector<uint32_t> surface_quads;
   std::vector<uint32_t> surface_control_faces;  // per quad: into faces (the grid's part)
+  std::vector<double> surface_pressure;         // per surface vertex, Pa
+  // The elastic bed's contact pressure (Pa): one a body vertex, and one a
+  // seat vertex (the grid's, then the extra ones, as vertices).
+  std::vector<double> body_pressure, seat_pressure;
+  // The result itself, for what is made from it later (the solid).
+  std::shared_ptr<seat_result_t> result;
 };
 
 // The smooth surface as a SeatRun of its own (vertices, quads and, per

@@ -1,6 +1,7 @@
 // seat_generate and seat_result_*: gate the params, check the importance map
 // belongs to the body, run the pipeline, keep the result; read-outs convert
 // to the caller's axes and units.
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
 #include "bindings/c/importance_handle.h"
+#include "bindings/c/result_handle.h"
 #include "bindings/c/struct_gate.h"
 #include "body/body_stats.h"
 #include "fit/fit_settings.h"
@@ -18,13 +20,6 @@
 #include "subdivide/subdivide_params.h"
 
 using namespace seat;
-
-struct seat_result {
-  GeneratedSeat seat;
-  Frame frame;
-  size_t body_vertices = 0;
-  ExtraFaces extra;  // the faces outside the grid, flattened once (no allocation in a copy-out)
-};
 
 namespace {
 
@@ -211,7 +206,6 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
     auto made = std::make_unique<seat_result_t>();
     made->seat = generate_seat(body->body, given, settings, progress);
     made->frame = body->body.frame;
-    made->body_vertices = body->body.positions.size();
     made->extra = extra_faces(made->seat.grid);
     *out = made.release();
   });
@@ -230,10 +224,7 @@ SEAT_API seat_status_t seat_result_grid_dims(const seat_result_t* result, uint32
 SEAT_API seat_status_t seat_result_copy_vertices(const seat_result_t* result, double* dst,
                                                  uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = result->frame;
-  return capi::copy_vectors(
-      result->seat.grid.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(result->seat.grid.vertices, result->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_quads(const seat_result_t* result, uint32_t* dst,
@@ -251,10 +242,7 @@ SEAT_API seat_status_t seat_result_copy_faces(const seat_result_t* result, seat_
 SEAT_API seat_status_t seat_result_copy_extra_vertices(const seat_result_t* result, double* dst,
                                                        uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  const Frame& f = result->frame;
-  return capi::copy_vectors(
-      result->extra.vertices, [&f](const Eigen::Vector3d& v) { return f.point_out(v); }, dst,
-      capacity, written);
+  return capi::copy_points(result->extra.vertices, result->frame, dst, capacity, written);
 }
 
 SEAT_API seat_status_t seat_result_copy_extra_quads(const seat_result_t* result, uint32_t* dst,
@@ -357,17 +345,27 @@ SEAT_API seat_status_t seat_result_copy_locked(const seat_result_t* result, uint
 SEAT_API seat_status_t seat_result_copy_surface_pressure(const seat_result_t* result, double* dst,
                                                          uint64_t capacity, uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  std::vector<double> pressure = result->seat.metrics.seat_pressure;
-  pressure.resize(result->seat.surface.mesh.vertices.size(), 0.0);
-  return capi::copy_scalars(pressure, dst, capacity, written);
+  return capi::copy_scalars(result->seat.metrics.surface_contact_pressure, dst, capacity, written);
 }
 
-SEAT_API seat_status_t seat_result_copy_contact_pressure(const seat_result_t* result, double* dst,
-                                                         uint64_t capacity, uint64_t* written) {
+SEAT_API seat_status_t seat_result_copy_body_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written) {
   if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
-  std::vector<double> pressure = result->seat.metrics.contact_pressure;
-  pressure.resize(result->body_vertices, 0.0);
-  return capi::copy_scalars(pressure, dst, capacity, written);
+  return capi::copy_scalars(result->seat.metrics.contact_pressure, dst, capacity, written);
+}
+
+SEAT_API seat_status_t seat_result_copy_seat_contact_pressure(const seat_result_t* result,
+                                                              double* dst, uint64_t capacity,
+                                                              uint64_t* written) {
+  if (result == nullptr) return SEAT_ERR_INVALID_ARGUMENT;
+  const std::vector<double>& grid = result->seat.metrics.grid_contact_pressure;
+  const size_t extra = result->extra.vertices.size();
+  const seat_status_t status = capi::copy_out_size(grid.size() + extra, dst, capacity, written);
+  if (status != SEAT_OK || dst == nullptr) return status;
+  std::memcpy(dst, grid.data(), grid.size() * sizeof(double));
+  std::fill(dst + grid.size(), dst + grid.size() + extra, 0.0);  // the bed rests on the grid
+  return SEAT_OK;
 }
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics) {

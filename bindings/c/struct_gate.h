@@ -1,4 +1,4 @@
-// The size gate for caller structs (c-api-craft.md rule 3): copy the bytes the
+// The size gate for caller structs (docs/abi.md, "Structs and the size gate"): copy the bytes the
 // caller has into a zeroed library struct, accept an older caller whose
 // struct ends after `min_size`, and accept a newer, larger one only when every
 // byte the library does not know is zero. Fields are only ever appended.
@@ -36,6 +36,14 @@ T gate_struct(const T* caller, uint32_t min_size, const char* type_name) {
   std::memset(&copy, 0, sizeof copy);
   std::memcpy(&copy, caller, size < sizeof(T) ? size : sizeof(T));
   return copy;
+}
+
+// The caller's struct through the gate, or the defaults of init for NULL.
+template <typename T>
+T params_or_defaults(const T* caller, void (*init)(T*), uint32_t min_size, const char* type_name) {
+  T p;
+  init(&p);
+  return caller == nullptr ? p : gate_struct(caller, min_size, type_name);
 }
 
 template <size_t N>

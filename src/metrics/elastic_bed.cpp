@@ -1,4 +1,4 @@
-// The Winkler elastic bed (algorithms.md 6.3; docs/metrics.md, "Elastic
+// The Winkler elastic bed (Winkler 1867; docs/metrics.md, "Elastic
 // bed"): damped Newton on the 6-D potential, re-linearised between passes.
 #include "metrics/elastic_bed.h"
 
@@ -46,11 +46,12 @@ constexpr double kFreeFloor = 1e-3;
 constexpr double kStill = 1e-7;
 
 struct Spring {
-  uint32_t vertex;
   double d;           // signed distance, positive on the body side
   Eigen::Vector3d m;  // support direction (unit), the distance's gradient
   Eigen::Vector3d q;  // r x m
   double k, a, w;     // stiffness, area, w = k a
+  uint32_t vertex, triangle;
+  Eigen::Vector3d point;  // the closest seat point when measured
 };
 
 struct Pose {
@@ -77,7 +78,7 @@ struct BedInput {
 };
 
 // m is the closest face's normal where the closest point is inside a face,
-// as algorithms.md 6.3 has it. Where it is on an edge or a corner (the seat's
+// as docs/metrics.md, "Elastic bed", has it. Where it is on an edge or a corner (the seat's
 // open rim, a crease) the face normal is not how the distance changes, and
 // the linearised bed would press on vertices that merely pass beside the
 // seat; there m is the distance's gradient, along x - q.
@@ -86,7 +87,6 @@ Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
   const uint32_t triangle = hit.triangle;
   const double distance = std::sqrt(hit.squared_distance);
   Spring sp;
-  sp.vertex = v;
   sp.d = inside ? -distance : distance;
   sp.m = in.surface.normal(triangle);
   if (hit.feature != TriangleFeature::kFace && distance > 1e-9)
@@ -95,6 +95,9 @@ Spring make_spring(const BedInput& in, uint32_t v, const Eigen::Vector3d& x,
   sp.k = in.stiffness[v] > 0 ? in.stiffness[v] : in.settings.default_stiffness;
   sp.a = in.area[v];
   sp.w = sp.k * sp.a;
+  sp.vertex = v;
+  sp.triangle = triangle;
+  sp.point = hit.point;
   return sp;
 }
 
@@ -383,13 +386,13 @@ void report(const std::vector<Spring>& springs, double weight, const Vector6d& x
             ElasticBedResult& out, double& force_residual, double& torque_residual) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   out.load = out.area = out.peak_pressure = 0;
-  std::fill(out.pressure.begin(), out.pressure.end(), 0.0);
+  out.contacts.clear();
   for (const Spring& sp : springs) {
     const double delta = penetration(sp, xi);
     if (delta <= 0) continue;
     const double p = sp.k * delta;
-    if (sp.vertex < out.pressure.size()) out.pressure[sp.vertex] = p;
     const double f = p * sp.a;
+    out.contacts.push_back({sp.vertex, sp.triangle, sp.point, p, sp.a});
     out.load += f;
     out.area += sp.a;
     out.peak_pressure = std::max(out.peak_pressure, p);
@@ -418,7 +421,6 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
          "elastic bed: proximity of %zu vertices within %g m for %zu within %g m", proximity.size(),
          proximity.radius(), positions.size(), settings.band);
   const BedInput in{positions, stiffness, area, centre_of_mass, surface, proximity, settings};
-  out.pressure.assign(positions.size(), 0.0);
   Pose pose;
   size_t expected = 0;
   Track track = start_track(in);
@@ -442,6 +444,9 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
     const bool still = o.xi.head<3>().norm() < kStill && o.xi.tail<3>().norm() < kStill;
     if (!o.held || still) break;
   }
+  // A later pass lists the vertices it measured far from their cell last.
+  std::sort(out.contacts.begin(), out.contacts.end(),
+            [](const BedContact& a, const BedContact& b) { return a.vertex < b.vertex; });
   out.translation = pose.translation;
   out.rotation = angle_of(pose.rotation);
   out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved
@@ -449,7 +454,6 @@ ElasticBedResult settle_on_elastic_bed(const std::vector<Eigen::Vector3d>& posit
     const std::vector<Spring> springs =
         later_springs(in, pose, step, expected, settings.later_band, track);
     ElasticBedResult scratch;
-    scratch.pressure.assign(positions.size(), 0.0);
     report(springs, weight, Vector6d::Zero(), scratch, out.final_force_residual,
            out.final_torque_residual);
   }

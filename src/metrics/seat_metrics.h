@@ -1,4 +1,4 @@
-// Metrics of a fitted seat (issue 5, point 7; thesis 7.1.1; algorithms.md 6.3):
+// Metrics of a fitted seat (thesis 7.1.1; docs/metrics.md):
 // total support, supported share of the body weight, penetration beyond the
 // softness, the elastic-bed contact pressure and the grid's validity.
 // Internal frame and SI units.
@@ -55,8 +55,12 @@ struct SeatMetrics {
   // The bed's load by body part (SEAT_LOAD_*), shares of contact_load: a
   // vertex counts to the part of its largest skinning weight.
   std::array<double, SEAT_LOAD_GROUP_COUNT> load_share{};
-  std::vector<double> contact_pressure;  // per body vertex, Pa (the bed's)
-  std::vector<double> seat_pressure;     // per seat vertex, Pa: the same spread onto the seat
+  // docs/metrics.md, "Contact pressure per vertex": Pa per body vertex;
+  // splatted onto the vertices of the mesh measured (the smooth surface's in
+  // evaluate_surface, else the grid's); and onto the control grid's.
+  std::vector<double> contact_pressure;
+  std::vector<double> surface_contact_pressure;
+  std::vector<double> grid_contact_pressure;
 };
 
 // The seat grid, with its validity as seat.h defines it (faces that share

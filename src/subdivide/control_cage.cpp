@@ -1,6 +1,9 @@
 // The control cage (docs/subdivide.md, "The cage").
 #include "subdivide/control_cage.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "subdivide/limit_stencils.h"
 
 namespace seat {
@@ -42,6 +45,10 @@ ControlCage make_control_cage(const SeatGrid& grid, bool refine) {
       cage.grid_face.push_back((r / step) * grid.cols + c / step);
   cage.locked = has_ground_ring(grid) ? outer_ring(cage.grid)
                                       : std::vector<uint8_t>(cage.grid.vertices.size(), 0);
+  for (size_t v = 0; v < cage.locked.size(); ++v)
+    if (cage.locked[v] && has_ground_ring(grid))
+      cage.floor_z = std::isinf(cage.floor_z) ? cage.grid.vertices[v].z()
+                                              : std::min(cage.floor_z, cage.grid.vertices[v].z());
   for (const DetachedArmrest& a : cage.grid.detached)
     for (uint32_t v : a.seat_edge) cage.locked[v] = 1;
   return cage;

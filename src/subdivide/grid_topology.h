@@ -3,9 +3,9 @@
 // OpenSubdiv's headers; nothing of it reaches seat.h.
 #pragma once
 
+#include <opensubdiv/far/topologyRefiner.h>
 #include <cstdint>
 #include <memory>
-#include <opensubdiv/far/topologyRefiner.h>
 
 namespace seat {
 

@@ -4,12 +4,13 @@
 // vertices, determinism, and the both-diagonal intersection test against a
 // brute force over every triangle pair.
 // Internal: links the core's objects, not just seat.h.
+#include <opensubdiv/bfr/refinerSurfaceFactory.h>
+#include <opensubdiv/bfr/surface.h>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <opensubdiv/bfr/refinerSurfaceFactory.h>
-#include <opensubdiv/bfr/surface.h>
 #include <random>
 #include <vector>
 
@@ -56,8 +57,8 @@ Vector3d apply(const seat::SparseRows& a, Eigen::Index row, const std::vector<Ve
 
 void planar_grid_stays_planar(void**) {
   const Vector3d n = Vector3d(0.2, -0.3, 1.0).normalized();
-  const seat::SeatGrid g =
-      height_grid(5, 4, 0.1, [&](double x, double y) { return (0.7 - n.x() * x - n.y() * y) / n.z(); });
+  const seat::SeatGrid g = height_grid(
+      5, 4, 0.1, [&](double x, double y) { return (0.7 - n.x() * x - n.y() * y) / n.z(); });
   const std::vector<seat::LimitLocation> at = seat::grid_sample_locations(5, 4, 4);
   const seat::LimitStencils s = seat::limit_stencils(5, 4, at);
   assert_int_equal(s.position.rows(), static_cast<Eigen::Index>(at.size()));
@@ -164,8 +165,11 @@ void fit_converges_to_a_cylinder(void**) {
   }
   print_message("cylinder: weighted distance %.2f -> %.2f mm, worst inner sample %.2f mm\n",
                 1000 * fit.distance_before, 1000 * fit.distance_after, 1000 * worst);
-  assert_true(fit.distance_after < 0.003);
-  assert_true(worst < 0.004);
+  // Stated tolerances: within 1 mm of the cylinder away from the cage's
+  // edges; 4 mm RMS over every loaded vertex, those out to the cage's rim
+  // included, where the limit surface pulls away from its boundary vertices.
+  assert_true(fit.distance_after < 0.004);
+  assert_true(worst < 0.001);
 }
 
 void locked_vertices_never_move(void**) {
@@ -200,7 +204,8 @@ void same_input_same_bytes(void**) {
   seat::SmoothSeatFitter a(g, fb, s), b(g, fb, s);
   const seat::CageFit fa = a.fit(), fb2 = b.fit();
   assert_int_equal(fa.vertices.size(), fb2.vertices.size());
-  assert_memory_equal(fa.vertices.data(), fb2.vertices.data(), fa.vertices.size() * sizeof(Vector3d));
+  assert_memory_equal(fa.vertices.data(), fb2.vertices.data(),
+                      fa.vertices.size() * sizeof(Vector3d));
 }
 
 // Every pair of triangles of both splits of every pair of quads, by the
@@ -244,10 +249,12 @@ void intersection_shortcut_agrees_with_brute_force(void**) {
     for (uint32_t r = 0; r < g.rows; ++r)
       for (uint32_t c = 0; c < g.cols; ++c) quads.push_back(g.quad(r, c));
     const double tol = 1e-12;
-    const seat::SurfaceIntersections fast = seat::find_surface_intersections(g.vertices, quads, tol);
+    const seat::SurfaceIntersections fast =
+        seat::find_surface_intersections(g.vertices, quads, tol);
     uint64_t pairs = 0;
     for (size_t a = 0; a < quads.size(); ++a)
-      for (size_t b = a + 1; b < quads.size(); ++b) pairs += brute_force_meets(g.vertices, quads[a], quads[b], tol);
+      for (size_t b = a + 1; b < quads.size(); ++b)
+        pairs += brute_force_meets(g.vertices, quads[a], quads[b], tol);
     assert_int_equal(fast.quad_pairs, pairs);
     found += pairs;
   }
