@@ -109,9 +109,11 @@ namespace Seat.Tests {
         var seen = new List<Tuple<int, double>>();
         ctx.Progress += (sender, e) => seen.Add(Tuple.Create(e.Stage, e.Fraction));
         ctx.Generate(body).Dispose();
-        var stages = seen.Select(s => s.Item1).ToList();
+        // the order they run in: the weighted fitting (4) before the metrics (3)
+        int[] order = {0, 1, 2, 4, 3};
+        var stages = seen.Select(s => order[s.Item1]).ToList();
         CollectionAssert.IsOrdered(stages);
-        for (int stage = Abi.SEAT_STAGE_IMPORTANCE; stage <= Abi.SEAT_STAGE_METRICS; stage++) {
+        for (int stage = Abi.SEAT_STAGE_IMPORTANCE; stage <= Abi.SEAT_STAGE_WEIGHTED_FIT; stage++) {
           var f = seen.Where(s => s.Item1 == stage).Select(s => s.Item2).ToList();
           CollectionAssert.IsOrdered(f);
           Assert.AreEqual(0.0, f.First());

@@ -92,11 +92,11 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
         text = f.read()
     changes = [
         ("SEAT_API seat_status_t seat_result_metrics(",
-         "SEAT_API seat_status_t seat_result_copy_surface_vertices(const seat_result_t* r, "
+         "SEAT_API seat_status_t seat_result_copy_planted_vertices(const seat_result_t* r, "
          "double* dst, uint64_t capacity, uint64_t* written);\n"
          "SEAT_API seat_status_t seat_result_metrics("),
-        ("  double optimize_seconds; /* wall time of the solve, not deterministic */\n}",
-         "  double optimize_seconds;\n  double surface_error_m;\n}"),
+        ("  double surface_seconds; /* wall time of the weighted fitting, not deterministic */\n}",
+         "  double surface_seconds;\n  double surface_error_m;\n}"),
         ("  SEAT_FACE_GROUND = 4  /*", "  SEAT_FACE_SURFACE = 5,\n  SEAT_FACE_GROUND = 4  /*"),
         ("#define SEAT_ROLE_CAPACITY 32", "#define SEAT_ROLE_CAPACITY 32\n#define SEAT_X_M 1.40"),
         ("seat_result_grid_dims(const seat_result_t* result, uint32_t* rows",
@@ -109,17 +109,17 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
     header.write_text(text)
     symbols = tmp_path / "symbols.txt"
     with open(abi_manifest.DEFAULT_SYMBOLS) as f:
-        symbols.write_text(f.read() + "seat_result_copy_surface_vertices\n")
+        symbols.write_text(f.read() + "seat_result_copy_planted_vertices\n")
     report = abi_manifest.compare(abi_manifest.manifest(str(header), str(symbols)),
                                   wrapper_manifest(), "python")
     lacks = [l.split("lacks:")[1].strip() for l in report.splitlines() if "python lacks" in l]
     assert lacks == [
         "const SEAT_FACE_SURFACE = 5",
         "const SEAT_X_M = double:3ff6666666666666  (1.4)",
-        "field seat_metrics_t.surface_error_m @264: double",
-        "function seat_result_copy_surface_vertices: "
+        "field seat_metrics_t.surface_error_m @512: double",
+        "function seat_result_copy_planted_vertices: "
         "int32_t (seat_result_t*, double*, uint64_t, uint64_t*)",
         "function seat_result_grid_dims: int32_t (seat_result_t*, uint64_t*, uint32_t*)",
-        "struct seat_metrics_t: size 272",
+        "struct seat_metrics_t: size 520",
     ]
-    assert "python has, seat.h lacks:   struct seat_metrics_t: size 264" in report
+    assert "python has, seat.h lacks:   struct seat_metrics_t: size 512" in report

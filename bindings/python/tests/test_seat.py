@@ -102,9 +102,12 @@ def test_progress_reports_every_stage_in_order(ctx, manikin):
     seen = []
     ctx.generate(manikin, progress=lambda stage, fraction: seen.append((stage, fraction)))
     stages = [s for s, _ in seen]
-    assert stages == sorted(stages)
+    # the order they run in: the weighted fitting (4) before the metrics (3)
+    order = [0, 1, 2, 4, 3]
+    assert [order[s] for s in stages] == sorted(order[s] for s in stages)
     assert set(stages) == {seat.SEAT_STAGE_IMPORTANCE, seat.SEAT_STAGE_FIT,
-                           seat.SEAT_STAGE_OPTIMIZE, seat.SEAT_STAGE_METRICS}
+                           seat.SEAT_STAGE_OPTIMIZE, seat.SEAT_STAGE_WEIGHTED_FIT,
+                           seat.SEAT_STAGE_METRICS}
     for stage in set(stages):
         fractions = [f for s, f in seen if s == stage]
         assert fractions == sorted(fractions) and fractions[0] == 0 and fractions[-1] == 1

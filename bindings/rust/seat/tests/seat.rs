@@ -135,9 +135,11 @@ fn progress_reports_every_stage_in_order() {
         ControlFlow::Continue(())
     })
     .unwrap();
-    let stages: Vec<i32> = seen.iter().map(|s| s.0).collect();
+    // the order they run in: the weighted fitting (4) before the metrics (3)
+    let order = [0, 1, 2, 4, 3];
+    let stages: Vec<i32> = seen.iter().map(|s| order[s.0 as usize]).collect();
     assert!(stages.windows(2).all(|w| w[0] <= w[1]));
-    for stage in 0..=sys::SEAT_STAGE_METRICS {
+    for stage in 0..=sys::SEAT_STAGE_WEIGHTED_FIT {
         let f: Vec<f64> = seen.iter().filter(|s| s.0 == stage).map(|s| s.1).collect();
         assert!(f.windows(2).all(|w| w[0] <= w[1]), "stage {stage}");
         assert_eq!((f[0], *f.last().unwrap()), (0.0, 1.0), "stage {stage}");
