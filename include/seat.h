@@ -895,7 +895,9 @@ SEAT_API seat_status_t seat_result_copy_extra_faces(const seat_result_t* result,
  * Every quad is valid under either diagonal: no two triangles of any split
  * intersect (sharing a vertex or an edge included) and none folds, and the
  * surface cuts into the body nowhere past the softness, or the library
- * falls back (seat_metrics_t.surface_status says to what). The metrics
+ * falls back (seat_metrics_t.surface_status says to what); on a seat with a
+ * ground ring no surface vertex lies below the floor rectangle (the fitted
+ * control mesh's vertices may: they are not on the seat). The metrics
  * describe this surface. With SEAT_GENERATE_NO_WEIGHTED_FITTING the surface
  * is the grid itself. Outputs are in the caller's axes and units; dst NULL
  * asks for the size.

@@ -136,7 +136,9 @@ for f in main.obj main.png main.glb; do test -s "$work/$f" || fail "the main com
 [ "$(head -c 4 "$work/main.glb")" = glTF ] || fail "main.glb is not a glTF binary"
 "$seat" generate -o "" --glb "$work/again.glb" > /dev/null
 cmp -s "$work/main.glb" "$work/again.glb" || fail "generate --glb: not the same bytes twice"
-"$seat" generate -o "" --stl "$work/seat.stl" --thickness 8 --json > "$work/solid.json"
+# the template grid's solid (a fitted surface's tightest bend limits its
+# thickness: docs/subdivide.md, "Known gaps")
+"$seat" generate -o "" --no-weighted-fitting --stl "$work/seat.stl" --thickness 8 --json > "$work/solid.json"
 json_field() {  # the last "NAME": NUMBER of a JSON file (the solid comes last)
   sed -n "s/^ *\"$2\": \([-0-9.e+]*\),*\$/\1/p" "$1" | tail -1
 }

@@ -99,18 +99,19 @@ static void seat_pressure_is_a_mean_of_the_bodys(void** state) {
   uint64_t n = 0;
   double* p = copy_pressure(r, 1, &n);
   assert_int_equal(n, c.grid_vertices + c.extra_vertex_count);
-  double floor_z = INFINITY, back_x = -INFINITY, peak = 0;
-  for (uint64_t v = 0; v < c.grid_vertices; ++v) {
-    floor_z = fmin(floor_z, c.vertices[3 * v + 2]);
-    back_x = fmax(back_x, c.vertices[3 * v]);
-  }
+  /* the outer ring lies on the floor (its first vertex); a fitted surface's
+     control cage may dip below it inside the ring (seat.h) */
+  const double floor_z = c.vertices[2];
+  double back_x = -INFINITY, peak = 0;
+  for (uint64_t v = 0; v < c.grid_vertices; ++v)
+    if (fabs(c.vertices[3 * v + 2] - floor_z) < 1e-9) back_x = fmax(back_x, c.vertices[3 * v]);
   uint64_t loaded = 0, back_floor = 0;
   for (uint64_t v = 0; v < n; ++v) {
     assert_true(p[v] >= 0);
     peak = fmax(peak, p[v]);
     loaded += p[v] > 0;
     /* the ground ring's back edge, on the floor behind the person */
-    if (c.vertices[3 * v + 2] < floor_z + 1e-9 && c.vertices[3 * v] > back_x - 1e-9) {
+    if (fabs(c.vertices[3 * v + 2] - floor_z) < 1e-9 && c.vertices[3 * v] > back_x - 1e-9) {
       assert_true(p[v] == 0);
       ++back_floor;
     }

@@ -23,6 +23,21 @@ static seat_body_t* manikin(seat_context_t* ctx, int32_t pose, double female, do
   return body;
 }
 
+/* A seat with a ground ring stands on the floor (the ring's first vertex):
+   no vertex of the smooth surface goes below it. */
+static void check_surface_floor(const seat_result_t* r, const seat_copy* c) {
+  if (c->rows == 0 || c->cols == 0 || c->faces[0].kind != SEAT_FACE_GROUND) return;
+  uint64_t n = 0;
+  assert_int_equal(seat_result_copy_surface_vertices(r, NULL, 0, &n), SEAT_OK);
+  double* v = malloc(sizeof(double) * n);
+  assert_int_equal(seat_result_copy_surface_vertices(r, v, n, &n), SEAT_OK);
+  for (uint64_t i = 0; i < n / 3; ++i)
+    if (v[3 * i + 2] < c->vertices[2] - 1e-9)
+      fail_msg("surface vertex %llu lies %.3g mm below the floor", (unsigned long long)i,
+               1000 * (c->vertices[2] - v[3 * i + 2]));
+  free(v);
+}
+
 static seat_copy generate(seat_context_t* ctx, const seat_body_t* body,
                           const seat_generate_params_t* params) {
   seat_result_t* r = NULL;
@@ -30,6 +45,24 @@ static seat_copy generate(seat_context_t* ctx, const seat_body_t* body,
   seat_copy c = read_seat(r);
   seat_result_destroy(r);
   return c;
+}
+
+/* The same, in seat's own frame (Z up), with the surface's floor checked. */
+static seat_copy generate_on_floor(seat_context_t* ctx, const seat_body_t* body) {
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &r), SEAT_OK, NULL);
+  seat_copy c = read_seat(r);
+  check_surface_floor(r, &c);
+  seat_result_destroy(r);
+  return c;
+}
+
+/* A fitted surface's control mesh is the grid refined once (seat.h): its
+   rows and columns per template row and column. */
+static uint32_t cage_step(const seat_copy* c) {
+  const uint32_t st = c->m.surface_status;
+  return st == SEAT_SURFACE_FITTED || st == SEAT_SURFACE_REFITTED || st == SEAT_SURFACE_LIMIT ? 2
+                                                                                              : 1;
 }
 
 /* One connected manifold quad grid: quads in the documented order, every
@@ -55,8 +88,12 @@ static void check_grid(const seat_copy* c) {
     }
   }
   /* A grid with a ground ring stands on the floor: the outer ring lies on it
-     (its first vertex is on the floor) and nothing goes below. */
-  const int ringed = c->rows > 0 && c->cols > 0 && c->faces[0].kind == SEAT_FACE_GROUND;
+     (its first vertex is on the floor) and nothing goes below. A fitted
+     surface's control cage may dip below it where the surface does not
+     (seat.h): check_surface_floor checks the surface. */
+  const uint32_t st = c->m.surface_status;
+  const int cage = st == SEAT_SURFACE_FITTED || st == SEAT_SURFACE_REFITTED;
+  const int ringed = !cage && c->rows > 0 && c->cols > 0 && c->faces[0].kind == SEAT_FACE_GROUND;
   for (uint32_t v = 0; ringed && v < (c->rows + 1) * w; ++v) {
     if (c->vertices[3 * v + 2] < c->vertices[2] - 1e-12) {
       fail_msg("seat vertex %u lies %.3g mm below the floor", v,
@@ -78,12 +115,12 @@ static void check_valid(const seat_copy* c, const char* what) {
 static void default_manikin_gets_a_valid_chair(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = manikin(ctx, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
-  seat_copy c = generate(ctx, body, NULL);
+  seat_copy c = generate_on_floor(ctx, body);
   check_grid(&c);
   check_valid(&c, "upright");
   /* seven rows of three fitted faces, one border ring and one ground ring */
-  assert_int_equal(c.rows, 7 + 4);
-  assert_int_equal(c.cols, 3 + 4);
+  assert_int_equal(c.rows, cage_step(&c) * (7 + 4));
+  assert_int_equal(c.cols, cage_step(&c) * (3 + 4));
   assert_int_equal(c.m.rows, 7);
   assert_int_equal(c.m.structure, 0);
   assert_true(c.m.supported_weight_share >= 0.5);
@@ -93,13 +130,15 @@ static void default_manikin_gets_a_valid_chair(void** state) {
   assert_true(c.m.contact_mean_pressure_pa > 500 && c.m.contact_mean_pressure_pa < 20000);
   /* face kinds: the ground ring outside, the border ring inside it, and the
      fitted grid's faces support their rows; the leg rows' middle column is a
-     connector */
-  for (uint32_t r = 0; r < c.rows; ++r) {
-    for (uint32_t k = 0; k < c.cols; ++k) {
-      const seat_face_t* f = c.faces + r * c.cols + k;
-      const int ring = (r == 0 || k == 0 || r + 1 == c.rows || k + 1 == c.cols)   ? 2
-                       : (r == 1 || k == 1 || r + 2 == c.rows || k + 2 == c.cols) ? 1
-                                                                                  : 0;
+     connector; each face of a refined cage has its template face's */
+  const uint32_t step = cage_step(&c), rows = c.rows / step, cols = c.cols / step;
+  for (uint32_t fr = 0; fr < c.rows; ++fr) {
+    for (uint32_t fk = 0; fk < c.cols; ++fk) {
+      const seat_face_t* f = c.faces + fr * c.cols + fk;
+      const uint32_t r = fr / step, k = fk / step;
+      const int ring = (r == 0 || k == 0 || r + 1 == rows || k + 1 == cols)   ? 2
+                       : (r == 1 || k == 1 || r + 2 == rows || k + 2 == cols) ? 1
+                                                                              : 0;
       if (ring == 2) assert_int_equal(f->kind, SEAT_FACE_GROUND);
       if (ring == 1) assert_int_equal(f->kind, SEAT_FACE_BORDER);
       if (ring == 0) {
@@ -177,11 +216,7 @@ static void check_pose_structure(const seat_copy* c, int32_t pose, int shape) {
     const int count = (arms & SEAT_STRUCTURE_ARMREST_LEFT ? 1 : 0) +
                       (arms & SEAT_STRUCTURE_ARMREST_RIGHT ? 1 : 0);
     assert_int_equal(arms, both);
-    /* a fitted surface's control mesh is the grid refined once (seat.h) */
-    const uint32_t st = c->m.surface_status;
-    const uint32_t step =
-        st == SEAT_SURFACE_FITTED || st == SEAT_SURFACE_REFITTED || st == SEAT_SURFACE_LIMIT ? 2
-                                                                                             : 1;
+    const uint32_t step = cage_step(c);
     /* armrest and bridge columns */
     assert_int_equal(c->cols, step * (3 + 4 + 2 * (uint32_t)count));
     int armrests = 0;
@@ -199,7 +234,7 @@ static void library_poses_and_shapes_get_valid_seats(void** state) {
     for (int s = 0; s < 5; ++s) {
       if (quick && (size_t)s != i % 5) continue;
       seat_body_t* body = manikin(ctx, pose, kShapes[s][0], kShapes[s][1], kShapes[s][2], 0);
-      seat_copy c = generate(ctx, body, NULL);
+      seat_copy c = generate_on_floor(ctx, body);
       char what[96];
       snprintf(what, sizeof what, "%s, shape %d", seat_pose_name(pose), s);
       check_grid(&c);

@@ -144,9 +144,14 @@ static void armrests_are_joined_to_the_seat_face(void** state) {
     quad_normal(&c, cq, n);
     assert_true(sign * n[1] < 0);
   }
-  /* The forearms count towards the support: more than without armrests. */
-  seat_copy bare =
-      generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL, SEAT_GENERATE_NO_ARMRESTS);
+  /* The forearms count towards the support: more than without armrests (the
+     templates themselves, without the weighted fitting, which would follow
+     the body on both). */
+  free_seat(&c);
+  c = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL,
+               SEAT_GENERATE_NO_WEIGHTED_FITTING);
+  seat_copy bare = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL,
+                            SEAT_GENERATE_NO_ARMRESTS | SEAT_GENERATE_NO_WEIGHTED_FITTING);
   assert_int_equal(bare.extra_face_count, 0);
   assert_true(c.m.total_support > 1.05 * bare.m.total_support); /* 4.06e6 against 3.48e6 */
   assert_true(c.m.supported_weight_share > bare.m.supported_weight_share + 0.05);

@@ -477,7 +477,9 @@ static void every_optimize_params_error_has_its_message(void** state) {
   assert_memory_equal(old.v, now.v, sizeof(double) * 3 * (now.rows + 1) * (now.cols + 1));
   /* and a 0.4.0 caller's metrics struct gets its prefix, nothing past it */
   seat_result_t* res = NULL;
-  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &res), SEAT_OK, NULL);
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_WEIGHTED_FITTING; /* as `now` */
+  expect_status(ctx, seat_generate(ctx, body, NULL, &p, &res), SEAT_OK, NULL);
   seat_metrics_t m;
   memset(&m, 0xAB, sizeof m);
   m.struct_size = (uint32_t)offsetof(seat_metrics_t, optimize_status);

@@ -89,6 +89,18 @@ static void free_solid(solid_copy* c) {
   free(c->t);
 }
 
+/* The template grid's seat (without the weighted fitting): what these tests
+   measure against the grid's own vertices and faces. */
+static seat_result_t* grid_seat(seat_context_t* ctx, const seat_body_t* body, uint32_t model) {
+  seat_generate_params_t p;
+  seat_generate_params_init(&p);
+  p.model = model;
+  p.flags = SEAT_GENERATE_NO_WEIGHTED_FITTING;
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, &p, &r), SEAT_OK, NULL);
+  return r;
+}
+
 static seat_solid_t* make_solid(seat_context_t* ctx, const seat_result_t* r, double thickness) {
   seat_solid_params_t p;
   seat_solid_params_init(&p);
@@ -104,7 +116,7 @@ static seat_solid_t* make_solid(seat_context_t* ctx, const seat_result_t* r, dou
 static void solid_is_closed_and_measured(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = grid_seat(ctx, body, SEAT_MODEL_ADVANCED);
   seat_copy seat = read_seat(r);
   seat_solid_t* solid = NULL;
   expect_status(ctx, seat_solid_create(ctx, r, NULL, &solid), SEAT_OK, NULL);
@@ -151,7 +163,7 @@ static void solid_is_closed_and_measured(void** state) {
 static void too_thick_is_refused_with_the_largest(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = grid_seat(ctx, body, SEAT_MODEL_ADVANCED);
   seat_solid_params_t p;
   seat_solid_params_init(&p);
   p.thickness = 0.2;
@@ -177,7 +189,7 @@ static void too_thick_is_refused_with_the_largest(void** state) {
 static void params_are_checked(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
-  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = grid_seat(ctx, body, SEAT_MODEL_ADVANCED);
   seat_solid_params_t p;
   seat_solid_t* s = NULL;
   seat_solid_params_init(&p);
@@ -225,7 +237,7 @@ static void params_are_checked(void** state) {
 static void solid_is_in_the_bodys_units(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* mm = seat_test_manikin_mm(ctx);
-  seat_result_t* r = seat_test_generate(ctx, mm, SEAT_MODEL_ADVANCED);
+  seat_result_t* r = grid_seat(ctx, mm, SEAT_MODEL_ADVANCED);
   seat_copy seat = read_seat(r);
   seat_solid_t* s = make_solid(ctx, r, 10);
   solid_copy c = read_solid(s);
@@ -259,7 +271,7 @@ static void solid_is_in_the_bodys_units(void** state) {
 static void armrests_outside_the_grid_are_left_out(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS);
-  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_INITIAL);
+  seat_result_t* r = grid_seat(ctx, body, SEAT_MODEL_INITIAL);
   seat_copy seat = read_seat(r);
   assert_int_equal(seat.extra_face_count, 4);
   seat_solid_t* s = make_solid(ctx, r, 0.01);
@@ -274,6 +286,31 @@ static void armrests_outside_the_grid_are_left_out(void** state) {
   seat_body_destroy(body);
 }
 
+/* A fitted seat's solid thickens the smooth surface (seat.h): its vertices
+   first, at the largest thickness it takes up to 10 mm, closed. */
+static void fitted_surface_is_what_is_thickened(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
+  seat_result_t* r = seat_test_generate(ctx, body, SEAT_MODEL_ADVANCED);
+  seat_metrics_t m;
+  m.struct_size = sizeof m;
+  assert_int_equal(seat_result_metrics(r, &m), SEAT_OK);
+  assert_true(m.surface_status == SEAT_SURFACE_FITTED || m.surface_status == SEAT_SURFACE_REFITTED);
+  uint64_t n = 0;
+  assert_int_equal(seat_result_copy_surface_vertices(r, NULL, 0, &n), SEAT_OK);
+  double largest = 0;
+  assert_int_equal(seat_solid_max_thickness(ctx, r, &largest), SEAT_OK);
+  assert_true(largest > 0.001);
+  seat_solid_t* solid = make_solid(ctx, r, largest < 0.01 ? 0.99 * largest : 0.01);
+  solid_copy c = read_solid(solid);
+  check_closed(&c);
+  assert_int_equal(c.s.vertex_count, 2 * (n / 3));
+  free_solid(&c);
+  seat_solid_destroy(solid);
+  seat_result_destroy(r);
+  seat_body_destroy(body);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(solid_is_closed_and_measured),
@@ -281,6 +318,7 @@ int main(void) {
       cmocka_unit_test(params_are_checked),
       cmocka_unit_test(solid_is_in_the_bodys_units),
       cmocka_unit_test(armrests_outside_the_grid_are_left_out),
+      cmocka_unit_test(fitted_surface_is_what_is_thickened),
   };
   return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

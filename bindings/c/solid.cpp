@@ -25,6 +25,19 @@ SEAT_API void seat_solid_params_init(seat_solid_params_t* params) {
   params->struct_size = sizeof *params;
 }
 
+namespace {
+
+// What the solid thickens: the smooth surface where the weighted fitting
+// handed one out (docs/subdivide.md), else the grid and its faces outside it.
+const seat::SeatGrid& solid_source(const seat_result_t* result) {
+  const uint32_t st = result->seat.smooth.status;
+  const bool smooth =
+      st == SEAT_SURFACE_FITTED || st == SEAT_SURFACE_REFITTED || st == SEAT_SURFACE_LIMIT;
+  return smooth ? result->seat.surface.mesh : result->seat.grid;
+}
+
+}  // namespace
+
 SEAT_API seat_status_t seat_solid_create(seat_context_t* ctx, const seat_result_t* result,
                                          const seat_solid_params_t* params, seat_solid_t** out) {
   if (out != nullptr) *out = nullptr;
@@ -38,7 +51,7 @@ SEAT_API seat_status_t seat_solid_create(seat_context_t* ctx, const seat_result_
     capi::check_reserved_zero(p.reserved, "seat_solid_params_t");
     const double thickness = validate_solid_params(p, result->frame);
     auto made = std::make_unique<seat_solid_t>();
-    made->solid = make_seat_solid(result->seat.grid, thickness, result->frame.units_per_metre());
+    made->solid = make_seat_solid(solid_source(result), thickness, result->frame.units_per_metre());
     made->frame = result->frame;
     *out = made.release();
   });
@@ -53,7 +66,7 @@ SEAT_API seat_status_t seat_solid_max_thickness(seat_context_t* ctx, const seat_
     if (result == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "result is NULL");
     if (thickness == nullptr) fail(SEAT_ERR_INVALID_ARGUMENT, "thickness is NULL");
     const double u = result->frame.units_per_metre();
-    *thickness = largest_solid_thickness(result->seat.grid, u) * u;
+    *thickness = largest_solid_thickness(solid_source(result), u) * u;
   });
 }
 

@@ -120,13 +120,20 @@ constexpr uint32_t kMaxRefits = 3;
 
 bool whole(const SeatMetrics& m) { return m.penetrating_vertices == 0 && m.validity == 0; }
 
-// Where a scored surface breaks: its broken quads and those holding a cut.
-std::vector<uint32_t> broken_quads(const SeatMetrics& m) {
-  std::vector<uint32_t> q = m.broken_faces;
-  for (uint32_t f = 0; f < m.face_cuts.per_face.size(); ++f)
-    if (m.face_cuts.per_face[f] > 0) q.push_back(f);
-  return q;
+// A seat with a ground ring stands on the floor: no surface vertex below it
+// (by more than rounding: the stencils reproduce the locked ring's height).
+constexpr double kFloorTolerance = 1e-9;
+bool above_floor(const SmoothSurface& surface, double floor_z) {
+  for (const Eigen::Vector3d& p : surface.mesh.vertices)
+    if (p.z() < floor_z - kFloorTolerance) return false;
+  return true;
 }
+
+// Where a scored surface breaks: its quads that intersect, fold or turn
+// non-convex. A cut is answered by the penalty on the cut vertices alone:
+// more smoothing there would hold the surface nearer the start, whose limit
+// surface is often what cuts (it rounds the corner between seat and back).
+std::vector<uint32_t> broken_quads(const SeatMetrics& m) { return m.broken_faces; }
 
 void take(SurfaceReport& r, const CageFit& fit, uint32_t round) {
   r.status = round == 0 ? SEAT_SURFACE_FITTED : SEAT_SURFACE_REFITTED;
@@ -151,7 +158,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
     SmoothSurface surface = fitter.surface(fit.vertices);
     SeatGrid cage = fitter.cage_at(fit.vertices);
     SeatMetrics m = judge.score(surface, cage);
-    if (whole(m)) {
+    if (whole(m) && above_floor(surface, fitter.cage().floor_z)) {
       take(out.smooth, fit, round);
       out.grid = std::move(cage);
       out.grid_locked = fitter.cage().locked;
@@ -164,7 +171,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
   out.smooth.refits = kMaxRefits;
   SmoothSurface limit = fitter.surface(fitter.cage().grid.vertices);
   SeatMetrics m = judge.score(limit, fitter.cage().grid);
-  if (whole(m)) {
+  if (whole(m) && above_floor(limit, fitter.cage().floor_z)) {
     out.smooth.status = SEAT_SURFACE_LIMIT;
     out.grid = fitter.cage().grid;
     out.grid_locked = fitter.cage().locked;

@@ -16,10 +16,11 @@ struct ControlCage {
   SeatGrid grid;                    // faces keep their seat-grid face's kind, part, plane, column
   std::vector<uint8_t> locked;      // per vertex: never moved by the fit
   std::vector<uint32_t> grid_face;  // per cage face: the seat grid's face it lies in
-  // The lowest a free vertex may go: the floor rectangle's height where the
-  // grid stands on a ground ring (else -infinity). A Catmull-Clark limit
-  // surface lies in the convex hull of its control vertices, so no point of
-  // the surface goes below it either.
+  // The floor rectangle's height where the grid stands on a ground ring
+  // (else -infinity): no surface vertex may go below it. Control vertices
+  // may (a cage vertex is not on the seat: the limit surface near the locked
+  // ring stays above the floor while the cage dips under it to bring the
+  // surface down under the feet).
   double floor_z = -std::numeric_limits<double>::infinity();
 };
 

@@ -286,8 +286,6 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
       out.solver_failed = true;
       return out;
     }
-    for (size_t v = 0; v < out.vertices.size(); ++v)  // the floor: docs/subdivide.md, "The cage"
-      if (!cage.locked[v]) out.vertices[v].z() = std::max(out.vertices[v].z(), cage.floor_z);
     last.swap(positions);
     sampler.evaluate(out.vertices, positions, normals);
     ++out.iterations;
