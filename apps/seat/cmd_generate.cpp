@@ -282,6 +282,7 @@ void print_json(const GenerateOptions& o, const SeatRun& run, nlohmann::json rep
                         {"generate", run.generate_ms},
                         {"fit", run.fit_ms},
                         {"optimize", run.optimize_ms},
+                        {"weighted_fit", run.metrics.surface_seconds * 1000},
                         {"metrics", run.metrics_ms}};
   report["repeat"] = o.repeat;
   report["outputs"] = outputs_json(o);

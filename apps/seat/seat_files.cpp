@@ -144,9 +144,21 @@ bool write_seat_picture(const std::string& path, const std::string& title,
     body_mesh.vertex_rgb = body_rgb.data();
   std::vector<RenderMesh> meshes = {body_mesh};
   const std::vector<std::vector<uint32_t>> triangles = triangles_by_kind(seat);
+  // The seat by the elastic bed's contact pressure on the same scale, each
+  // kind's own colour where nothing presses.
+  const size_t seat_count = seat_vertices.size() / 3;
+  const bool pressed = seat.seat_pressure.size() == seat_count;
+  std::vector<std::vector<uint8_t>> seat_rgb(triangles.size());
   for (size_t k = 0; k < triangles.size(); ++k) {
     if (triangles[k].empty()) continue;
+    const uint8_t* neutral = k < std::size(kKindColours) ? kKindColours[k].rgb : kUnknownKind;
+    if (pressed) {
+      seat_rgb[k].resize(3 * seat_count);
+      for (size_t v = 0; v < seat_count; ++v)
+        pressure_rgb(seat.seat_pressure[v], neutral, &seat_rgb[k][3 * v]);
+    }
     RenderMesh m;
+    if (pressed) m.vertex_rgb = seat_rgb[k].data();
     m.positions = seat_vertices.data();
     m.vertex_count = seat_vertices.size() / 3;
     m.triangles = triangles[k].data();

@@ -147,7 +147,7 @@ void add_weighted_fitting_options(CLI::App* c, SeatOptions& o) {
                 "the weighted fitting's closest-point iterations (1-100, default 8)")
       ->check(CLI::Range(1, 100));
   c->add_option("--fit-smoothing", o.fit_smoothing,
-                "the weight of the fit's thin-plate smoothing term (default 2)")
+                "the weight of the fit's thin-plate smoothing term (default 1)")
       ->check(CLI::Range(1e-6, 1e6));
   c->add_flag("--grid-cage", o.grid_cage,
               "fit the grid itself (the thesis's variant), not the grid refined once");

@@ -237,6 +237,35 @@ double slack_of(const TermContext& in, const Tracked& t) {
   return std::min(penalty, std::abs(d) - kDataFar);
 }
 
+// The floor (docs/subdivide.md, "Terms"): a sample within kRamp of the
+// floor rectangle's height, or below it, is held kFloorMargin above it, by
+// the penalty's weight shared over the samples (the majoriser of the
+// one-sided max(0, floor - z)^2, as for the body).
+constexpr double kFloorMargin = 0.001;
+
+void add_floor_terms(const SurfaceSampler& sampler, const std::vector<Eigen::Vector3d>& positions,
+                     double floor_z, double weight, CageSystem& system) {
+  if (!std::isfinite(floor_z)) return;
+  const uint32_t rows = sampler.rows(), cols = sampler.cols();
+  const double w = weight / static_cast<double>(sampler.samples());
+  for (uint32_t i = 0; i <= rows; ++i)
+    for (uint32_t j = 0; j <= cols; ++j) {
+      const Eigen::Vector3d& p = positions[sampler.sample_index(i, j)];
+      const double limit = floor_z + kFloorMargin;
+      const double on = smoothstep((limit - p.z() + kRamp) / kRamp);
+      if (!(on > 0)) continue;
+      // the sample as a corner of a quad: (i, j) is corner 0 of quad (i, j),
+      // 1 of (i - 1, j), 2 of (i - 1, j - 1), 3 of (i, j - 1)
+      const uint32_t qi = std::min(i, rows - 1), qj = std::min(j, cols - 1);
+      const int corner = (i > qi ? 1 : 0) + (j > qj ? (i > qi ? 1 : 3) : 0);
+      const int half = corner == 3 ? 1 : 0;
+      std::array<double, 3> bary = {0, 0, 0};
+      bary[corner == 0 ? 0 : corner == 1 ? 1 : 2] = 1;
+      const Eigen::Vector3d target(p.x(), p.y(), std::max(p.z(), limit));
+      system.add(qi * cols + qj, half, bary, w * on, target);
+    }
+}
+
 double largest_move(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
   double most = 0;
   for (size_t k = 0; k < a.size(); ++k) most = std::max(most, (a[k] - b[k]).norm());
@@ -282,6 +311,7 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
     system.reset(constant, constant_rhs);
     for (size_t k = 0; k < tracked.size(); ++k)
       if (slack[k] <= 0) add_terms(context, tracked[k], system);
+    add_floor_terms(sampler, positions, cage.floor_z, settings.penetration_weight, system);
     if (!system.solve(out.vertices)) {
       out.solver_failed = true;
       return out;
