@@ -23,7 +23,8 @@ std::vector<uint32_t> relevant_vertices(const BodyIndex& index, uint32_t mask,
   std::vector<uint32_t> out;
   const PosedBody& body = *index.body;
   for (size_t v = 0; v < body.positions.size(); ++v) {
-    if ((*index.importance)[v] > index.importance_floor &&
+    check_cancel_every(index.progress, v);
+    if (weight_of(index, v) > index.importance_floor &&
         -body.normals[v].dot(support) >= facing_cos &&
         role_weight(body, v, mask) > index.skin_threshold) {
       out.push_back(static_cast<uint32_t>(v));
@@ -37,7 +38,7 @@ Selection select_relevant(const BodyIndex& index, uint32_t mask, const Eigen::Ve
   Selection sel;
   sel.ids = relevant_vertices(index, mask, support, kFacingCos);
   double weight = 0;
-  for (uint32_t v : sel.ids) weight += (*index.importance)[v];
+  for (uint32_t v : sel.ids) weight += weight_of(index, v);
   if (sel.ids.size() >= kRansacMinVertices && weight >= kRansacMinShare * total_importance) {
     return sel;
   }
@@ -53,6 +54,7 @@ std::vector<uint32_t> collision_vertices(const BodyIndex& index, uint32_t mask) 
   std::vector<uint32_t> out;
   const PosedBody& body = *index.body;
   for (size_t v = 0; v < body.positions.size(); ++v) {
+    check_cancel_every(index.progress, v);
     if (role_weight(body, v, mask) > 0) out.push_back(static_cast<uint32_t>(v));
   }
   return out;
@@ -61,7 +63,7 @@ std::vector<uint32_t> collision_vertices(const BodyIndex& index, uint32_t mask) 
 Eigen::Vector3d reference_normal(const BodyIndex& index, const std::vector<uint32_t>& ids) {
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero(), plain = Eigen::Vector3d::Zero();
   for (uint32_t v : ids) {
-    weighted += (*index.importance)[v] * index.body->normals[v];
+    weighted += weight_of(index, v) * index.body->normals[v];
     plain += index.body->normals[v];
   }
   if (weighted.norm() > kNoDirection) return -weighted.normalized();
@@ -79,9 +81,9 @@ SegmentPoints make_segment_points(const BodyIndex& index, const std::vector<uint
   for (uint32_t v : relevant) {
     const Eigen::Vector3d& x = body.positions[v];
     p.relevant.push_back(x);
-    p.weight.push_back((*index.importance)[v]);
+    p.weight.push_back(weight_of(index, v));
     p.relevant_softness.push_back((*index.softness)[v]);
-    p.total_weight += (*index.importance)[v];
+    p.total_weight += weight_of(index, v);
     ulo = std::min(ulo, x.dot(up));
     uhi = std::max(uhi, x.dot(up));
     slo = std::min(slo, x.dot(side));
@@ -92,6 +94,7 @@ SegmentPoints make_segment_points(const BodyIndex& index, const std::vector<uint
   // behind the thigh): the face ends at the row line before them, and the
   // grid's repair pass (penetration_repair.h) handles what remains.
   const double trim = trim_fraction * std::max(0.0, uhi - ulo);
+  check_cancel(index.progress);
   for (uint32_t v : collision) {
     const Eigen::Vector3d& x = body.positions[v];
     const double u = x.dot(up), s = x.dot(side);

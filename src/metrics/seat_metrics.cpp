@@ -2,9 +2,7 @@
 // handed over consistent data, then runs each metric on it.
 #include "metrics/seat_metrics.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <utility>
 
@@ -57,30 +55,42 @@ void check_grid(const SeatGrid& grid) {
   }
 }
 
-// Per-vertex inputs with their defaults filled in: an empty array means "not known".
-struct VertexInputs {
-  std::vector<double> softness, area, stiffness;
-  double weight = 0;  // M g, newtons
-};
-
-VertexInputs vertex_inputs(const PosedBody& body, const ImportanceMap& map,
-                           const MetricsSettings& settings) {
+void check_vertex_inputs(const PosedBody& body, const ImportanceMap& map,
+                         const MetricsSettings& settings) {
   const size_t n = body.positions.size();
   check_per_vertex(settings.softness.size(), n, "softness");
   check_per_vertex(map.importance.size(), n, "importance");
   check_per_vertex(map.force.size(), n, "force");
   check_per_vertex(map.vertex_area.size(), n, "vertex_area");
   check_per_vertex(map.vertex_stiffness.size(), n, "vertex_stiffness");
-  VertexInputs in;
-  in.softness = settings.softness.empty() ? std::vector<double>(n, 0.0) : settings.softness;
-  in.area =
-      map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles) : map.vertex_area;
-  in.stiffness = map.vertex_stiffness.empty() ? std::vector<double>(n, 0.0) : map.vertex_stiffness;
-  // The map's M g; a map without one (built by hand) falls back to the
-  // body's mass, so the shares stay meaningful.
-  in.weight = map.summary.body_weight > 0 ? map.summary.body_weight : body.stats.mass_kg * kGravity;
-  return in;
 }
+
+// Per-vertex inputs with their defaults filled in: an empty array means "not
+// known". The inputs themselves, not copies: fresh memory costs cancel
+// latency (docs/cancel.md); only a missing array gets its own.
+struct VertexInputs {
+  VertexInputs(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
+               const Progress& progress)
+      : zero(settings.softness.empty() || map.vertex_stiffness.empty() ? body.positions.size() : 0,
+             0.0),
+        own_area(map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles, progress)
+                                         : std::vector<double>()),
+        softness(settings.softness.empty() ? zero : settings.softness),
+        area(map.vertex_area.empty() ? own_area : map.vertex_area),
+        stiffness(map.vertex_stiffness.empty() ? zero : map.vertex_stiffness),
+        // The map's M g; a map without one (built by hand) falls back to
+        // the body's mass, so the shares stay meaningful.
+        weight(map.summary.body_weight > 0 ? map.summary.body_weight
+                                           : body.stats.mass_kg * kGravity) {}
+  VertexInputs(const VertexInputs&) = delete;
+  VertexInputs& operator=(const VertexInputs&) = delete;
+
+  const std::vector<double> zero, own_area;  // storage for the defaults
+  const std::vector<double>& softness;
+  const std::vector<double>& area;
+  const std::vector<double>& stiffness;
+  const double weight;  // M g, newtons
+};
 
 void record_validity(const GridValidity& validity, SeatMetrics& m) {
   m.validity = validity.validity;
@@ -99,7 +109,8 @@ struct SheetMeasures {
 };
 
 SheetMeasures measure_sheets(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                             const VertexInputs& in, double supporting_distance) {
+                             const VertexInputs& in, double supporting_distance,
+                             const Progress& progress) {
   SheetMeasures out;
   if (grid.detached.empty()) return out;
   const size_t n = body.positions.size();
@@ -107,13 +118,14 @@ SheetMeasures measure_sheets(const PosedBody& body, const ImportanceMap& map, co
   out.cut.assign(n, 0);
   for (const DetachedArmrest& a : grid.detached) {
     const SeatGrid sheet = detached_sheet(grid, a);
-    const SupportMeasure s = measure_total_support(body, map.importance, map.force, in.weight,
-                                                   sheet, supporting_distance, in.softness);
+    const SupportMeasure s =
+        measure_total_support(body, map.importance, map.force, in.weight, sheet,
+                              supporting_distance, in.softness, progress);
     for (size_t v = 0; v < n; ++v) out.supported[v] |= s.supported[v];
     const SeatSurface sheet_surface(grid_surface(sheet));
-    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0);
-    const PenetrationMeasure p =
-        measure_penetration(body.positions, in.softness, sheet_surface, sheet_proximity, &out.cut);
+    const BodyProximity sheet_proximity(sheet_surface, body.positions, kBand, 0.0, progress);
+    const PenetrationMeasure p = measure_penetration(body.positions, in.softness, sheet_surface,
+                                                     sheet_proximity, progress, &out.cut);
     out.penetration.penetrating_vertices += p.penetrating_vertices;
     out.penetration.penetration = std::max(out.penetration.penetration, p.penetration);
   }
@@ -145,8 +157,7 @@ std::vector<BedContact> onto_control(const std::vector<BedContact>& contacts,
   return out;
 }
 
-void record_contact(const PosedBody& body, const VertexInputs& in, const ElasticBedResult& bed,
-                    SeatMetrics& m) {
+void record_contact(const PosedBody& body, const ElasticBedResult& bed, SeatMetrics& m) {
   m.contact_iterations = bed.iterations;
   m.contact_load = bed.load;
   m.contact_weight_share = bed.weight_share;
@@ -154,22 +165,25 @@ void record_contact(const PosedBody& body, const VertexInputs& in, const Elastic
   m.contact_mean_pressure = bed.mean_pressure;
   m.contact_peak_pressure = bed.peak_pressure;
   m.contact_sink = bed.sink;
+  m.contact_held = bed.held && !bed.ran_away;
   if (bed.load > 0)
     for (const BedContact& c : bed.contacts)
       m.load_share[load_group_of(body, c.vertex)] += c.pressure * c.area / bed.load;
-  m.contact_pressure = body_contact_pressure(bed.contacts, in.area.size());
+  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
 }
 
 // TS, penetration and the bed of `mesh`, and the sheets of `owner`'s faces
 // outside the grid; the bed's contacts for the pressures.
 std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap& map,
                                      const SeatGrid& mesh, const SeatGrid& owner,
-                                     const MetricsSettings& settings, SeatMetrics& m) {
-  const VertexInputs in = vertex_inputs(body, map, settings);
-  SheetMeasures sheets = measure_sheets(body, map, owner, in, settings.supporting_distance);
+                                     const MetricsSettings& settings, const Progress& progress,
+                                     SeatMetrics& m) {
+  const VertexInputs in(body, map, settings, progress);
+  SheetMeasures sheets =
+      measure_sheets(body, map, owner, in, settings.supporting_distance, progress);
   const bool detached = !owner.detached.empty();
   const SeatSurface surface(grid_surface(mesh));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin);
+  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
   // Zero-area triangles take no part in the distances, so the bounds would
   // not cover their faces.
   SupportHints hints;
@@ -178,11 +192,11 @@ std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap&
   hints.closest_triangle = surface.empty() ? nullptr : &proximity.triangles();
   hints.supported_elsewhere = detached ? &sheets.supported : nullptr;
   record_support(measure_total_support(body, map.importance, map.force, in.weight, mesh,
-                                       settings.supporting_distance, in.softness, hints),
+                                       settings.supporting_distance, in.softness, progress, hints),
                  m);
   std::vector<uint8_t> own_cut(body.positions.size(), 0);
   const PenetrationMeasure penetration =
-      measure_penetration(body.positions, in.softness, surface, proximity, &own_cut);
+      measure_penetration(body.positions, in.softness, surface, proximity, progress, &own_cut);
   for (uint32_t v = 0; v < own_cut.size(); ++v)
     if (own_cut[v]) m.cut_vertices.push_back(v);
   uint64_t own = penetration.penetrating_vertices;  // a vertex the sheets cut counts once
@@ -195,8 +209,8 @@ std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap&
   bed_settings.band = kBand;
   ElasticBedResult bed =
       settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
-                            in.weight, surface, proximity, bed_settings);
-  record_contact(body, in, bed, m);
+                            in.weight, surface, proximity, bed_settings, progress);
+  record_contact(body, bed, m);
   m.surface_contact_pressure = splat_contact_pressure(bed.contacts, surface, mesh.vertices.size());
   return std::move(bed.contacts);
 }
@@ -236,27 +250,29 @@ int32_t load_group_of(const PosedBody& body, size_t v) {
 // The metrics in the order of docs/metrics.md: validity, total support and
 // the share of body weight, penetration, the elastic bed.
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings) {
+                          const MetricsSettings& settings, const Progress& progress) {
   check_grid(grid);
+  check_vertex_inputs(body, map, settings);
   SeatMetrics m;
   record_validity(check_grid_validity(grid, settings.min_edge_length), m);
-  measure_into(body, map, grid, grid, settings, m);
+  measure_into(body, map, grid, grid, settings, progress, m);
   m.grid_contact_pressure = m.surface_contact_pressure;
   return m;
 }
 
 SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                              const SmoothSurface& surface, const SeatGrid& control,
-                             const MetricsSettings& settings) {
+                             const MetricsSettings& settings, const Progress& progress) {
   check_grid(surface.mesh);
   check_grid(control);
+  check_vertex_inputs(body, map, settings);
   if (surface.control_face.size() != surface.mesh.faces.size())
     fail(SEAT_ERR_INTERNAL, "evaluate_surface: %zu control faces for %zu faces",
          surface.control_face.size(), surface.mesh.faces.size());
   SeatMetrics m;
   record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength), m);
   const std::vector<BedContact> contacts =
-      measure_into(body, map, surface.mesh, control, settings, m);
+      measure_into(body, map, surface.mesh, control, settings, progress, m);
   const SeatSurface on_control(grid_surface(control));
   m.grid_contact_pressure = splat_contact_pressure(onto_control(contacts, surface, on_control),
                                                    on_control, control.vertices.size());

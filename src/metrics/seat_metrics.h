@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/posed_body.h"
+#include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "grid/seat_grid.h"
 #include "grid/smooth_surface.h"
@@ -52,6 +53,7 @@ struct SeatMetrics {
   double contact_mean_pressure = 0;  // Pa
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs
+  bool contact_held = false;         // the bed balanced the body without it running away
   // The bed's load by body part (SEAT_LOAD_*), shares of contact_load: a
   // vertex counts to the part of its largest skinning weight.
   std::array<double, SEAT_LOAD_GROUP_COUNT> load_share{};
@@ -64,9 +66,10 @@ struct SeatMetrics {
 };
 
 // The seat grid, with its validity as seat.h defines it (faces that share
-// a vertex are not compared) and its faces outside the grid.
+// a vertex are not compared) and its faces outside the grid. progress:
+// cancel points in the passes over the body (docs/cancel.md).
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings);
+                          const MetricsSettings& settings, const Progress& progress);
 
 // The smooth surface (docs/subdivide.md), measured by the same code as the
 // grid, with the surface's stricter validity; control: the control mesh,
@@ -74,7 +77,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 // with it.
 SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                              const SmoothSurface& surface, const SeatGrid& control,
-                             const MetricsSettings& settings);
+                             const MetricsSettings& settings, const Progress& progress);
 
 // SEAT_LOAD_* of body vertex v's largest skinning weight.
 int32_t load_group_of(const PosedBody& body, size_t v);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nanoflann.hpp>
 
+#include "core/progress.h"
 #include "geometry/vertex_buckets.h"
 
 namespace seat {
@@ -202,7 +203,7 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
   std::vector<uint8_t> near(points.size(), 0);
   const SampleCloud cloud{*s.positions};
   const SampleTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  const VertexBuckets buckets(points, kCell, 256);
+  const VertexBuckets buckets(points, kCell, 256, Progress());  // the fit checks between iterations
   const double half_diagonal = 0.5 * std::sqrt(3.0) * buckets.cell_size();
   for (uint32_t cell = 0; cell < buckets.cells(); ++cell) {
     if (buckets.begin(cell) == buckets.end(cell)) continue;

@@ -79,8 +79,8 @@ std::vector<seat::SeatGrid> default_seats() {
     const seat::PosedBody body = seat::make_manikin(in);
     seat_importance_params_t ip;
     seat_importance_params_init(&ip);
-    const seat::ImportanceMap map =
-        seat::compute_importance_map(body, seat::validate_importance_params(ip, body));
+    const seat::ImportanceMap map = seat::compute_importance_map(
+        body, seat::validate_importance_params(ip, body), seat::Progress{});
     for (uint32_t model : {SEAT_MODEL_ADVANCED, SEAT_MODEL_INITIAL}) {
       seat_generate_params_t gp;
       seat_generate_params_init(&gp);

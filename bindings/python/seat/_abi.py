@@ -9,6 +9,7 @@ from ctypes import (CFUNCTYPE, POINTER, Structure, c_char_p, c_double, c_int32, 
 SEAT_VERSION_MAJOR = 0
 SEAT_VERSION_MINOR = 7
 SEAT_VERSION_PATCH = 0
+SEAT_MAX_STRUCT_SIZE = 65536
 SEAT_VERSION_NUMBER = SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH
 
 # ---- status codes
@@ -40,6 +41,7 @@ SEAT_ERR_INVERTED_MESH = 23
 SEAT_ERR_OUT_OF_RANGE = 24
 SEAT_ERR_UNSUPPORTABLE = 25
 SEAT_ERR_UNSUPPORTED_POSE = 26
+SEAT_ERR_ROTATED = 27
 
 
 # ---- context
@@ -133,7 +135,8 @@ class seat_body_stats_t(Structure):
                 ("volume", c_double), ("centre_of_mass", c_double * 3), ("mass_kg", c_double),
                 ("bbox_min", c_double * 3), ("bbox_max", c_double * 3),
                 ("role_vertex_count", c_uint64 * SEAT_ROLE_CAPACITY),
-                ("max_influences", c_uint32), ("reserved0", c_uint32)]
+                ("max_influences", c_uint32), ("reserved0", c_uint32),
+                ("inward_normal_count", c_uint64)]
 
 
 class seat_joint_t(Structure):
@@ -369,9 +372,10 @@ class seat_metrics_t(Structure):
                 ("base_height_violation_m", c_double), ("base_lift_m", c_double),
                 ("rectangle_deviation_m", c_double), ("order_violations", c_uint32),
                 ("reserved_0_5", c_uint32), ("optimize_seconds", c_double),
+                ("contact_held", c_uint32), ("reserved_0_7", c_uint32),
                 # 0.7.0
                 ("surface_status", c_uint32), ("surface_iterations", c_uint32),
-                ("surface_refits", c_uint32), ("reserved_0_7", c_uint32),
+                ("surface_refits", c_uint32), ("reserved_0_7b", c_uint32),
                 ("surface_distance_before_m", c_double), ("surface_distance_after_m", c_double),
                 ("contact_load_share", c_double * SEAT_LOAD_GROUP_CAPACITY),
                 ("control_total_support", c_double),

@@ -69,6 +69,7 @@ namespace Seat.Interop {
     public ulong[] role_vertex_count;
     public uint max_influences;
     public uint reserved0;
+    public ulong inward_normal_count;
   }
 
   [StructLayout(LayoutKind.Sequential)]
@@ -262,11 +263,13 @@ namespace Seat.Interop {
     public uint order_violations;
     public uint reserved_0_5;
     public double optimize_seconds;
-    // 0.7.0
+    public uint contact_held;
+    public uint reserved_0_7;
+    // 0.7.0: the weighted fitting
     public uint surface_status;
     public uint surface_iterations;
     public uint surface_refits;
-    public uint reserved_0_7;
+    public uint reserved_0_7b;
     public double surface_distance_before_m;
     public double surface_distance_after_m;
     [MarshalAs(UnmanagedType.ByValArray, SizeConst = Abi.SEAT_LOAD_GROUP_CAPACITY)]
