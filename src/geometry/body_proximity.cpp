@@ -33,8 +33,7 @@ BodyProximity::BodyProximity(const SeatSurface& surface,
     : surface_(&surface),
       radius_(radius),
       margin_(margin),
-      buckets_(positions, surface.fine() ? kFineCellSize : kCellSize, kMaxCellsPerAxis,
-               progress) {
+      buckets_(positions, surface.fine() ? kFineCellSize : kCellSize, kMaxCellsPerAxis, progress) {
   const size_t n = positions.size();
   assign_checked(triangle_, n, kNoTriangle, progress);
   assign_checked(distance_, n, std::numeric_limits<double>::infinity(), progress);
