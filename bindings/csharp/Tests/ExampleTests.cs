@@ -31,7 +31,8 @@ namespace Seat.Tests {
     public void ComponentExampleSolvesCancelsAndReports() {
       var output = Support.Run("mono", Exe("SeatComponent.exe"));
       StringAssert.Contains(
-          "solve 1 (upright, advanced model):\n  Vertices: Double[288]\n  Quads: Int32[308]",
+          // the weighted fitting's control mesh: the 11 x 7 grid refined once
+          "solve 1 (upright, advanced model):\n  Vertices: Double[1035]\n  Quads: Int32[1232]",
           output);
       StringAssert.Contains("  Extra quads: Int32[16]", output);  // the initial model's armrests
       StringAssert.Contains(

@@ -17,8 +17,11 @@ namespace Seat.Tests {
       using (var ctx = new SeatContext()) using (var body = ctx.CreateManikin()) using (
           var seat = ctx.Generate(body)) {
         var m = Support.CheckSeat(seat);
-        Assert.AreEqual(11, seat.Rows);  // the 3 x 7 template with border and ground rings
-        Assert.AreEqual(7, seat.Cols);
+        // the 3 x 7 template with border and ground rings, refined once as the
+        // weighted fitting's control mesh
+        Assert.AreEqual(Abi.SEAT_SURFACE_FITTED, m.surface_status);
+        Assert.AreEqual(22, seat.Rows);
+        Assert.AreEqual(14, seat.Cols);
         Assert.AreEqual(7u, m.rows);
         Assert.AreEqual(0u, m.validity);
         Assert.AreEqual(0ul, m.penetrating_vertices);

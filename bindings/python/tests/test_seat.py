@@ -39,7 +39,10 @@ def check_seat(result):
 def test_manikin_seat(ctx, manikin):
     result = ctx.generate(manikin)
     m = check_seat(result)
-    assert result.grid_dims() == (11, 7)  # the 3 x 7 template with border and ground rings
+    # the 3 x 7 template with border and ground rings, refined once as the
+    # weighted fitting's control mesh
+    assert m.surface_status == seat.SEAT_SURFACE_FITTED
+    assert result.grid_dims() == (22, 14)
     assert m.rows == 7 and m.validity == 0 and m.penetrating_vertices == 0
     assert m.optimize_status == seat.SEAT_OPTIMIZE_APPLIED
     assert 0.5 < m.supported_weight_share < 0.95

@@ -40,7 +40,10 @@ fn manikin_seat() {
     let body = manikin(&mut ctx, sys::SEAT_POSE_UPRIGHT);
     let seat = ctx.generate(&body, None, &GenerateParams::default()).unwrap();
     let m = check_seat(&seat);
-    assert_eq!(seat.grid_dims().unwrap(), (11, 7)); // 3 x 7 with border and ground rings
+    // 3 x 7 with border and ground rings, refined once as the weighted
+    // fitting's control mesh
+    assert_eq!(m.surface_status, sys::SEAT_SURFACE_FITTED);
+    assert_eq!(seat.grid_dims().unwrap(), (22, 14));
     assert_eq!((m.rows, m.validity, m.penetrating_vertices), (7, 0, 0));
     assert_eq!(m.optimize_status, sys::SEAT_OPTIMIZE_APPLIED);
     assert!(m.supported_weight_share > 0.5 && m.supported_weight_share < 0.95);
@@ -53,8 +56,8 @@ fn manikin_seat() {
     assert!(seat.extra_quads().unwrap().is_empty()); // the advanced model has none
     let again = ctx.generate(&body, None, &GenerateParams::default()).unwrap();
     assert_eq!(again.vertices().unwrap(), seat.vertices().unwrap()); // deterministic
-    let mut reused = vec![[0.0; 3]; 96];
-    assert_eq!(again.vertices_into(&mut reused).unwrap(), 96);
+    let mut reused = vec![[0.0; 3]; 23 * 15];
+    assert_eq!(again.vertices_into(&mut reused).unwrap(), 23 * 15);
     assert_eq!(reused, seat.vertices().unwrap());
     let err = again.vertices_into(&mut reused[..10]).unwrap_err();
     assert_eq!(err.status(), sys::SEAT_ERR_BUFFER_TOO_SMALL);
