@@ -687,11 +687,8 @@ enum {
   SEAT_GENERATE_NO_OPTIMIZE = 64,     /* skip the mesh optimisation: the fitted grid */
   /* 0.7.0: the weighted fitting (docs/subdivide.md) */
   SEAT_GENERATE_NO_WEIGHTED_FITTING = 128, /* skip it: the surface is the control mesh itself */
-  SEAT_GENERATE_GRID_CAGE = 256,           /* fit the grid itself (the thesis's variant), not
+  SEAT_GENERATE_GRID_CAGE = 256            /* fit the grid itself (the thesis's variant), not
                                               the grid refined once */
-  SEAT_GENERATE_GENERIC_PATCH = 512        /* fit a generic rectangular patch spanning the body
-                                              instead of the optimised grid (the thesis's
-                                              comparison, 7.2.4) */
 };
 
 /* Template rows, from the floor up (thesis 4.3.1). */

@@ -456,7 +456,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
     assert_null(r);                                                               \
   } while (0)
   REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
-  REJECT(p.flags = 1u << 11, SEAT_ERR_INVALID_ARGUMENT, "flags 0x800 has bits");
+  REJECT(p.flags = 1u << 9, SEAT_ERR_INVALID_ARGUMENT, "flags 0x200 has bits");
   REJECT(p.model = 2, SEAT_ERR_INVALID_ARGUMENT, "model 2 is not a SEAT_MODEL_* value");
   REJECT(p.flags = SEAT_GENERATE_HEADREST, SEAT_ERR_INVALID_ARGUMENT,
          "SEAT_GENERATE_HEADREST needs model SEAT_MODEL_INITIAL");

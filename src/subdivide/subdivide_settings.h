@@ -28,9 +28,6 @@ struct SubdivideSettings {
   // The control cage: the seat grid refined once (true), or the grid itself,
   // the thesis's variant (false). docs/subdivide.md, "The cage".
   bool refine_cage = true;
-  // The thesis's comparison (7.2.4): fit a generic rectangular patch spanning
-  // the body instead of the optimised grid.
-  bool generic_patch = false;
   uint32_t iterations = kDefaultFitIterations;
   double smoothing = kDefaultFitSmoothing;
   double point_weight = kDefaultPointWeight;

@@ -142,7 +142,6 @@ namespace Seat.Interop {
     public const uint SEAT_GENERATE_NO_OPTIMIZE = 64;
     public const uint SEAT_GENERATE_NO_WEIGHTED_FITTING = 128;
     public const uint SEAT_GENERATE_GRID_CAGE = 256;
-    public const uint SEAT_GENERATE_GENERIC_PATCH = 512;
     public const int SEAT_ROW_FEET = 0;
     public const int SEAT_ROW_SHINS = 1;
     public const int SEAT_ROW_THIGHS = 2;
