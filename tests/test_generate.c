@@ -457,6 +457,15 @@ static void every_params_error_has_its_status_and_message(void** state) {
   } while (0)
   REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
   REJECT(p.flags = 1u << 9, SEAT_ERR_INVALID_ARGUMENT, "flags 0x200 has bits");
+  /* the weighted fitting's params (0 is each one's default) */
+  REJECT(p.subdivision_levels = 5, SEAT_ERR_OUT_OF_RANGE, "subdivision_levels 5 is outside [1, 4]");
+  REJECT(p.fit_iterations = 101, SEAT_ERR_OUT_OF_RANGE, "fit_iterations 101 is outside [1, 100]");
+  REJECT(p.fit_smoothing = -1, SEAT_ERR_OUT_OF_RANGE, "fit_smoothing -1 is outside");
+  REJECT(p.fit_point_weight = NAN, SEAT_ERR_NOT_FINITE, "fit_point_weight is not finite");
+  REJECT(p.fit_plane_weight = 2e6, SEAT_ERR_OUT_OF_RANGE, "fit_plane_weight 2e+06 is outside");
+  REJECT(p.fit_penetration_weight = INFINITY, SEAT_ERR_NOT_FINITE,
+         "fit_penetration_weight is not finite");
+  REJECT(p.fit_pull_weight = -0.5, SEAT_ERR_OUT_OF_RANGE, "fit_pull_weight -0.5 is outside");
   REJECT(p.model = 2, SEAT_ERR_INVALID_ARGUMENT, "model 2 is not a SEAT_MODEL_* value");
   REJECT(p.flags = SEAT_GENERATE_HEADREST, SEAT_ERR_INVALID_ARGUMENT,
          "SEAT_GENERATE_HEADREST needs model SEAT_MODEL_INITIAL");
