@@ -15,18 +15,23 @@
 
 #include "support/expect.h"
 
-enum { kStages = 4, kRuns = 3 };
+/* Every stage, the weighted fitting (SEAT_STAGE_WEIGHTED_FIT, 4) included,
+   which runs between the optimisation and the metrics. */
+enum { kStages = 5, kRuns = 3 };
 
 /* A latency up to this share of the stage passes (the fix makes it a few
    hundredths; a stage without cancel points in its loops gives about the
    part of the stage still to run). */
 static const double kLatencyShare = 0.2;
-/* Below this a latency passes whatever the stage: a quarter of the 20 ms
-   promised at 200k vertices (docs/cancel.md). The optimisation's cancel
-   point is Ceres's iteration callback, and one iteration on the 12k-vertex
-   manikin takes about 2 ms of CPU on a loaded machine, so a 2 ms floor
-   failed a sound library at random. */
-static const double kLatencyFloor = 0.005;
+/* Below this a latency passes whatever the stage: half of the 20 ms
+   promised at 200k vertices (docs/cancel.md). The optimisation stops only
+   between Ceres iterations, after the validity test and the problem's
+   set-up: 2-9 ms of CPU on this 50k-vertex manikin when the machine is
+   busy, so a tighter floor failed a library that meets the promise at
+   random.
+   Before the cancel points the stages' latencies were 17-26 ms at this
+   size, over this floor and over their share. */
+static const double kLatencyFloor = 0.010;
 
 static double clock_seconds(clockid_t clock) {
   struct timespec t;
@@ -124,7 +129,8 @@ static double median(double* v, int n) {
 }
 
 /* Each stage's duration in uncancelled calls (medians): its first report to
-   the next stage's first report, or to the return for the last. */
+   the first report of the stage that runs next, or to the return for the
+   last. */
 static void stage_durations(cancel_run* run, double durations[kStages]) {
   double d[kStages][kRuns];
   run->awaited = -1;
@@ -132,9 +138,9 @@ static void stage_durations(cancel_run* run, double durations[kStages]) {
     generate(run);
     const double total = clock_seconds(run->cpu) - run->started;
     for (int s = 0; s < kStages; ++s) {
-      double end = total;
-      for (int u = s + 1; u < kStages; ++u)
-        if (run->first[u] >= 0 && run->first[u] < end) end = run->first[u];
+      double end = total; /* the next stage to start, in the order they ran */
+      for (int u = 0; u < kStages; ++u)
+        if (run->first[u] > run->first[s] && run->first[u] < end) end = run->first[u];
       d[s][k] = run->first[s] < 0 ? 0 : end - run->first[s];
     }
   }
@@ -172,7 +178,12 @@ static void cancel_is_prompt_in_every_stage(void** state) {
       const double allowed = kLatencyShare * duration[stage];
       printf("# %s at %.0f%% of %.1f ms: median latency %.2f ms over %d\n", seat_stage_name(stage),
              100 * kPoints[p], 1e3 * duration[stage], 1e3 * l, cancelled);
-      if (l > kLatencyFloor && l > allowed) {
+      /* Under SEAT_TEST_QUICK (memcheck, the sanitizers: .ci/run) the cancel
+         paths run for their memory checks, but Valgrind runs one thread at a
+         time, so the requesting thread waits for the generating one to yield
+         and the latency it measures is the scheduler's; the native runs judge
+         it. */
+      if (!seat_test_quick() && l > kLatencyFloor && l > allowed) {
         fail_msg("a cancel %.0f%% into the %s stage (%.1f ms) took %.1f ms, over %.0f%% of it",
                  100 * kPoints[p], seat_stage_name(stage), 1e3 * duration[stage], 1e3 * l,
                  100 * kLatencyShare);

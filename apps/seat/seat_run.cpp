@@ -123,6 +123,10 @@ void add_seat_options(CLI::App* c, SeatOptions& o) {
               "initial model: a headrest face on its own, joined by a connector");
   c->add_flag("--allow-invalid", o.allow_invalid,
               "return a seat that cuts into the body or is invalid instead of failing");
+  c->add_option("--floor-height", o.floor_height,
+                "the floor's height in the body's units, at or below its lowest point (default: "
+                "the lowest point)")
+      ->expected(1);
 }
 
 void add_optimize_options(CLI::App* c, SeatOptions& o) {
@@ -176,6 +180,10 @@ seat_generate_params_t generate_params(const SeatOptions& o) {
   if (o.headrest) p.flags |= SEAT_GENERATE_HEADREST;
   if (o.allow_invalid) p.flags |= SEAT_GENERATE_ALLOW_INVALID;
   if (o.no_optimize) p.flags |= SEAT_GENERATE_NO_OPTIMIZE;
+  if (!o.floor_height.empty()) {
+    p.flags |= SEAT_GENERATE_FLOOR_HEIGHT;
+    p.floor_height = o.floor_height.front();
+  }
   if (o.smoothing_factor > 0) p.smoothing_factor = o.smoothing_factor;
   if (o.data_factor > 0) p.data_factor = o.data_factor;
   if (o.optimize_iterations > 0) p.optimize_iterations = o.optimize_iterations;
@@ -324,6 +332,8 @@ std::string structure_code(uint32_t s) {
   if (s & SEAT_STRUCTURE_MERGED_THIGHS) merged.push_back("t");
   if (!merged.empty()) code += "+merged:" + joined(merged, "");
   if (s & SEAT_STRUCTURE_HEADREST) code += "+headrest";
+  if (s & SEAT_STRUCTURE_LEG_REST) code += "+legrest";
+  if (s & SEAT_STRUCTURE_KNEELING) code += "+kneeling";
   return code;
 }
 
@@ -344,6 +354,8 @@ std::string structure_words(const seat_metrics_t& m) {
                   : right       ? "an armrest on the right"
                                 : "no armrests");
   if (s & SEAT_STRUCTURE_HEADREST) parts.push_back("a headrest");
+  if (s & SEAT_STRUCTURE_LEG_REST) parts.push_back("a leg rest under the stretched-out legs");
+  if (s & SEAT_STRUCTURE_KNEELING) parts.push_back("a kneeling seat: a pad under the shins");
   return joined(parts, "; ");
 }
 

@@ -1,7 +1,8 @@
 // Triangle primitives for the seat metrics (docs/metrics.md): the closest
 // point on a triangle, with the feature it lies on (penetration depth, the
-// elastic bed's distances), and the triangle-triangle test behind
-// SEAT_INVALID_SELF_INTERSECTION.
+// elastic bed's distances), and the toleranced triangle tests the solid's
+// checks use (docs/solid.md). The exact triangle-triangle test behind
+// SEAT_INVALID_SELF_INTERSECTION is geometry/exact_triangles.h.
 #pragma once
 
 #include <Eigen/Core>

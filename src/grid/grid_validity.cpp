@@ -9,10 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/box_tree.h"
-#include "geometry/surface_intersections.h"
-#include "geometry/triangle_geometry.h"
 #include "grid/extra_faces.h"
+#include "grid/triangulated_validity.h"
 
 namespace seat {
 namespace {
@@ -68,13 +66,15 @@ void count_short_edges(const SeatGrid& grid, const QuadMesh& mesh, double limit,
   out.min_edge_length = std::isfinite(shortest) ? shortest : 0.0;
 }
 
+}  // namespace
+
 // Convex when every turn (e_i x e_i+1) . n is positive, n the best-fit
 // normal. The turns are the same whether or not the quad is first projected
 // onto the plane (the off-plane parts drop out of the triple product), so no
 // projection is needed. A turn within 1e-12 of its edges' product counts as
 // straight: rounding must not decide whether a quad with three collinear
 // corners is convex.
-bool is_convex_quad(const std::array<Eigen::Vector3d, 4>& q) {
+bool is_convex(const std::array<Eigen::Vector3d, 4>& q) {
   const Eigen::Vector3d n = (q[2] - q[0]).cross(q[3] - q[1]);
   const double scale = (q[2] - q[0]).norm() * (q[3] - q[1]).norm();
   if (!(n.norm() > 1e-12 * scale)) return false;  // zero area
@@ -87,102 +87,77 @@ bool is_convex_quad(const std::array<Eigen::Vector3d, 4>& q) {
   return true;
 }
 
-bool share_vertex(const std::array<uint32_t, 4>& a, const std::array<uint32_t, 4>& b) {
-  for (uint32_t x : a)
-    for (uint32_t y : b)
-      if (x == y) return true;
-  return false;
-}
+namespace {
 
-bool faces_intersect(const std::vector<Eigen::Vector3d>& v, const std::array<uint32_t, 4>& a,
-                     const std::array<uint32_t, 4>& b, double tolerance) {
-  // The same two triangles per quad as the surface queries use.
-  const std::array<std::array<uint32_t, 3>, 2> ta = {{{a[0], a[1], a[2]}, {a[0], a[2], a[3]}}};
-  const std::array<std::array<uint32_t, 3>, 2> tb = {{{b[0], b[1], b[2]}, {b[0], b[2], b[3]}}};
-  for (const auto& x : ta)
-    for (const auto& y : tb)
-      if (triangles_intersect(v[x[0]], v[x[1]], v[x[2]], v[y[0]], v[y[1]], v[y[2]], tolerance))
-        return true;
-  return false;
-}
-
-void count_self_intersections(const QuadMesh& mesh, GridValidity& out) {
-  const std::vector<std::array<uint32_t, 4>>& quads = mesh.quads;
-  const uint32_t faces = static_cast<uint32_t>(quads.size());
-  std::vector<Box3> boxes(faces);
-  Box3 all;
-  for (uint32_t f = 0; f < faces; ++f) {
-    for (uint32_t k : quads[f]) boxes[f].extend(mesh.vertices[k]);
-    all.extend(boxes[f]);
+// Worst planarity over all quads and over the supporting ones; the faces
+// outside the grid support nothing they were fitted to but the armrest's
+// rectangle, which is planar by construction.
+void measure_planarity(const SeatGrid& grid, const QuadMesh& mesh, GridValidity& out) {
+  const size_t grid_faces = size_t{grid.rows} * grid.cols;
+  for (size_t f = 0; f < mesh.quads.size(); ++f) {
+    const std::array<uint32_t, 4>& q = mesh.quads[f];
+    const double p = quad_planarity(mesh.vertices[q[0]], mesh.vertices[q[1]], mesh.vertices[q[2]],
+                                    mesh.vertices[q[3]]);
+    out.max_planarity = std::max(out.max_planarity, p);
+    if (f < grid_faces && grid.faces[f].kind == SEAT_FACE_SUPPORT)
+      out.max_support_planarity = std::max(out.max_support_planarity, p);
   }
-  if (faces == 0) return;
-  // Plane distances below 1e-9 of the seat's size are rounding: a flat
-  // seat's faces then meet only where they really overlap.
-  const double tolerance = 1e-9 * (all.hi - all.lo).norm();
-  std::vector<uint8_t> involved(faces, 0);
-  for_each_overlapping_pair(boxes, [&](uint32_t a, uint32_t b) {
-    if (share_vertex(quads[a], quads[b])) return;
-    if (involved[a] && involved[b]) return;  // nothing left to learn
-    if (faces_intersect(mesh.vertices, quads[a], quads[b], tolerance))
-      involved[a] = involved[b] = 1;
-  });
-  for (uint8_t x : involved) out.self_intersecting_faces += x;
-}
-
-void count_non_convex(const QuadMesh& mesh, GridValidity& out) {
-  for (const std::array<uint32_t, 4>& qi : mesh.quads) {
-    const std::array<Eigen::Vector3d, 4> q = {mesh.vertices[qi[0]], mesh.vertices[qi[1]],
-                                              mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
-    out.non_convex_faces += is_convex_quad(q) ? 0 : 1;
-  }
-}
-
-void set_bits(GridValidity& out) {
-  if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
-  if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
-  if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;
 }
 
 }  // namespace
 
-bool quad_is_convex(const std::array<Eigen::Vector3d, 4>& q) { return is_convex_quad(q); }
+namespace {
 
-GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length) {
+GridValidity validity_of(const SeatGrid& grid, double min_edge_length, const Progress* progress) {
   GridValidity out;
   const QuadMesh mesh = quad_mesh(grid);
   count_short_edges(grid, mesh, min_edge_length, out);
-  count_non_convex(mesh, out);
-  count_self_intersections(mesh, out);
-  set_bits(out);
+  for (const std::array<uint32_t, 4>& qi : mesh.quads) {
+    const std::array<Eigen::Vector3d, 4> q = {mesh.vertices[qi[0]], mesh.vertices[qi[1]],
+                                              mesh.vertices[qi[2]], mesh.vertices[qi[3]]};
+    out.non_convex_faces += is_convex(q) ? 0 : 1;
+  }
+  const TriangulatedIntersections hits =
+      find_triangulated_intersections(mesh.vertices, mesh.quads, progress);
+  out.self_intersecting_faces = hits.faces;
+  out.self_intersecting_triangle_pairs = hits.triangle_pairs;
+  out.intersecting = hits.involved;
+  measure_planarity(grid, mesh, out);
+  if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
+  if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
+  if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;
   return out;
 }
 
-GridValidity check_surface_validity(const SeatGrid& surface, double min_edge_length) {
-  GridValidity out;
+// A grid quad is at fault when it intersects another (or folds onto
+// itself), is not convex, or has an edge shorter than the limit.
+std::vector<uint32_t> faults(const SeatGrid& grid, const GridValidity& v, double min_edge_length) {
+  std::vector<uint32_t> out;
+  const size_t faces = std::min(v.intersecting.size(), size_t{grid.rows} * grid.cols);
+  for (uint32_t f = 0; f < faces; ++f) {
+    const std::array<uint32_t, 4> q = grid.quad(f / grid.cols, f % grid.cols);
+    const std::array<Eigen::Vector3d, 4> p = {grid.vertices[q[0]], grid.vertices[q[1]],
+                                              grid.vertices[q[2]], grid.vertices[q[3]]};
+    bool bad = v.intersecting[f] != 0 || !is_convex(p);
+    for (int k = 0; k < 4; ++k) bad = bad || (p[k] - p[(k + 1) % 4]).norm() < min_edge_length;
+    if (bad) out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace
+
+GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length,
+                                 const Progress* progress) {
+  return validity_of(grid, min_edge_length, progress);
+}
+
+GridValidity check_surface_validity(const SeatGrid& surface, double min_edge_length,
+                                    const Progress* progress) {
   SeatGrid sheet = surface;
   sheet.detached.clear();
-  const QuadMesh mesh = quad_mesh(sheet);
-  count_short_edges(sheet, mesh, min_edge_length, out);
-  count_non_convex(mesh, out);
-  Box3 all;
-  for (const Eigen::Vector3d& v : mesh.vertices) all.extend(v);
-  const double tolerance = mesh.vertices.empty() ? 0.0 : 1e-9 * (all.hi - all.lo).norm();
-  const SurfaceIntersections hits =
-      find_surface_intersections(mesh.vertices, mesh.quads, tolerance);
-  out.self_intersecting_faces = static_cast<uint32_t>(hits.quads.size());
-  out.broken_faces = hits.quads;
-  for (uint32_t f = 0; f < mesh.quads.size(); ++f) {
-    const std::array<uint32_t, 4>& q = mesh.quads[f];
-    bool bad = !is_convex_quad(
-        {mesh.vertices[q[0]], mesh.vertices[q[1]], mesh.vertices[q[2]], mesh.vertices[q[3]]});
-    for (int k = 0; k < 4; ++k)
-      bad = bad || (mesh.vertices[q[k]] - mesh.vertices[q[(k + 1) % 4]]).norm() < min_edge_length;
-    if (bad) out.broken_faces.push_back(f);
-  }
-  std::sort(out.broken_faces.begin(), out.broken_faces.end());
-  out.broken_faces.erase(std::unique(out.broken_faces.begin(), out.broken_faces.end()),
-                         out.broken_faces.end());
-  set_bits(out);
+  GridValidity out = validity_of(sheet, min_edge_length, progress);
+  out.broken_faces = faults(sheet, out, min_edge_length);
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "body/body_stats.h"
 #include "body/mesh_geometry.h"
+#include "core/checked_fill.h"
 #include "core/error.h"
 #include "geometry/body_proximity.h"
 #include "geometry/seat_surface_query.h"
@@ -71,8 +72,9 @@ void check_vertex_inputs(const PosedBody& body, const ImportanceMap& map,
 struct VertexInputs {
   VertexInputs(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
                const Progress& progress)
-      : zero(settings.softness.empty() || map.vertex_stiffness.empty() ? body.positions.size() : 0,
-             0.0),
+      : zero(settings.softness.empty() || map.vertex_stiffness.empty()
+                 ? filled_checked(body.positions.size(), 0.0, progress)
+                 : std::vector<double>()),
         own_area(map.vertex_area.empty() ? vertex_areas(body.positions, body.triangles, progress)
                                          : std::vector<double>()),
         softness(settings.softness.empty() ? zero : settings.softness),
@@ -98,6 +100,10 @@ void record_validity(const GridValidity& validity, SeatMetrics& m) {
   m.non_convex_faces = validity.non_convex_faces;
   m.short_edges = validity.short_edges;
   m.min_edge_length = validity.min_edge_length;
+  m.self_intersecting_triangle_pairs = validity.self_intersecting_triangle_pairs;
+  m.max_planarity = validity.max_planarity;
+  m.max_support_planarity = validity.max_support_planarity;
+  m.intersecting_faces = validity.intersecting;
   m.broken_faces = validity.broken_faces;
 }
 
@@ -254,7 +260,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   check_grid(grid);
   check_vertex_inputs(body, map, settings);
   SeatMetrics m;
-  record_validity(check_grid_validity(grid, settings.min_edge_length), m);
+  record_validity(check_grid_validity(grid, settings.min_edge_length, &progress), m);
   measure_into(body, map, grid, grid, settings, progress, m);
   m.grid_contact_pressure = m.surface_contact_pressure;
   return m;
@@ -270,7 +276,7 @@ SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
     fail(SEAT_ERR_INTERNAL, "evaluate_surface: %zu control faces for %zu faces",
          surface.control_face.size(), surface.mesh.faces.size());
   SeatMetrics m;
-  record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength), m);
+  record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
   const std::vector<BedContact> contacts =
       measure_into(body, map, surface.mesh, control, settings, progress, m);
   const SeatSurface on_control(grid_surface(control));

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "fit/pose_screening.h"
+#include "pipeline/fallback_ladder.h"
 #include "pipeline/stages.h"
 
 namespace seat {
@@ -28,14 +29,16 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map
   GeneratedSeat out;
   const SeatGrid fitted = fit_template(body, map, s, progress);             // 4.2-4.3.3
   finish_seat(body, map, s, fitted, s.fit.armrests, judge, progress, out);  // 4.3.4, repair
-  if (armrest_broke_seat(out)) finish_seat(body, map, s, fitted, false, judge, progress, out);
+  climb_fallback_ladder(body, map, s, fitted, judge, progress, out);        // docs/template.md
   out.fit_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
       judge.seconds();
   if (!s.fit.allow_invalid) refuse_broken_seat(out.metrics);
   progress.report(SEAT_STAGE_FIT, 1.0);
-  optimize_stage(s, judge, progress, out);                     // chapter 5
-  weighted_fitting_stage(body, map, s, judge, progress, out);  // 3.2, 6.2.6
+  optimize_stage(s, judge, progress, out);  // chapter 5
+  planar_stage(s, judge, progress, out);    // docs/template.md, planar supporting faces
+  // 3.2, 6.2.6: once, on the seat the ladder kept, optimised and made planar
+  weighted_fitting_stage(body, map, s, judge, progress, out);
   progress.report(SEAT_STAGE_METRICS, 1.0);  // 7.1.1: the last surface's score is the seat's
   out.metrics_seconds = judge.seconds();
   return out;

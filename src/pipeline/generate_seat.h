@@ -3,7 +3,9 @@
 // cancel are reported.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "body/posed_body.h"
 #include "core/progress.h"
@@ -56,6 +58,8 @@ struct GeneratedSeat {
   std::vector<uint8_t> grid_locked;  // per grid vertex: kept in place by the fit
   SmoothSurface surface;             // what hosts get: the fitted limit surface
   SeatMetrics metrics;               // of the surface
+  uint32_t fit_step = SEAT_FIT_STEP_TEMPLATE;  // the fallback ladder's step that gave it
+  std::array<uint32_t, 2> armrests{};          // SEAT_ARMREST_* left, right
   OptimizeReport optimize;
   SurfaceReport smooth;
   double fit_seconds = 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/box_tree.h"
+#include "geometry/exact_triangles.h"
 #include "geometry/triangle_geometry.h"
 
 namespace seat {
@@ -73,55 +74,28 @@ bool degenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen:
   return !((b - a).cross(c - a).norm() > 1e-14 * size);
 }
 
-// Whether triangles a and b meet anywhere but where they share vertices.
-// No shared vertex: the seat's triangle test. A shared edge: only a fold
-// onto each other (coplanar, on the same side) overlaps. One shared vertex
-// v: they meet elsewhere exactly when the edge of one opposite v meets the
-// other (docs/solid.md gives the argument).
-bool improper_contact(const TriangleMesh& m, uint32_t a, uint32_t b, double tolerance) {
-  const auto& ta = m.triangles[a];
-  const auto& tb = m.triangles[b];
-  int shared = 0, ka = 0, kb = 0;  // with one shared vertex: where it is in each
-  bool in_a[3] = {false, false, false}, in_b[3] = {false, false, false};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (ta[i] == tb[j]) {
-        ++shared;
-        in_a[i] = in_b[j] = true;
-        ka = i;
-        kb = j;
-      }
-  const auto& x = m.vertices;
-  if (shared == 0)
-    return triangles_intersect(x[ta[0]], x[ta[1]], x[ta[2]], x[tb[0]], x[tb[1]], x[tb[2]],
-                               tolerance);
-  if (shared >= 3) return true;
-  if (shared == 2) {
-    const int c = !in_a[0] ? 0 : !in_a[1] ? 1 : 2, d = !in_b[0] ? 0 : !in_b[1] ? 1 : 2;
-    const Eigen::Vector3d& p = x[ta[(c + 1) % 3]];
-    const Eigen::Vector3d along = x[ta[(c + 2) % 3]] - p;
-    const Eigen::Vector3d n = along.cross(x[ta[c]] - p);
-    if (!(std::abs(n.normalized().dot(x[tb[d]] - p)) <= tolerance)) return false;
-    return n.dot(along.cross(x[tb[d]] - p)) > 0;
+// Whether triangles a and b meet anywhere but where they share vertices:
+// the seat validity's exact test (geometry/exact_triangles.h), so the
+// solid and the seat it is made of are judged alike.
+bool improper_contact(const TriangleMesh& m, uint32_t a, uint32_t b) {
+  IndexedTriangle ta, tb;
+  for (int i = 0; i < 3; ++i) {
+    ta.ids[i] = m.triangles[a][i];
+    ta.p[i] = m.vertices[ta.ids[i]];
+    tb.ids[i] = m.triangles[b][i];
+    tb.p[i] = m.vertices[tb.ids[i]];
   }
-  const Eigen::Vector3d &a1 = x[ta[(ka + 1) % 3]], &a2 = x[ta[(ka + 2) % 3]];
-  const Eigen::Vector3d &b1 = x[tb[(kb + 1) % 3]], &b2 = x[tb[(kb + 2) % 3]];
-  return segment_meets_triangle(a1, a2, x[tb[0]], x[tb[1]], x[tb[2]], tolerance) ||
-         segment_meets_triangle(b1, b2, x[ta[0]], x[ta[1]], x[ta[2]], tolerance);
+  return triangles_meet_exact(ta, tb);
 }
 
 void count_intersections(const TriangleMesh& m, SolidDefects& out) {
   std::vector<Box3> boxes(m.triangles.size());
-  Box3 all;
   for (size_t t = 0; t < boxes.size(); ++t) {
     for (uint32_t v : m.triangles[t]) boxes[t].extend(m.vertices[v]);
-    all.extend(boxes[t]);
   }
   if (boxes.empty()) return;
-  // As the seat's validity: plane distances below 1e-9 of the size are rounding.
-  const double tolerance = 1e-9 * (all.hi - all.lo).norm();
   for_each_overlapping_pair(boxes, [&](uint32_t a, uint32_t b) {
-    if (!improper_contact(m, a, b, tolerance)) return;
+    if (!improper_contact(m, a, b)) return;
     if (out.intersecting_pairs++ == 0) out.first_pair = {std::min(a, b), std::max(a, b)};
   });
 }

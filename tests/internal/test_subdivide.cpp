@@ -14,8 +14,9 @@
 #include <random>
 #include <vector>
 
-#include "geometry/surface_intersections.h"
+#include "geometry/exact_triangles.h"
 #include "geometry/triangle_geometry.h"
+#include "grid/triangulated_validity.h"
 #include "subdivide/cage_system.h"
 #include "subdivide/control_cage.h"
 #include "subdivide/grid_topology.h"
@@ -208,37 +209,27 @@ void same_input_same_bytes(void**) {
                       fa.vertices.size() * sizeof(Vector3d));
 }
 
-// Every pair of triangles of both splits of every pair of quads, by the
-// primitives alone: what find_surface_intersections must agree with.
-bool brute_force_meets(const std::vector<Vector3d>& x, const std::array<uint32_t, 4>& p,
-                       const std::array<uint32_t, 4>& q, double tol) {
+// Every pair of triangles of both splits of every pair of quads, by the exact
+// pair test alone: what the broad phase of find_triangulated_intersections
+// must agree with.
+uint32_t brute_force_pairs(const std::vector<Vector3d>& x, const std::array<uint32_t, 4>& p,
+                           const std::array<uint32_t, 4>& q) {
   static const int kTri[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}};
-  for (const auto& a : kTri)
-    for (const auto& b : kTri) {
-      const uint32_t s[3] = {p[a[0]], p[a[1]], p[a[2]]}, t[3] = {q[b[0]], q[b[1]], q[b[2]]};
-      int shared = 0, si[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (s[i] == t[j]) {
-            si[shared] = i;
-            ti[shared++] = j;
-          }
-      bool hit = false;
-      if (shared == 0)
-        hit = seat::triangles_intersect(x[s[0]], x[s[1]], x[s[2]], x[t[0]], x[t[1]], x[t[2]], tol);
-      else if (shared == 1)
-        hit = seat::triangles_meet_beyond_vertex(x[s[si[0]]], x[s[(si[0] + 1) % 3]],
-                                                 x[s[(si[0] + 2) % 3]], x[t[(ti[0] + 1) % 3]],
-                                                 x[t[(ti[0] + 2) % 3]], tol);
-      else if (shared == 2)
-        hit = seat::triangles_fold(x[s[si[0]]], x[s[si[1]]], x[s[3 - si[0] - si[1]]],
-                                   x[t[3 - ti[0] - ti[1]]], tol);
-      if (hit) return true;
+  auto triangle = [&](const std::array<uint32_t, 4>& quad, const int* corners) {
+    seat::IndexedTriangle t;
+    for (int k = 0; k < 3; ++k) {
+      t.ids[k] = quad[corners[k]];
+      t.p[k] = x[t.ids[k]];
     }
-  return false;
+    return t;
+  };
+  uint32_t hits = 0;
+  for (const auto& a : kTri)
+    for (const auto& b : kTri) hits += seat::triangles_meet_exact(triangle(p, a), triangle(q, b));
+  return hits;
 }
 
-void intersection_shortcut_agrees_with_brute_force(void**) {
+void intersection_sweep_agrees_with_brute_force(void**) {
   std::mt19937_64 rng(11);
   uint64_t found = 0;
   for (int trial = 0; trial < 40; ++trial) {
@@ -248,15 +239,26 @@ void intersection_shortcut_agrees_with_brute_force(void**) {
     std::vector<std::array<uint32_t, 4>> quads;
     for (uint32_t r = 0; r < g.rows; ++r)
       for (uint32_t c = 0; c < g.cols; ++c) quads.push_back(g.quad(r, c));
-    const double tol = 1e-12;
-    const seat::SurfaceIntersections fast =
-        seat::find_surface_intersections(g.vertices, quads, tol);
-    uint64_t pairs = 0;
+    const seat::TriangulatedIntersections fast =
+        seat::find_triangulated_intersections(g.vertices, quads);
+    uint64_t pairs = 0, triangle_pairs = 0;
     for (size_t a = 0; a < quads.size(); ++a)
-      for (size_t b = a + 1; b < quads.size(); ++b)
-        pairs += brute_force_meets(g.vertices, quads[a], quads[b], tol);
-    assert_int_equal(fast.quad_pairs, pairs);
+      for (size_t b = a + 1; b < quads.size(); ++b) {
+        const uint32_t hits = brute_force_pairs(g.vertices, quads[a], quads[b]);
+        pairs += hits > 0;
+        triangle_pairs += hits;
+      }
+    assert_int_equal(fast.face_pairs, pairs);
     found += pairs;
+    if (trial < 20) continue;
+    // The rough half: the exact counts agree pair by pair, not just in total.
+    uint64_t self = 0;
+    for (const auto& q : quads) {
+      const seat::TriangulatedIntersections one =
+          seat::find_triangulated_intersections(g.vertices, {q});
+      self += one.triangle_pairs;
+    }
+    assert_int_equal(fast.triangle_pairs, triangle_pairs + self);
   }
   assert_true(found > 0);  // the rough half of the trials does fold
   // A flat regular grid: nothing meets but where it shares.
@@ -264,7 +266,7 @@ void intersection_shortcut_agrees_with_brute_force(void**) {
   std::vector<std::array<uint32_t, 4>> quads;
   for (uint32_t r = 0; r < flat.rows; ++r)
     for (uint32_t c = 0; c < flat.cols; ++c) quads.push_back(flat.quad(r, c));
-  assert_int_equal(seat::find_surface_intersections(flat.vertices, quads, 1e-12).quad_pairs, 0);
+  assert_int_equal(seat::find_triangulated_intersections(flat.vertices, quads).face_pairs, 0);
 }
 
 }  // namespace
@@ -277,7 +279,7 @@ int main() {
       cmocka_unit_test(fit_converges_to_a_cylinder),
       cmocka_unit_test(locked_vertices_never_move),
       cmocka_unit_test(same_input_same_bytes),
-      cmocka_unit_test(intersection_shortcut_agrees_with_brute_force),
+      cmocka_unit_test(intersection_sweep_agrees_with_brute_force),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

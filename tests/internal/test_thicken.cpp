@@ -15,6 +15,7 @@
 #include "body/manikin.h"
 #include "body/pose_library.h"
 #include "core/error.h"
+#include "geometry/exact_triangles.h"
 #include "geometry/triangle_geometry.h"
 #include "importance/importance_settings.h"
 #include "optimize/optimize_params.h"
@@ -49,20 +50,23 @@ int shared_vertices(const std::array<uint32_t, 3>& a, const std::array<uint32_t,
   return n;
 }
 
-// Pairs that share no vertex and meet, by the seat's own test over every
-// pair: what the solid's sweep must have ruled out.
+// Pairs that share no vertex and meet, by the seat's own test (the exact
+// one, geometry/exact_triangles.h) over every pair: what the solid's sweep
+// must have ruled out.
 uint64_t brute_force_crossings(const TriangleMesh& m) {
-  Eigen::AlignedBox3d box;
-  for (const Vector3d& v : m.vertices) box.extend(v);
-  const double tolerance = 1e-9 * box.diagonal().norm();
   uint64_t crossings = 0;
   for (size_t i = 0; i < m.triangles.size(); ++i)
     for (size_t j = i + 1; j < m.triangles.size(); ++j) {
       const auto &a = m.triangles[i], &b = m.triangles[j];
       if (shared_vertices(a, b) != 0) continue;
-      crossings += seat::triangles_intersect(m.vertices[a[0]], m.vertices[a[1]], m.vertices[a[2]],
-                                             m.vertices[b[0]], m.vertices[b[1]], m.vertices[b[2]],
-                                             tolerance);
+      seat::IndexedTriangle ta, tb;
+      for (int k = 0; k < 3; ++k) {
+        ta.ids[k] = a[k];
+        ta.p[k] = m.vertices[a[k]];
+        tb.ids[k] = b[k];
+        tb.p[k] = m.vertices[b[k]];
+      }
+      crossings += seat::triangles_meet_exact(ta, tb);
     }
   return crossings;
 }

@@ -324,6 +324,25 @@ SEAT_STRUCTURE_MERGED_THIGHS = 8
 SEAT_STRUCTURE_ARMREST_LEFT = 16
 SEAT_STRUCTURE_ARMREST_RIGHT = 32
 SEAT_STRUCTURE_HEADREST = 64
+SEAT_STRUCTURE_LEG_REST = 128
+SEAT_STRUCTURE_KNEELING = 256
+
+SEAT_FIT_STEP_TEMPLATE = 0
+SEAT_FIT_STEP_NO_ARMRESTS = 1
+SEAT_FIT_STEP_MERGED_LEGS = 2
+SEAT_FIT_STEP_LEG_REST = 3
+SEAT_FIT_STEP_NARROW_OUTER = 4
+SEAT_FIT_STEP_SKELETON_ROWS = 5
+
+SEAT_ARMREST_NOT_TRIED = 0
+SEAT_ARMREST_ACCEPTED = 1
+SEAT_ARMREST_NO_LOAD = 2
+SEAT_ARMREST_NOT_LEVEL = 3
+SEAT_ARMREST_TOO_SMALL = 4
+SEAT_ARMREST_OVER_SEAT = 5
+SEAT_ARMREST_CUTS_BODY = 6
+SEAT_ARMREST_BLOCKED = 7
+SEAT_ARMREST_BROKE_SEAT = 8
 
 SEAT_OPTIMIZE_OFF = 0
 SEAT_OPTIMIZE_APPLIED = 1
@@ -371,8 +390,12 @@ class seat_metrics_t(Structure):
                 ("base_height_violation_m", c_double), ("base_lift_m", c_double),
                 ("rectangle_deviation_m", c_double), ("order_violations", c_uint32),
                 ("reserved_0_5", c_uint32), ("optimize_seconds", c_double),
-                ("contact_held", c_uint32), ("reserved_0_7", c_uint32),
                 # 0.7.0
+                ("contact_held", c_uint32), ("reserved_0_7", c_uint32),
+                ("fit_step", c_uint32), ("armrest_left", c_uint32), ("armrest_right", c_uint32),
+                ("self_intersecting_triangle_pairs", c_uint32), ("max_planarity", c_double),
+                ("max_support_planarity", c_double),
+                # 0.7.0: the weighted fitting
                 ("surface_status", c_uint32), ("surface_iterations", c_uint32),
                 ("surface_refits", c_uint32), ("reserved_0_7b", c_uint32),
                 ("surface_distance_before_m", c_double), ("surface_distance_after_m", c_double),
@@ -492,6 +515,8 @@ FUNCTIONS = [
     ("seat_result_copy_surface_pressure", seat_status_t,
      [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
     ("seat_result_metrics", seat_status_t, [_p(seat_result_t), _p(seat_metrics_t)]),
+    ("seat_fit_step_name", c_char_p, [c_int32]),
+    ("seat_armrest_reason_name", c_char_p, [c_int32]),
     ("seat_result_copy_body_contact_pressure", seat_status_t,
      [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
     ("seat_result_copy_seat_contact_pressure", seat_status_t,
