@@ -23,7 +23,7 @@ struct GridValidity {
   uint32_t self_intersecting_triangle_pairs = 0;  // over both splits of every quad
   double max_planarity = 0;                       // the least planar quad (quad_planarity)
   double max_support_planarity = 0;               // ... of the SEAT_FACE_SUPPORT faces
-  std::vector<uint8_t> intersecting;  // per face, the grid's first: 1 when it intersects another
+  std::vector<uint8_t> intersecting;   // per face, the grid's first: 1 when it intersects another
   std::vector<uint32_t> broken_faces;  // check_surface_validity only: every quad at fault
 };
 

@@ -178,28 +178,11 @@ void record_contact(const PosedBody& body, const ElasticBedResult& bed, SeatMetr
   m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
 }
 
-// TS, penetration and the bed of `mesh`, and the sheets of `owner`'s faces
-// outside the grid; the bed's contacts for the pressures.
-std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap& map,
-                                     const SeatGrid& mesh, const SeatGrid& owner,
-                                     const MetricsSettings& settings, const Progress& progress,
-                                     SeatMetrics& m) {
-  const VertexInputs in(body, map, settings, progress);
-  SheetMeasures sheets =
-      measure_sheets(body, map, owner, in, settings.supporting_distance, progress);
-  const bool detached = !owner.detached.empty();
-  const SeatSurface surface(grid_surface(mesh));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
-  // Zero-area triangles take no part in the distances, so the bounds would
-  // not cover their faces.
-  SupportHints hints;
-  hints.distance_lower_bound =
-      surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
-  hints.closest_triangle = surface.empty() ? nullptr : &proximity.triangles();
-  hints.supported_elsewhere = detached ? &sheets.supported : nullptr;
-  record_support(measure_total_support(body, map.importance, map.force, in.weight, mesh,
-                                       settings.supporting_distance, in.softness, progress, hints),
-                 m);
+// The penetration into `mesh` and into the sheets: each cut vertex once.
+void record_penetration(const PosedBody& body, const VertexInputs& in, const SeatGrid& mesh,
+                        const SeatSurface& surface, const BodyProximity& proximity,
+                        const SheetMeasures& sheets, bool detached, const Progress& progress,
+                        SeatMetrics& m) {
   std::vector<uint8_t> own_cut(body.positions.size(), 0);
   const PenetrationMeasure penetration =
       measure_penetration(body.positions, in.softness, surface, proximity, progress, &own_cut);
@@ -211,6 +194,32 @@ std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap&
   m.penetrating_vertices = own + sheets.penetration.penetrating_vertices;
   m.penetration = std::max(penetration.penetration, sheets.penetration.penetration);
   m.face_cuts = cuts_by_face(proximity, in.softness, mesh.faces.size());
+}
+
+// TS, penetration and, unless only_cuts, the bed of `mesh`, and the sheets
+// of `owner`'s faces outside the grid; the bed's contacts for the pressures.
+std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap& map,
+                                     const SeatGrid& mesh, const SeatGrid& owner,
+                                     const MetricsSettings& settings, const Progress& progress,
+                                     bool only_cuts, SeatMetrics& m) {
+  const VertexInputs in(body, map, settings, progress);
+  SheetMeasures sheets =
+      measure_sheets(body, map, owner, in, settings.supporting_distance, progress);
+  const bool detached = !owner.detached.empty();
+  const SeatSurface surface(grid_surface(mesh));
+  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
+  record_penetration(body, in, mesh, surface, proximity, sheets, detached, progress, m);
+  if (only_cuts) return {};
+  // Zero-area triangles take no part in the distances, so the bounds would
+  // not cover their faces.
+  SupportHints hints;
+  hints.distance_lower_bound =
+      surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
+  hints.closest_triangle = surface.empty() ? nullptr : &proximity.triangles();
+  hints.supported_elsewhere = detached ? &sheets.supported : nullptr;
+  record_support(measure_total_support(body, map.importance, map.force, in.weight, mesh,
+                                       settings.supporting_distance, in.softness, progress, hints),
+                 m);
   ElasticBedSettings bed_settings;
   bed_settings.band = kBand;
   ElasticBedResult bed =
@@ -219,6 +228,31 @@ std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap&
   record_contact(body, bed, m);
   m.surface_contact_pressure = splat_contact_pressure(bed.contacts, surface, mesh.vertices.size());
   return std::move(bed.contacts);
+}
+
+void check_surface_inputs(const PosedBody& body, const ImportanceMap& map,
+                          const SmoothSurface& surface, const SeatGrid& control,
+                          const MetricsSettings& settings) {
+  check_grid(surface.mesh);
+  check_grid(control);
+  check_vertex_inputs(body, map, settings);
+  if (surface.control_face.size() != surface.mesh.faces.size())
+    fail(SEAT_ERR_INTERNAL, "evaluate_surface: %zu control faces for %zu faces",
+         surface.control_face.size(), surface.mesh.faces.size());
+}
+
+// The validity fields of the guard's metrics of the same surface.
+void copy_validity(const SeatMetrics& from, SeatMetrics& m) {
+  m.validity = from.validity;
+  m.self_intersecting_faces = from.self_intersecting_faces;
+  m.non_convex_faces = from.non_convex_faces;
+  m.short_edges = from.short_edges;
+  m.min_edge_length = from.min_edge_length;
+  m.self_intersecting_triangle_pairs = from.self_intersecting_triangle_pairs;
+  m.max_planarity = from.max_planarity;
+  m.max_support_planarity = from.max_support_planarity;
+  m.intersecting_faces = from.intersecting_faces;
+  m.broken_faces = from.broken_faces;
 }
 
 }  // namespace
@@ -261,27 +295,37 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   check_vertex_inputs(body, map, settings);
   SeatMetrics m;
   record_validity(check_grid_validity(grid, settings.min_edge_length, &progress), m);
-  measure_into(body, map, grid, grid, settings, progress, m);
+  measure_into(body, map, grid, grid, settings, progress, false, m);
   m.grid_contact_pressure = m.surface_contact_pressure;
   return m;
 }
 
 SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                              const SmoothSurface& surface, const SeatGrid& control,
-                             const MetricsSettings& settings, const Progress& progress) {
-  check_grid(surface.mesh);
-  check_grid(control);
-  check_vertex_inputs(body, map, settings);
-  if (surface.control_face.size() != surface.mesh.faces.size())
-    fail(SEAT_ERR_INTERNAL, "evaluate_surface: %zu control faces for %zu faces",
-         surface.control_face.size(), surface.mesh.faces.size());
+                             const MetricsSettings& settings, const Progress& progress,
+                             const SeatMetrics* guarded) {
+  check_surface_inputs(body, map, surface, control, settings);
   SeatMetrics m;
-  record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
+  if (guarded != nullptr) {
+    copy_validity(*guarded, m);
+  } else {
+    record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
+  }
   const std::vector<BedContact> contacts =
-      measure_into(body, map, surface.mesh, control, settings, progress, m);
+      measure_into(body, map, surface.mesh, control, settings, progress, false, m);
   const SeatSurface on_control(grid_surface(control));
   m.grid_contact_pressure = splat_contact_pressure(onto_control(contacts, surface, on_control),
                                                    on_control, control.vertices.size());
+  return m;
+}
+
+SeatMetrics guard_surface(const PosedBody& body, const ImportanceMap& map,
+                          const SmoothSurface& surface, const SeatGrid& control,
+                          const MetricsSettings& settings, const Progress& progress) {
+  check_surface_inputs(body, map, surface, control, settings);
+  SeatMetrics m;
+  record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
+  measure_into(body, map, surface.mesh, control, settings, progress, true, m);
   return m;
 }
 

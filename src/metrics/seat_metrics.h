@@ -69,8 +69,8 @@ struct SeatMetrics {
   std::vector<double> grid_contact_pressure;
 };
 
-// The seat grid, with its validity as seat.h defines it (faces that share
-// a vertex are not compared) and its faces outside the grid. progress:
+// The seat grid, with its validity as seat.h defines it and its faces
+// outside the grid. progress:
 // cancel points in the passes over the body (docs/cancel.md).
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
                           const MetricsSettings& settings, const Progress& progress);
@@ -79,9 +79,20 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 // grid, with the surface's stricter validity; control: the control mesh,
 // whose faces outside the grid (the initial model's armrests) are measured
 // with it.
+// guarded (optional): guard_surface's metrics of this same surface, whose
+// validity is taken instead of tested again.
 SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                              const SmoothSurface& surface, const SeatGrid& control,
-                             const MetricsSettings& settings, const Progress& progress);
+                             const MetricsSettings& settings, const Progress& progress,
+                             const SeatMetrics* guarded = nullptr);
+
+// What the weighted fitting's guard asks of a candidate surface
+// (docs/subdivide.md, "Never a broken surface"): evaluate_surface's
+// validity and penetration (with cut_vertices and broken_faces), by the
+// same code, and nothing else (no support, no elastic bed).
+SeatMetrics guard_surface(const PosedBody& body, const ImportanceMap& map,
+                          const SmoothSurface& surface, const SeatGrid& control,
+                          const MetricsSettings& settings, const Progress& progress);
 
 // SEAT_LOAD_* of body vertex v's largest skinning weight.
 int32_t load_group_of(const PosedBody& body, size_t v);

@@ -54,10 +54,10 @@ struct SurfaceReport {
 };
 
 struct GeneratedSeat {
-  SeatGrid grid;                     // the control mesh (the cage the fit moved)
-  std::vector<uint8_t> grid_locked;  // per grid vertex: kept in place by the fit
-  SmoothSurface surface;             // what hosts get: the fitted limit surface
-  SeatMetrics metrics;               // of the surface
+  SeatGrid grid;                               // the control mesh (the cage the fit moved)
+  std::vector<uint8_t> grid_locked;            // per grid vertex: kept in place by the fit
+  SmoothSurface surface;                       // what hosts get: the fitted limit surface
+  SeatMetrics metrics;                         // of the surface
   uint32_t fit_step = SEAT_FIT_STEP_TEMPLATE;  // the fallback ladder's step that gave it
   std::array<uint32_t, 2> armrests{};          // SEAT_ARMREST_* left, right
   OptimizeReport optimize;

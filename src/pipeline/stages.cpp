@@ -174,6 +174,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
                        SeatJudge& judge, const Progress& progress, GeneratedSeat& out) {
   SubdivideSettings run = s.subdivide;
   run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_WEIGHTED_FIT, f); };
+  run.cancel = &progress;
   SmoothSeatFitter fitter(out.grid, fit_body(body, map), run);
   for (uint32_t round = 0; round <= kMaxRefits; ++round) {
     const CageFit fit = fitter.fit();
@@ -181,7 +182,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
     if (fit.solver_failed) break;
     SmoothSurface surface = fitter.surface(fit.vertices);
     SeatGrid cage = fitter.cage_at(fit.vertices);
-    SeatMetrics m = judge.score(surface, cage);
+    SeatMetrics m = judge.guard(surface, cage);
     if (whole(m) && above_floor(surface, fitter.cage().floor_z)) {
       take(out.smooth, fit, round);
       out.grid = std::move(cage);
@@ -194,7 +195,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
   }
   out.smooth.refits = kMaxRefits;
   SmoothSurface limit = fitter.surface(fitter.cage().grid.vertices);
-  SeatMetrics m = judge.score(limit, fitter.cage().grid);
+  SeatMetrics m = judge.guard(limit, fitter.cage().grid);
   if (whole(m) && above_floor(limit, fitter.cage().floor_z)) {
     out.smooth.status = SEAT_SURFACE_LIMIT;
     out.grid = fitter.cage().grid;
@@ -206,7 +207,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
   out.smooth.status = SEAT_SURFACE_CONTROL_MESH;
   out.surface = control_mesh_surface(out.grid);
   out.grid_locked = out.surface.locked;
-  out.metrics = judge.score(out.surface, out.grid);
+  out.metrics = judge.guard(out.surface, out.grid);
 }
 
 // One planar candidate of the seat (docs/template.md, "Planar supporting
@@ -229,9 +230,17 @@ bool planar_candidate(const PosedBody& body, const std::vector<double>& softness
 
 }  // namespace
 
-SeatMetrics SeatJudge::score(const SmoothSurface& surface, const SeatGrid& control) {
+SeatMetrics SeatJudge::score(const SmoothSurface& surface, const SeatGrid& control,
+                             const SeatMetrics* guarded) {
   const auto start = std::chrono::steady_clock::now();
-  SeatMetrics m = evaluate_surface(body_, map_, surface, control, settings_, progress_);
+  SeatMetrics m = evaluate_surface(body_, map_, surface, control, settings_, progress_, guarded);
+  seconds_ += seconds_since(start);
+  return m;
+}
+
+SeatMetrics SeatJudge::guard(const SmoothSurface& surface, const SeatGrid& control) {
+  const auto start = std::chrono::steady_clock::now();
+  SeatMetrics m = guard_surface(body_, map_, surface, control, settings_, progress_);
   seconds_ += seconds_since(start);
   return m;
 }
@@ -332,6 +341,10 @@ void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map, con
   out.smooth.seconds = seconds_since(start) - (judge.seconds() - judged);
   progress.report(SEAT_STAGE_WEIGHTED_FIT, 1.0);
   progress.report(SEAT_STAGE_METRICS, 0.0);
+  // 7.1.1: the guard's validity stands; support, penetration and the bed
+  // measured on the surface handed out
+  const SeatMetrics guarded = std::move(out.metrics);
+  out.metrics = judge.score(out.surface, out.grid, &guarded);
 }
 
 // The seat's supporting faces made planar, the optimisation stage's last

@@ -20,8 +20,12 @@ class SeatJudge {
             const Progress& progress)
       : body_(body), map_(map), settings_(settings), progress_(progress) {}
   SeatMetrics score(const SeatGrid& grid);
-  // The smooth surface; control: its control mesh (its faces outside the grid).
-  SeatMetrics score(const SmoothSurface& surface, const SeatGrid& control);
+  // The smooth surface; control: its control mesh (its faces outside the
+  // grid); guarded (optional): guard()'s metrics of the same surface.
+  SeatMetrics score(const SmoothSurface& surface, const SeatGrid& control,
+                    const SeatMetrics* guarded = nullptr);
+  // The weighted fitting's guard: validity and penetration only.
+  SeatMetrics guard(const SmoothSurface& surface, const SeatGrid& control);
   double seconds() const { return seconds_; }
   const PosedBody& body() const { return body_; }
 
@@ -63,7 +67,9 @@ void optimize_stage(const SeatSettings& settings, SeatJudge& judge, const Progre
 
 // The weighted fitting (thesis 3.2, 6.2.6; docs/subdivide.md) when the
 // settings ask for it: the grid becomes the fitted cage and the surface its
-// sampled limit surface, scored; otherwise the surface is the grid itself.
+// sampled limit surface, each candidate guarded (validity, penetration);
+// otherwise the surface is the grid itself. Then the metrics stage: the
+// surface handed out scored in full, once.
 void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map,
                             const SeatSettings& settings, SeatJudge& judge,
                             const Progress& progress, GeneratedSeat& out);

@@ -196,17 +196,19 @@ constexpr double kCell = 0.05;
 }  // namespace
 
 std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen::Vector3d>& points,
-                                double radius) {
+                                double radius, const Progress* cancel) {
   std::vector<Tracked> out;
   if (points.empty() || s.rows == 0 || s.cols == 0) return out;
   std::vector<Tracked> found(points.size());
   std::vector<uint8_t> near(points.size(), 0);
   const SampleCloud cloud{*s.positions};
   const SampleTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  const VertexBuckets buckets(points, kCell, 256, Progress());  // the fit checks between iterations
+  const Progress none;
+  const VertexBuckets buckets(points, kCell, 256, cancel != nullptr ? *cancel : none);
   const double half_diagonal = 0.5 * std::sqrt(3.0) * buckets.cell_size();
   for (uint32_t cell = 0; cell < buckets.cells(); ++cell) {
     if (buckets.begin(cell) == buckets.end(cell)) continue;
+    if (cancel != nullptr) cancel->check();
     double centre_distance = 0;
     const uint32_t quad = start_quad(s, tree, buckets.centre_of(cell), &centre_distance);
     // The nearest sample is no farther than the surface plus a quad's reach
@@ -221,6 +223,9 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
       near[*v] = std::abs(t.c.distance) <= radius;
     }
   }
+  size_t count = 0;
+  for (uint8_t n : near) count += n;
+  out.reserve(count);
   for (size_t v = 0; v < points.size(); ++v)
     if (near[v]) out.push_back(found[v]);
   return out;

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace seat {
 
 // The sampled surface as the walk reads it: rows x cols quads, row-major
@@ -51,9 +53,11 @@ struct Tracked {
 // The points within `radius` of the surface with their closest points:
 // the points are bucketed into cells, one k-d tree query per cell finds the
 // sample nearest its centre, skips a cell too far for any of its points to
-// be within radius, and starts each point's walk.
+// be within radius, and starts each point's walk. cancel (optional): a
+// cancel point per cell.
 std::vector<Tracked> track_near(const SampledSurface& surface,
-                                const std::vector<Eigen::Vector3d>& points, double radius);
+                                const std::vector<Eigen::Vector3d>& points, double radius,
+                                const Progress* cancel = nullptr);
 
 // Follows c to the closest point of x on the moved surface: a descent over
 // the 3 x 3 quads around c's quad, recentred until the centre wins.

@@ -8,6 +8,8 @@
 #include <functional>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace seat {
 
 constexpr uint32_t kDefaultSubdivisionLevels = 2;  // thesis 6.3.1 "subdiv"
@@ -40,6 +42,9 @@ struct SubdivideSettings {
   // Called between iterations with the share of the work done; returning
   // false cancels the fit.
   std::function<bool(double fraction)> progress;
+  // Optional: cancel points inside an iteration (the body's vertices, a
+  // chunk at a time; docs/cancel.md). Throws SEAT_ERR_CANCELLED.
+  const Progress* cancel = nullptr;
 };
 
 // Throws SEAT_ERR_OUT_OF_RANGE (or SEAT_ERR_NOT_FINITE) naming the field.

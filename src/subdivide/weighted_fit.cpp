@@ -293,7 +293,8 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
   std::vector<Eigen::Vector3d> positions, normals;
   sampler.evaluate(out.vertices, positions, normals);
   const SampledSurface surface{sampler.rows(), sampler.cols(), &positions, &normals};
-  std::vector<Tracked> tracked = track_near(surface, *body.positions, kTrackRadius);
+  std::vector<Tracked> tracked =
+      track_near(surface, *body.positions, kTrackRadius, settings.cancel);
   out.distance_before = weighted_distance(tracked, body);
   Eigen::SparseMatrix<double> constant;
   Eigen::MatrixX3d constant_rhs;
@@ -309,8 +310,10 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
       return out;
     }
     system.reset(constant, constant_rhs);
-    for (size_t k = 0; k < tracked.size(); ++k)
+    for (size_t k = 0; k < tracked.size(); ++k) {
+      if (settings.cancel != nullptr) settings.cancel->check_every(k, 256);
       if (slack[k] <= 0) add_terms(context, tracked[k], system);
+    }
     add_floor_terms(sampler, positions, cage.floor_z, settings.penetration_weight, system);
     if (!system.solve(out.vertices)) {
       out.solver_failed = true;
@@ -321,6 +324,7 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
     ++out.iterations;
     const double moved = largest_move(positions, last);
     for (size_t k = 0; k < tracked.size(); ++k) {
+      if (settings.cancel != nullptr) settings.cancel->check_every(k, 64);
       slack[k] -= moved;
       if (slack[k] > 0) continue;
       follow_correspondence(surface, (*body.positions)[tracked[k].vertex], tracked[k].c);
