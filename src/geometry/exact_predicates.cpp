@@ -3,8 +3,9 @@
 // (two-sum, two-product, grow and scale expansion, zero elimination).
 #include "geometry/exact_predicates.h"
 
+#include <algorithm>
 #include <cmath>
-#include <vector>
+#include <initializer_list>
 
 namespace seat {
 namespace {
@@ -15,8 +16,38 @@ constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
 
 // A sum of doubles whose components do not overlap, smallest first: its
-// sign is that of its last (largest) component.
-using Expansion = std::vector<double>;
+// sign is that of its last (largest) component. Held inline: the longest
+// one orient3d builds has 2 x 2 x 16 x 3 + 3 = 195 components (differences
+// of 2, a cross term of 16, three products of 65), so 256 always suffice
+// and no expansion touches the heap.
+class Expansion {
+ public:
+  static constexpr int kCapacity = 256;
+  Expansion() = default;
+  Expansion(std::initializer_list<double> values) {
+    for (double v : values) push_back(v);
+  }
+  Expansion(const Expansion& other) : n_(other.n_) { std::copy(other.c_, other.c_ + n_, c_); }
+  Expansion& operator=(const Expansion& other) {
+    n_ = other.n_;
+    std::copy(other.c_, other.c_ + n_, c_);
+    return *this;
+  }
+  void reserve(size_t) {}
+  void push_back(double v) { c_[n_ < kCapacity - 1 ? n_++ : n_] = v; }
+  size_t size() const { return static_cast<size_t>(n_); }
+  bool empty() const { return n_ == 0; }
+  double operator[](size_t i) const { return c_[i]; }
+  double& operator[](size_t i) { return c_[i]; }
+  const double* begin() const { return c_; }
+  const double* end() const { return c_ + n_; }
+  double* begin() { return c_; }
+  double* end() { return c_ + n_; }
+
+ private:
+  double c_[kCapacity];
+  int n_ = 0;
+};
 
 void two_sum(double a, double b, double& x, double& y) {
   x = a + b;
@@ -86,8 +117,8 @@ Expansion multiply(const Expansion& e, const Expansion& f) {
 }
 
 int sign_of(const Expansion& e) {
-  for (auto it = e.rbegin(); it != e.rend(); ++it) {
-    if (*it != 0) return *it > 0 ? 1 : -1;
+  for (size_t i = e.size(); i-- > 0;) {
+    if (e[i] != 0) return e[i] > 0 ? 1 : -1;
   }
   return 0;
 }
@@ -114,6 +145,19 @@ int orient3d_exact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eig
   return sign_of(det);
 }
 
+// Cases whose determinant is exactly zero without arithmetic: two of the
+// points the same, or all four on one axis-aligned plane (a row of exact
+// zero differences: a - b is 0 only when a == b). The mesh's shared
+// vertices and the seat's floor (every ground vertex at the floor height)
+// give most of the calls the filter cannot decide.
+bool exactly_degenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+  if (a == b || a == c || a == d || b == c || b == d || c == d) return true;
+  for (int k = 0; k < 3; ++k)
+    if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return true;
+  return false;
+}
+
 }  // namespace
 
 int orient3d(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
@@ -128,6 +172,7 @@ int orient3d(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Ve
                            std::abs(u.z()) * (std::abs(m5) + std::abs(m6));
   const double bound = kOrient3dBound * permanent;
   if (det > bound || -det > bound) return sign_of(det);
+  if (exactly_degenerate(a, b, c, d)) return 0;
   return orient3d_exact(a, b, c, d);
 }
 
