@@ -198,16 +198,17 @@ void record_penetration(const PosedBody& body, const VertexInputs& in, const Sea
 
 // TS, penetration and, unless only_cuts, the bed of `mesh`, and the sheets
 // of `owner`'s faces outside the grid; the bed's contacts for the pressures.
+// scene: mesh's, or null to build it here.
 std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap& map,
                                      const SeatGrid& mesh, const SeatGrid& owner,
                                      const MetricsSettings& settings, const Progress& progress,
-                                     bool only_cuts, SeatMetrics& m) {
+                                     bool only_cuts, const SurfaceScene& scene, SeatMetrics& m) {
   const VertexInputs in(body, map, settings, progress);
   SheetMeasures sheets =
       measure_sheets(body, map, owner, in, settings.supporting_distance, progress);
   const bool detached = !owner.detached.empty();
-  const SeatSurface surface(grid_surface(mesh));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
+  const SeatSurface& surface = scene.surface;
+  const BodyProximity& proximity = scene.proximity;
   record_penetration(body, in, mesh, surface, proximity, sheets, detached, progress, m);
   if (only_cuts) return {};
   // Zero-area triangles take no part in the distances, so the bounds would
@@ -257,6 +258,10 @@ void copy_validity(const SeatMetrics& from, SeatMetrics& m) {
 
 }  // namespace
 
+SurfaceScene::SurfaceScene(const SeatGrid& mesh, const PosedBody& body, const Progress& progress)
+    : surface(grid_surface(mesh)),
+      proximity(surface, body.positions, kBand, kMotionMargin, progress) {}
+
 int32_t load_group_of(const PosedBody& body, size_t v) {
   switch (dominant_role(body, v)) {
     case SEAT_ROLE_PELVIS:
@@ -295,7 +300,8 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
   check_vertex_inputs(body, map, settings);
   SeatMetrics m;
   record_validity(check_grid_validity(grid, settings.min_edge_length, &progress), m);
-  measure_into(body, map, grid, grid, settings, progress, false, m);
+  const SurfaceScene scene(grid, body, progress);
+  measure_into(body, map, grid, grid, settings, progress, false, scene, m);
   m.grid_contact_pressure = m.surface_contact_pressure;
   return m;
 }
@@ -303,7 +309,7 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                              const SmoothSurface& surface, const SeatGrid& control,
                              const MetricsSettings& settings, const Progress& progress,
-                             const SeatMetrics* guarded) {
+                             const SeatMetrics* guarded, const SurfaceScene* scene) {
   check_surface_inputs(body, map, surface, control, settings);
   SeatMetrics m;
   if (guarded != nullptr) {
@@ -311,8 +317,10 @@ SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
   } else {
     record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
   }
-  const std::vector<BedContact> contacts =
-      measure_into(body, map, surface.mesh, control, settings, progress, false, m);
+  std::unique_ptr<SurfaceScene> own;
+  if (scene == nullptr) own = std::make_unique<SurfaceScene>(surface.mesh, body, progress);
+  const std::vector<BedContact> contacts = measure_into(body, map, surface.mesh, control, settings,
+                                                        progress, false, scene ? *scene : *own, m);
   const SeatSurface on_control(grid_surface(control));
   m.grid_contact_pressure = splat_contact_pressure(onto_control(contacts, surface, on_control),
                                                    on_control, control.vertices.size());
@@ -321,11 +329,14 @@ SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
 
 SeatMetrics guard_surface(const PosedBody& body, const ImportanceMap& map,
                           const SmoothSurface& surface, const SeatGrid& control,
-                          const MetricsSettings& settings, const Progress& progress) {
+                          const MetricsSettings& settings, const Progress& progress,
+                          std::unique_ptr<SurfaceScene>* keep) {
   check_surface_inputs(body, map, surface, control, settings);
   SeatMetrics m;
   record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
-  measure_into(body, map, surface.mesh, control, settings, progress, true, m);
+  auto scene = std::make_unique<SurfaceScene>(surface.mesh, body, progress);
+  measure_into(body, map, surface.mesh, control, settings, progress, true, *scene, m);
+  if (keep != nullptr) *keep = std::move(scene);
   return m;
 }
 

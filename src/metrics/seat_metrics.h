@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "body/posed_body.h"
@@ -79,20 +80,35 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
 // grid, with the surface's stricter validity; control: the control mesh,
 // whose faces outside the grid (the initial model's armrests) are measured
 // with it.
+// A surface's triangles and the body's proximity to them (the metrics'
+// costliest set-up): what guard_surface measured a candidate on, kept for
+// evaluate_surface of the same surface.
+struct SurfaceScene {
+  SurfaceScene(const SeatGrid& mesh, const PosedBody& body, const Progress& progress);
+  SurfaceScene(const SurfaceScene&) = delete;
+  SurfaceScene& operator=(const SurfaceScene&) = delete;
+  const SeatSurface surface;
+  const BodyProximity proximity;  // refers to surface
+};
+
 // guarded (optional): guard_surface's metrics of this same surface, whose
-// validity is taken instead of tested again.
+// validity is taken instead of tested again; scene (optional): the scene it
+// measured them on, reused.
 SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                              const SmoothSurface& surface, const SeatGrid& control,
                              const MetricsSettings& settings, const Progress& progress,
-                             const SeatMetrics* guarded = nullptr);
+                             const SeatMetrics* guarded = nullptr,
+                             const SurfaceScene* scene = nullptr);
 
 // What the weighted fitting's guard asks of a candidate surface
 // (docs/subdivide.md, "Never a broken surface"): evaluate_surface's
 // validity and penetration (with cut_vertices and broken_faces), by the
 // same code, and nothing else (no support, no elastic bed).
+// keep (optional): receives the scene it measured on.
 SeatMetrics guard_surface(const PosedBody& body, const ImportanceMap& map,
                           const SmoothSurface& surface, const SeatGrid& control,
-                          const MetricsSettings& settings, const Progress& progress);
+                          const MetricsSettings& settings, const Progress& progress,
+                          std::unique_ptr<SurfaceScene>* keep = nullptr);
 
 // SEAT_LOAD_* of body vertex v's largest skinning weight.
 int32_t load_group_of(const PosedBody& body, size_t v);

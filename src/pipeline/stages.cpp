@@ -169,9 +169,11 @@ void take(SurfaceReport& r, const CageFit& fit, uint32_t round) {
 
 // The fit and its guard: each surface scored by the judge, whose verdict a
 // refit answers; when no fit stays whole, the cage's own limit surface, and
-// if even that breaks, the control mesh itself.
+// if even that breaks, the control mesh itself. scene: the one the guard
+// measured the surface handed out on.
 void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
-                       SeatJudge& judge, const Progress& progress, GeneratedSeat& out) {
+                       SeatJudge& judge, const Progress& progress, GeneratedSeat& out,
+                       std::unique_ptr<SurfaceScene>& scene) {
   SubdivideSettings run = s.subdivide;
   run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_WEIGHTED_FIT, f); };
   run.cancel = &progress;
@@ -182,7 +184,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
     if (fit.solver_failed) break;
     SmoothSurface surface = fitter.surface(fit.vertices);
     SeatGrid cage = fitter.cage_at(fit.vertices);
-    SeatMetrics m = judge.guard(surface, cage);
+    SeatMetrics m = judge.guard(surface, cage, &scene);
     if (whole(m) && above_floor(surface, fitter.cage().floor_z)) {
       take(out.smooth, fit, round);
       out.grid = std::move(cage);
@@ -195,7 +197,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
   }
   out.smooth.refits = kMaxRefits;
   SmoothSurface limit = fitter.surface(fitter.cage().grid.vertices);
-  SeatMetrics m = judge.guard(limit, fitter.cage().grid);
+  SeatMetrics m = judge.guard(limit, fitter.cage().grid, &scene);
   if (whole(m) && above_floor(limit, fitter.cage().floor_z)) {
     out.smooth.status = SEAT_SURFACE_LIMIT;
     out.grid = fitter.cage().grid;
@@ -207,7 +209,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
   out.smooth.status = SEAT_SURFACE_CONTROL_MESH;
   out.surface = control_mesh_surface(out.grid);
   out.grid_locked = out.surface.locked;
-  out.metrics = judge.guard(out.surface, out.grid);
+  out.metrics = judge.guard(out.surface, out.grid, &scene);
 }
 
 // One planar candidate of the seat (docs/template.md, "Planar supporting
@@ -231,16 +233,18 @@ bool planar_candidate(const PosedBody& body, const std::vector<double>& softness
 }  // namespace
 
 SeatMetrics SeatJudge::score(const SmoothSurface& surface, const SeatGrid& control,
-                             const SeatMetrics* guarded) {
+                             const SeatMetrics* guarded, const SurfaceScene* scene) {
   const auto start = std::chrono::steady_clock::now();
-  SeatMetrics m = evaluate_surface(body_, map_, surface, control, settings_, progress_, guarded);
+  SeatMetrics m =
+      evaluate_surface(body_, map_, surface, control, settings_, progress_, guarded, scene);
   seconds_ += seconds_since(start);
   return m;
 }
 
-SeatMetrics SeatJudge::guard(const SmoothSurface& surface, const SeatGrid& control) {
+SeatMetrics SeatJudge::guard(const SmoothSurface& surface, const SeatGrid& control,
+                             std::unique_ptr<SurfaceScene>* keep) {
   const auto start = std::chrono::steady_clock::now();
-  SeatMetrics m = guard_surface(body_, map_, surface, control, settings_, progress_);
+  SeatMetrics m = guard_surface(body_, map_, surface, control, settings_, progress_, keep);
   seconds_ += seconds_since(start);
   return m;
 }
@@ -337,14 +341,15 @@ void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map, con
   progress.report(SEAT_STAGE_WEIGHTED_FIT, 0.0);
   const auto start = std::chrono::steady_clock::now();
   const double judged = judge.seconds();
-  smooth_seat_stage(body, map, s, judge, progress, out);
+  std::unique_ptr<SurfaceScene> scene;
+  smooth_seat_stage(body, map, s, judge, progress, out, scene);
   out.smooth.seconds = seconds_since(start) - (judge.seconds() - judged);
   progress.report(SEAT_STAGE_WEIGHTED_FIT, 1.0);
   progress.report(SEAT_STAGE_METRICS, 0.0);
   // 7.1.1: the guard's validity stands; support, penetration and the bed
   // measured on the surface handed out
   const SeatMetrics guarded = std::move(out.metrics);
-  out.metrics = judge.score(out.surface, out.grid, &guarded);
+  out.metrics = judge.score(out.surface, out.grid, &guarded, scene.get());
 }
 
 // The seat's supporting faces made planar, the optimisation stage's last

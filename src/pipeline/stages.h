@@ -3,6 +3,8 @@
 // order of events lives here, so generate_seat reads as the list of stages.
 #pragma once
 
+#include <memory>
+
 #include "body/posed_body.h"
 #include "core/progress.h"
 #include "grid/seat_grid.h"
@@ -22,10 +24,13 @@ class SeatJudge {
   SeatMetrics score(const SeatGrid& grid);
   // The smooth surface; control: its control mesh (its faces outside the
   // grid); guarded (optional): guard()'s metrics of the same surface.
+  // scene (optional): the one guard() measured the same surface on.
   SeatMetrics score(const SmoothSurface& surface, const SeatGrid& control,
-                    const SeatMetrics* guarded = nullptr);
-  // The weighted fitting's guard: validity and penetration only.
-  SeatMetrics guard(const SmoothSurface& surface, const SeatGrid& control);
+                    const SeatMetrics* guarded = nullptr, const SurfaceScene* scene = nullptr);
+  // The weighted fitting's guard: validity and penetration only; keep
+  // (optional) receives the scene for score().
+  SeatMetrics guard(const SmoothSurface& surface, const SeatGrid& control,
+                    std::unique_ptr<SurfaceScene>* keep = nullptr);
   double seconds() const { return seconds_; }
   const PosedBody& body() const { return body_; }
 
