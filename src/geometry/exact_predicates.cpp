@@ -35,6 +35,7 @@ class Expansion {
   }
   void reserve(size_t) {}
   void push_back(double v) { c_[n_ < kCapacity - 1 ? n_++ : n_] = v; }
+  void resize(size_t n) { n_ = static_cast<int>(n); }
   size_t size() const { return static_cast<size_t>(n_); }
   bool empty() const { return n_ == 0; }
   double operator[](size_t i) const { return c_[i]; }
@@ -67,23 +68,24 @@ Expansion difference(double a, double b) {
   return y != 0 ? Expansion{y, x} : Expansion{x};
 }
 
-Expansion grow(const Expansion& e, double b) {
-  Expansion h;
-  h.reserve(e.size() + 1);
+// e + b in place: each component written lands at or before the one read
+// (zero elimination only closes gaps), so no copy is needed.
+void grow(Expansion& e, double b) {
+  size_t out = 0;
   double q = b;
-  for (double component : e) {
+  for (size_t i = 0; i < e.size(); ++i) {
     double sum = 0, error = 0;
-    two_sum(q, component, sum, error);
-    if (error != 0) h.push_back(error);
+    two_sum(q, e[i], sum, error);
+    if (error != 0) e[out++] = error;
     q = sum;
   }
-  if (q != 0 || h.empty()) h.push_back(q);
-  return h;
+  if (q != 0 || out == 0) e[out++] = q;
+  e.resize(out);
 }
 
 Expansion add(const Expansion& e, const Expansion& f) {
   Expansion h = e;
-  for (double component : f) h = grow(h, component);
+  for (double component : f) grow(h, component);
   return h;
 }
 
