@@ -118,10 +118,11 @@ foreach name : list_lines['tests/tests.txt']
     link_with: test_support, dependencies: [seat_dep, cmocka, m_dep, dependency('threads')],
     c_args: ['-Wno-unused-parameter'],
     override_options: ['warning_level=2', 'werror=true'])
-  # 60 s: the slowest unit test takes 10 s natively; under .ci/run's Valgrind
-  # step (timeout multiplier 10) that leaves 600 s, as the heavier tests run
-  # two at a time.
-  test(name, exe, suite: 'unit', timeout: 60)
+  # 120 s: the slowest unit test takes 17 s natively (test_generate, every
+  # shape); under .ci/run's Valgrind step (timeout multiplier 10, two tests
+  # at a time) that leaves 1200 s: on a loaded 2-core machine the quick
+  # test_generate passed 600 s there.
+  test(name, exe, suite: 'unit', timeout: 120)
 endforeach
 static_library('seat_header_cxx', 'tests/support/header_cxx.cpp', include_directories: inc,
   cpp_args: ['-Wshadow', '-Wconversion'], override_options: ['warning_level=3', 'werror=true'])
@@ -156,6 +157,13 @@ test_triangulated_validity = executable('test_triangulated_validity',
   dependencies: ceres_deps + [cmocka],
   override_options: ['warning_level=2', 'werror=true'])
 test('test_triangulated_validity', test_triangulated_validity, suite: 'internal')
+test_elastic_bed = executable('test_elastic_bed',
+  'tests/internal/test_elastic_bed.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_elastic_bed', test_elastic_bed, suite: 'internal')
 test_thicken = executable('test_thicken', 'tests/internal/test_thicken.cpp',
   objects: seat_shared.extract_all_objects(recursive: true),
   include_directories: [inc, core_inc, include_directories('tests/internal')],
@@ -214,6 +222,7 @@ if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.fo
     'apps/seat/seat_glb.cpp', 'apps/seat/seat_stl.cpp',
     'apps/seat/subdivided_body.cpp', 'apps/seat/cmd_bench_cancel.cpp',
     'apps/seat/bounded_lines.cpp', 'apps/seat/option_checks.cpp',
+    'apps/seat/stability.cpp', 'apps/seat/cmd_bench_stability.cpp',
     dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, tinygltf_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')

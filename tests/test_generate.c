@@ -305,7 +305,7 @@ static int same_vertices(const seat_copy* a, const seat_copy* b) {
 
 /* Same seed, same bytes; and over five seeds total support spreads (max - min
    over the mean) by under 2 % (docs/template.md, "Determinism"), also in the poses where the
-   sampled planes alone spread it by 9-18 % (docs/template.md, "Normal
+   sampled planes alone spread it by 9-18 % (docs/template.md, "Smooth
    search"). */
 static void same_seed_same_bytes_and_seeds_agree(void** state) {
   seat_context_t* ctx = *state;
@@ -319,8 +319,12 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
   free_seat(&b);
   seat_body_destroy(body);
 
-  static const int32_t kPoses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_SLOUCHED, SEAT_POSE_ASYMMETRIC_LEGS,
-                                   SEAT_POSE_CROSSED_LEGS, SEAT_POSE_ANKLE_ON_KNEE};
+  /* The smooth search lands each plane on its basin's optimum whatever the
+     seed (docs/template.md, "Smooth search"); a seed counts only where a
+     sample leads to a better optimum, as on the high stool. */
+  static const int32_t kPoses[] = {
+      SEAT_POSE_HIGH_STOOL_DANGLING, SEAT_POSE_UPRIGHT,      SEAT_POSE_SLOUCHED,
+      SEAT_POSE_ASYMMETRIC_LEGS,     SEAT_POSE_CROSSED_LEGS, SEAT_POSE_ANKLE_ON_KNEE};
   const int quick = seat_test_quick();
   const size_t poses = quick ? 2 : sizeof kPoses / sizeof kPoses[0];
   const uint64_t seeds = quick ? 3 : 5;
@@ -527,7 +531,7 @@ static void every_params_error_has_its_status_and_message(void** state) {
    weight is carried (within 2 %), and a bed that carries less than half of
    it is never called held (a seat once reported a contact load of 0.6 N for
    a 70 kg body with status OK and nothing to tell it apart). The default
-   upright seat is held. */
+   upright seat is held, and so are nearly all the poses' seats. */
 static void contact_held_tells_whether_the_bed_carried_the_body(void** state) {
   seat_context_t* ctx = *state;
   seat_generate_params_t p;
@@ -555,6 +559,11 @@ static void contact_held_tells_whether_the_bed_carried_the_body(void** state) {
     seat_body_destroy(body);
   }
   print_message("# contact_held: %d seats held, %d carried under half the weight\n", held, dropped);
+  /* With friction holding the body where it sits (docs/metrics.md,
+     "Friction") 17 of these seats are held; the frictionless bed held 7 and
+     let 7 bodies slide off under half their weight. */
+  assert_true(held >= 16);
+  assert_int_equal(dropped, 0);
 }
 
 /* The seat of a host importance of pressure x scale, generated through a

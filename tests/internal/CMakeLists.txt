@@ -12,8 +12,10 @@ target_compile_options(seat_internal_support PRIVATE -Wall -Wextra -Werror)
 # test_optimize: the mesh optimisation; test_thicken: the printable solid's
 # geometry, its checks compared with the seat's own triangle test pair by pair;
 # test_triangulated_validity: the exact predicates and the quad test;
-# test_subdivide: the weighted fitting's stencils, fit and guard.
-foreach(name test_optimize test_thicken test_triangulated_validity test_subdivide)
+# test_subdivide: the weighted fitting's stencils, fit and guard;
+# test_elastic_bed: the bed's friction on a tilted plane.
+foreach(name test_optimize test_thicken test_triangulated_validity test_subdivide
+             test_elastic_bed)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
@@ -21,3 +23,9 @@ foreach(name test_optimize test_thicken test_triangulated_validity test_subdivid
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS internal)
 endforeach()
+
+# Where a small motion of the body grows, stage by stage (docs/stability.md):
+# a development tool, not a test.
+add_executable(stage_stability stage_stability.cpp)
+target_link_libraries(stage_stability PRIVATE seat_internal_support)
+target_compile_options(stage_stability PRIVATE -Wall -Wextra -Werror)

@@ -197,6 +197,7 @@ namespace Seat.Interop {
     public const uint SEAT_OPTIMIZE_REJECTED_INVALID = 4;
     public const uint SEAT_OPTIMIZE_REJECTED_SHARE = 5;
     public const uint SEAT_OPTIMIZE_SOLVER_FAILED = 6;
+    public const uint SEAT_OPTIMIZE_REJECTED_UNHELD = 7;
     public const int SEAT_LOAD_SEAT_PAN = 0;
     public const int SEAT_LOAD_BACK = 1;
     public const int SEAT_LOAD_FEET = 2;
