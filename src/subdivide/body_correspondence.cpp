@@ -173,6 +173,102 @@ void follow_correspondence(const SampledSurface& s, const Eigen::Vector3d& x, Co
 
 namespace {
 
+// The normal-field projection (docs/subdivide.md, "Correspondences"): on
+// triangle (quad, half), the barycentrics (1 - u - v, u, v) and offset t
+// with p(u, v) + t n(u, v) = x, p and n interpolated linearly over the
+// corners (n unnormalised), by Newton from the triangle's current estimate.
+// The interpolated normals agree along a shared edge, so the solution is
+// continuous across edges, and unlike the closest point on the flat
+// triangles it does not jump across the bisector of two of them.
+constexpr int kNewtonSteps = 6;
+// A solution this far outside its triangle (in barycentrics) is on its edge:
+// rounding, not a reason to move on (and back).
+constexpr double kInside = 1e-12;
+
+bool project_on(const SampledSurface& s, const Eigen::Vector3d& x, uint32_t quad, int half,
+                double& u, double& v) {
+  const std::array<int, 3> k = SampledSurface::corners(half);
+  const std::vector<Eigen::Vector3d>& ps = *s.positions;
+  const std::vector<Eigen::Vector3d>& ns = *s.normals;
+  const Eigen::Vector3d& a = ps[s.corner_sample(quad, k[0])];
+  const Eigen::Vector3d ab = ps[s.corner_sample(quad, k[1])] - a;
+  const Eigen::Vector3d ac = ps[s.corner_sample(quad, k[2])] - a;
+  const Eigen::Vector3d& na = ns[s.corner_sample(quad, k[0])];
+  const Eigen::Vector3d nab = ns[s.corner_sample(quad, k[1])] - na;
+  const Eigen::Vector3d nac = ns[s.corner_sample(quad, k[2])] - na;
+  Eigen::Vector3d n = na + u * nab + v * nac;
+  double t = n.squaredNorm() > 0 ? (x - a - u * ab - v * ac).dot(n) / n.squaredNorm() : 0.0;
+  for (int step = 0; step < kNewtonSteps; ++step) {
+    n = na + u * nab + v * nac;
+    const Eigen::Vector3d f = a + u * ab + v * ac + t * n - x;
+    Eigen::Matrix3d j;
+    j.col(0) = ab + t * nab;
+    j.col(1) = ac + t * nac;
+    j.col(2) = n;
+    const Eigen::Vector3d d = j.partialPivLu().solve(f);
+    if (!d.allFinite()) return false;
+    // a step past a neighbour's reach is cut short: the walk then moves on
+    const double most = std::max(std::abs(d.x()), std::abs(d.y()));
+    const double cut = most > 2 ? 2 / most : 1.0;
+    u -= cut * d.x();
+    v -= cut * d.y();
+    t -= cut * d.z();
+  }
+  return true;
+}
+
+// The triangle across edge e of triangle (quad, half): e is the edge
+// opposite barycentric e (0: the first corner). False at the surface's rim.
+bool across(const SampledSurface& s, uint32_t& quad, int& half, int e) {
+  if (e == (half == 0 ? 1 : 2)) {  // the diagonal
+    half = 1 - half;
+    return true;
+  }
+  const int32_t i = static_cast<int32_t>(quad / s.cols), j = static_cast<int32_t>(quad % s.cols);
+  // half 0: opposite 0 is quad edge 1 (row i + 1), opposite 2 is edge 0
+  // (column j); half 1: opposite 0 is edge 2 (column j + 1), opposite 1
+  // is edge 3 (row i). Across edge 0 or 1 lies half 1, across 2 or 3 half 0.
+  const int di = half == 0 ? (e == 0 ? 1 : 0) : (e == 1 ? -1 : 0);
+  const int dj = half == 0 ? (e == 2 ? -1 : 0) : (e == 0 ? 1 : 0);
+  const int32_t a = i + di, b = j + dj;
+  if (a < 0 || b < 0 || a >= static_cast<int32_t>(s.rows) || b >= static_cast<int32_t>(s.cols))
+    return false;
+  quad = static_cast<uint32_t>(a) * s.cols + static_cast<uint32_t>(b);
+  half = 1 - half;
+  return true;
+}
+
+}  // namespace
+
+void project_correspondence(const SampledSurface& s, const Eigen::Vector3d& x, Correspondence& c) {
+  uint32_t quad = c.quad;
+  int half = c.half;
+  double u = c.bary[1], v = c.bary[2];
+  const uint32_t max_steps = 4 * (s.rows + s.cols);
+  for (uint32_t step = 0; step < max_steps; ++step) {
+    if (!project_on(s, x, quad, half, u, v)) break;
+    const double b[3] = {1 - u - v, u, v};
+    const int worst = static_cast<int>(std::min_element(b, b + 3) - b);
+    if (b[worst] >= -kInside) break;
+    if (!across(s, quad, half, worst)) break;
+    u = v = 1.0 / 3;  // Newton converges from the centre of the next one
+  }
+  // within the triangle: on the rim (or where the walk gave up) the nearest
+  // barycentrics inside it, a continuous clamp
+  double b[3] = {std::max(1 - u - v, 0.0), std::max(u, 0.0), std::max(v, 0.0)};
+  const double sum = b[0] + b[1] + b[2];
+  for (double& w : b) w = sum > 0 ? w / sum : 1.0 / 3;
+  c.quad = quad;
+  c.half = static_cast<uint8_t>(half);
+  c.bary = {b[0], b[1], b[2]};
+  const std::array<int, 3> k = SampledSurface::corners(half);
+  c.point = Eigen::Vector3d::Zero();
+  for (int a = 0; a < 3; ++a) c.point += c.bary[a] * (*s.positions)[s.corner_sample(quad, k[a])];
+  finish(s, x, c);
+}
+
+namespace {
+
 using SampleTree =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SampleCloud>,
                                         SampleCloud, 3, uint32_t>;
@@ -210,7 +306,7 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
     if (buckets.begin(cell) == buckets.end(cell)) continue;
     if (cancel != nullptr) cancel->check();
     double centre_distance = 0;
-    const uint32_t quad = start_quad(s, tree, buckets.centre_of(cell), &centre_distance);
+    start_quad(s, tree, buckets.centre_of(cell), &centre_distance);
     // The nearest sample is no farther than the surface plus a quad's reach
     // (a radius's worth, generously), so this only skips cells that are
     // surely out of range.
@@ -218,8 +314,9 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
     for (const uint32_t* v = buckets.begin(cell); v != buckets.end(cell); ++v) {
       Tracked& t = found[*v];
       t.vertex = *v;
-      t.c.quad = quad;
+      t.c.quad = start_quad(s, tree, points[*v], nullptr);
       follow_correspondence(s, points[*v], t.c);
+      project_correspondence(s, points[*v], t.c);
       near[*v] = std::abs(t.c.distance) <= radius;
     }
   }

@@ -64,4 +64,10 @@ std::vector<Tracked> track_near(const SampledSurface& surface,
 void follow_correspondence(const SampledSurface& surface, const Eigen::Vector3d& x,
                            Correspondence& c);
 
+// Moves c to where x meets the surface along its interpolated normals (the
+// normal-field projection), from c's triangle across neighbouring ones: a
+// continuous function of x and the surface where the projection is unique.
+void project_correspondence(const SampledSurface& surface, const Eigen::Vector3d& x,
+                            Correspondence& c);
+
 }  // namespace seat

@@ -327,7 +327,7 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
       if (settings.cancel != nullptr) settings.cancel->check_every(k, 64);
       slack[k] -= moved;
       if (slack[k] > 0) continue;
-      follow_correspondence(surface, (*body.positions)[tracked[k].vertex], tracked[k].c);
+      project_correspondence(surface, (*body.positions)[tracked[k].vertex], tracked[k].c);
       slack[k] = slack_of(context, tracked[k]);
     }
   }
