@@ -14,18 +14,6 @@ static const int32_t kPoses[] = {SEAT_POSE_UPRIGHT, SEAT_POSE_ASYMMETRIC_LEGS,
                                  SEAT_POSE_FOREARMS_ON_ARMRESTS};
 static const double kTolerance = 1e-9; /* of the body's size */
 
-/* The seat the ladder, the optimisation and the planar step keep, before
-   the weighted fitting moves it: the fit is not yet a continuous function of
-   the body and turns rounding into millimetres (docs/stability.md, "The
-   weighted fitting"), so the axis pairs are checked on the stages before it;
-   the bodies far from the origin are checked with the fit. */
-static seat_copy seat_before_fitting(seat_context_t* ctx, const seat_body_t* body) {
-  seat_generate_params_t p;
-  seat_generate_params_init(&p);
-  p.flags |= SEAT_GENERATE_NO_WEIGHTED_FITTING;
-  return ba_seat(ctx, body, &p);
-}
-
 static size_t pose_count(void) { return seat_test_quick() ? 1 : sizeof kPoses / sizeof kPoses[0]; }
 
 static double body_size(const body_arrays* b) {
@@ -152,7 +140,7 @@ static void every_axis_pair_gives_the_same_seat(void** state) {
     body_arrays base = ba_manikin(ctx, kPoses[i], 0, 1.75, 75, 3000);
     const double size = body_size(&base);
     seat_body_t* z_up = ba_create(ctx, &base, 0, 0, 0);
-    seat_copy ref = seat_before_fitting(ctx, z_up);
+    seat_copy ref = ba_seat(ctx, z_up, NULL);
     int pairs = 0;
     for (int32_t up = SEAT_AXIS_POS_X; up <= SEAT_AXIS_NEG_Z; ++up) {
       for (int32_t fw = SEAT_AXIS_POS_X; fw <= SEAT_AXIS_NEG_Z; ++fw) {
@@ -163,7 +151,7 @@ static void every_axis_pair_gives_the_same_seat(void** state) {
         body_arrays turned = ba_copy(&base);
         ba_map_points(&turned, to_caller, &f);
         seat_body_t* body = ba_create(ctx, &turned, up, fw, 0);
-        seat_copy got = seat_before_fitting(ctx, body);
+        seat_copy got = ba_seat(ctx, body, NULL);
         char what[96];
         snprintf(what, sizeof what, "%s, up %d forward %d", seat_pose_name(kPoses[i]), up, fw);
         assert_same_seat(&ref, &got, to_internal, &f, size, kTolerance, what);

@@ -14,17 +14,6 @@
 static const double kTarget = 10.0;   /* seat move over body move */
 static const double kRounding = 1e-9; /* m */
 
-/* The seat the ladder, the optimisation and the planar step keep, before
-   the weighted fitting moves it: the fit is not yet a continuous function of
-   the body (docs/stability.md, "The weighted fitting"), so the continuity
-   checked here is of the stages before it. */
-static seat_copy seat_before_fitting(seat_context_t* ctx, const seat_body_t* body) {
-  seat_generate_params_t p;
-  seat_generate_params_init(&p);
-  p.flags |= SEAT_GENERATE_NO_WEIGHTED_FITTING;
-  return ba_seat(ctx, body, &p);
-}
-
 typedef struct {
   double r[3][3];
   double pivot[3], t[3];
@@ -94,7 +83,7 @@ static void check_motion(seat_context_t* ctx, const body_arrays* base, const sea
   ba_map_points(&moved, apply, &m);
   const double e = body_move(base, &moved);
   seat_body_t* body = ba_create(ctx, &moved, 0, 0, 0);
-  seat_copy got = seat_before_fitting(ctx, body);
+  seat_copy got = ba_seat(ctx, body, NULL);
   char what[128];
   snprintf(what, sizeof what, "%s turned %g degrees, moved %g m", pose, degrees, translation);
   assert_same_decisions(ref, &got, what);
@@ -123,7 +112,7 @@ static void small_motions_move_the_seat_a_little(void** state) {
   for (size_t i = 0; i < poses; ++i) {
     body_arrays base = ba_manikin(ctx, kPoses[i], 0, 1.75, 75, SEAT_MANIKIN_VERTICES_MIN);
     seat_body_t* body = ba_create(ctx, &base, 0, 0, 0);
-    seat_copy ref = seat_before_fitting(ctx, body);
+    seat_copy ref = ba_seat(ctx, body, NULL);
     const char* name = seat_pose_name(kPoses[i]);
     check_motion(ctx, &base, &ref, 0.0, 1e-6, name);
     check_motion(ctx, &base, &ref, 0.001, 0.0, name);
