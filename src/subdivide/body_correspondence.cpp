@@ -180,13 +180,17 @@ namespace {
 // The interpolated normals agree along a shared edge, so the solution is
 // continuous across edges, and unlike the closest point on the flat
 // triangles it does not jump across the bisector of two of them.
-constexpr int kNewtonSteps = 6;
+constexpr int kNewtonSteps = 8;
+// Newton stops once a step is this small in barycentrics (quadratic
+// convergence: the next would change the result by rounding alone), or when
+// its estimate is this far outside the triangle.
+constexpr double kConverged = 1e-13, kBeyond = 0.5;
 // A solution this far outside its triangle (in barycentrics) is on its edge:
 // rounding, not a reason to move on (and back).
 constexpr double kInside = 1e-12;
 
 bool project_on(const SampledSurface& s, const Eigen::Vector3d& x, uint32_t quad, int half,
-                double& u, double& v) {
+                bool may_leave, double& u, double& v) {
   const std::array<int, 3> k = SampledSurface::corners(half);
   const std::vector<Eigen::Vector3d>& ps = *s.positions;
   const std::vector<Eigen::Vector3d>& ns = *s.normals;
@@ -205,7 +209,7 @@ bool project_on(const SampledSurface& s, const Eigen::Vector3d& x, uint32_t quad
     j.col(0) = ab + t * nab;
     j.col(1) = ac + t * nac;
     j.col(2) = n;
-    const Eigen::Vector3d d = j.partialPivLu().solve(f);
+    const Eigen::Vector3d d = j.inverse() * f;
     if (!d.allFinite()) return false;
     // a step past a neighbour's reach is cut short: the walk then moves on
     const double most = std::max(std::abs(d.x()), std::abs(d.y()));
@@ -213,8 +217,36 @@ bool project_on(const SampledSurface& s, const Eigen::Vector3d& x, uint32_t quad
     u -= cut * d.x();
     v -= cut * d.y();
     t -= cut * d.z();
+    // converged to rounding, or the solution lies well beyond this triangle
+    // (the walk moves on, and the triangle it ends on converges in full)
+    if (most < kConverged || (may_leave && std::min({1 - u - v, u, v}) < -kBeyond)) break;
   }
   return true;
+}
+
+// Where no triangle holds the solution (at the rim, or each of two
+// triangles sends it to the other), the point of the edge between them
+// nearest to solving it: s along the edge from corner p to corner q and t
+// minimising |p + s (q - p) + t n(s) - x|, by Gauss-Newton, s within the
+// edge. Where a triangle's solution reaches the edge it is this one, so the
+// correspondence stays continuous as it comes and goes.
+double edge_projection(const SampledSurface& s, const Eigen::Vector3d& x, uint32_t quad, int kp,
+                       int kq) {
+  const Eigen::Vector3d& p = (*s.positions)[s.corner_sample(quad, kp)];
+  const Eigen::Vector3d pq = (*s.positions)[s.corner_sample(quad, kq)] - p;
+  const Eigen::Vector3d& np = (*s.normals)[s.corner_sample(quad, kp)];
+  const Eigen::Vector3d npq = (*s.normals)[s.corner_sample(quad, kq)] - np;
+  double e = pq.squaredNorm() > 0 ? std::clamp((x - p).dot(pq) / pq.squaredNorm(), 0.0, 1.0) : 0;
+  for (int step = 0; step < kNewtonSteps; ++step) {
+    const Eigen::Vector3d n = np + e * npq;
+    const double t = n.squaredNorm() > 0 ? (x - p - e * pq).dot(n) / n.squaredNorm() : 0.0;
+    const Eigen::Vector3d f = p + e * pq + t * n - x, j = pq + t * npq;
+    if (!(j.squaredNorm() > 0)) break;
+    const double d = f.dot(j) / j.squaredNorm();
+    e = std::clamp(e - d, 0.0, 1.0);
+    if (std::abs(d) < kConverged) break;
+  }
+  return e;
 }
 
 // The triangle across edge e of triangle (quad, half): e is the edge
@@ -245,12 +277,30 @@ void project_correspondence(const SampledSurface& s, const Eigen::Vector3d& x, C
   int half = c.half;
   double u = c.bary[1], v = c.bary[2];
   const uint32_t max_steps = 4 * (s.rows + s.cols);
+  uint32_t came_from = UINT32_MAX;  // the triangle before, as 2 quad + half
   for (uint32_t step = 0; step < max_steps; ++step) {
-    if (!project_on(s, x, quad, half, u, v)) break;
+    if (!project_on(s, x, quad, half, true, u, v)) break;
     const double b[3] = {1 - u - v, u, v};
     const int worst = static_cast<int>(std::min_element(b, b + 3) - b);
     if (b[worst] >= -kInside) break;
-    if (!across(s, quad, half, worst)) break;
+    uint32_t q = quad;
+    int h = half;
+    // at the rim, or sent back where it came from: no triangle holds the
+    // solution, the edge between them gives the nearest
+    if (!across(s, q, h, worst) || 2 * q + h == came_from) {
+      const std::array<int, 3> k = SampledSurface::corners(half);
+      const double e = edge_projection(s, x, quad, k[(worst + 1) % 3], k[(worst + 2) % 3]);
+      double w[3];
+      w[worst] = 0;
+      w[(worst + 1) % 3] = 1 - e;
+      w[(worst + 2) % 3] = e;
+      u = w[1];
+      v = w[2];
+      break;
+    }
+    came_from = 2 * quad + half;
+    quad = q;
+    half = h;
     u = v = 1.0 / 3;  // Newton converges from the centre of the next one
   }
   // within the triangle: on the rim (or where the walk gave up) the nearest
