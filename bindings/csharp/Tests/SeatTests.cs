@@ -143,6 +143,13 @@ namespace Seat.Tests {
       }
     }
 
+    // The number the tool printed (shortest round-trip digits), parsed
+    // correctly rounded by double.Parse: Mono's System.Json (double) cast can
+    // land on the neighbouring double (1928634.0280583822 -> ...824).
+    static double Exact(System.Json.JsonValue v) {
+      return double.Parse(v.ToString(), System.Globalization.CultureInfo.InvariantCulture);
+    }
+
     [Test]
     public void FixtureSeatEqualsTheCommandLineTools() {
       var stem = Support.FixtureStem(FixtureName);
@@ -157,10 +164,10 @@ namespace Seat.Tests {
           var body = ctx.CreateBody(Fixture.Read(stem).Data)) using (var seat =
                                                                          ctx.Generate(body)) {
         var m = seat.Metrics();
-        Assert.AreEqual((double)theirs["supported_weight_share"], m.supported_weight_share);
-        Assert.AreEqual((double)theirs["total_support"], m.total_support);
+        Assert.AreEqual(Exact(theirs["supported_weight_share"]), m.supported_weight_share);
+        Assert.AreEqual(Exact(theirs["total_support"]), m.total_support);
         Assert.AreEqual((long)theirs["supported_vertices"], (long)m.supported_vertices);
-        Assert.AreEqual((double)theirs["contact_load_n"], m.contact_load_n);
+        Assert.AreEqual(Exact(theirs["contact_load_n"]), m.contact_load_n);
       }
     }
   }
