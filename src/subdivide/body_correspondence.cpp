@@ -365,7 +365,6 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
       Tracked& t = found[*v];
       t.vertex = *v;
       t.c.quad = start_quad(s, tree, points[*v], nullptr);
-      follow_correspondence(s, points[*v], t.c);
       project_correspondence(s, points[*v], t.c);
       near[*v] = std::abs(t.c.distance) <= radius;
     }

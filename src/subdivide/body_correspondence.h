@@ -1,10 +1,11 @@
 // Where each body vertex meets the sampled surface (docs/subdivide.md,
-// "Correspondences"): its closest point on the surface's triangles (each
-// surface quad split along its corner 0-2 diagonal, as the metrics split
-// it), found once through a k-d tree over the samples (nanoflann) and then
-// followed from one fit iteration to the next by a walk over the
-// neighbouring quads, so a correspondence moves with the surface instead of
-// jumping.
+// "Correspondences"): the point of the surface's triangles (each surface
+// quad split along its corner 0-2 diagonal, as the metrics split it) whose
+// interpolated normal passes through it, found from the quad of its nearest
+// sample (a k-d tree over the samples, nanoflann) and then followed from one
+// fit iteration to the next from where it was, so a correspondence moves
+// continuously with the surface instead of jumping. The closest-point walk
+// (follow_correspondence) serves find_correspondences.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,11 +51,12 @@ struct Tracked {
   Correspondence c;
 };
 
-// The points within `radius` of the surface with their closest points:
-// the points are bucketed into cells, one k-d tree query per cell finds the
-// sample nearest its centre, skips a cell too far for any of its points to
-// be within radius, and starts each point's walk. cancel (optional): a
-// cancel point per cell.
+// The points within `radius` of the surface with their correspondences
+// (the normal-field projection): the points are bucketed into cells, one
+// k-d tree query per cell skips a cell too far for any of its points to be
+// within radius, and each point's projection starts at the quad of its own
+// nearest sample (a cell's would depend on where the cell boundaries fall).
+// cancel (optional): a cancel point per cell.
 std::vector<Tracked> track_near(const SampledSurface& surface,
                                 const std::vector<Eigen::Vector3d>& points, double radius,
                                 const Progress* cancel = nullptr);
