@@ -48,6 +48,15 @@ foreach lib : ['spqr', 'cholmod', 'cxsparse', 'amd', 'camd',
   ceres_deps += cc.find_library(lib)
 endforeach
 
+# OpenSubdiv (libosd-dev ships the shared libosdCPU and headers, no usable
+# CMake package) and nanoflann (header only): private dependencies.
+cpp = meson.get_compiler('cpp')
+osd_dep = cpp.find_library('osdCPU', has_headers: ['opensubdiv/far/patchTableFactory.h'])
+if not cpp.has_header('nanoflann.hpp')
+  error('nanoflann.hpp not found: install libnanoflann-dev')
+endif
+ceres_deps += osd_dep
+
 inc = include_directories('include')
 core_inc = include_directories('src', '.')
 seat_map = files('bindings/c/seat.map')
@@ -161,6 +170,12 @@ test_thicken = executable('test_thicken', 'tests/internal/test_thicken.cpp',
   dependencies: ceres_deps + [cmocka],
   override_options: ['warning_level=2', 'werror=true'])
 test('test_thicken', test_thicken, suite: 'internal', timeout: 120)
+test_subdivide = executable('test_subdivide', 'tests/internal/test_subdivide.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc, include_directories('tests/internal')],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_subdivide', test_subdivide, suite: 'internal', timeout: 120)
 
 # ---- fuzz harnesses: corpus replay always, libFuzzer binaries on request.
 # The command-line tool's readers have C++ harnesses built with their sources.

@@ -62,18 +62,28 @@ head -1 "$work/seat.obj" | grep -q '^# seat generate' || fail "seat.obj lacks it
 grep -q '^usemtl support' "$work/seat.obj" || fail "seat.obj has no support faces"
 grep -q '^supported weight share ' "$work/generate.txt" || fail "generate: no weight share line"
 "$seat" generate --json -o "" > "$work/generate.json"
-# the number of faces, rows x cols, from --json
+# the number of faces of the smooth surface seat.obj holds, rows x cols,
+# from --json
 faces_in_json() {
   if command -v python3 > /dev/null 2>&1; then
-    python3 -c 'import json, sys; g = json.load(sys.stdin)["grid"]; print(g["rows"] * g["cols"])' < "$1"
+    python3 -c 'import json, sys; g = json.load(sys.stdin)["surface"]; print(g["rows"] * g["cols"])' < "$1"
   else
-    sed -n 's/^ *"faces": \([0-9]*\),*$/\1/p' "$1"
+    sed -n '/"surface"/,/}/s/^ *"faces": \([0-9]*\),*$/\1/p' "$1"
   fi
 }
 faces=$(faces_in_json "$work/generate.json")
 [ -n "$faces" ] && [ "$faces" -gt 0 ] || fail "generate --json: no grid"
 obj_faces=$(grep -c '^f ' "$work/seat.obj")
-[ "$obj_faces" -eq "$faces" ] || fail "seat.obj has $obj_faces faces, --json says rows x cols = $faces"
+[ "$obj_faces" -eq "$faces" ] || fail "seat.obj has $obj_faces faces, --json says the surface's rows x cols = $faces"
+# the control mesh: --cage-out, rows x cols of "grid"; --no-weighted-fitting:
+# the surface is the control mesh itself
+"$seat" generate --json -o "" --cage-out "$work/cage.obj" > "$work/cage.json" ||
+  fail "generate --cage-out: exit $?"
+grid_faces=$(python3 -c 'import json, sys; g = json.load(sys.stdin)["grid"]; print(g["rows"] * g["cols"])' < "$work/cage.json")
+[ "$(grep -c '^f ' "$work/cage.obj")" -eq "$grid_faces" ] || fail "cage.obj is not the grid's $grid_faces faces"
+"$seat" generate --json -o "" --no-weighted-fitting > "$work/plain.json" ||
+  fail "generate --no-weighted-fitting: exit $?"
+grep -q '"status": "off"' "$work/plain.json" || fail "--no-weighted-fitting: the stage ran"
 # the initial model's armrests: faces outside the grid, in the OBJ after it
 "$seat" generate --pose forearms_on_armrests --model-variant initial --json -o "$work/initial.obj" \
   > "$work/initial.json" || fail "generate --model-variant initial: exit $?"
@@ -148,7 +158,9 @@ for f in main.obj main.png main.glb; do test -s "$work/$f" || fail "the main com
 [ "$(head -c 4 "$work/main.glb")" = glTF ] || fail "main.glb is not a glTF binary"
 "$seat" generate -o "" --glb "$work/again.glb" > /dev/null
 cmp -s "$work/main.glb" "$work/again.glb" || fail "generate --glb: not the same bytes twice"
-"$seat" generate -o "" --stl "$work/seat.stl" --thickness 8 --json > "$work/solid.json"
+# the template grid's solid (a fitted surface's tightest bend limits its
+# thickness: docs/subdivide.md, "Known gaps")
+"$seat" generate -o "" --no-weighted-fitting --stl "$work/seat.stl" --thickness 8 --json > "$work/solid.json"
 json_field() {  # the last "NAME": NUMBER of a JSON file (the solid comes last)
   sed -n "s/^ *\"$2\": \([-0-9.e+]*\),*\$/\1/p" "$1" | tail -1
 }

@@ -15,7 +15,9 @@
 
 #include "support/expect.h"
 
-enum { kStages = 4, kRuns = 3 };
+/* Every stage, the weighted fitting (SEAT_STAGE_WEIGHTED_FIT, 4) included,
+   which runs between the optimisation and the metrics. */
+enum { kStages = 5, kRuns = 3 };
 
 /* A latency up to this share of the stage passes (the fix makes it a few
    hundredths; a stage without cancel points in its loops gives about the
@@ -127,7 +129,8 @@ static double median(double* v, int n) {
 }
 
 /* Each stage's duration in uncancelled calls (medians): its first report to
-   the next stage's first report, or to the return for the last. */
+   the first report of the stage that runs next, or to the return for the
+   last. */
 static void stage_durations(cancel_run* run, double durations[kStages]) {
   double d[kStages][kRuns];
   run->awaited = -1;
@@ -135,9 +138,9 @@ static void stage_durations(cancel_run* run, double durations[kStages]) {
     generate(run);
     const double total = clock_seconds(run->cpu) - run->started;
     for (int s = 0; s < kStages; ++s) {
-      double end = total;
-      for (int u = s + 1; u < kStages; ++u)
-        if (run->first[u] >= 0 && run->first[u] < end) end = run->first[u];
+      double end = total; /* the next stage to start, in the order they ran */
+      for (int u = 0; u < kStages; ++u)
+        if (run->first[u] > run->first[s] && run->first[u] < end) end = run->first[u];
       d[s][k] = run->first[s] < 0 ? 0 : end - run->first[s];
     }
   }

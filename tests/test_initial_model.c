@@ -51,7 +51,9 @@ static void check_valid(const seat_copy* c) {
    planes in the hierarchy's order, a valid seat that cuts into nobody. */
 static void strip_stands_on_its_own(void** state) {
   seat_context_t* ctx = *state;
-  seat_copy c = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL, 0);
+  /* the template's own strip: the weighted fitting would hand out its cage */
+  seat_copy c =
+      generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL, SEAT_GENERATE_NO_WEIGHTED_FITTING);
   assert_int_equal(c.cols, 1);
   assert_int_equal(c.rows, 5);
   assert_int_equal(c.plane_count, 5);
@@ -65,7 +67,8 @@ static void strip_stands_on_its_own(void** state) {
   assert_true(c.m.supported_weight_share > 0.6); /* 70.3 % */
   assert_int_equal(c.extra_face_count, 0);       /* upright rests no forearm */
   free_seat(&c);
-  c = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL, SEAT_GENERATE_HEADREST);
+  c = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_MODEL_INITIAL,
+               SEAT_GENERATE_HEADREST | SEAT_GENERATE_NO_WEIGHTED_FITTING);
   assert_int_equal(c.rows, 7);
   check_valid(&c); /* its foot above the upper back's top, not folded over it */
   assert_true(c.m.structure & SEAT_STRUCTURE_HEADREST);
@@ -141,9 +144,14 @@ static void armrests_are_joined_to_the_seat_face(void** state) {
     quad_normal(&c, cq, n);
     assert_true(sign * n[1] < 0);
   }
-  /* The forearms count towards the support: more than without armrests. */
-  seat_copy bare =
-      generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL, SEAT_GENERATE_NO_ARMRESTS);
+  /* The forearms count towards the support: more than without armrests (the
+     templates themselves, without the weighted fitting, which would follow
+     the body on both). */
+  free_seat(&c);
+  c = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL,
+               SEAT_GENERATE_NO_WEIGHTED_FITTING);
+  seat_copy bare = generate(ctx, SEAT_POSE_FOREARMS_ON_ARMRESTS, SEAT_MODEL_INITIAL,
+                            SEAT_GENERATE_NO_ARMRESTS | SEAT_GENERATE_NO_WEIGHTED_FITTING);
   assert_int_equal(bare.extra_face_count, 0);
   assert_true(c.m.total_support > 1.05 * bare.m.total_support); /* 4.06e6 against 3.48e6 */
   assert_true(c.m.supported_weight_share > bare.m.supported_weight_share + 0.05);

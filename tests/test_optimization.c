@@ -30,15 +30,26 @@ static grid read_grid(const seat_result_t* r) {
   return g;
 }
 
-/* SEAT_OK and the grid, or another status and an empty grid. */
-static seat_status_t try_generate(seat_context_t* ctx, const seat_body_t* body,
-                                  const seat_generate_params_t* p, grid* out) {
+/* SEAT_OK and the grid, or another status and an empty grid. smooth: with
+   the weighted fitting, which hands out its own control mesh; the
+   optimisation's own tests read the optimised grid, so they skip it. */
+static seat_status_t try_generate_with(seat_context_t* ctx, const seat_body_t* body,
+                                       const seat_generate_params_t* p, int smooth, grid* out) {
+  seat_generate_params_t own;
+  if (p == NULL) seat_generate_params_init(&own);
+  if (p != NULL) own = *p;
+  if (!smooth) own.flags |= SEAT_GENERATE_NO_WEIGHTED_FITTING;
   seat_result_t* r = NULL;
-  const seat_status_t st = seat_generate(ctx, body, NULL, p, &r);
+  const seat_status_t st = seat_generate(ctx, body, NULL, &own, &r);
   memset(out, 0, sizeof *out);
   if (st == SEAT_OK) *out = read_grid(r);
   seat_result_destroy(r);
   return st;
+}
+
+static seat_status_t try_generate(seat_context_t* ctx, const seat_body_t* body,
+                                  const seat_generate_params_t* p, grid* out) {
+  return try_generate_with(ctx, body, p, 0, out);
 }
 
 static grid generate(seat_context_t* ctx, const seat_body_t* body,
@@ -277,7 +288,10 @@ static void a_held_body_stays_held(void** state) {
 static double largest_move_off_support(seat_context_t* ctx, const seat_body_t* body, const grid* a,
                                        const grid* b) {
   seat_result_t* r = NULL;
-  assert_int_equal(seat_generate(ctx, body, NULL, NULL, &r), SEAT_OK);
+  seat_generate_params_t p; /* the optimised grid's faces, as generate() reads it */
+  seat_generate_params_init(&p);
+  p.flags |= SEAT_GENERATE_NO_WEIGHTED_FITTING;
+  assert_int_equal(seat_generate(ctx, body, NULL, &p, &r), SEAT_OK);
   const uint64_t faces = (uint64_t)b->rows * b->cols;
   seat_face_t* f = malloc(sizeof(seat_face_t) * faces);
   uint64_t written = 0;
@@ -408,19 +422,21 @@ static int32_t log_report(void* user, int32_t stage, double fraction) {
   return stage == log->cancel_at_stage && fraction > 0;
 }
 
-/* Every stage reported, in order, each from 0 to 1 without falling. */
+/* Every stage reported, in the order they run (the weighted fitting between
+   the optimisation and the metrics), each from 0 to 1 without falling. */
 static void check_reports_in_order(const report_log* log) {
-  int seen[4] = {0, 0, 0, 0};
+  static const int order[5] = {0, 1, 2, 4, 3};
+  int seen[5] = {0, 0, 0, 0, 0};
   for (int i = 0; i < log->count; ++i) {
-    assert_true(log->stage[i] >= SEAT_STAGE_IMPORTANCE && log->stage[i] <= SEAT_STAGE_METRICS);
+    assert_true(log->stage[i] >= SEAT_STAGE_IMPORTANCE && log->stage[i] <= SEAT_STAGE_WEIGHTED_FIT);
     assert_true(log->fraction[i] >= 0 && log->fraction[i] <= 1);
     seen[log->stage[i]] = 1;
     if (i > 0) {
-      assert_true(log->stage[i] >= log->stage[i - 1]); /* stages in order */
+      assert_true(order[log->stage[i]] >= order[log->stage[i - 1]]); /* stages in order */
       if (log->stage[i] == log->stage[i - 1]) assert_true(log->fraction[i] >= log->fraction[i - 1]);
     }
   }
-  assert_true(seen[0] && seen[1] && seen[2] && seen[3]);
+  assert_true(seen[0] && seen[1] && seen[2] && seen[3] && seen[4]);
   assert_int_equal(log->stage[0], SEAT_STAGE_IMPORTANCE);
   assert_true(log->fraction[0] == 0);
   assert_int_equal(log->stage[log->count - 1], SEAT_STAGE_METRICS);
@@ -434,7 +450,8 @@ static void progress_reports_every_stage_in_order(void** state) {
   memset(&log, 0, sizeof log);
   log.cancel_at_stage = -1;
   assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
-  grid g = generate(ctx, body, NULL);
+  grid g;
+  expect_status(ctx, try_generate_with(ctx, body, NULL, 1, &g), SEAT_OK, NULL);
   assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
   assert_true(log.count > 8 && log.count < 256);
   check_reports_in_order(&log);
@@ -444,6 +461,7 @@ static void progress_reports_every_stage_in_order(void** state) {
   assert_true(optimize_reports >= (int)g.m.optimize_iterations);
   assert_string_equal(seat_stage_name(SEAT_STAGE_OPTIMIZE), "optimize");
   assert_string_equal(seat_stage_name(SEAT_STAGE_IMPORTANCE), "importance");
+  assert_string_equal(seat_stage_name(SEAT_STAGE_WEIGHTED_FIT), "weighted_fit");
   assert_string_equal(seat_stage_name(99), "unknown");
   free(g.v);
   seat_body_destroy(body);
@@ -626,7 +644,9 @@ static void every_optimize_params_error_has_its_message(void** state) {
   assert_memory_equal(old.v, now.v, sizeof(double) * 3 * (now.rows + 1) * (now.cols + 1));
   /* and a 0.4.0 caller's metrics struct gets its prefix, nothing past it */
   seat_result_t* res = NULL;
-  expect_status(ctx, seat_generate(ctx, body, NULL, NULL, &res), SEAT_OK, NULL);
+  seat_generate_params_init(&p);
+  p.flags = SEAT_GENERATE_NO_WEIGHTED_FITTING; /* as `now` */
+  expect_status(ctx, seat_generate(ctx, body, NULL, &p, &res), SEAT_OK, NULL);
   seat_metrics_t m;
   memset(&m, 0xAB, sizeof m);
   m.struct_size = (uint32_t)offsetof(seat_metrics_t, optimize_status);

@@ -1,7 +1,6 @@
 // The seat surface every exporter of `seat generate` shows (docs/viewer.md,
-// "The seat surface"): read here and nowhere else, so that switching to the
-// weighted-fitting stage's smooth Catmull-Clark surface, once seat.h hands
-// it out, changes this file alone.
+// "The seat surface"): read here and nowhere else; it is the weighted
+// fitting's smooth Catmull-Clark surface (docs/subdivide.md).
 #pragma once
 
 #include <cstdint>
@@ -20,11 +19,13 @@ struct SurfaceMesh {
   std::vector<double> pressure_pa;  // V: the elastic bed's contact pressure there
 };
 
-// Today: the quad grid and the faces outside it (seat_result_copy_vertices,
-// _quads and the _extra_ ones), each quad drawn flat with its four corners
-// of its own and the quad's normal (its diagonals' cross product), split
-// into triangles as the library's metrics split it (v0 v1 v2, v0 v2 v3), its
-// corners' pressure from seat_result_copy_seat_contact_pressure.
+// The weighted fitting's smooth surface (seat_result_copy_surface_*, its
+// limit normals and seat_result_copy_surface_pressure) when the library
+// handed one out; else (the stage off, or fallen back to the control mesh's
+// own quads) the quad grid and the faces outside it, each quad drawn flat
+// with its four corners of its own and the quad's normal, split as the
+// library's metrics split it (v0 v1 v2, v0 v2 v3), its corners' pressure
+// from seat_result_copy_seat_contact_pressure.
 SurfaceMesh seat_surface(const SeatRun& run, const BodyFrame& frame);
 
 // The control mesh a user turns into a SubD: the quads as the library hands

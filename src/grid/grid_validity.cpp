@@ -106,8 +106,9 @@ void measure_planarity(const SeatGrid& grid, const QuadMesh& mesh, GridValidity&
 
 }  // namespace
 
-GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length,
-                                 const Progress* progress) {
+namespace {
+
+GridValidity validity_of(const SeatGrid& grid, double min_edge_length, const Progress* progress) {
   GridValidity out;
   const QuadMesh mesh = quad_mesh(grid);
   count_short_edges(grid, mesh, min_edge_length, out);
@@ -125,6 +126,38 @@ GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length,
   if (out.self_intersecting_faces > 0) out.validity |= SEAT_INVALID_SELF_INTERSECTION;
   if (out.non_convex_faces > 0) out.validity |= SEAT_INVALID_NON_CONVEX;
   if (out.short_edges > 0) out.validity |= SEAT_INVALID_SHORT_EDGE;
+  return out;
+}
+
+// A grid quad is at fault when it intersects another (or folds onto
+// itself), is not convex, or has an edge shorter than the limit.
+std::vector<uint32_t> faults(const SeatGrid& grid, const GridValidity& v, double min_edge_length) {
+  std::vector<uint32_t> out;
+  const size_t faces = std::min(v.intersecting.size(), size_t{grid.rows} * grid.cols);
+  for (uint32_t f = 0; f < faces; ++f) {
+    const std::array<uint32_t, 4> q = grid.quad(f / grid.cols, f % grid.cols);
+    const std::array<Eigen::Vector3d, 4> p = {grid.vertices[q[0]], grid.vertices[q[1]],
+                                              grid.vertices[q[2]], grid.vertices[q[3]]};
+    bool bad = v.intersecting[f] != 0 || !is_convex(p);
+    for (int k = 0; k < 4; ++k) bad = bad || (p[k] - p[(k + 1) % 4]).norm() < min_edge_length;
+    if (bad) out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace
+
+GridValidity check_grid_validity(const SeatGrid& grid, double min_edge_length,
+                                 const Progress* progress) {
+  return validity_of(grid, min_edge_length, progress);
+}
+
+GridValidity check_surface_validity(const SeatGrid& surface, double min_edge_length,
+                                    const Progress* progress) {
+  SeatGrid sheet = surface;
+  sheet.detached.clear();
+  GridValidity out = validity_of(sheet, min_edge_length, progress);
+  out.broken_faces = faults(sheet, out, min_edge_length);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "body/body_stats.h"
 #include "body/mesh_geometry.h"
 #include "core/checked_fill.h"
 #include "core/error.h"
@@ -93,9 +94,7 @@ struct VertexInputs {
   const double weight;  // M g, newtons
 };
 
-void record_validity(const SeatGrid& grid, double min_edge_length, const Progress& progress,
-                     SeatMetrics& m) {
-  const GridValidity validity = check_grid_validity(grid, min_edge_length, &progress);
+void record_validity(const GridValidity& validity, SeatMetrics& m) {
   m.validity = validity.validity;
   m.self_intersecting_faces = validity.self_intersecting_faces;
   m.non_convex_faces = validity.non_convex_faces;
@@ -105,6 +104,7 @@ void record_validity(const SeatGrid& grid, double min_edge_length, const Progres
   m.max_planarity = validity.max_planarity;
   m.max_support_planarity = validity.max_support_planarity;
   m.intersecting_faces = validity.intersecting;
+  m.broken_faces = validity.broken_faces;
 }
 
 // The faces outside the grid (the initial model's armrests) are open sheets
@@ -147,7 +147,23 @@ void record_support(SupportMeasure support, SeatMetrics& m) {
   m.supported_force_share = support.supported_force_share;
 }
 
-void record_contact(const ElasticBedResult& bed, SeatMetrics& m) {
+// Each contact moved from the measured surface onto the control grid: the
+// control face a surface quad lies on, the closer of its two triangles.
+std::vector<BedContact> onto_control(const std::vector<BedContact>& contacts,
+                                     const SmoothSurface& surface, const SeatSurface& control) {
+  std::vector<BedContact> out = contacts;
+  for (BedContact& c : out) {
+    const uint32_t face = surface.control_face[c.triangle / 2];
+    const SurfaceHit a = control.closest_on(c.point, 2 * face);
+    const SurfaceHit b = control.closest_on(c.point, 2 * face + 1);
+    const SurfaceHit& hit = b.squared_distance < a.squared_distance ? b : a;
+    c.triangle = hit.triangle;
+    c.point = hit.point;
+  }
+  return out;
+}
+
+void record_contact(const PosedBody& body, const ElasticBedResult& bed, SeatMetrics& m) {
   m.contact_iterations = bed.iterations;
   m.contact_load = bed.load;
   m.contact_weight_share = bed.weight_share;
@@ -156,25 +172,45 @@ void record_contact(const ElasticBedResult& bed, SeatMetrics& m) {
   m.contact_peak_pressure = bed.peak_pressure;
   m.contact_sink = bed.sink;
   m.contact_held = bed.held && !bed.ran_away;
+  if (bed.load > 0)
+    for (const BedContact& c : bed.contacts)
+      m.load_share[load_group_of(body, c.vertex)] += c.pressure * c.area / bed.load;
+  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
 }
 
-}  // namespace
+// The penetration into `mesh` and into the sheets: each cut vertex once.
+void record_penetration(const PosedBody& body, const VertexInputs& in, const SeatGrid& mesh,
+                        const SeatSurface& surface, const BodyProximity& proximity,
+                        const SheetMeasures& sheets, bool detached, const Progress& progress,
+                        SeatMetrics& m) {
+  std::vector<uint8_t> own_cut(body.positions.size(), 0);
+  const PenetrationMeasure penetration =
+      measure_penetration(body.positions, in.softness, surface, proximity, progress, &own_cut);
+  for (uint32_t v = 0; v < own_cut.size(); ++v)
+    if (own_cut[v]) m.cut_vertices.push_back(v);
+  uint64_t own = penetration.penetrating_vertices;  // a vertex the sheets cut counts once
+  if (detached)
+    for (uint32_t v : m.cut_vertices) own -= sheets.cut[v] ? 1 : 0;
+  m.penetrating_vertices = own + sheets.penetration.penetrating_vertices;
+  m.penetration = std::max(penetration.penetration, sheets.penetration.penetration);
+  m.face_cuts = cuts_by_face(proximity, in.softness, mesh.faces.size());
+}
 
-// The metrics in the order of docs/metrics.md: validity, total support and
-// the share of body weight, penetration, the elastic bed.
-SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings, const Progress& progress) {
-  check_grid(grid);
-  check_vertex_inputs(body, map, settings);
+// TS, penetration and, unless only_cuts, the bed of `mesh`, and the sheets
+// of `owner`'s faces outside the grid; the bed's contacts for the pressures.
+// scene: mesh's, or null to build it here.
+std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap& map,
+                                     const SeatGrid& mesh, const SeatGrid& owner,
+                                     const MetricsSettings& settings, const Progress& progress,
+                                     bool only_cuts, const SurfaceScene& scene, SeatMetrics& m) {
   const VertexInputs in(body, map, settings, progress);
-  SeatMetrics m;
-  record_validity(grid, settings.min_edge_length, progress, m);
   SheetMeasures sheets =
-      measure_sheets(body, map, grid, in, settings.supporting_distance, progress);
-  const bool detached = !grid.detached.empty();
-
-  const SeatSurface surface(grid_surface(grid));
-  const BodyProximity proximity(surface, body.positions, kBand, kMotionMargin, progress);
+      measure_sheets(body, map, owner, in, settings.supporting_distance, progress);
+  const bool detached = !owner.detached.empty();
+  const SeatSurface& surface = scene.surface;
+  const BodyProximity& proximity = scene.proximity;
+  record_penetration(body, in, mesh, surface, proximity, sheets, detached, progress, m);
+  if (only_cuts) return {};
   // Zero-area triangles take no part in the distances, so the bounds would
   // not cover their faces.
   SupportHints hints;
@@ -182,25 +218,125 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
       surface.has_degenerate_triangles() || surface.empty() ? nullptr : &proximity.distances();
   hints.closest_triangle = surface.empty() ? nullptr : &proximity.triangles();
   hints.supported_elsewhere = detached ? &sheets.supported : nullptr;
-  record_support(measure_total_support(body, map.importance, map.force, in.weight, grid,
+  record_support(measure_total_support(body, map.importance, map.force, in.weight, mesh,
                                        settings.supporting_distance, in.softness, progress, hints),
                  m);
-
-  const PenetrationMeasure penetration = measure_penetration(
-      body.positions, in.softness, surface, proximity, progress, detached ? &sheets.cut : nullptr);
-  m.penetrating_vertices =
-      penetration.penetrating_vertices + sheets.penetration.penetrating_vertices;
-  m.penetration = std::max(penetration.penetration, sheets.penetration.penetration);
-  m.face_cuts = cuts_by_face(proximity, in.softness, grid.faces.size());
-
   ElasticBedSettings bed_settings;
   bed_settings.band = kBand;
-  const ElasticBedResult bed =
+  ElasticBedResult bed =
       settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
                             in.weight, surface, proximity, bed_settings, progress);
-  record_contact(bed, m);
-  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
-  m.grid_contact_pressure = splat_contact_pressure(bed.contacts, surface, grid.vertices.size());
+  record_contact(body, bed, m);
+  m.surface_contact_pressure = splat_contact_pressure(bed.contacts, surface, mesh.vertices.size());
+  return std::move(bed.contacts);
+}
+
+void check_surface_inputs(const PosedBody& body, const ImportanceMap& map,
+                          const SmoothSurface& surface, const SeatGrid& control,
+                          const MetricsSettings& settings) {
+  check_grid(surface.mesh);
+  check_grid(control);
+  check_vertex_inputs(body, map, settings);
+  if (surface.control_face.size() != surface.mesh.faces.size())
+    fail(SEAT_ERR_INTERNAL, "evaluate_surface: %zu control faces for %zu faces",
+         surface.control_face.size(), surface.mesh.faces.size());
+}
+
+// The validity fields of the guard's metrics of the same surface.
+void copy_validity(const SeatMetrics& from, SeatMetrics& m) {
+  m.validity = from.validity;
+  m.self_intersecting_faces = from.self_intersecting_faces;
+  m.non_convex_faces = from.non_convex_faces;
+  m.short_edges = from.short_edges;
+  m.min_edge_length = from.min_edge_length;
+  m.self_intersecting_triangle_pairs = from.self_intersecting_triangle_pairs;
+  m.max_planarity = from.max_planarity;
+  m.max_support_planarity = from.max_support_planarity;
+  m.intersecting_faces = from.intersecting_faces;
+  m.broken_faces = from.broken_faces;
+}
+
+}  // namespace
+
+SurfaceScene::SurfaceScene(const SeatGrid& mesh, const PosedBody& body, const Progress& progress)
+    : surface(grid_surface(mesh)),
+      proximity(surface, body.positions, kBand, kMotionMargin, progress) {}
+
+int32_t load_group_of(const PosedBody& body, size_t v) {
+  switch (dominant_role(body, v)) {
+    case SEAT_ROLE_PELVIS:
+    case SEAT_ROLE_THIGH_L:
+    case SEAT_ROLE_THIGH_R:
+      return SEAT_LOAD_SEAT_PAN;
+    case SEAT_ROLE_SPINE_LOWER:
+    case SEAT_ROLE_SPINE_MIDDLE:
+    case SEAT_ROLE_SPINE_UPPER:
+    case SEAT_ROLE_CLAVICLE_L:
+    case SEAT_ROLE_CLAVICLE_R:
+      return SEAT_LOAD_BACK;
+    case SEAT_ROLE_FOOT_L:
+    case SEAT_ROLE_FOOT_R:
+    case SEAT_ROLE_TOES_L:
+    case SEAT_ROLE_TOES_R:
+      return SEAT_LOAD_FEET;
+    case SEAT_ROLE_SHIN_L:
+    case SEAT_ROLE_SHIN_R:
+      return SEAT_LOAD_SHINS;
+    case SEAT_ROLE_UPPER_ARM_L:
+    case SEAT_ROLE_UPPER_ARM_R:
+    case SEAT_ROLE_FOREARM_L:
+    case SEAT_ROLE_FOREARM_R:
+      return SEAT_LOAD_ARMS;
+    default:
+      return SEAT_LOAD_OTHER;
+  }
+}
+
+// The metrics in the order of docs/metrics.md: validity, total support and
+// the share of body weight, penetration, the elastic bed.
+SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
+                          const MetricsSettings& settings, const Progress& progress) {
+  check_grid(grid);
+  check_vertex_inputs(body, map, settings);
+  SeatMetrics m;
+  record_validity(check_grid_validity(grid, settings.min_edge_length, &progress), m);
+  const SurfaceScene scene(grid, body, progress);
+  measure_into(body, map, grid, grid, settings, progress, false, scene, m);
+  m.grid_contact_pressure = m.surface_contact_pressure;
+  return m;
+}
+
+SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
+                             const SmoothSurface& surface, const SeatGrid& control,
+                             const MetricsSettings& settings, const Progress& progress,
+                             const SeatMetrics* guarded, const SurfaceScene* scene) {
+  check_surface_inputs(body, map, surface, control, settings);
+  SeatMetrics m;
+  if (guarded != nullptr) {
+    copy_validity(*guarded, m);
+  } else {
+    record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
+  }
+  std::unique_ptr<SurfaceScene> own;
+  if (scene == nullptr) own = std::make_unique<SurfaceScene>(surface.mesh, body, progress);
+  const std::vector<BedContact> contacts = measure_into(body, map, surface.mesh, control, settings,
+                                                        progress, false, scene ? *scene : *own, m);
+  const SeatSurface on_control(grid_surface(control));
+  m.grid_contact_pressure = splat_contact_pressure(onto_control(contacts, surface, on_control),
+                                                   on_control, control.vertices.size());
+  return m;
+}
+
+SeatMetrics guard_surface(const PosedBody& body, const ImportanceMap& map,
+                          const SmoothSurface& surface, const SeatGrid& control,
+                          const MetricsSettings& settings, const Progress& progress,
+                          std::unique_ptr<SurfaceScene>* keep) {
+  check_surface_inputs(body, map, surface, control, settings);
+  SeatMetrics m;
+  record_validity(check_surface_validity(surface.mesh, kSurfaceMinEdgeLength, &progress), m);
+  auto scene = std::make_unique<SurfaceScene>(surface.mesh, body, progress);
+  measure_into(body, map, surface.mesh, control, settings, progress, true, *scene, m);
+  if (keep != nullptr) *keep = std::move(scene);
   return m;
 }
 

@@ -4,13 +4,16 @@
 // Internal frame and SI units.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "body/posed_body.h"
 #include "core/progress.h"
 #include "geometry/body_proximity.h"
 #include "grid/seat_grid.h"
+#include "grid/smooth_surface.h"
 #include "importance/importance_map.h"
 
 namespace seat {
@@ -39,9 +42,14 @@ struct SeatMetrics {
   double supported_weight_share = 0;  // sum of F_z at supported vertices / M g
   double supported_force_share = 0;   // sum of |F| at supported vertices / sum |F|
 
-  uint64_t penetrating_vertices = 0;  // inside the seat deeper than their softness
-  double penetration = 0;             // the deepest, beyond the softness, metres
-  FaceCuts face_cuts;                 // where: per face, within the band (for the repair)
+  // The surface's quads that intersect, fold, turn non-convex or have a
+  // short edge (evaluate_surface only): where a refit must change it.
+  std::vector<uint32_t> broken_faces;
+
+  uint64_t penetrating_vertices = 0;   // inside the seat deeper than their softness
+  std::vector<uint32_t> cut_vertices;  // which (the seat's own surface), ascending
+  double penetration = 0;              // the deepest, beyond the softness, metres
+  FaceCuts face_cuts;                  // where: per face, within the band (for the repair)
 
   uint32_t contact_iterations = 0;
   double contact_load = 0;           // N, the force the seat carries
@@ -51,14 +59,58 @@ struct SeatMetrics {
   double contact_peak_pressure = 0;  // Pa
   double contact_sink = 0;           // m, the body's settling into the springs
   bool contact_held = false;         // the bed balanced the body without it running away
-  // docs/metrics.md, "Contact pressure per vertex": Pa per body vertex, and
-  // splatted onto the grid's vertices (the bed rests the body on the grid).
+  // The bed's load by body part (SEAT_LOAD_*), shares of contact_load: a
+  // vertex counts to the part of its largest skinning weight.
+  std::array<double, SEAT_LOAD_GROUP_COUNT> load_share{};
+  // docs/metrics.md, "Contact pressure per vertex": Pa per body vertex;
+  // splatted onto the vertices of the mesh measured (the smooth surface's in
+  // evaluate_surface, else the grid's); and onto the control grid's.
   std::vector<double> contact_pressure;
+  std::vector<double> surface_contact_pressure;
   std::vector<double> grid_contact_pressure;
 };
 
-// progress: cancel points in the passes over the body (docs/cancel.md).
+// The seat grid, with its validity as seat.h defines it and its faces
+// outside the grid. progress:
+// cancel points in the passes over the body (docs/cancel.md).
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
                           const MetricsSettings& settings, const Progress& progress);
+
+// The smooth surface (docs/subdivide.md), measured by the same code as the
+// grid, with the surface's stricter validity; control: the control mesh,
+// whose faces outside the grid (the initial model's armrests) are measured
+// with it.
+// A surface's triangles and the body's proximity to them (the metrics'
+// costliest set-up): what guard_surface measured a candidate on, kept for
+// evaluate_surface of the same surface.
+struct SurfaceScene {
+  SurfaceScene(const SeatGrid& mesh, const PosedBody& body, const Progress& progress);
+  SurfaceScene(const SurfaceScene&) = delete;
+  SurfaceScene& operator=(const SurfaceScene&) = delete;
+  const SeatSurface surface;
+  const BodyProximity proximity;  // refers to surface
+};
+
+// guarded (optional): guard_surface's metrics of this same surface, whose
+// validity is taken instead of tested again; scene (optional): the scene it
+// measured them on, reused.
+SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
+                             const SmoothSurface& surface, const SeatGrid& control,
+                             const MetricsSettings& settings, const Progress& progress,
+                             const SeatMetrics* guarded = nullptr,
+                             const SurfaceScene* scene = nullptr);
+
+// What the weighted fitting's guard asks of a candidate surface
+// (docs/subdivide.md, "Never a broken surface"): evaluate_surface's
+// validity and penetration (with cut_vertices and broken_faces), by the
+// same code, and nothing else (no support, no elastic bed).
+// keep (optional): receives the scene it measured on.
+SeatMetrics guard_surface(const PosedBody& body, const ImportanceMap& map,
+                          const SmoothSurface& surface, const SeatGrid& control,
+                          const MetricsSettings& settings, const Progress& progress,
+                          std::unique_ptr<SurfaceScene>* keep = nullptr);
+
+// SEAT_LOAD_* of body vertex v's largest skinning weight.
+int32_t load_group_of(const PosedBody& body, size_t v);
 
 }  // namespace seat

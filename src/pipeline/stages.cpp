@@ -18,6 +18,7 @@
 #include "fit/planar_seat.h"
 #include "fit/pose_screening.h"
 #include "pipeline/fallback_ladder.h"
+#include "subdivide/smooth_seat.h"
 
 namespace seat {
 namespace {
@@ -108,14 +109,13 @@ uint32_t judge_optimized(const SeatMetrics& fitted, const SeatMetrics& optimized
 }
 
 // refine_grid with progress and cancel; throws SEAT_ERR_CANCELLED when asked
-// to stop. In SEAT_STAGE_OPTIMIZE the bar is the solve's; a solve in a later
-// stage (the planar solve) holds that stage's bar where it stands, so the
-// stages still come in order.
+// to stop. The first solve's bar is the solve's; the planar solve, after it,
+// holds the optimisation's bar full, so the stages still come in order.
 OptimizeResult solve_grid(const SeatGrid& grid, const OptimizeSettings& settings,
-                          const Progress& progress, int32_t stage, OptimizeReport& r) {
+                          const Progress& progress, bool first_solve, OptimizeReport& r) {
   OptimizeSettings run = settings;
-  run.progress = [&progress, stage](double f) {
-    return progress.keep_going(stage, stage == SEAT_STAGE_OPTIMIZE ? f : 0.0);
+  run.progress = [&progress, first_solve](double f) {
+    return progress.keep_going(SEAT_STAGE_OPTIMIZE, first_solve ? f : 1.0);
   };
   run.cancel = &progress;
   const auto start = std::chrono::steady_clock::now();
@@ -144,7 +144,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.status = SEAT_OPTIMIZE_SKIPPED_BROKEN;
     return;
   }
-  OptimizeResult solved = solve_grid(out.grid, settings, progress, SEAT_STAGE_OPTIMIZE, r);
+  OptimizeResult solved = solve_grid(out.grid, settings, progress, true, r);
   progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
   r.iterations = solved.iterations;
   r.visual_error_before = solved.visual_error_before;
@@ -155,7 +155,6 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.violations = constraint_violations(out.grid, settings);
     return;
   }
-  progress.report(SEAT_STAGE_METRICS, 0.0);
   SeatMetrics m = judge.score(solved.grid);
   r.status = judge_optimized(out.metrics, m);
   if (r.status != SEAT_OPTIMIZE_APPLIED) {
@@ -163,6 +162,90 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     return;
   }
   take_solve(solved, m, out);
+}
+
+// The fit's view of the body: the map's weights where it supports.
+FitBody fit_body(const PosedBody& body, const ImportanceMap& map) {
+  FitBody b;
+  b.positions = &body.positions;
+  b.normals = &body.normals;
+  b.importance = &map.importance;
+  b.area = &map.vertex_area;
+  return b;
+}
+
+// Fits after the first, each with more smoothing where the last one broke
+// (docs/subdivide.md, "Never a broken surface").
+constexpr uint32_t kMaxRefits = 3;
+
+bool whole(const SeatMetrics& m) { return m.penetrating_vertices == 0 && m.validity == 0; }
+
+// A seat with a ground ring stands on the floor: no surface vertex below it
+// (by more than rounding: the stencils reproduce the locked ring's height).
+constexpr double kFloorTolerance = 1e-9;
+bool above_floor(const SmoothSurface& surface, double floor_z) {
+  for (const Eigen::Vector3d& p : surface.mesh.vertices)
+    if (p.z() < floor_z - kFloorTolerance) return false;
+  return true;
+}
+
+// Where a scored surface breaks: its quads that intersect, fold or turn
+// non-convex. A cut is answered by the penalty on the cut vertices alone:
+// more smoothing there would hold the surface nearer the start, whose limit
+// surface is often what cuts (it rounds the corner between seat and back).
+std::vector<uint32_t> broken_quads(const SeatMetrics& m) { return m.broken_faces; }
+
+void take(SurfaceReport& r, const CageFit& fit, uint32_t round) {
+  r.status = round == 0 ? SEAT_SURFACE_FITTED : SEAT_SURFACE_REFITTED;
+  r.iterations = fit.iterations;
+  r.refits = round;
+  r.distance_before = fit.distance_before;
+  r.distance_after = fit.distance_after;
+}
+
+// The fit and its guard: each surface scored by the judge, whose verdict a
+// refit answers; when no fit stays whole, the cage's own limit surface, and
+// if even that breaks, the control mesh itself. scene: the one the guard
+// measured the surface handed out on.
+void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
+                       SeatJudge& judge, const Progress& progress, GeneratedSeat& out,
+                       std::unique_ptr<SurfaceScene>& scene) {
+  SubdivideSettings run = s.subdivide;
+  run.progress = [&progress](double f) { return progress.keep_going(SEAT_STAGE_WEIGHTED_FIT, f); };
+  run.cancel = &progress;
+  SmoothSeatFitter fitter(out.grid, fit_body(body, map), run);
+  for (uint32_t round = 0; round <= kMaxRefits; ++round) {
+    const CageFit fit = fitter.fit();
+    if (fit.cancelled) progress.throw_cancelled();
+    if (fit.solver_failed) break;
+    SmoothSurface surface = fitter.surface(fit.vertices);
+    SeatGrid cage = fitter.cage_at(fit.vertices);
+    SeatMetrics m = judge.guard(surface, cage, &scene);
+    if (whole(m) && above_floor(surface, fitter.cage().floor_z)) {
+      take(out.smooth, fit, round);
+      out.grid = std::move(cage);
+      out.grid_locked = fitter.cage().locked;
+      out.surface = std::move(surface);
+      out.metrics = std::move(m);
+      return;
+    }
+    fitter.raise(broken_quads(m), m.cut_vertices);
+  }
+  out.smooth.refits = kMaxRefits;
+  SmoothSurface limit = fitter.surface(fitter.cage().grid.vertices);
+  SeatMetrics m = judge.guard(limit, fitter.cage().grid, &scene);
+  if (whole(m) && above_floor(limit, fitter.cage().floor_z)) {
+    out.smooth.status = SEAT_SURFACE_LIMIT;
+    out.grid = fitter.cage().grid;
+    out.grid_locked = fitter.cage().locked;
+    out.surface = std::move(limit);
+    out.metrics = std::move(m);
+    return;
+  }
+  out.smooth.status = SEAT_SURFACE_CONTROL_MESH;
+  out.surface = control_mesh_surface(out.grid);
+  out.grid_locked = out.surface.locked;
+  out.metrics = judge.guard(out.surface, out.grid, &scene);
 }
 
 // One planar candidate of the seat (docs/template.md, "Planar supporting
@@ -184,6 +267,23 @@ bool planar_candidate(const PosedBody& body, const std::vector<double>& softness
 }
 
 }  // namespace
+
+SeatMetrics SeatJudge::score(const SmoothSurface& surface, const SeatGrid& control,
+                             const SeatMetrics* guarded, const SurfaceScene* scene) {
+  const auto start = std::chrono::steady_clock::now();
+  SeatMetrics m =
+      evaluate_surface(body_, map_, surface, control, settings_, progress_, guarded, scene);
+  seconds_ += seconds_since(start);
+  return m;
+}
+
+SeatMetrics SeatJudge::guard(const SmoothSurface& surface, const SeatGrid& control,
+                             std::unique_ptr<SurfaceScene>* keep) {
+  const auto start = std::chrono::steady_clock::now();
+  SeatMetrics m = guard_surface(body_, map_, surface, control, settings_, progress_, keep);
+  seconds_ += seconds_since(start);
+  return m;
+}
 
 SeatMetrics SeatJudge::score(const SeatGrid& grid) {
   const auto start = std::chrono::steady_clock::now();
@@ -261,19 +361,43 @@ void optimize_stage(const SeatSettings& s, SeatJudge& judge, const Progress& pro
   if (s.fit.optimize) {
     progress.report(SEAT_STAGE_OPTIMIZE, 0.0);
     optimize_seat(s.optimize, progress, judge, out);
-  } else {
-    progress.report(SEAT_STAGE_METRICS, 0.0);
   }
+}
+
+void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map, const SeatSettings& s,
+                            SeatJudge& judge, const Progress& progress, GeneratedSeat& out) {
+  out.smooth.control_metrics = out.metrics;
+  if (!s.subdivide.enabled || seat_is_broken(out.metrics)) {
+    out.smooth.status = s.subdivide.enabled ? SEAT_SURFACE_SKIPPED_BROKEN : SEAT_SURFACE_OFF;
+    out.surface = control_mesh_surface(out.grid);
+    out.grid_locked = out.surface.locked;
+    progress.report(SEAT_STAGE_METRICS, 0.0);
+    return;
+  }
+  progress.report(SEAT_STAGE_WEIGHTED_FIT, 0.0);
+  const auto start = std::chrono::steady_clock::now();
+  const double judged = judge.seconds();
+  std::unique_ptr<SurfaceScene> scene;
+  smooth_seat_stage(body, map, s, judge, progress, out, scene);
+  out.smooth.seconds = seconds_since(start) - (judge.seconds() - judged);
+  progress.report(SEAT_STAGE_WEIGHTED_FIT, 1.0);
+  progress.report(SEAT_STAGE_METRICS, 0.0);
+  // 7.1.1: the guard's validity stands; support, penetration and the bed
+  // measured on the surface handed out
+  const SeatMetrics guarded = std::move(out.metrics);
+  out.metrics = judge.score(out.surface, out.grid, &guarded, scene.get());
 }
 
 namespace {
 
 // The first planar candidate of grid that is sound and keeps what the seat
-// as it stands (out) achieved, into out; false where none does.
+// as it stands (out) achieved, into out; false where none does. Its reports
+// (cancel points) are the optimisation's, its bar full: the weighted fitting
+// and the metrics follow.
 bool project_planar(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
                     const SeatGrid& grid, GeneratedSeat& out, SeatMetrics& m) {
   for (size_t k = 0; k < kContactCosts.size(); ++k) {
-    progress.report(SEAT_STAGE_METRICS, (k + 1.0) / (kContactCosts.size() + 1.0));
+    progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
     SeatGrid planar = grid;
     if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], progress,
                          judge, planar, m) &&
@@ -296,7 +420,7 @@ void planar_solve(const SeatSettings& s, SeatJudge& judge, const Progress& progr
   if (seat_is_broken(fitted.metrics)) return;
   OptimizeSettings flat = s.optimize;
   flat.planarity = kPlanarSolveFactor;
-  OptimizeResult solved = solve_grid(fitted.grid, flat, progress, SEAT_STAGE_METRICS, out.optimize);
+  OptimizeResult solved = solve_grid(fitted.grid, flat, progress, false, out.optimize);
   if (solved.outcome == OptimizeOutcome::kSolverFailed) return;
   SeatMetrics m = judge.score(solved.grid);
   if (judge_optimized(fitted.metrics, m) != SEAT_OPTIMIZE_APPLIED) return;

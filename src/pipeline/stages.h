@@ -3,6 +3,8 @@
 // order of events lives here, so generate_seat reads as the list of stages.
 #pragma once
 
+#include <memory>
+
 #include "body/posed_body.h"
 #include "core/progress.h"
 #include "grid/seat_grid.h"
@@ -20,6 +22,15 @@ class SeatJudge {
             const Progress& progress)
       : body_(body), map_(map), settings_(settings), progress_(progress) {}
   SeatMetrics score(const SeatGrid& grid);
+  // The smooth surface; control: its control mesh (its faces outside the
+  // grid); guarded (optional): guard()'s metrics of the same surface.
+  // scene (optional): the one guard() measured the same surface on.
+  SeatMetrics score(const SmoothSurface& surface, const SeatGrid& control,
+                    const SeatMetrics* guarded = nullptr, const SurfaceScene* scene = nullptr);
+  // The weighted fitting's guard: validity and penetration only; keep
+  // (optional) receives the scene for score().
+  SeatMetrics guard(const SmoothSurface& surface, const SeatGrid& control,
+                    std::unique_ptr<SurfaceScene>* keep = nullptr);
   double seconds() const { return seconds_; }
   const PosedBody& body() const { return body_; }
 
@@ -58,6 +69,15 @@ void refuse_broken_seat(const SeatMetrics& metrics);
 // achieved (docs/optimize.md, "In the pipeline").
 void optimize_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
                     GeneratedSeat& out);
+
+// The weighted fitting (thesis 3.2, 6.2.6; docs/subdivide.md) when the
+// settings ask for it: the grid becomes the fitted cage and the surface its
+// sampled limit surface, each candidate guarded (validity, penetration);
+// otherwise the surface is the grid itself. Then the metrics stage: the
+// surface handed out scored in full, once.
+void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map,
+                            const SeatSettings& settings, SeatJudge& judge,
+                            const Progress& progress, GeneratedSeat& out);
 
 // With the optimisation on, its last step: the supporting faces of a seat
 // that is not broken made planar within 1 % (fit/planar_seat.h) where that

@@ -92,6 +92,7 @@ std::vector<seat::SeatGrid> default_seats() {
       seat::SeatSettings settings;
       settings.fit = seat::validate_generate_params(gp, body);
       settings.optimize = seat::validate_optimize_params(gp, body, settings.fit.min_edge_length);
+      settings.subdivide.enabled = false;  // the grid itself: what the solid thickens
       settings.metrics = seat::metrics_settings_for(body, settings.fit);
       try {
         out.push_back(seat::generate_seat(body, &map, settings, seat::Progress{}).grid);

@@ -17,8 +17,11 @@ namespace Seat.Tests {
       using (var ctx = new SeatContext()) using (var body = ctx.CreateManikin()) using (
           var seat = ctx.Generate(body)) {
         var m = Support.CheckSeat(seat);
-        Assert.AreEqual(11, seat.Rows);  // the 3 x 7 template with border and ground rings
-        Assert.AreEqual(7, seat.Cols);
+        // the 3 x 7 template with border and ground rings, refined once as the
+        // weighted fitting's control mesh
+        Assert.AreEqual(Abi.SEAT_SURFACE_FITTED, m.surface_status);
+        Assert.AreEqual(22, seat.Rows);
+        Assert.AreEqual(14, seat.Cols);
         Assert.AreEqual(7u, m.rows);
         Assert.AreEqual(0u, m.validity);
         Assert.AreEqual(0ul, m.penetrating_vertices);
@@ -109,9 +112,11 @@ namespace Seat.Tests {
         var seen = new List<Tuple<int, double>>();
         ctx.Progress += (sender, e) => seen.Add(Tuple.Create(e.Stage, e.Fraction));
         ctx.Generate(body).Dispose();
-        var stages = seen.Select(s => s.Item1).ToList();
+        // the order they run in: the weighted fitting (4) before the metrics (3)
+        int[] order = {0, 1, 2, 4, 3};
+        var stages = seen.Select(s => order[s.Item1]).ToList();
         CollectionAssert.IsOrdered(stages);
-        for (int stage = Abi.SEAT_STAGE_IMPORTANCE; stage <= Abi.SEAT_STAGE_METRICS; stage++) {
+        for (int stage = Abi.SEAT_STAGE_IMPORTANCE; stage <= Abi.SEAT_STAGE_WEIGHTED_FIT; stage++) {
           var f = seen.Where(s => s.Item1 == stage).Select(s => s.Item2).ToList();
           CollectionAssert.IsOrdered(f);
           Assert.AreEqual(0.0, f.First());
@@ -138,6 +143,13 @@ namespace Seat.Tests {
       }
     }
 
+    // The number the tool printed (shortest round-trip digits), parsed
+    // correctly rounded by double.Parse: Mono's System.Json (double) cast can
+    // land on the neighbouring double (1928634.0280583822 -> ...824).
+    static double Exact(System.Json.JsonValue v) {
+      return double.Parse(v.ToString(), System.Globalization.CultureInfo.InvariantCulture);
+    }
+
     [Test]
     public void FixtureSeatEqualsTheCommandLineTools() {
       var stem = Support.FixtureStem(FixtureName);
@@ -152,10 +164,10 @@ namespace Seat.Tests {
           var body = ctx.CreateBody(Fixture.Read(stem).Data)) using (var seat =
                                                                          ctx.Generate(body)) {
         var m = seat.Metrics();
-        Assert.AreEqual((double)theirs["supported_weight_share"], m.supported_weight_share);
-        Assert.AreEqual((double)theirs["total_support"], m.total_support);
+        Assert.AreEqual(Exact(theirs["supported_weight_share"]), m.supported_weight_share);
+        Assert.AreEqual(Exact(theirs["total_support"]), m.total_support);
         Assert.AreEqual((long)theirs["supported_vertices"], (long)m.supported_vertices);
-        Assert.AreEqual((double)theirs["contact_load_n"], m.contact_load_n);
+        Assert.AreEqual(Exact(theirs["contact_load_n"]), m.contact_load_n);
       }
     }
   }

@@ -58,6 +58,7 @@ SEAT_STAGE_IMPORTANCE = 0
 SEAT_STAGE_FIT = 1
 SEAT_STAGE_OPTIMIZE = 2
 SEAT_STAGE_METRICS = 3
+SEAT_STAGE_WEIGHTED_FIT = 4
 seat_progress_fn = CFUNCTYPE(c_int32, c_void_p, c_int32, c_double)
 
 # ---- strided typed arrays
@@ -250,6 +251,8 @@ SEAT_GENERATE_HEADREST = 8
 SEAT_GENERATE_FLOOR_HEIGHT = 16
 SEAT_GENERATE_ALLOW_INVALID = 32
 SEAT_GENERATE_NO_OPTIMIZE = 64
+SEAT_GENERATE_NO_WEIGHTED_FITTING = 128
+SEAT_GENERATE_GRID_CAGE = 256
 
 SEAT_ROW_FEET = 0
 SEAT_ROW_SHINS = 1
@@ -287,7 +290,12 @@ class seat_generate_params_t(Structure):
                 ("laplacian_factor", c_double), ("regular_angle_factor", c_double),
                 ("max_angle_factor", c_double), ("vertex_distance_factor", c_double),
                 ("plane_distance_factor", c_double), ("min_base_height", c_double),
-                ("optimize_iterations", c_uint32), ("reserved_0_5", c_uint32)]
+                ("optimize_iterations", c_uint32), ("reserved_0_5", c_uint32),
+                # 0.7.0
+                ("subdivision_levels", c_uint32), ("fit_iterations", c_uint32),
+                ("fit_smoothing", c_double), ("fit_point_weight", c_double),
+                ("fit_plane_weight", c_double), ("fit_penetration_weight", c_double),
+                ("fit_pull_weight", c_double)]
 
 
 class seat_face_t(Structure):
@@ -345,6 +353,22 @@ SEAT_OPTIMIZE_REJECTED_SHARE = 5
 SEAT_OPTIMIZE_SOLVER_FAILED = 6
 SEAT_OPTIMIZE_REJECTED_UNHELD = 7
 
+SEAT_LOAD_SEAT_PAN = 0
+SEAT_LOAD_BACK = 1
+SEAT_LOAD_FEET = 2
+SEAT_LOAD_SHINS = 3
+SEAT_LOAD_ARMS = 4
+SEAT_LOAD_OTHER = 5
+SEAT_LOAD_GROUP_COUNT = 6
+SEAT_LOAD_GROUP_CAPACITY = 8
+
+SEAT_SURFACE_OFF = 0
+SEAT_SURFACE_FITTED = 1
+SEAT_SURFACE_REFITTED = 2
+SEAT_SURFACE_LIMIT = 3
+SEAT_SURFACE_CONTROL_MESH = 4
+SEAT_SURFACE_SKIPPED_BROKEN = 5
+
 
 class seat_metrics_t(Structure):
     _fields_ = [("struct_size", c_uint32), ("validity", c_uint32), ("structure", c_uint32),
@@ -371,7 +395,22 @@ class seat_metrics_t(Structure):
                 ("contact_held", c_uint32), ("reserved_0_7", c_uint32),
                 ("fit_step", c_uint32), ("armrest_left", c_uint32), ("armrest_right", c_uint32),
                 ("self_intersecting_triangle_pairs", c_uint32), ("max_planarity", c_double),
-                ("max_support_planarity", c_double)]
+                ("max_support_planarity", c_double),
+                # 0.7.0: the weighted fitting
+                ("surface_status", c_uint32), ("surface_iterations", c_uint32),
+                ("surface_refits", c_uint32), ("reserved_0_7b", c_uint32),
+                ("surface_distance_before_m", c_double), ("surface_distance_after_m", c_double),
+                ("contact_load_share", c_double * SEAT_LOAD_GROUP_CAPACITY),
+                ("control_total_support", c_double),
+                ("control_supported_weight_share", c_double),
+                ("control_penetration_m", c_double), ("control_penetrating_vertices", c_uint64),
+                ("control_validity", c_uint32), ("control_self_intersecting_faces", c_uint32),
+                ("control_contact_load_n", c_double), ("control_contact_area_m2", c_double),
+                ("control_contact_mean_pressure_pa", c_double),
+                ("control_contact_peak_pressure_pa", c_double),
+                ("control_contact_sink_m", c_double),
+                ("control_contact_load_share", c_double * SEAT_LOAD_GROUP_CAPACITY),
+                ("surface_seconds", c_double)]
 
 
 # ---- the printable solid (0.7.0)
@@ -460,8 +499,23 @@ FUNCTIONS = [
      [_p(seat_result_t), _p(c_uint32), c_uint64, _u64p]),
     ("seat_result_copy_extra_faces", seat_status_t,
      [_p(seat_result_t), _p(seat_face_t), c_uint64, _u64p]),
-    ("seat_result_metrics", seat_status_t, [_p(seat_result_t), _p(seat_metrics_t)]),
     # 0.7.0
+    ("seat_result_surface_dims", seat_status_t, [_p(seat_result_t), _p(c_uint32), _p(c_uint32)]),
+    ("seat_result_copy_surface_vertices", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_result_copy_surface_normals", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_result_copy_surface_quads", seat_status_t,
+     [_p(seat_result_t), _p(c_uint32), c_uint64, _u64p]),
+    ("seat_result_copy_surface_control_faces", seat_status_t,
+     [_p(seat_result_t), _p(c_uint32), c_uint64, _u64p]),
+    ("seat_result_copy_surface_locked", seat_status_t,
+     [_p(seat_result_t), _p(c_uint8), c_uint64, _u64p]),
+    ("seat_result_copy_locked", seat_status_t,
+     [_p(seat_result_t), _p(c_uint8), c_uint64, _u64p]),
+    ("seat_result_copy_surface_pressure", seat_status_t,
+     [_p(seat_result_t), _p(c_double), c_uint64, _u64p]),
+    ("seat_result_metrics", seat_status_t, [_p(seat_result_t), _p(seat_metrics_t)]),
     ("seat_fit_step_name", c_char_p, [c_int32]),
     ("seat_armrest_reason_name", c_char_p, [c_int32]),
     ("seat_result_copy_body_contact_pressure", seat_status_t,

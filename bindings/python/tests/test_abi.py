@@ -92,7 +92,7 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
         text = f.read()
     changes = [
         ("SEAT_API seat_status_t seat_result_metrics(",
-         "SEAT_API seat_status_t seat_result_copy_surface_vertices(const seat_result_t* r, "
+         "SEAT_API seat_status_t seat_result_copy_planted_vertices(const seat_result_t* r, "
          "double* dst, uint64_t capacity, uint64_t* written);\n"
          "SEAT_API seat_status_t seat_result_metrics("),
         ("} seat_metrics_t;", "  double surface_error_m;\n} seat_metrics_t;"),
@@ -108,7 +108,7 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
     header.write_text(text)
     symbols = tmp_path / "symbols.txt"
     with open(abi_manifest.DEFAULT_SYMBOLS) as f:
-        symbols.write_text(f.read() + "seat_result_copy_surface_vertices\n")
+        symbols.write_text(f.read() + "seat_result_copy_planted_vertices\n")
     report = abi_manifest.compare(abi_manifest.manifest(str(header), str(symbols)),
                                   wrapper_manifest(), "python")
     lacks = [l.split("lacks:")[1].strip() for l in report.splitlines() if "python lacks" in l]
@@ -117,7 +117,7 @@ def test_a_planted_change_in_seat_h_is_reported(tmp_path):
         "const SEAT_FACE_SURFACE = 5",
         "const SEAT_X_M = double:3ff6666666666666  (1.4)",
         "field seat_metrics_t.surface_error_m @%d: double" % metrics_size,
-        "function seat_result_copy_surface_vertices: "
+        "function seat_result_copy_planted_vertices: "
         "int32_t (seat_result_t*, double*, uint64_t, uint64_t*)",
         "function seat_result_grid_dims: int32_t (seat_result_t*, uint64_t*, uint32_t*)",
         "struct seat_metrics_t: size %d" % (metrics_size + 8),

@@ -39,7 +39,10 @@ def check_seat(result):
 def test_manikin_seat(ctx, manikin):
     result = ctx.generate(manikin)
     m = check_seat(result)
-    assert result.grid_dims() == (11, 7)  # the 3 x 7 template with border and ground rings
+    # the 3 x 7 template with border and ground rings, refined once as the
+    # weighted fitting's control mesh
+    assert m.surface_status == seat.SEAT_SURFACE_FITTED
+    assert result.grid_dims() == (22, 14)
     assert m.rows == 7 and m.validity == 0 and m.penetrating_vertices == 0
     assert m.optimize_status == seat.SEAT_OPTIMIZE_APPLIED
     assert 0.5 < m.supported_weight_share < 0.95
@@ -102,9 +105,12 @@ def test_progress_reports_every_stage_in_order(ctx, manikin):
     seen = []
     ctx.generate(manikin, progress=lambda stage, fraction: seen.append((stage, fraction)))
     stages = [s for s, _ in seen]
-    assert stages == sorted(stages)
+    # the order they run in: the weighted fitting (4) before the metrics (3)
+    order = [0, 1, 2, 4, 3]
+    assert [order[s] for s in stages] == sorted(order[s] for s in stages)
     assert set(stages) == {seat.SEAT_STAGE_IMPORTANCE, seat.SEAT_STAGE_FIT,
-                           seat.SEAT_STAGE_OPTIMIZE, seat.SEAT_STAGE_METRICS}
+                           seat.SEAT_STAGE_OPTIMIZE, seat.SEAT_STAGE_WEIGHTED_FIT,
+                           seat.SEAT_STAGE_METRICS}
     for stage in set(stages):
         fractions = [f for s, f in seen if s == stage]
         assert fractions == sorted(fractions) and fractions[0] == 0 and fractions[-1] == 1

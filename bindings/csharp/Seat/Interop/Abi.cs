@@ -47,6 +47,7 @@ namespace Seat.Interop {
     public const int SEAT_STAGE_FIT = 1;
     public const int SEAT_STAGE_OPTIMIZE = 2;
     public const int SEAT_STAGE_METRICS = 3;
+    public const int SEAT_STAGE_WEIGHTED_FIT = 4;
     // scalar types
     public const int SEAT_SCALAR_F32 = 1;
     public const int SEAT_SCALAR_F64 = 2;
@@ -139,6 +140,8 @@ namespace Seat.Interop {
     public const uint SEAT_GENERATE_FLOOR_HEIGHT = 16;
     public const uint SEAT_GENERATE_ALLOW_INVALID = 32;
     public const uint SEAT_GENERATE_NO_OPTIMIZE = 64;
+    public const uint SEAT_GENERATE_NO_WEIGHTED_FITTING = 128;
+    public const uint SEAT_GENERATE_GRID_CAGE = 256;
     public const int SEAT_ROW_FEET = 0;
     public const int SEAT_ROW_SHINS = 1;
     public const int SEAT_ROW_THIGHS = 2;
@@ -195,6 +198,20 @@ namespace Seat.Interop {
     public const uint SEAT_OPTIMIZE_REJECTED_SHARE = 5;
     public const uint SEAT_OPTIMIZE_SOLVER_FAILED = 6;
     public const uint SEAT_OPTIMIZE_REJECTED_UNHELD = 7;
+    public const int SEAT_LOAD_SEAT_PAN = 0;
+    public const int SEAT_LOAD_BACK = 1;
+    public const int SEAT_LOAD_FEET = 2;
+    public const int SEAT_LOAD_SHINS = 3;
+    public const int SEAT_LOAD_ARMS = 4;
+    public const int SEAT_LOAD_OTHER = 5;
+    public const int SEAT_LOAD_GROUP_COUNT = 6;
+    public const int SEAT_LOAD_GROUP_CAPACITY = 8;
+    public const uint SEAT_SURFACE_OFF = 0;
+    public const uint SEAT_SURFACE_FITTED = 1;
+    public const uint SEAT_SURFACE_REFITTED = 2;
+    public const uint SEAT_SURFACE_LIMIT = 3;
+    public const uint SEAT_SURFACE_CONTROL_MESH = 4;
+    public const uint SEAT_SURFACE_SKIPPED_BROKEN = 5;
 
     /// <summary>SEAT_ROLE_BIT(role): the bit of a role in a supported_roles mask.</summary>
     public static uint SEAT_ROLE_BIT(int role) {

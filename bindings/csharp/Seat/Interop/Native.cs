@@ -207,9 +207,38 @@ namespace Seat.Interop {
     public static extern int seat_result_copy_extra_faces(seat_result_t result,
                                                           [Out] seat_face_t[] dst, ulong capacity,
                                                           out ulong written);
+    // 0.7.0
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_surface_dims(seat_result_t result, out uint rows,
+                                                      out uint cols);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_surface_vertices(seat_result_t result,
+                                                               [Out] double[] dst, ulong capacity,
+                                                               out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_surface_normals(seat_result_t result,
+                                                              [Out] double[] dst, ulong capacity,
+                                                              out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_surface_quads(seat_result_t result, [Out] uint[] dst,
+                                                            ulong capacity, out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_surface_control_faces(seat_result_t result,
+                                                                    [Out] uint[] dst,
+                                                                    ulong capacity,
+                                                                    out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_surface_locked(seat_result_t result, [Out] byte[] dst,
+                                                             ulong capacity, out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_locked(seat_result_t result, [Out] byte[] dst,
+                                                     ulong capacity, out ulong written);
+    [DllImport(Library, CallingConvention = C)]
+    public static extern int seat_result_copy_surface_pressure(seat_result_t result,
+                                                               [Out] double[] dst, ulong capacity,
+                                                               out ulong written);
     [DllImport(Library, CallingConvention = C)]
     public static extern int seat_result_metrics(seat_result_t result, ref seat_metrics_t metrics);
-    // 0.7.0
     [DllImport(Library, CallingConvention = C)]
     [return:CType("char*")]
     public static extern IntPtr seat_fit_step_name(int step);

@@ -190,6 +190,14 @@ namespace Seat.Interop {
     public double min_base_height;
     public uint optimize_iterations;
     public uint reserved_0_5;
+    // 0.7.0
+    public uint subdivision_levels;
+    public uint fit_iterations;
+    public double fit_smoothing;
+    public double fit_point_weight;
+    public double fit_plane_weight;
+    public double fit_penetration_weight;
+    public double fit_pull_weight;
   }
 
   [StructLayout(LayoutKind.Sequential)]
@@ -264,6 +272,29 @@ namespace Seat.Interop {
     public uint self_intersecting_triangle_pairs;
     public double max_planarity;
     public double max_support_planarity;
+    // 0.7.0: the weighted fitting
+    public uint surface_status;
+    public uint surface_iterations;
+    public uint surface_refits;
+    public uint reserved_0_7b;
+    public double surface_distance_before_m;
+    public double surface_distance_after_m;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = Abi.SEAT_LOAD_GROUP_CAPACITY)]
+    public double[] contact_load_share;
+    public double control_total_support;
+    public double control_supported_weight_share;
+    public double control_penetration_m;
+    public ulong control_penetrating_vertices;
+    public uint control_validity;
+    public uint control_self_intersecting_faces;
+    public double control_contact_load_n;
+    public double control_contact_area_m2;
+    public double control_contact_mean_pressure_pa;
+    public double control_contact_peak_pressure_pa;
+    public double control_contact_sink_m;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = Abi.SEAT_LOAD_GROUP_CAPACITY)]
+    public double[] control_contact_load_share;
+    public double surface_seconds;
   }
 
   // ---- the printable solid (0.7.0)

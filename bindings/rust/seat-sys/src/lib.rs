@@ -188,6 +188,7 @@ abi_consts! {
     SEAT_STAGE_FIT: i32 = 1;
     SEAT_STAGE_OPTIMIZE: i32 = 2;
     SEAT_STAGE_METRICS: i32 = 3;
+    SEAT_STAGE_WEIGHTED_FIT: i32 = 4;
     // scalar types
     SEAT_SCALAR_F32: i32 = 1;
     SEAT_SCALAR_F64: i32 = 2;
@@ -280,6 +281,8 @@ abi_consts! {
     SEAT_GENERATE_FLOOR_HEIGHT: u32 = 16;
     SEAT_GENERATE_ALLOW_INVALID: u32 = 32;
     SEAT_GENERATE_NO_OPTIMIZE: u32 = 64;
+    SEAT_GENERATE_NO_WEIGHTED_FITTING: u32 = 128;
+    SEAT_GENERATE_GRID_CAGE: u32 = 256;
     SEAT_ROW_FEET: i32 = 0;
     SEAT_ROW_SHINS: i32 = 1;
     SEAT_ROW_THIGHS: i32 = 2;
@@ -336,6 +339,20 @@ abi_consts! {
     SEAT_OPTIMIZE_REJECTED_SHARE: u32 = 5;
     SEAT_OPTIMIZE_SOLVER_FAILED: u32 = 6;
     SEAT_OPTIMIZE_REJECTED_UNHELD: u32 = 7;
+    SEAT_LOAD_SEAT_PAN: i32 = 0;
+    SEAT_LOAD_BACK: i32 = 1;
+    SEAT_LOAD_FEET: i32 = 2;
+    SEAT_LOAD_SHINS: i32 = 3;
+    SEAT_LOAD_ARMS: i32 = 4;
+    SEAT_LOAD_OTHER: i32 = 5;
+    SEAT_LOAD_GROUP_COUNT: i32 = 6;
+    SEAT_LOAD_GROUP_CAPACITY: usize = 8;
+    SEAT_SURFACE_OFF: u32 = 0;
+    SEAT_SURFACE_FITTED: u32 = 1;
+    SEAT_SURFACE_REFITTED: u32 = 2;
+    SEAT_SURFACE_LIMIT: u32 = 3;
+    SEAT_SURFACE_CONTROL_MESH: u32 = 4;
+    SEAT_SURFACE_SKIPPED_BROKEN: u32 = 5;
 }
 
 /// Function-like macros of the header and their arity (each is a const fn below).
@@ -498,6 +515,14 @@ abi_structs! {
         pub min_base_height: f64,
         pub optimize_iterations: u32,
         pub reserved_0_5: u32,
+        // 0.7.0
+        pub subdivision_levels: u32,
+        pub fit_iterations: u32,
+        pub fit_smoothing: f64,
+        pub fit_point_weight: f64,
+        pub fit_plane_weight: f64,
+        pub fit_penetration_weight: f64,
+        pub fit_pull_weight: f64,
     }
     pub struct seat_face_t {
         pub kind: i32,
@@ -564,6 +589,27 @@ abi_structs! {
         pub self_intersecting_triangle_pairs: u32,
         pub max_planarity: f64,
         pub max_support_planarity: f64,
+        // 0.7.0: the weighted fitting
+        pub surface_status: u32,
+        pub surface_iterations: u32,
+        pub surface_refits: u32,
+        pub reserved_0_7b: u32,
+        pub surface_distance_before_m: f64,
+        pub surface_distance_after_m: f64,
+        pub contact_load_share: [f64; SEAT_LOAD_GROUP_CAPACITY],
+        pub control_total_support: f64,
+        pub control_supported_weight_share: f64,
+        pub control_penetration_m: f64,
+        pub control_penetrating_vertices: u64,
+        pub control_validity: u32,
+        pub control_self_intersecting_faces: u32,
+        pub control_contact_load_n: f64,
+        pub control_contact_area_m2: f64,
+        pub control_contact_mean_pressure_pa: f64,
+        pub control_contact_peak_pressure_pa: f64,
+        pub control_contact_sink_m: f64,
+        pub control_contact_load_share: [f64; SEAT_LOAD_GROUP_CAPACITY],
+        pub surface_seconds: f64,
     }
     // 0.7.0: the printable solid
     pub struct seat_solid_params_t {
@@ -658,6 +704,24 @@ abi_functions! {
                                         capacity: u64, written: *mut u64) -> seat_status_t;
     pub fn seat_result_copy_extra_faces(result: *const seat_result_t, dst: *mut seat_face_t,
                                         capacity: u64, written: *mut u64) -> seat_status_t;
+    // 0.7.0
+    pub fn seat_result_surface_dims(result: *const seat_result_t, rows: *mut u32, cols: *mut u32)
+        -> seat_status_t;
+    pub fn seat_result_copy_surface_vertices(result: *const seat_result_t, dst: *mut f64,
+                                             capacity: u64, written: *mut u64) -> seat_status_t;
+    pub fn seat_result_copy_surface_normals(result: *const seat_result_t, dst: *mut f64,
+                                            capacity: u64, written: *mut u64) -> seat_status_t;
+    pub fn seat_result_copy_surface_quads(result: *const seat_result_t, dst: *mut u32,
+                                          capacity: u64, written: *mut u64) -> seat_status_t;
+    pub fn seat_result_copy_surface_control_faces(result: *const seat_result_t, dst: *mut u32,
+                                                  capacity: u64, written: *mut u64)
+        -> seat_status_t;
+    pub fn seat_result_copy_surface_locked(result: *const seat_result_t, dst: *mut u8,
+                                           capacity: u64, written: *mut u64) -> seat_status_t;
+    pub fn seat_result_copy_locked(result: *const seat_result_t, dst: *mut u8, capacity: u64,
+                                   written: *mut u64) -> seat_status_t;
+    pub fn seat_result_copy_surface_pressure(result: *const seat_result_t, dst: *mut f64,
+                                             capacity: u64, written: *mut u64) -> seat_status_t;
     pub fn seat_result_metrics(result: *const seat_result_t, metrics: *mut seat_metrics_t)
         -> seat_status_t;
     // 0.7.0

@@ -40,7 +40,10 @@ fn manikin_seat() {
     let body = manikin(&mut ctx, sys::SEAT_POSE_UPRIGHT);
     let seat = ctx.generate(&body, None, &GenerateParams::default()).unwrap();
     let m = check_seat(&seat);
-    assert_eq!(seat.grid_dims().unwrap(), (11, 7)); // 3 x 7 with border and ground rings
+    // 3 x 7 with border and ground rings, refined once as the weighted
+    // fitting's control mesh
+    assert_eq!(m.surface_status, sys::SEAT_SURFACE_FITTED);
+    assert_eq!(seat.grid_dims().unwrap(), (22, 14));
     assert_eq!((m.rows, m.validity, m.penetrating_vertices), (7, 0, 0));
     assert_eq!(m.optimize_status, sys::SEAT_OPTIMIZE_APPLIED);
     assert!(m.supported_weight_share > 0.5 && m.supported_weight_share < 0.95);
@@ -53,8 +56,8 @@ fn manikin_seat() {
     assert!(seat.extra_quads().unwrap().is_empty()); // the advanced model has none
     let again = ctx.generate(&body, None, &GenerateParams::default()).unwrap();
     assert_eq!(again.vertices().unwrap(), seat.vertices().unwrap()); // deterministic
-    let mut reused = vec![[0.0; 3]; 96];
-    assert_eq!(again.vertices_into(&mut reused).unwrap(), 96);
+    let mut reused = vec![[0.0; 3]; 23 * 15];
+    assert_eq!(again.vertices_into(&mut reused).unwrap(), 23 * 15);
     assert_eq!(reused, seat.vertices().unwrap());
     let err = again.vertices_into(&mut reused[..10]).unwrap_err();
     assert_eq!(err.status(), sys::SEAT_ERR_BUFFER_TOO_SMALL);
@@ -135,9 +138,11 @@ fn progress_reports_every_stage_in_order() {
         ControlFlow::Continue(())
     })
     .unwrap();
-    let stages: Vec<i32> = seen.iter().map(|s| s.0).collect();
+    // the order they run in: the weighted fitting (4) before the metrics (3)
+    let order = [0, 1, 2, 4, 3];
+    let stages: Vec<i32> = seen.iter().map(|s| order[s.0 as usize]).collect();
     assert!(stages.windows(2).all(|w| w[0] <= w[1]));
-    for stage in 0..=sys::SEAT_STAGE_METRICS {
+    for stage in 0..=sys::SEAT_STAGE_WEIGHTED_FIT {
         let f: Vec<f64> = seen.iter().filter(|s| s.0 == stage).map(|s| s.1).collect();
         assert!(f.windows(2).all(|w| w[0] <= w[1]), "stage {stage}");
         assert_eq!((f[0], *f.last().unwrap()), (0.0, 1.0), "stage {stage}");

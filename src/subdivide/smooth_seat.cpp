@@ -1,0 +1,132 @@
+// The weighted-fitting stage (docs/subdivide.md).
+#include "subdivide/smooth_seat.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace seat {
+namespace {
+
+// A refit multiplies the thin plate by up to kRaise around a broken quad,
+// falling off over kRaiseReach cage steps, and the penalty of a cut vertex
+// by kPenaltyRaise (docs/subdivide.md, "Never a broken surface").
+constexpr double kRaise = 4.0, kPenaltyRaise = 10.0;
+constexpr double kRaiseReach = 2.0;
+constexpr double kMaxScale = 1e4;
+
+uint32_t per_face(uint32_t levels, bool refined) {
+  const uint32_t left = refined ? (levels > 0 ? levels - 1 : 0) : levels;
+  return 1u << left;
+}
+
+SmoothSurface sample_surface(const ControlCage& cage, const SurfaceSampler& sampler,
+                             const std::vector<Eigen::Vector3d>& x) {
+  SmoothSurface s;
+  SeatGrid& m = s.mesh;
+  m.rows = sampler.rows();
+  m.cols = sampler.cols();
+  m.structure = cage.grid.structure;
+  m.fitted_rows = cage.grid.fitted_rows;
+  m.floor_z = cage.grid.floor_z;
+  sampler.evaluate(x, m.vertices, s.normals);
+  m.faces.resize(size_t{m.rows} * m.cols);
+  s.control_face.resize(m.faces.size());
+  for (uint32_t q = 0; q < m.faces.size(); ++q) {
+    const uint32_t face = sampler.quad(q).face;
+    s.control_face[q] = face;
+    m.faces[q] = cage.grid.faces[face];
+    m.faces[q].plane = -1;  // a curved face has no fitted plane
+  }
+  s.locked.assign(m.vertices.size(), 1);
+  const SparseRows& a = sampler.position();
+  for (Eigen::Index k = 0; k < a.outerSize(); ++k)
+    for (SparseRows::InnerIterator it(a, k); it; ++it)
+      if (!cage.locked[it.col()]) s.locked[k] = 0;
+  return s;
+}
+
+}  // namespace
+
+SmoothSurface control_mesh_surface(const SeatGrid& grid) {
+  SmoothSurface s;
+  s.mesh = grid;
+  s.mesh.detached.clear();
+  s.normals.assign(grid.vertices.size(), Eigen::Vector3d::Zero());
+  for (uint32_t r = 0; r < grid.rows; ++r) {
+    for (uint32_t c = 0; c < grid.cols; ++c) {
+      const std::array<uint32_t, 4> q = grid.quad(r, c);
+      const Eigen::Vector3d n = (grid.vertices[q[2]] - grid.vertices[q[0]])
+                                    .cross(grid.vertices[q[3]] - grid.vertices[q[1]]);
+      for (uint32_t v : q) s.normals[v] += n;
+      s.control_face.push_back(r * grid.cols + c);
+    }
+  }
+  for (Eigen::Vector3d& n : s.normals)
+    if (n.norm() > 0) n.normalize();
+  s.locked = outer_ring(grid);
+  bool ground = false;
+  for (const GridFace& f : grid.faces) ground = ground || f.kind == SEAT_FACE_GROUND;
+  if (!ground) s.locked.assign(grid.vertices.size(), 0);
+  return s;
+}
+
+SmoothSeatFitter::SmoothSeatFitter(const SeatGrid& grid, const FitBody& body,
+                                   const SubdivideSettings& settings)
+    : cage_(make_control_cage(grid, settings.refine_cage)),
+      sampler_(cage_.grid.rows, cage_.grid.cols,
+               per_face(settings.levels, cage_.grid.rows != grid.rows)),
+      system_(sampler_, cage_.locked),
+      body_(body),
+      settings_(settings) {
+  scales_.smoothing.assign(cage_.grid.vertices.size(), 1.0);
+  scales_.penetration.assign(body.positions->size(), 1.0);
+}
+
+CageFit SmoothSeatFitter::fit() {
+  const bool refit = !last_.empty();
+  const uint32_t iterations = refit ? std::max(2u, settings_.iterations / 2) : settings_.iterations;
+  CageFit out = fit_cage(cage_, sampler_, system_, body_, settings_, scales_,
+                         refit ? &last_ : nullptr, iterations);
+  if (!out.cancelled && !out.solver_failed) last_ = out.vertices;
+  return out;
+}
+
+SeatGrid SmoothSeatFitter::cage_at(const std::vector<Eigen::Vector3d>& x) const {
+  SeatGrid g = cage_.grid;
+  g.vertices = x;
+  return g;
+}
+
+SmoothSurface SmoothSeatFitter::surface(const std::vector<Eigen::Vector3d>& x) const {
+  return sample_surface(cage_, sampler_, x);
+}
+
+// The raise falls off smoothly with the distance (in cage steps) from a
+// broken quad's control face: a raise confined to the patches of the broken
+// quads leaves a step in the stiffness that folds the surface beside them.
+void SmoothSeatFitter::raise(const std::vector<uint32_t>& quads,
+                             const std::vector<uint32_t>& cut_vertices) {
+  const SeatGrid& g = cage_.grid;
+  std::vector<double> bump(g.vertices.size(), 0.0);
+  for (uint32_t q : quads) {
+    if (q >= size_t{sampler_.rows()} * sampler_.cols()) continue;
+    const uint32_t face = sampler_.quad(q).face;
+    const double fr = face / g.cols + 0.5, fc = face % g.cols + 0.5;
+    for (uint32_t r = 0; r <= g.rows; ++r)
+      for (uint32_t c = 0; c <= g.cols; ++c) {
+        const double dr = (r - fr) / kRaiseReach, dc = (c - fc) / kRaiseReach;
+        const uint32_t v = g.vertex_index(r, c);
+        bump[v] = std::max(bump[v], std::exp(-0.5 * (dr * dr + dc * dc)));
+      }
+  }
+  for (size_t v = 0; v < bump.size(); ++v)
+    scales_.smoothing[v] = std::min(scales_.smoothing[v] * (1 + (kRaise - 1) * bump[v]), kMaxScale);
+  for (uint32_t v : cut_vertices)
+    if (v < scales_.penetration.size())
+      scales_.penetration[v] = std::min(scales_.penetration[v] * kPenaltyRaise, kMaxScale);
+}
+
+}  // namespace seat
