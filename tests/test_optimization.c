@@ -467,9 +467,9 @@ static void progress_reports_every_stage_in_order(void** state) {
   seat_body_destroy(body);
 }
 
-/* The planar solve (docs/optimize.md, "Planarity") runs after the metrics
-   stage began: it holds that stage's bar rather than reporting the
-   optimisation again. reclined_110 m1.95/100 takes it. */
+/* The planar solve (docs/optimize.md, "Planarity") runs after the first
+   solve's bar is full: it holds that bar, and the weighted fitting and the
+   metrics follow in order. reclined_110 m1.95/100 takes it. */
 static void planar_solve_keeps_the_stages_in_order(void** state) {
   seat_context_t* ctx = *state;
   seat_manikin_params_t mp;
@@ -483,12 +483,17 @@ static void planar_solve_keeps_the_stages_in_order(void** state) {
   memset(&log, 0, sizeof log);
   log.cancel_at_stage = -1;
   assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
-  grid g = generate(ctx, body, NULL);
+  grid g;
+  expect_status(ctx, try_generate_with(ctx, body, NULL, 1, &g), SEAT_OK, NULL);
   assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
-  assert_true(g.m.max_support_planarity <= 0.01); /* the planar solve gave it */
   assert_true(log.count > 8 && log.count < 256);
   check_reports_in_order(&log);
   free(g.v);
+  /* the planar solve gave its control mesh (the seat before the weighted
+     fitting, whose own faces are the smooth surface's) */
+  grid control = generate(ctx, body, NULL);
+  assert_true(control.m.max_support_planarity <= 0.01);
+  free(control.v);
   seat_body_destroy(body);
 }
 
