@@ -50,4 +50,13 @@ std::vector<T> copy_checked(const std::vector<T>& from, const Progress& progress
   return v;
 }
 
+// Frees v now, then a cancel point: freeing a large block of touched memory
+// costs about 0.3 ms a megabyte on these machines, so a scope that ends by
+// freeing several would be a stretch without a cancel point of its own.
+template <class T>
+void release_checked(std::vector<T>& v, const Progress& progress) {
+  std::vector<T>().swap(v);
+  progress.check();
+}
+
 }  // namespace seat

@@ -258,11 +258,13 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   const FitInputs in = make_fit_inputs(body, importance, softness, s, progress);
   ForearmPlane arm;
   Refusal why;
-  const bool fitted = fit_forearm_plane(body, in, s, side, arm, why) &&
-                      armrest_rectangle(arm, s.supporting_distance, side, out.corners, why) &&
-                      trim_to_clear_seat(grid, side, out.corners, why) &&
-                      !cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance,
-                                       side, progress, why);
+  bool fitted = fit_forearm_plane(body, in, s, side, arm, why);
+  progress.check();  // the forearm's segment is freed, the rectangle a pass over it
+  fitted = fitted && armrest_rectangle(arm, s.supporting_distance, side, out.corners, why) &&
+           trim_to_clear_seat(grid, side, out.corners, why) &&
+           !cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance, side, progress,
+                            why);
+  progress.check();
   if (!fitted) {
     out.code = why.code;
     out.reason = why.words;

@@ -11,7 +11,9 @@ FitInputs make_fit_inputs(const PosedBody& body, const std::vector<double>& impo
                           const Progress& progress) {
   FitInputs in;
   double largest = 0;
-  for (double w : importance) {
+  for (size_t v = 0; v < importance.size(); ++v) {
+    progress.check_every(v);
+    const double w = importance[v];
     largest = std::max(largest, w);
     in.total_importance += w;
   }

@@ -25,7 +25,10 @@ DualProblem make_problem(const SupportCandidates& candidates, const ImportanceSe
   problem.pyramid = make_pyramid(s.frictionless, s.friction_edges, s.friction_mu);
   problem.weight.reserve(candidates.points.size());
   double total = 0;
-  for (const SupportPoint& p : candidates.points) total += p.stiffness * p.area;
+  for (size_t i = 0; i < candidates.points.size(); ++i) {
+    progress.check_every(i);
+    total += candidates.points[i].stiffness * candidates.points[i].area;
+  }
   for (const SupportPoint& p : candidates.points) {
     progress.check_every(problem.weight.size());
     problem.weight.push_back(p.stiffness * p.area / total / problem.pyramid.edges);
@@ -91,8 +94,8 @@ void add_role_loads(const PosedBody& body, const ImportanceSettings& s, size_t v
 ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSettings& s,
                                      const Progress& progress) {
   SupportCandidates candidates = select_support_candidates(body, s, progress);
-  const DualProblem problem = make_problem(candidates, s, body.stats.mass_kg * kGravity, progress);
-  const DualSolution solution = solve_equilibrium_dual(problem, s.max_iterations);
+  DualProblem problem = make_problem(candidates, s, body.stats.mass_kg * kGravity, progress);
+  DualSolution solution = solve_equilibrium_dual(problem, s.max_iterations);
 
   const size_t n = body.positions.size();
   ImportanceMap map;
@@ -133,10 +136,16 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
   // Activations within rounding of zero (a vertical wall under a purely
   // vertical load, say) count as unloaded.
   double largest = 0;
-  for (double a : activation) largest = std::max(largest, a);
+  for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
+    largest = std::max(largest, activation[v]);
+  }
   const double zero = kNumericalZero * largest;
-  for (double& a : activation) a -= zero;
-  for (size_t v = 0; v < n; ++v) sum.loaded_vertices += candidate[v] && activation[v] > 0;
+  for (size_t v = 0; v < n; ++v) {
+    progress.check_every(v);
+    activation[v] -= zero;
+    sum.loaded_vertices += candidate[v] && activation[v] > 0;
+  }
   sum.force_residual = (force_sum - Eigen::Vector3d(0, 0, sum.body_weight)).norm();
   sum.torque_residual = torque_sum.norm();
   sum.friction_share = magnitude > 0 ? tangential / magnitude : 0.0;
@@ -144,6 +153,12 @@ ImportanceMap compute_importance_map(const PosedBody& body, const ImportanceSett
   sum.mean_pressure = sum.loaded_area > 0 ? sum.total_normal_force / sum.loaded_area : 0.0;
   map.importance =
       copy_checked(s.host_importance.empty() ? map.pressure : s.host_importance, progress);
+  // The stage's largest arrays, freed one at a time between cancel points
+  // rather than together on the return (docs/cancel.md, "Fresh memory").
+  release_checked(candidates.points, progress);
+  release_checked(solution.points, progress);
+  release_checked(problem.weight, progress);
+  release_checked(activation, progress);
   map.vertex_area = std::move(candidates.vertex_area);
   map.vertex_stiffness = std::move(candidates.vertex_stiffness);
   return map;

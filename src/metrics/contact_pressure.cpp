@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 
+#include "core/checked_fill.h"
 #include "core/error.h"
 
 namespace seat {
@@ -28,9 +29,11 @@ std::array<double, 3> barycentric(const Eigen::Vector3d& p, const Eigen::Vector3
 }  // namespace
 
 std::vector<double> body_contact_pressure(const std::vector<BedContact>& contacts,
-                                          size_t body_vertices) {
-  std::vector<double> pressure(body_vertices, 0.0);
-  for (const BedContact& c : contacts) {
+                                          size_t body_vertices, const Progress& progress) {
+  std::vector<double> pressure = filled_checked(body_vertices, 0.0, progress);
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    progress.check_every(i);
+    const BedContact& c = contacts[i];
     if (c.vertex >= body_vertices)
       fail(SEAT_ERR_INTERNAL, "contact pressure: vertex %u of %zu", c.vertex, body_vertices);
     pressure[c.vertex] = c.pressure;
@@ -39,9 +42,12 @@ std::vector<double> body_contact_pressure(const std::vector<BedContact>& contact
 }
 
 std::vector<double> splat_contact_pressure(const std::vector<BedContact>& contacts,
-                                           const SeatSurface& surface, size_t seat_vertices) {
+                                           const SeatSurface& surface, size_t seat_vertices,
+                                           const Progress& progress) {
   std::vector<double> force(seat_vertices, 0.0), area(seat_vertices, 0.0);
-  for (const BedContact& c : contacts) {
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    progress.check_every(i);
+    const BedContact& c = contacts[i];
     const std::array<uint32_t, 3>& t = surface.corners(c.triangle);
     const std::array<double, 3> w =
         barycentric(c.point, surface.vertex(t[0]), surface.vertex(t[1]), surface.vertex(t[2]));

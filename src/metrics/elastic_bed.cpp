@@ -296,7 +296,7 @@ struct Linearisation {
 // U(xi), its gradient and its (semismooth) Hessian. The Hessian's blocks
 // sum w m m^T, w q m^T and w q q^T: 21 products a spring instead of 36.
 Linearisation potential(const std::vector<Spring>& springs, double weight, const Vector6d& xi,
-                        const BedMode& mode) {
+                        const BedMode& mode, const Progress& progress) {
   Linearisation l;
   // -M g . t with g = (0, 0, -9.81), less the external loads' work
   const double work = mode.force.dot(xi.head<3>()) + mode.torque.dot(xi.tail<3>());
@@ -307,7 +307,9 @@ Linearisation potential(const std::vector<Spring>& springs, double weight, const
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   double mm[6] = {0, 0, 0, 0, 0, 0}, qq[6] = {0, 0, 0, 0, 0, 0};
   Eigen::Matrix3d qm = Eigen::Matrix3d::Zero();
-  for (const Spring& sp : springs) {
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    const Spring& sp = springs[i];
     const double delta = -sp.d - sp.m.dot(t) - sp.q.dot(theta);
     if (delta <= 0) continue;
     const double wd = sp.w * delta;
@@ -371,7 +373,9 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
   // The all-active diagonal: the scale of each direction's stiffness, in its
   // own units (N/m for translations, N m for rotations).
   Vector6d scale = Vector6d::Zero();
-  for (const Spring& sp : springs) {
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    const Spring& sp = springs[i];
     Vector6d a;
     a << sp.m, sp.q;
     scale += sp.w * a.cwiseAbs2();
@@ -381,7 +385,7 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
   scale.array() += kFreeFloor * largest;
   progress.check();
 
-  Linearisation now = potential(springs, weight, out.xi, mode);
+  Linearisation now = potential(springs, weight, out.xi, mode, progress);
   while (out.iterations < s.max_newton_iterations) {
     progress.check();
     if (balanced(now.g, weight, kTolerance)) {
@@ -411,7 +415,7 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
     if (-slope < kRoundingGain * now.scale) {
       // Below U's rounding: keep the full step only if it reduces the
       // imbalance; otherwise this is as balanced as doubles allow.
-      const Linearisation trial = potential(springs, weight, out.xi + step, mode);
+      const Linearisation trial = potential(springs, weight, out.xi + step, mode, progress);
       if (trial.g.norm() < now.g.norm()) {
         out.xi += step;
         now = trial;
@@ -422,7 +426,8 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
       // nearly always accepted, and then they serve the next iteration.
       double alpha = 1.0;
       for (int halving = 0; halving < kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
-        const Linearisation trial = potential(springs, weight, out.xi + alpha * step, mode);
+        const Linearisation trial =
+            potential(springs, weight, out.xi + alpha * step, mode, progress);
         if (trial.u <= now.u + kArmijo * alpha * slope) {
           out.xi += alpha * step;
           now = trial;
@@ -443,12 +448,16 @@ PassOutcome minimise(const std::vector<Spring>& springs, double weight, const Po
 // What the springs carry at xi: the metrics, and the imbalance left in the
 // motions the body may take (friction takes up the held ones).
 void report(const std::vector<Spring>& springs, double weight, const Vector6d& xi,
-            const BedMode& mode, ElasticBedResult& out, double& force_residual,
-            double& torque_residual) {
+            const BedMode& mode, const Progress& progress, ElasticBedResult& out,
+            double& force_residual, double& torque_residual) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   out.load = out.area = out.peak_pressure = 0;
   out.contacts.clear();
-  for (const Spring& sp : springs) {
+  // Reserved, not grown: a grown array is copied in one piece (docs/cancel.md).
+  out.contacts.reserve(springs.size());
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    const Spring& sp = springs[i];
     const double delta = penetration(sp, xi);
     if (delta <= 0) continue;
     const double p = sp.k * delta;
@@ -474,10 +483,12 @@ Eigen::Vector3d body_point(const Spring& sp) { return sp.point + sp.d * sp.m; }
 // Where friction holds the body: the centre of pressure of the springs
 // loaded at the pass's start, or, with none loaded yet (a body above the
 // seat), of the body points within 1 cm of the nearest, by stiffness.
-Eigen::Vector3d pivot_of(const std::vector<Spring>& springs) {
+Eigen::Vector3d pivot_of(const std::vector<Spring>& springs, const Progress& progress) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double weights = 0, nearest = std::numeric_limits<double>::infinity();
-  for (const Spring& sp : springs) {
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    const Spring& sp = springs[i];
     if (sp.d < 0) {
       sum += -sp.d * sp.w * body_point(sp);
       weights += -sp.d * sp.w;
@@ -485,7 +496,9 @@ Eigen::Vector3d pivot_of(const std::vector<Spring>& springs) {
     nearest = std::min(nearest, sp.d);
   }
   if (weights > 0) return sum / weights;
-  for (const Spring& sp : springs) {
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    const Spring& sp = springs[i];
     if (sp.d > nearest + 0.01) continue;
     sum += sp.w * body_point(sp);
     weights += sp.w;
@@ -495,8 +508,8 @@ Eigen::Vector3d pivot_of(const std::vector<Spring>& springs) {
 
 // Without friction the body turns about its centre of mass.
 Eigen::Vector3d pivot_for(Grip grip, const Eigen::Vector3d& centre,
-                          const std::vector<Spring>& springs) {
-  return grip == Grip::kNone ? centre : pivot_of(springs);
+                          const std::vector<Spring>& springs, const Progress& progress) {
+  return grip == Grip::kNone ? centre : pivot_of(springs, progress);
 }
 
 // With friction the body turns about the pivot, not about its centre of
@@ -505,13 +518,16 @@ Eigen::Vector3d pivot_for(Grip grip, const Eigen::Vector3d& centre,
 // pushes there with mu M g along `slip` (friction's direction on the body);
 // either way it holds the turn about the vertical.
 BedMode grip_about(Grip grip, const Eigen::Vector3d& pivot, const Eigen::Vector3d& centre,
-                   double weight, double mu, const Eigen::Vector3d& slip,
+                   double weight, double mu, const Eigen::Vector3d& slip, const Progress& progress,
                    std::vector<Spring>& springs) {
   BedMode mode;
   if (grip == Grip::kNone) return mode;
   mode.free << (grip == Grip::kSlip ? 1 : 0), (grip == Grip::kSlip ? 1 : 0), 1, 1, 1, 0;
   const Eigen::Vector3d arm = centre - pivot;
-  for (Spring& sp : springs) sp.q += arm.cross(sp.m);
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    springs[i].q += arm.cross(springs[i].m);
+  }
   mode.torque = arm.cross(Eigen::Vector3d(0, 0, -weight));
   if (grip == Grip::kSlip) mode.force = mu * weight * slip;
   return mode;
@@ -530,10 +546,12 @@ struct Friction {
 };
 
 Friction friction_needed(const std::vector<Spring>& springs, const Vector6d& xi,
-                         const Eigen::Vector3d& pivot, double mu) {
+                         const Eigen::Vector3d& pivot, double mu, const Progress& progress) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   double turn = 0, lever = 0;
-  for (const Spring& sp : springs) {
+  for (size_t i = 0; i < springs.size(); ++i) {
+    progress.check_every(i);
+    const Spring& sp = springs[i];
     const double f = sp.w * penetration(sp, xi);
     if (f <= 0) continue;
     force += f * sp.m;
@@ -579,20 +597,23 @@ ElasticBedResult settle_passes(const BedInput& in, double weight, Grip grip,
     std::vector<Spring> springs =
         pass == 0 ? first_springs(in) : later_springs(in, pose, step, settings.later_band, track);
     const Eigen::Vector3d centre = in.centre + pose.translation;
-    const Eigen::Vector3d pivot = pivot_for(grip, centre, springs);
-    const BedMode mode = grip_about(grip, pivot, centre, weight, settings.friction, slip, springs);
+    const Eigen::Vector3d pivot = pivot_for(grip, centre, springs, in.progress);
+    const BedMode mode =
+        grip_about(grip, pivot, centre, weight, settings.friction, slip, in.progress, springs);
     const PassOutcome o = minimise(springs, weight, pose, mode, settings, in.progress);
     ++out.passes;
     out.iterations += o.iterations;
     out.springs = springs.size();
     out.held = o.held;
     out.ran_away = o.ran_away;
-    report(springs, weight, o.xi, mode, out, out.force_residual, out.torque_residual);
-    if (grip != Grip::kNone) friction = friction_needed(springs, o.xi, pivot, settings.friction);
+    report(springs, weight, o.xi, mode, in.progress, out, out.force_residual, out.torque_residual);
+    if (grip != Grip::kNone)
+      friction = friction_needed(springs, o.xi, pivot, settings.friction, in.progress);
     step = about_centre(o.xi, pivot, centre);
     // Move the body by the motion found: x' = c' + t + R(theta) (x - c').
     pose.translation += step.head<3>();
     pose.rotation = rotation_of(step.tail<3>()) * pose.rotation;
+    release_checked(springs, in.progress);
     const bool still = step.head<3>().norm() < kStill && step.tail<3>().norm() < kStill;
     if (!o.held || still) break;
   }
@@ -600,20 +621,31 @@ ElasticBedResult settle_passes(const BedInput& in, double weight, Grip grip,
   out.friction_share = grip == Grip::kNone ? 0.0 : friction.share;
   out.slid = grip == Grip::kSlip;
   // A later pass lists the vertices it measured far from their cell last.
-  std::sort(out.contacts.begin(), out.contacts.end(),
-            [](const BedContact& a, const BedContact& b) { return a.vertex < b.vertex; });
+  // Each vertex has one spring at most, so the order is the same whichever
+  // sort makes it; mostly it already holds, and a check costs less.
+  const auto by_vertex = [](const BedContact& a, const BedContact& b) {
+    return a.vertex < b.vertex;
+  };
+  in.progress.check();
+  if (!std::is_sorted(out.contacts.begin(), out.contacts.end(), by_vertex))
+    std::sort(out.contacts.begin(), out.contacts.end(), by_vertex);
   out.translation = pose.translation;
   out.rotation = angle_of(pose.rotation);
   out.sink = 0.0 - pose.translation.z();  // +0 when nothing moved
   if (settings.measure_final_residual) {
     std::vector<Spring> springs = later_springs(in, pose, step, settings.later_band, track);
     const Eigen::Vector3d centre = in.centre + pose.translation;
-    const BedMode mode = grip_about(grip, pivot_for(grip, centre, springs), centre, weight,
-                                    settings.friction, slip, springs);
+    const BedMode mode = grip_about(grip, pivot_for(grip, centre, springs, in.progress), centre,
+                                    weight, settings.friction, slip, in.progress, springs);
     ElasticBedResult scratch;
-    report(springs, weight, Vector6d::Zero(), mode, scratch, out.final_force_residual,
+    report(springs, weight, Vector6d::Zero(), mode, in.progress, scratch, out.final_force_residual,
            out.final_torque_residual);
+    release_checked(springs, in.progress);
+    release_checked(scratch.contacts, in.progress);
   }
+  release_checked(track.signed_low, in.progress);
+  release_checked(track.clear, in.progress);
+  release_checked(track.lever, in.progress);
   return out;
 }
 

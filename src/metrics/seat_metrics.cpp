@@ -199,8 +199,9 @@ SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const
       settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
                             in.weight, surface, proximity, bed_settings, progress);
   record_contact(bed, m);
-  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
-  m.grid_contact_pressure = splat_contact_pressure(bed.contacts, surface, grid.vertices.size());
+  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size(), progress);
+  m.grid_contact_pressure =
+      splat_contact_pressure(bed.contacts, surface, grid.vertices.size(), progress);
   return m;
 }
 
