@@ -259,7 +259,7 @@ ArmrestFit fit_armrest(const PosedBody& body, const std::vector<double>& importa
   ForearmPlane arm;
   Refusal why;
   bool fitted = fit_forearm_plane(body, in, s, side, arm, why);
-  progress.check();  // the forearm's segment is freed, the rectangle a pass over it
+  progress.check();  // between the plane search and the rectangle
   fitted = fitted && armrest_rectangle(arm, s.supporting_distance, side, out.corners, why) &&
            trim_to_clear_seat(grid, side, out.corners, why) &&
            !cuts_other_part(body, arm.fit.plane, out.corners, s.supporting_distance, side, progress,

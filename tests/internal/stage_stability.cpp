@@ -3,7 +3,8 @@
 // its pelvis (or moved) inside the library's frame, and each stage is run on
 // both bodies; each line gives the largest move of the stage's output taken
 // back into the body's frame, over the motion's size.
-//   stage_stability POSE [female stature mass] [degrees|-tMETRES] [--same-importance]
+//   stage_stability POSE [female stature mass] [degrees|-tMETRES|-nMETRES] [--same-importance]
+//                   [--through-body]
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +39,8 @@ struct Motion {
 };
 
 double noise_amplitude = 0;
+// --through-body: the importance map without self-cover (SEAT_IMPORTANCE_THROUGH_BODY).
+bool through_body = false;
 // No host: nothing reports, nothing cancels.
 const seat::Progress kNone;
 
@@ -101,6 +104,7 @@ Run prepare(const PosedBody& body) {
   r.body = body;
   seat_importance_params_t ip;
   seat_importance_params_init(&ip);
+  if (through_body) ip.flags |= SEAT_IMPORTANCE_THROUGH_BODY;
   r.map = seat::compute_importance_map(body, seat::validate_importance_params(ip, body), kNone);
   seat_generate_params_t gp;
   seat_generate_params_init(&gp);
@@ -188,7 +192,11 @@ int main(int argc, char** argv) {
     in.mass_kg = std::atof(argv[4]);
   }
   const std::string amount = argc >= 6 ? argv[5] : "0.001";
-  const bool same_importance = argc >= 7 && std::strcmp(argv[6], "--same-importance") == 0;
+  bool same_importance = false;
+  for (int i = 6; i < argc; ++i) {
+    same_importance = same_importance || std::strcmp(argv[i], "--same-importance") == 0;
+    through_body = through_body || std::strcmp(argv[i], "--through-body") == 0;
+  }
   const PosedBody base = seat::make_manikin(in);
   Motion m;
   for (const seat::Joint& j : base.joints)
