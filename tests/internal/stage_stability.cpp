@@ -4,7 +4,7 @@
 // both bodies; each line gives the largest move of the stage's output taken
 // back into the body's frame, over the motion's size.
 //   stage_stability POSE [female stature mass] [degrees|-tMETRES|-nMETRES] [--same-importance]
-//                   [--through-body]
+//                   [--through-body] [--keep-normals]
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +41,8 @@ struct Motion {
 double noise_amplitude = 0;
 // --through-body: the importance map without self-cover (SEAT_IMPORTANCE_THROUGH_BODY).
 bool through_body = false;
+// --keep-normals: noise on the positions only (the normals the body's own).
+bool keep_normals = false;
 // No host: nothing reports, nothing cancels.
 const seat::Progress kNone;
 
@@ -62,7 +64,7 @@ PosedBody moved(const PosedBody& body, Motion& m) {
     out.normals[i] = m.rotation * body.normals[i];
     m.size = std::max(m.size, (out.positions[i] - body.positions[i]).norm());
   }
-  if (noise_amplitude > 0) {
+  if (noise_amplitude > 0 && !keep_normals) {
     out.normals = seat::area_weighted_normal_sums(out.positions, out.triangles);
     for (Eigen::Vector3d& n : out.normals) n.normalize();
   }
@@ -196,6 +198,7 @@ int main(int argc, char** argv) {
   for (int i = 6; i < argc; ++i) {
     same_importance = same_importance || std::strcmp(argv[i], "--same-importance") == 0;
     through_body = through_body || std::strcmp(argv[i], "--through-body") == 0;
+    keep_normals = keep_normals || std::strcmp(argv[i], "--keep-normals") == 0;
   }
   const PosedBody base = seat::make_manikin(in);
   Motion m;
