@@ -280,10 +280,14 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
 
   /* The smooth search lands each plane on its basin's optimum whatever the
      seed (docs/template.md, "Smooth search"); a seed counts only where a
-     sample leads to a better optimum, as on the high stool. */
-  static const int32_t kPoses[] = {
-      SEAT_POSE_HIGH_STOOL_DANGLING, SEAT_POSE_UPRIGHT,      SEAT_POSE_SLOUCHED,
-      SEAT_POSE_ASYMMETRIC_LEGS,     SEAT_POSE_CROSSED_LEGS, SEAT_POSE_ANKLE_ON_KNEE};
+     sample leads to a better optimum. Since the parent row's plane is a
+     start of its own, the high stool's seat no longer depends on the seed;
+     the kneeling seat of feet_tucked_under still does, so it comes first (the
+     quick runs take two poses). */
+  static const int32_t kPoses[] = {SEAT_POSE_FEET_TUCKED_UNDER, SEAT_POSE_HIGH_STOOL_DANGLING,
+                                   SEAT_POSE_UPRIGHT,           SEAT_POSE_SLOUCHED,
+                                   SEAT_POSE_ASYMMETRIC_LEGS,   SEAT_POSE_CROSSED_LEGS,
+                                   SEAT_POSE_ANKLE_ON_KNEE};
   const int quick = seat_test_quick();
   const size_t poses = quick ? 2 : sizeof kPoses / sizeof kPoses[0];
   const uint64_t seeds = quick ? 3 : 5;

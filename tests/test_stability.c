@@ -123,9 +123,55 @@ static void small_motions_move_the_seat_a_little(void** state) {
   }
 }
 
+/* SplitMix64 (Steele, Lea & Flood 2014), to [-1, 1): the noise of
+   `seat bench-stability`. */
+static double noise(uint64_t* state) {
+  uint64_t z = (*state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return 2.0 * (double)(z >> 11) / 9007199254740992.0 - 1.0;
+}
+
+/* 1 um of noise on every vertex of the manikin upright (1.75 m, 75 kg, its
+   default resolution) moves no seat coordinate by more than ten times the
+   largest body move, and flips no decision. Before the parent row's plane
+   became a start of the smooth search (docs/stability.md, "Noise, traced
+   again") it moved one by 37.9 mm, 2.2e4 times: a back row's better
+   optimum, parallel to its parent's plane, was found only when RANSAC's
+   winning sample fell into it, which the noise decided. */
+static void noise_on_every_vertex_moves_the_seat_a_little(void** state) {
+  seat_context_t* ctx = *state;
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  body_arrays base = ba_manikin(ctx, SEAT_POSE_UPRIGHT, 0, 1.75, 75, p.target_vertices);
+  seat_body_t* body = ba_create(ctx, &base, 0, 0, 0);
+  seat_copy ref = ba_seat(ctx, body, NULL);
+  seat_body_destroy(body);
+  body_arrays noisy = ba_copy(&base);
+  uint64_t seed = 0x5eed;
+  for (uint64_t i = 0; i < 3 * noisy.vertex_count; ++i) noisy.positions[i] += 1e-6 * noise(&seed);
+  const double e = body_move(&base, &noisy);
+  body = ba_create(ctx, &noisy, 0, 0, 0);
+  seat_copy got = ba_seat(ctx, body, NULL);
+  assert_same_decisions(&ref, &got, "upright with 1 um of noise");
+  double worst = 0;
+  for (uint64_t i = 0; i < 3 * ref.grid_vertices; ++i)
+    worst = fmax(worst, fabs(got.vertices[i] - ref.vertices[i]));
+  if (!(worst <= kTarget * e + kRounding))
+    fail_msg("1 um of noise moved a seat coordinate %.3g m, %.3g times the body's %.3g m", worst,
+             worst / e, e);
+  free_seat(&got);
+  free_seat(&ref);
+  seat_body_destroy(body);
+  ba_free(&noisy);
+  ba_free(&base);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(small_motions_move_the_seat_a_little),
+      cmocka_unit_test(noise_on_every_vertex_moves_the_seat_a_little),
   };
   return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

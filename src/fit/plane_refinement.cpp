@@ -180,6 +180,11 @@ PlaneFit smooth_free_fit(const SegmentPoints& points, const PlaneContext& ctx, c
   };
   for (const Scored& s : starts) consider(s.n, SEAT_FIT_RANSAC);
   if (sampled.found) consider(sampled.plane.normal, sampled.method);
+  // The parent factor peaks where the plane is parallel to its parent row's,
+  // an optimum no other start need climb to: without this start it was found
+  // only when RANSAC's winning sample fell into it, which noise of 1e-7 m on
+  // the body decided (docs/stability.md, "Noise, traced again").
+  if (ctx.has_parent) consider(ctx.parent.normal, SEAT_FIT_RANSAC);
   if (!(best.v > 0)) return sampled;
   return free_plane(points, c, score, best, through, method);
 }
