@@ -163,7 +163,8 @@ std::vector<BedContact> onto_control(const std::vector<BedContact>& contacts,
   return out;
 }
 
-void record_contact(const PosedBody& body, const ElasticBedResult& bed, SeatMetrics& m) {
+void record_contact(const PosedBody& body, const ElasticBedResult& bed, const Progress& progress,
+                    SeatMetrics& m) {
   m.contact_iterations = bed.iterations;
   m.contact_load = bed.load;
   m.contact_weight_share = bed.weight_share;
@@ -175,7 +176,7 @@ void record_contact(const PosedBody& body, const ElasticBedResult& bed, SeatMetr
   if (bed.load > 0)
     for (const BedContact& c : bed.contacts)
       m.load_share[load_group_of(body, c.vertex)] += c.pressure * c.area / bed.load;
-  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size());
+  m.contact_pressure = body_contact_pressure(bed.contacts, body.positions.size(), progress);
 }
 
 // The penetration into `mesh` and into the sheets: each cut vertex once.
@@ -226,8 +227,9 @@ std::vector<BedContact> measure_into(const PosedBody& body, const ImportanceMap&
   ElasticBedResult bed =
       settle_on_elastic_bed(body.positions, in.stiffness, in.area, body.stats.centre_of_mass,
                             in.weight, surface, proximity, bed_settings, progress);
-  record_contact(body, bed, m);
-  m.surface_contact_pressure = splat_contact_pressure(bed.contacts, surface, mesh.vertices.size());
+  record_contact(body, bed, progress, m);
+  m.surface_contact_pressure =
+      splat_contact_pressure(bed.contacts, surface, mesh.vertices.size(), progress);
   return std::move(bed.contacts);
 }
 
@@ -323,7 +325,7 @@ SeatMetrics evaluate_surface(const PosedBody& body, const ImportanceMap& map,
                                                         progress, false, scene ? *scene : *own, m);
   const SeatSurface on_control(grid_surface(control));
   m.grid_contact_pressure = splat_contact_pressure(onto_control(contacts, surface, on_control),
-                                                   on_control, control.vertices.size());
+                                                   on_control, control.vertices.size(), progress);
   return m;
 }
 
