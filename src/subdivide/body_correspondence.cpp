@@ -1,4 +1,4 @@
-// Closest points of body vertices on the sampled surface (docs/subdivide.md,
+// Where body vertices meet the sampled surface (docs/subdivide.md,
 // "Correspondences").
 #include "subdivide/body_correspondence.h"
 
@@ -13,67 +13,6 @@
 
 namespace seat {
 namespace {
-
-// Ericson, Real-Time Collision Detection 5.1.5, with the barycentrics.
-struct TriangleHit {
-  Eigen::Vector3d point;
-  std::array<double, 3> bary;
-  double squared_distance;
-};
-
-TriangleHit closest_on(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                       const Eigen::Vector3d& c) {
-  auto hit = [&](double u, double v, double w) {
-    const Eigen::Vector3d q = u * a + v * b + w * c;
-    return TriangleHit{q, {u, v, w}, (p - q).squaredNorm()};
-  };
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return hit(1, 0, 0);
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return hit(0, 1, 0);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return hit(1 - v, v, 0);
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return hit(0, 0, 1);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    return hit(1 - w, 0, w);
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return hit(0, 1 - w, w);
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0)) return hit(1, 0, 0);  // zero area: its first corner stands in
-  const double v = vb / sum, w = vc / sum;
-  return hit(1 - v - w, v, w);
-}
-
-// The better of quad q's two triangles for p, into c when closer than best.
-void try_quad(const SampledSurface& s, const Eigen::Vector3d& p, uint32_t q, Correspondence& c,
-              double& best) {
-  const std::vector<Eigen::Vector3d>& x = *s.positions;
-  for (int h = 0; h < 2; ++h) {
-    const std::array<int, 3> k = SampledSurface::corners(h);
-    const TriangleHit t = closest_on(p, x[s.corner_sample(q, k[0])], x[s.corner_sample(q, k[1])],
-                                     x[s.corner_sample(q, k[2])]);
-    if (t.squared_distance < best) {
-      best = t.squared_distance;
-      c.quad = q;
-      c.half = static_cast<uint8_t>(h);
-      c.bary = t.bary;
-      c.point = t.point;
-    }
-  }
-}
 
 void finish(const SampledSurface& s, const Eigen::Vector3d& p, Correspondence& c) {
   const std::array<int, 3> k = SampledSurface::corners(c.half);
@@ -108,67 +47,6 @@ uint32_t SampledSurface::corner_sample(uint32_t quad, int k) const {
     default:
       return sample(i, j + 1);
   }
-}
-
-namespace {
-
-// The quads beside the feature of quad q that c's point lies on: none when
-// it is inside the quad (the diagonal included), the quad across an edge,
-// the three around a corner.
-int neighbours_at(const SampledSurface& s, const Correspondence& c, uint32_t out[3]) {
-  const std::array<int, 3> k = SampledSurface::corners(c.half);
-  bool on_corner[4] = {false, false, false, false};
-  bool on_edge[4] = {false, false, false, false};  // quad edge k runs from corner k to k + 1
-  for (int a = 0; a < 3; ++a) {
-    if (c.bary[a] >= 1) on_corner[k[a]] = true;
-    if (c.bary[a] > 0) continue;
-    const int p = k[(a + 1) % 3], q = k[(a + 2) % 3];  // the edge opposite corner a
-    if ((p + 1) % 4 == q) on_edge[p] = true;
-    if ((q + 1) % 4 == p) on_edge[q] = true;
-  }
-  const int32_t i = static_cast<int32_t>(c.quad / s.cols),
-                j = static_cast<int32_t>(c.quad % s.cols);
-  // Per quad edge and corner, the steps (di, dj) to the quads beyond it.
-  static const int kEdgeStep[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
-  static const int kCornerStep[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  int count = 0;
-  auto add = [&](int di, int dj) {
-    const int32_t a = i + di, b = j + dj;
-    if (a < 0 || b < 0 || a >= static_cast<int32_t>(s.rows) || b >= static_cast<int32_t>(s.cols))
-      return;
-    const uint32_t q = static_cast<uint32_t>(a) * s.cols + static_cast<uint32_t>(b);
-    for (int m = 0; m < count; ++m)
-      if (out[m] == q) return;
-    out[count++] = q;
-  };
-  for (int e = 0; e < 4 && count < 3; ++e)
-    if (on_edge[e]) add(kEdgeStep[e][0], kEdgeStep[e][1]);
-  for (int v = 0; v < 4 && count == 0; ++v) {
-    if (!on_corner[v]) continue;
-    add(kCornerStep[v][0], 0);
-    add(0, kCornerStep[v][1]);
-    add(kCornerStep[v][0], kCornerStep[v][1]);
-  }
-  return count;
-}
-
-}  // namespace
-
-void follow_correspondence(const SampledSurface& s, const Eigen::Vector3d& x, Correspondence& c) {
-  // Descent over the mesh: from the quad's best point, to a neighbour beyond
-  // the edge or corner it lies on while that is closer. Each step is
-  // strictly closer, so the walk ends; the bound caps a pathological surface.
-  const uint32_t max_steps = 4 * (s.rows + s.cols);
-  double best = std::numeric_limits<double>::infinity();
-  try_quad(s, x, c.quad, c, best);
-  for (uint32_t step = 0; step < max_steps; ++step) {
-    uint32_t around[3];
-    const int count = neighbours_at(s, c, around);
-    const uint32_t from = c.quad;
-    for (int m = 0; m < count; ++m) try_quad(s, x, around[m], c, best);
-    if (c.quad == from) break;
-  }
-  finish(s, x, c);
 }
 
 namespace {
@@ -374,18 +252,6 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
   out.reserve(count);
   for (size_t v = 0; v < points.size(); ++v)
     if (near[v]) out.push_back(found[v]);
-  return out;
-}
-
-std::vector<Correspondence> find_correspondences(const SampledSurface& s,
-                                                 const std::vector<Eigen::Vector3d>& points) {
-  const SampleCloud cloud{*s.positions};
-  const SampleTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  std::vector<Correspondence> out(points.size());
-  for (size_t v = 0; v < points.size(); ++v) {
-    out[v].quad = start_quad(s, tree, points[v], nullptr);
-    follow_correspondence(s, points[v], out[v]);
-  }
   return out;
 }
 

@@ -4,8 +4,7 @@
 // interpolated normal passes through it, found from the quad of its nearest
 // sample (a k-d tree over the samples, nanoflann) and then followed from one
 // fit iteration to the next from where it was, so a correspondence moves
-// continuously with the surface instead of jumping. The closest-point walk
-// (follow_correspondence) serves find_correspondences.
+// continuously with the surface instead of jumping.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,11 +39,6 @@ struct Correspondence {
   double distance = 0;  // signed along the normal side: positive in front (the body's side)
 };
 
-// The closest point of every listed position, each walk started from the
-// quad of its nearest sample (k-d tree).
-std::vector<Correspondence> find_correspondences(const SampledSurface& surface,
-                                                 const std::vector<Eigen::Vector3d>& points);
-
 // A body vertex and where it meets the surface.
 struct Tracked {
   uint32_t vertex = 0;
@@ -60,11 +54,6 @@ struct Tracked {
 std::vector<Tracked> track_near(const SampledSurface& surface,
                                 const std::vector<Eigen::Vector3d>& points, double radius,
                                 const Progress* cancel = nullptr);
-
-// Follows c to the closest point of x on the moved surface: a descent over
-// the 3 x 3 quads around c's quad, recentred until the centre wins.
-void follow_correspondence(const SampledSurface& surface, const Eigen::Vector3d& x,
-                           Correspondence& c);
 
 // Moves c to where x meets the surface along its interpolated normals (the
 // normal-field projection), from c's triangle across neighbouring ones: a
