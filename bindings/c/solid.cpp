@@ -17,14 +17,6 @@ struct seat_solid {
   Frame frame;
 };
 
-extern "C" {
-
-SEAT_API void seat_solid_params_init(seat_solid_params_t* params) {
-  if (params == nullptr) return;
-  std::memset(params, 0, sizeof *params);
-  params->struct_size = sizeof *params;
-}
-
 namespace {
 
 // What the solid thickens: the smooth surface where the weighted fitting
@@ -37,6 +29,14 @@ const seat::SeatGrid& solid_source(const seat_result_t* result) {
 }
 
 }  // namespace
+
+extern "C" {
+
+SEAT_API void seat_solid_params_init(seat_solid_params_t* params) {
+  if (params == nullptr) return;
+  std::memset(params, 0, sizeof *params);
+  params->struct_size = sizeof *params;
+}
 
 SEAT_API seat_status_t seat_solid_create(seat_context_t* ctx, const seat_result_t* result,
                                          const seat_solid_params_t* params, seat_solid_t** out) {
