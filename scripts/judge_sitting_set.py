@@ -5,8 +5,11 @@ Runs `seat bench-generate --sitting-set DATA`, then `seat generate --json` for e
 seated, and prints one line a body (fit step, whether the library's elastic bed held it, its
 peak and weight share, the worst supporting face's planarity, the supported share) and a
 summary: held bodies, the median peak of the seats the template gave, the rescued seats over
-it, and the supporting faces within 1 %. With --tools (the folder of seat_check.py and
-bed_check.py) each seat is also written and judged by both independent checks.
+it, the supporting faces within 1 % (of the smooth surface handed out, and of its control mesh:
+the seat before the weighted fitting, `generate --no-weighted-fitting`), and the weighted
+fitting's targets (docs/subdivide.md: sink, mean and peak pressure, the load on the feet and on
+the seat pan and back). With --tools (the folder of seat_check.py and bed_check.py) each seat is
+also written and judged by both independent checks.
 
 usage: judge_sitting_set.py --seat BUILD/apps/seat/seat --data ../shared/data
                             [--tools ../shared/tools] [--out DIR]
@@ -50,13 +53,24 @@ def judge(body, a):
                        capture_output=True, text=True)
     d = json.loads(r.stdout)
     m, v = d['metrics'], d['validity']
+    load = m['contact_load_share']
     row = {'body': label(body), 'step': d['fit']['step'], 'held': bool(m['contact_held']),
            'peak': m['contact_peak_pressure_kpa'], 'bed_share': m['contact_weight_share'],
            'planarity': v['max_support_planarity'], 'share': m['supported_weight_share'],
-           'valid': v['valid']}
+           'valid': v['valid'], 'sink': m['contact_sink_mm'],
+           'mean': m['contact_mean_pressure_kpa'], 'feet': load['feet'],
+           'pan_back': load['seat_pan'] + load['back'],
+           'control_planarity': control_planarity(body, a),
+           'surface': d['weighted_fitting']['status']}
     if a.tools:
         row.update(independent_checks(a, tag))
     return row
+
+
+def control_planarity(body, a):
+    r = subprocess.run([a.seat, 'generate', '--json', '--no-weighted-fitting', '-o', '']
+                       + generate_args(body, a.data), capture_output=True, text=True)
+    return json.loads(r.stdout)['validity']['max_support_planarity']
 
 
 def independent_checks(a, tag):
@@ -71,15 +85,45 @@ def independent_checks(a, tag):
     return {'check_valid': sc['seat_mesh']['valid'],
             'check_pairs': sc['seat_mesh']['self_intersecting_triangle_pairs'],
             'check_penetrating': sc['penetration']['penetrating_vertices'],
-            'bed_carried': bool(bc.get('carried')), 'bed_peak': bc.get('peak_kpa') or float('nan')}
+            'bed_carried': bool(bc.get('carried')), 'bed_peak': bc.get('peak_kpa') or float('nan'),
+            'bed_sink': bc.get('sink_mm') or float('nan'),
+            'bed_mean': bc.get('mean_kpa') or float('nan'),
+            'bed_feet': bc.get('load_share', {}).get('feet', float('nan')),
+            'bed_pan_back': bc.get('load_share', {}).get('seat_pan', float('nan'))
+            + bc.get('load_share', {}).get('back', float('nan')),
+            'vertical_share': sc['support']['supported_vertical_share_of_weight']}
+
+
+def targets(rows, prefix, name):
+    """The weighted fitting's targets (docs/subdivide.md) over rows, by one bed."""
+    sink = [r[prefix + 'sink'] for r in rows]
+    print('%s: sink median %.1f mm (target 15), worst %.1f (25); peak at most 6.7 kPa on %d of %d '
+          '(worst %.2f); mean median %.2f kPa (2.4); feet at most 25 %% on %d; seat pan + back at '
+          'least 70 %% on %d'
+          % (name, statistics.median(sink), max(sink),
+             sum(r[prefix + 'peak'] <= 6.7 for r in rows), len(rows),
+             max(r[prefix + 'peak'] for r in rows),
+             statistics.median(r[prefix + 'mean'] for r in rows),
+             sum(r[prefix + 'feet'] <= 0.25 for r in rows),
+             sum(r[prefix + 'pan_back'] >= 0.70 for r in rows)))
 
 
 def summary(rows, tools):
     template = [r for r in rows if r['step'] == 'template']
     median = statistics.median(r['peak'] for r in template)
-    print('\n%d seats, %d valid, %d held by the library\'s bed; supporting faces within 1 %%: %d'
+    print('\n%d seats, %d valid, %d held by the library\'s bed; supporting faces within 1 %%: '
+          '%d of the surfaces handed out, %d of their control meshes'
           % (len(rows), sum(r['valid'] for r in rows), sum(r['held'] for r in rows),
-             sum(r['planarity'] <= 0.01 for r in rows)))
+             sum(r['planarity'] <= 0.01 for r in rows),
+             sum(r['control_planarity'] <= 0.01 for r in rows)))
+    statuses = sorted(set(r['surface'] for r in rows))
+    print('weighted fitting: ' + ', '.join('%s %d' % (k, sum(r['surface'] == k for r in rows))
+                                           for k in statuses))
+    targets(rows, '', 'library bed')
+    if tools:
+        targets(rows, 'bed_', 'bed_check.py')
+        print('seat_check.py supported vertical share of weight: median %.3f (target 0.60)'
+              % statistics.median(r['vertical_share'] for r in rows))
     line = 'median peak of the %d template seats: library %.2f kPa' % (len(template), median)
     check_median = None
     if tools:
@@ -94,8 +138,9 @@ def summary(rows, tools):
     for r in sorted((r for r in rows if r['step'] != 'template'), key=lambda r: -r['peak']):
         extra = ('   bed_check %6.2f  %.2f x' % (r['bed_peak'], r['bed_peak'] / check_median)
                  if tools else '')
-        print('  %-28s %-13s held %d  library %6.2f  %.2f x%s'
-              % (r['body'], r['step'], r['held'], r['peak'], r['peak'] / median, extra))
+        print('  %-28s %-13s %-12s held %d  library %6.2f  %.2f x%s'
+              % (r['body'], r['step'], r['surface'], r['held'], r['peak'], r['peak'] / median,
+                 extra))
 
 
 def main():
@@ -113,8 +158,11 @@ def main():
     with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
         rows = list(pool.map(lambda b: judge(b, a), bodies))
     for r in rows:
-        print('%-28s %-13s held %d  peak %6.2f kPa  bed share %.3f  planarity %.4f  share %.3f%s'
-              % (r['body'], r['step'], r['held'], r['peak'], r['bed_share'], r['planarity'],
+        print('%-28s %-13s %-12s held %d  peak %6.2f kPa  mean %5.2f  sink %5.1f mm  feet %.2f  '
+              'pan+back %.2f  bed share %.3f  planarity %.4f (control %.4f)  share %.3f%s'
+              % (r['body'], r['step'], r['surface'], r['held'], r['peak'], r['mean'], r['sink'],
+                 r['feet'],
+                 r['pan_back'], r['bed_share'], r['planarity'], r['control_planarity'],
                  r['share'], '' if r['valid'] else '  INVALID'))
     summary(rows, a.tools)
 
