@@ -26,7 +26,8 @@ namespace seat_app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kStages = 4;  // SEAT_STAGE_IMPORTANCE .. SEAT_STAGE_METRICS
+// SEAT_STAGE_IMPORTANCE .. SEAT_STAGE_WEIGHTED_FIT (which runs before the metrics)
+constexpr int kStages = 5;
 
 struct BenchCancelOptions {
   int vertices = 13400;
@@ -44,7 +45,7 @@ double ms(Clock::time_point a, Clock::time_point b) {
 // the stage a cancel waits for starts.
 struct StageWatch {
   Clock::time_point call_start;
-  std::array<double, kStages> first_ms{-1, -1, -1, -1};
+  std::array<double, kStages> first_ms{-1, -1, -1, -1, -1};
   int32_t awaited = -1;
   std::atomic<bool> reached{false};
   Clock::time_point reached_at;
@@ -114,7 +115,8 @@ struct StageRow {
 };
 
 // Each stage's window in an uncancelled run: its first report to the first
-// report of a later stage (or the return).
+// report of the stage that runs after it (or the return). Later in time, not
+// in number: the weighted fitting (4) runs before the metrics (3).
 std::array<double, kStages> stage_windows(seat_context_t* ctx, const seat_body_t* body,
                                           std::array<double, kStages>* starts) {
   StageWatch watch;
@@ -125,8 +127,8 @@ std::array<double, kStages> stage_windows(seat_context_t* ctx, const seat_body_t
     (*starts)[s] = watch.first_ms[s];
     if (watch.first_ms[s] < 0) continue;
     double end = total;
-    for (int t = s + 1; t < kStages; ++t) {
-      if (watch.first_ms[t] >= watch.first_ms[s]) end = std::min(end, watch.first_ms[t]);
+    for (int t = 0; t < kStages; ++t) {
+      if (t != s && watch.first_ms[t] > watch.first_ms[s]) end = std::min(end, watch.first_ms[t]);
     }
     windows[s] = end - watch.first_ms[s];
   }
