@@ -5,9 +5,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <nanoflann.hpp>
 
+#include "core/checked_fill.h"
 #include "core/progress.h"
 #include "geometry/vertex_buckets.h"
 
@@ -223,16 +225,23 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
                                 double radius, const Progress* cancel) {
   std::vector<Tracked> out;
   if (points.empty() || s.rows == 0 || s.cols == 0) return out;
-  std::vector<Tracked> found(points.size());
-  std::vector<uint8_t> near(points.size(), 0);
+  const Progress none;
+  const Progress& progress = cancel != nullptr ? *cancel : none;
+  // Only the near points are kept, in chunks that never move (a per-vertex
+  // array of correspondences is 80 MB at 850k vertices, and growing one
+  // copies it whole: docs/cancel.md, "Fresh memory"); each point's slot
+  // among them puts them back in vertex order.
+  constexpr uint32_t kFar = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> slot = filled_checked(points.size(), kFar, progress);
+  std::deque<Tracked> near;
   const SampleCloud cloud{*s.positions};
   const SampleTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  const Progress none;
-  const VertexBuckets buckets(points, kCell, 256, cancel != nullptr ? *cancel : none);
+  const VertexBuckets buckets(points, kCell, 256, progress);
   const double half_diagonal = 0.5 * std::sqrt(3.0) * buckets.cell_size();
+  size_t visited = 0;
   for (uint32_t cell = 0; cell < buckets.cells(); ++cell) {
     if (buckets.begin(cell) == buckets.end(cell)) continue;
-    if (cancel != nullptr) cancel->check();
+    progress.check();
     double centre_distance = 0;
     start_quad(s, tree, buckets.centre_of(cell), &centre_distance);
     // The nearest sample is no farther than the surface plus a quad's reach
@@ -240,18 +249,21 @@ std::vector<Tracked> track_near(const SampledSurface& s, const std::vector<Eigen
     // surely out of range.
     if (centre_distance - half_diagonal > 2 * radius) continue;
     for (const uint32_t* v = buckets.begin(cell); v != buckets.end(cell); ++v) {
-      Tracked& t = found[*v];
+      progress.check_every(++visited, 64);
+      Tracked t;
       t.vertex = *v;
       t.c.quad = start_quad(s, tree, points[*v], nullptr);
       project_correspondence(s, points[*v], t.c);
-      near[*v] = std::abs(t.c.distance) <= radius;
+      if (std::abs(t.c.distance) > radius) continue;
+      slot[*v] = static_cast<uint32_t>(near.size());
+      near.push_back(t);
     }
   }
-  size_t count = 0;
-  for (uint8_t n : near) count += n;
-  out.reserve(count);
-  for (size_t v = 0; v < points.size(); ++v)
-    if (near[v]) out.push_back(found[v]);
+  out.reserve(near.size());
+  for (size_t v = 0; v < points.size(); ++v) {
+    progress.check_every(v);
+    if (slot[v] != kFar) out.push_back(near[slot[v]]);
+  }
   return out;
 }
 
