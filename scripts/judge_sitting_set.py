@@ -88,9 +88,10 @@ def independent_checks(a, tag):
             'bed_carried': bool(bc.get('carried')), 'bed_peak': bc.get('peak_kpa') or float('nan'),
             'bed_sink': bc.get('sink_mm') or float('nan'),
             'bed_mean': bc.get('mean_kpa') or float('nan'),
-            'bed_feet': bc.get('load_share', {}).get('feet', float('nan')),
-            'bed_pan_back': bc.get('load_share', {}).get('seat_pan', float('nan'))
-            + bc.get('load_share', {}).get('back', float('nan')),
+            # a part that carries nothing is left out of bed_check.py's shares
+            'bed_feet': bc.get('load_share', {}).get('feet', 0.0),
+            'bed_pan_back': bc.get('load_share', {}).get('seat_pan', 0.0)
+            + bc.get('load_share', {}).get('back', 0.0),
             'vertical_share': sc['support']['supported_vertical_share_of_weight']}
 
 
@@ -157,6 +158,7 @@ def main():
     bodies = list(bodies_of(a.seat, a.data))
     with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
         rows = list(pool.map(lambda b: judge(b, a), bodies))
+    tools = bool(a.tools)
     for r in rows:
         print('%-28s %-13s %-12s held %d  peak %6.2f kPa  mean %5.2f  sink %5.1f mm  feet %.2f  '
               'pan+back %.2f  bed share %.3f  planarity %.4f (control %.4f)  share %.3f%s'
@@ -164,6 +166,12 @@ def main():
                  r['feet'],
                  r['pan_back'], r['bed_share'], r['planarity'], r['control_planarity'],
                  r['share'], '' if r['valid'] else '  INVALID'))
+        if tools:
+            print('    bed_check: peak %6.2f kPa  mean %5.2f  sink %5.1f mm  feet %.2f  pan+back %.2f; '
+                  'seat_check: valid %d  pairs %d  penetrating %d  vertical share %.3f'
+                  % (r['bed_peak'], r['bed_mean'], r['bed_sink'], r['bed_feet'],
+                     r['bed_pan_back'], r['check_valid'], r['check_pairs'],
+                     r['check_penetrating'], r['vertical_share']))
     summary(rows, a.tools)
 
 
