@@ -443,18 +443,25 @@ static void check_reports_in_order(const report_log* log) {
   assert_true(log->fraction[log->count - 1] == 1);
 }
 
+/* seat_generate with the weighted fitting, every progress report logged and
+   checked to come in order. */
+static grid generate_logged(seat_context_t* ctx, const seat_body_t* body, report_log* log) {
+  memset(log, 0, sizeof *log);
+  log->cancel_at_stage = -1;
+  assert_int_equal(seat_context_set_progress(ctx, log_report, log), SEAT_OK);
+  grid g;
+  expect_status(ctx, try_generate_with(ctx, body, NULL, 1, &g), SEAT_OK, NULL);
+  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
+  assert_true(log->count > 8 && log->count < 256);
+  check_reports_in_order(log);
+  return g;
+}
+
 static void progress_reports_every_stage_in_order(void** state) {
   seat_context_t* ctx = *state;
   seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_UPRIGHT);
   report_log log;
-  memset(&log, 0, sizeof log);
-  log.cancel_at_stage = -1;
-  assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
-  grid g;
-  expect_status(ctx, try_generate_with(ctx, body, NULL, 1, &g), SEAT_OK, NULL);
-  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
-  assert_true(log.count > 8 && log.count < 256);
-  check_reports_in_order(&log);
+  grid g = generate_logged(ctx, body, &log);
   /* one report per solver iteration at least */
   int optimize_reports = 0;
   for (int i = 0; i < log.count; ++i) optimize_reports += log.stage[i] == SEAT_STAGE_OPTIMIZE;
@@ -480,14 +487,7 @@ static void planar_solve_keeps_the_stages_in_order(void** state) {
   seat_body_t* body = NULL;
   expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
   report_log log;
-  memset(&log, 0, sizeof log);
-  log.cancel_at_stage = -1;
-  assert_int_equal(seat_context_set_progress(ctx, log_report, &log), SEAT_OK);
-  grid g;
-  expect_status(ctx, try_generate_with(ctx, body, NULL, 1, &g), SEAT_OK, NULL);
-  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
-  assert_true(log.count > 8 && log.count < 256);
-  check_reports_in_order(&log);
+  grid g = generate_logged(ctx, body, &log);
   free(g.v);
   /* the planar solve gave its control mesh (the seat before the weighted
      fitting, whose own faces are the smooth surface's) */
