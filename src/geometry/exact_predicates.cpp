@@ -147,6 +147,28 @@ int orient3d_exact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eig
   return sign_of(det);
 }
 
+// Three of the four points on one line parallel to an axis (two coordinates
+// the same in all three): collinear, so all four are coplanar. The floor
+// rectangle's sides give these: ring vertices along a side share its y (or
+// x) and the floor's z, and most of the calls the filter cannot decide on a
+// seat with a ground ring are such triples with a fourth point anywhere.
+bool three_on_axis_line(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+  const Eigen::Vector3d* p[4] = {&a, &b, &c, &d};
+  for (int left_out = 0; left_out < 4; ++left_out) {
+    const Eigen::Vector3d* t[3];
+    for (int k = 0, n = 0; k < 4; ++k)
+      if (k != left_out) t[n++] = p[k];
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if ((*t[0])[i] == (*t[1])[i] && (*t[0])[i] == (*t[2])[i] && (*t[0])[j] == (*t[1])[j] &&
+          (*t[0])[j] == (*t[2])[j])
+        return true;
+    }
+  }
+  return false;
+}
+
 // Cases whose determinant is exactly zero without arithmetic: two of the
 // points the same, or all four on one axis-aligned plane (a row of exact
 // zero differences: a - b is 0 only when a == b). The mesh's shared
@@ -157,7 +179,7 @@ bool exactly_degenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   if (a == b || a == c || a == d || b == c || b == d || c == d) return true;
   for (int k = 0; k < 3; ++k)
     if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return true;
-  return false;
+  return three_on_axis_line(a, b, c, d);
 }
 
 }  // namespace
