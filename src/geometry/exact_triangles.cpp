@@ -60,10 +60,10 @@ bool coplanar_triangles_meet(const std::array<Vector2d, 3>& t, const std::array<
   return false;
 }
 
-// The closed segment st and the closed triangle abc.
+// The closed segment st and the closed triangle abc, given the sides of
+// abc that s and t lie on (os, ot: orient3d(a, b, c, s) and of t).
 bool segment_meets_triangle(const Vector3d& s, const Vector3d& t, const Vector3d& a,
-                            const Vector3d& b, const Vector3d& c) {
-  const int os = orient3d(a, b, c, s), ot = orient3d(a, b, c, t);
+                            const Vector3d& b, const Vector3d& c, int os, int ot) {
   if (os == ot && os != 0) return false;
   if (os == 0 && ot == 0) {
     const auto pr = projection(a, b, c);
@@ -72,8 +72,17 @@ bool segment_meets_triangle(const Vector3d& s, const Vector3d& t, const Vector3d
            segments_meet_2d(S, T, A, B) || segments_meet_2d(S, T, B, C) ||
            segments_meet_2d(S, T, C, A);
   }
-  const int o1 = orient3d(s, t, a, b), o2 = orient3d(s, t, b, c), o3 = orient3d(s, t, c, a);
+  // st passes through abc where no two of the three sides turn opposite
+  // ways; opposite first two decide it without the third
+  const int o1 = orient3d(s, t, a, b), o2 = orient3d(s, t, b, c);
+  if (o1 * o2 < 0) return false;
+  const int o3 = orient3d(s, t, c, a);
   return !((o1 > 0 || o2 > 0 || o3 > 0) && (o1 < 0 || o2 < 0 || o3 < 0));
+}
+
+bool segment_meets_triangle(const Vector3d& s, const Vector3d& t, const Vector3d& a,
+                            const Vector3d& b, const Vector3d& c) {
+  return segment_meets_triangle(s, t, a, b, c, orient3d(a, b, c, s), orient3d(a, b, c, t));
 }
 
 // Sharing no vertex. Crossing planes meet where an edge of one triangle
@@ -122,11 +131,13 @@ bool coplanar_fans_overlap(const Vector3d& v3, const Vector3d& a3, const Vector3
   return false;
 }
 
+// The sides of (v, a, b) that c and d lie on serve both the coplanar test
+// and the segment cd's.
 bool fans_meet(const Vector3d& v, const Vector3d& a, const Vector3d& b, const Vector3d& c,
                const Vector3d& d) {
-  if (orient3d(v, a, b, c) == 0 && orient3d(v, a, b, d) == 0)
-    return coplanar_fans_overlap(v, a, b, c, d);
-  return segment_meets_triangle(a, b, v, c, d) || segment_meets_triangle(c, d, v, a, b);
+  const int oc = orient3d(v, a, b, c), od = orient3d(v, a, b, d);
+  if (oc == 0 && od == 0) return coplanar_fans_overlap(v, a, b, c, d);
+  return segment_meets_triangle(a, b, v, c, d) || segment_meets_triangle(c, d, v, a, b, oc, od);
 }
 
 // (u, w, a) and (u, w, b) folded flat onto the same side of uw.
