@@ -40,6 +40,25 @@ void test_orientation_is_exact(void** state) {
   assert_int_equal(seat::orient2d({0.5, 0.5}, {12.0, 12.0}, {24.0, off}), 1);
 }
 
+// Three points on a line parallel to an axis make any four coplanar, in
+// every order and on every axis; one ulp off the line they do not.
+void test_three_on_an_axis_line(void** state) {
+  (void)state;
+  const Vector3d a(0.1, 0.3, 0.7), b(0.4, 0.3, 0.7), c(0.9, 0.3, 0.7), q(0.5, 0.0, 1.2);
+  assert_int_equal(seat::orient3d(a, b, c, q), 0);
+  assert_int_equal(seat::orient3d(q, a, b, c), 0);
+  assert_int_equal(seat::orient3d(a, q, c, b), 0);
+  assert_int_equal(seat::orient3d(c, b, q, a), 0);
+  const auto turn = [](const Vector3d& p) { return Vector3d(p.z(), p.x(), p.y()); };
+  assert_int_equal(seat::orient3d(turn(a), turn(b), turn(c), turn(q)), 0);
+  assert_int_equal(seat::orient3d(turn(turn(a)), turn(turn(q)), turn(turn(b)), turn(turn(c))), 0);
+  const Vector3d off(0.9, std::nextafter(0.3, 1.0), 0.7);
+  const int o = seat::orient3d(a, b, off, q);
+  assert_int_not_equal(o, 0);
+  assert_int_equal(seat::orient3d(b, a, off, q), -o);
+  assert_int_equal(seat::orient3d(q, a, b, off), -o);
+}
+
 // A flat 2 x 2 grid: neighbours share edges and vertices and lie in one
 // plane, and nothing intersects.
 void test_flat_grid_is_valid(void** state) {
@@ -107,6 +126,7 @@ void test_faces_sharing_a_vertex_are_tested(void** state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_orientation_is_exact),
+      cmocka_unit_test(test_three_on_an_axis_line),
       cmocka_unit_test(test_flat_grid_is_valid),
       cmocka_unit_test(test_only_the_other_diagonal_intersects),
       cmocka_unit_test(test_faces_sharing_a_vertex_are_tested),
