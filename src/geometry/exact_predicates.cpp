@@ -112,9 +112,14 @@ Expansion scale(const Expansion& e, double b) {
   return h;
 }
 
+// Each partial product grown into h in place: the same grows as adding it
+// to a copy of h, without the copy.
 Expansion multiply(const Expansion& e, const Expansion& f) {
   Expansion h = {0.0};
-  for (double component : f) h = add(h, scale(e, component));
+  for (double component : f) {
+    const Expansion part = scale(e, component);
+    for (double x : part) grow(h, x);
+  }
   return h;
 }
 
