@@ -107,6 +107,10 @@ void compare_decisions(const SeatRun& a, const SeatRun& b, SeatChange& out) {
     out.flips.push_back(decision("grid", std::to_string(a.rows) + "x" + std::to_string(a.cols),
                                  std::to_string(b.rows) + "x" + std::to_string(b.cols)));
   }
+  if (ma.surface_status != mb.surface_status) {
+    out.flips.push_back(decision("surface", surface_status_name(ma.surface_status),
+                                 surface_status_name(mb.surface_status)));
+  }
   if (ma.optimize_status != mb.optimize_status) {
     out.flips.push_back(decision("optimize", optimize_status_name(ma.optimize_status),
                                  optimize_status_name(mb.optimize_status)));
