@@ -641,12 +641,35 @@ static void host_importance_is_scale_free(void** state) {
   seat_body_destroy(body);
 }
 
+/* A fit that reaches the floor is refitted with the floor's term raised
+   there (docs/subdivide.md, "Never a broken surface"), not handed back as the
+   control mesh: the first fits of these tall, heavy manikins dip up to
+   1.3 mm below the floor rectangle (the seat pan of the chaise, the feet
+   row of the others), which no raise of the thin plate or of a body
+   vertex's penalty could lift. */
+static void a_fit_below_the_floor_is_refitted(void** state) {
+  seat_context_t* ctx = *state;
+  static const int32_t poses[] = {SEAT_POSE_HANDS_ON_LAP, SEAT_POSE_LEAN_FORWARD_NO_BACK,
+                                  SEAT_POSE_CHAISE_LYING_BACK};
+  for (int k = 0; k < 3; ++k) {
+    seat_body_t* body = manikin(ctx, poses[k], 0, 1.95, 100, 0);
+    seat_copy c = generate_on_floor(ctx, body);
+    check_valid(&c, "a tall, heavy manikin");
+    if (c.m.surface_status != SEAT_SURFACE_FITTED && c.m.surface_status != SEAT_SURFACE_REFITTED)
+      fail_msg("pose %d: the weighted fitting fell back (surface status %u)", poses[k],
+               c.m.surface_status);
+    free_seat(&c);
+    seat_body_destroy(body);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(host_importance_is_scale_free),
       cmocka_unit_test(contact_held_tells_whether_the_bed_carried_the_body),
       cmocka_unit_test(default_manikin_gets_a_valid_chair),
       cmocka_unit_test(library_poses_and_shapes_get_valid_seats),
+      cmocka_unit_test(a_fit_below_the_floor_is_refitted),
       cmocka_unit_test(special_cases_can_be_switched_off),
       cmocka_unit_test(impossible_poses_say_why),
       cmocka_unit_test(same_seed_same_bytes_and_seeds_agree),

@@ -229,7 +229,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
       out.metrics = std::move(m);
       return;
     }
-    fitter.raise(broken_quads(m), m.cut_vertices);
+    fitter.raise(broken_quads(m), m.cut_vertices, m.penetration);
   }
   out.smooth.refits = kMaxRefits;
   SmoothSurface limit = fitter.surface(fitter.cage().grid.vertices);

@@ -83,13 +83,19 @@ SmoothSeatFitter::SmoothSeatFitter(const SeatGrid& grid, const FitBody& body,
       settings_(settings) {
   scales_.smoothing.assign(cage_.grid.vertices.size(), 1.0);
   scales_.penetration.assign(body.positions->size(), 1.0);
+  scales_.floor.assign(sampler_.samples(), 1.0);
 }
 
+// A refit resumes from the last fit, unless that fit cut into the body
+// deeper than the terms reach: from there the cut vertices lie too far
+// behind the surface for the raised penalty to act (docs/subdivide.md,
+// "Terms": taken to be outside the seat's solid), and each refit cut
+// deeper; such a refit starts again from the cage itself with the raised
+// scales. Every fit runs all the iterations.
 CageFit SmoothSeatFitter::fit() {
-  const bool refit = !last_.empty();
-  const uint32_t iterations = refit ? std::max(2u, settings_.iterations / 2) : settings_.iterations;
+  const bool resume = !last_.empty() && !restart_;
   CageFit out = fit_cage(cage_, sampler_, system_, body_, settings_, scales_,
-                         refit ? &last_ : nullptr, iterations);
+                         resume ? &last_ : nullptr, settings_.iterations);
   if (!out.cancelled && !out.solver_failed) last_ = out.vertices;
   return out;
 }
@@ -108,7 +114,8 @@ SmoothSurface SmoothSeatFitter::surface(const std::vector<Eigen::Vector3d>& x) c
 // broken quad's control face: a raise confined to the patches of the broken
 // quads leaves a step in the stiffness that folds the surface beside them.
 void SmoothSeatFitter::raise(const std::vector<uint32_t>& quads,
-                             const std::vector<uint32_t>& cut_vertices) {
+                             const std::vector<uint32_t>& cut_vertices, double deepest_cut) {
+  restart_ = deepest_cut >= kTermsReach;
   const SeatGrid& g = cage_.grid;
   std::vector<double> bump(g.vertices.size(), 0.0);
   for (uint32_t q : quads) {
@@ -127,6 +134,20 @@ void SmoothSeatFitter::raise(const std::vector<uint32_t>& quads,
   for (uint32_t v : cut_vertices)
     if (v < scales_.penetration.size())
       scales_.penetration[v] = std::min(scales_.penetration[v] * kPenaltyRaise, kMaxScale);
+  raise_floor();
+}
+
+// The guard also refuses a surface below the floor rectangle: where the last
+// fit's surface went under it, the floor's term weighs kPenaltyRaise times
+// more, as a cut body vertex's penalty does (only there: a seat part that
+// lies on the floor, a kneeling pad, keeps its fit).
+void SmoothSeatFitter::raise_floor() {
+  if (last_.empty() || !std::isfinite(cage_.floor_z)) return;
+  std::vector<Eigen::Vector3d> positions, normals;
+  sampler_.evaluate(last_, positions, normals);
+  for (size_t k = 0; k < positions.size(); ++k)
+    if (positions[k].z() < cage_.floor_z)
+      scales_.floor[k] = std::min(scales_.floor[k] * kPenaltyRaise, kMaxScale);
 }
 
 }  // namespace seat

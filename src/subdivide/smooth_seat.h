@@ -28,20 +28,27 @@ class SmoothSeatFitter {
   const ControlCage& cage() const { return cage_; }
   // The cage moved to x, as the control mesh the ABI hands out.
   SeatGrid cage_at(const std::vector<Eigen::Vector3d>& x) const;
-  // The first fit; then, after raise(), a refit from the last fit's cage
-  // with half the iterations.
+  // The first fit; then, after raise(), a refit from the last fit's cage,
+  // or from the cage itself where the last fit cut deeper than the terms
+  // reach; all the iterations each.
   CageFit fit();
   // The sampled limit surface of the cage at x.
   SmoothSurface surface(const std::vector<Eigen::Vector3d>& x) const;
   // Raises the thin plate around the broken surface quads (smoothly, over a
-  // few cage steps) and the penalty of the cut body vertices.
-  void raise(const std::vector<uint32_t>& quads, const std::vector<uint32_t>& cut_vertices);
+  // few cage steps), the penalty of the cut body vertices and the floor's
+  // under the last fit's surface where it reached the floor.
+  // deepest_cut: the guard's deepest cut past the softness (metres).
+  void raise(const std::vector<uint32_t>& quads, const std::vector<uint32_t>& cut_vertices,
+             double deepest_cut);
 
  private:
+  void raise_floor();
+
   ControlCage cage_;
   SurfaceSampler sampler_;
   CageSystem system_;
   std::vector<Eigen::Vector3d> last_;  // the last fit's cage
+  bool restart_ = false;               // the next refit starts from the cage
   FitBody body_;
   SubdivideSettings settings_;
   FitScales scales_;

@@ -26,7 +26,7 @@ constexpr double kSoftMargin = 0.005, kRamp = 0.005;
 // a side wall is behind the wall but not under the seat), not cut: the
 // terms let it be. A real cut that deep is the guard's (docs/subdivide.md,
 // "Terms").
-constexpr double kDeep = 0.04, kDeepRamp = 0.02;
+constexpr double kDeep = kTermsReach, kDeepRamp = 0.02;
 // Conforming means touching, not digging in: where the surface is inside
 // the body the data terms weigh (1 + kInsideBias) times more, switched on
 // smoothly over kRamp (docs/subdivide.md, "Terms").
@@ -240,17 +240,18 @@ double slack_of(const TermContext& in, const Tracked& t) {
 // The floor (docs/subdivide.md, "Terms"): a sample within kRamp of the
 // floor rectangle's height, or below it, is held kFloorMargin above it, by
 // the penalty's weight shared over the samples (the majoriser of the
-// one-sided max(0, floor - z)^2, as for the body).
-constexpr double kFloorMargin = 0.001;
-
+// one-sided max(0, floor - z)^2, as for the body), times the sample's scale
+// (raised by a refit where the surface reached the floor).
 void add_floor_terms(const SurfaceSampler& sampler, const std::vector<Eigen::Vector3d>& positions,
-                     double floor_z, double weight, CageSystem& system) {
+                     double floor_z, double weight, const std::vector<double>& scales,
+                     CageSystem& system) {
   if (!std::isfinite(floor_z)) return;
   const uint32_t rows = sampler.rows(), cols = sampler.cols();
   const double w = weight / static_cast<double>(sampler.samples());
   for (uint32_t i = 0; i <= rows; ++i)
     for (uint32_t j = 0; j <= cols; ++j) {
-      const Eigen::Vector3d& p = positions[sampler.sample_index(i, j)];
+      const uint32_t k = sampler.sample_index(i, j);
+      const Eigen::Vector3d& p = positions[k];
       const double limit = floor_z + kFloorMargin;
       const double on = smoothstep((limit - p.z() + kRamp) / kRamp);
       if (!(on > 0)) continue;
@@ -262,7 +263,7 @@ void add_floor_terms(const SurfaceSampler& sampler, const std::vector<Eigen::Vec
       std::array<double, 3> bary = {0, 0, 0};
       bary[corner == 0 ? 0 : corner == 1 ? 1 : 2] = 1;
       const Eigen::Vector3d target(p.x(), p.y(), std::max(p.z(), limit));
-      system.add(qi * cols + qj, half, bary, w * on, target);
+      system.add(qi * cols + qj, half, bary, w * on * scale_at(scales, k), target);
     }
 }
 
@@ -314,7 +315,8 @@ CageFit fit_cage(const ControlCage& cage, const SurfaceSampler& sampler, CageSys
       if (settings.cancel != nullptr) settings.cancel->check_every(k, 256);
       if (slack[k] <= 0) add_terms(context, tracked[k], system);
     }
-    add_floor_terms(sampler, positions, cage.floor_z, settings.penetration_weight, system);
+    add_floor_terms(sampler, positions, cage.floor_z, settings.penetration_weight, scales.floor,
+                    system);
     if (!system.solve(out.vertices)) {
       out.solver_failed = true;
       return out;

@@ -24,12 +24,21 @@ struct FitBody {
 };
 
 // Multipliers a refit raises where the last fit broke the surface: per cage
-// vertex on the thin-plate term, per body vertex on the penetration penalty.
-// Empty means 1 everywhere.
+// vertex on the thin-plate term, per body vertex on the penetration penalty,
+// per surface sample on the floor's. Empty means 1 everywhere.
 struct FitScales {
   std::vector<double> smoothing;
   std::vector<double> penetration;
+  std::vector<double> floor;
 };
+
+// Behind the surface by more than this (metres) a body vertex's terms fade
+// out (docs/subdivide.md, "Terms": taken to be outside the seat's solid).
+constexpr double kTermsReach = 0.04;
+
+// The floor's term holds each surface sample this far (metres) above the
+// floor rectangle (docs/subdivide.md, "Terms").
+constexpr double kFloorMargin = 0.001;
 
 struct CageFit {
   std::vector<Eigen::Vector3d> vertices;  // the cage, moved
