@@ -164,6 +164,13 @@ test_elastic_bed = executable('test_elastic_bed',
   dependencies: ceres_deps + [cmocka],
   override_options: ['warning_level=2', 'werror=true'])
 test('test_elastic_bed', test_elastic_bed, suite: 'internal')
+test_penetration = executable('test_penetration',
+  'tests/internal/test_penetration.cpp',
+  objects: seat_shared.extract_all_objects(recursive: true),
+  include_directories: [inc, core_inc],
+  dependencies: ceres_deps + [cmocka],
+  override_options: ['warning_level=2', 'werror=true'])
+test('test_penetration', test_penetration, suite: 'internal')
 test_thicken = executable('test_thicken', 'tests/internal/test_thicken.cpp',
   objects: seat_shared.extract_all_objects(recursive: true),
   include_directories: [inc, core_inc, include_directories('tests/internal')],

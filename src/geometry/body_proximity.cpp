@@ -93,13 +93,16 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
     // is within radius. With the cell inside the empty
     // ball around c and clear of the floor plane, none crosses the solid's
     // boundary on its way from c: one ray decides the cell.
+    // Under the floor plane the inside state also depends on the footprint
+    // and the closest face's side (SeatSurface::inside), which an empty ball
+    // does not keep: each vertex there is decided on its own.
     const double floor_z = s.floor_z();
-    const bool clear_of_floor = std::abs(c.z() - floor_z) > 0.5 * buckets_.cell_size() + kSafety;
-    const bool shared = s.closed() && clear_of_floor && d_c > half_diagonal_ + kSafety;
+    const bool above_floor = c.z() - floor_z > 0.5 * buckets_.cell_size() + kSafety;
+    const bool shared = s.closed() && above_floor && d_c > half_diagonal_ + kSafety;
     const bool centre_inside = shared && s.inside_by_ray(c);
     for (const uint32_t* v = first; v != last; ++v) {
       distance_[*v] = d_c - (positions[*v] - c).norm() - kSafety;
-      inside_[*v] = shared ? centre_inside : (s.closed() && s.inside_by_ray(positions[*v]));
+      inside_[*v] = shared ? centre_inside : s.inside_unbounded(positions[*v], hint);
     }
     return;
   }
@@ -109,9 +112,10 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
   const SeatSurface::Nearby* lf = list_.data() + list_begin_[cell];
   const SeatSurface::Nearby* ll = list_.data() + list_end_[cell];
   // A closed seat: the centre's own inside state, which a vertex inside the
-  // empty ball of radius d_c around it (and on its side of the floor plane)
-  // shares. (An open seat's inside region also ends beside its rim, away
-  // from the surface, so there nothing is shared.)
+  // empty ball of radius d_c around it shares when both are above the floor
+  // plane. (An open seat's inside region also ends beside its rim, away
+  // from the surface, so there nothing is shared; nor is it under the floor
+  // plane, where it depends on the closest face, SeatSurface::inside.)
   const bool centre_inside = s.closed() && s.inside(c, s.closest_on(c, nearest));
   const double floor_z = s.floor_z();
   const double radius_sq = radius_ * radius_;
@@ -132,11 +136,11 @@ void BodyProximity::settle_cell(uint32_t cell, const std::vector<Eigen::Vector3d
       distance_[*v] = std::min(std::sqrt(nearest_sq), listed - offset - kSafety);
     }
     const bool shares =
-        s.closed() && offset < d_c - kSafety && (x.z() < floor_z) == (c.z() < floor_z);
+        s.closed() && offset < d_c - kSafety && x.z() >= floor_z && c.z() >= floor_z;
     if (shares)
       inside_[*v] = centre_inside;
     else if (s.closed())
-      inside_[*v] = best.found() ? s.inside(x, best) : s.inside_by_ray(x);
+      inside_[*v] = best.found() ? s.inside(x, best) : s.inside_unbounded(x, nearest);
     else
       inside_[*v] = best.found() && s.inside(x, best);
   }

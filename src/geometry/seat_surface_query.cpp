@@ -471,7 +471,20 @@ int SeatSurface::side_of(const Eigen::Vector3d& p, const SurfaceHit& hit) const 
 bool SeatSurface::inside(const Eigen::Vector3d& p, const SurfaceHit& hit) const {
   const int side = side_of(p, hit);
   if (!closed_) return side < 0;
+  // Under the footprint, below the floor polygon, a vertex behind its
+  // closest face is cut by that face however thin the solid above it is
+  // (docs/metrics.md, "Penetration").
+  if (side < 0 && in_ground(p)) return true;
   if (side != 0 && std::abs(p.z() - floor_z_) > std::sqrt(hit.squared_distance)) return side < 0;
+  return inside_by_ray(p);
+}
+
+bool SeatSurface::inside_unbounded(const Eigen::Vector3d& p, uint32_t hint) const {
+  if (!closed_) return false;
+  if (in_ground(p)) {
+    const SurfaceHit hit = closest(p, std::numeric_limits<double>::infinity(), hint);
+    if (side_of(p, hit) < 0) return true;
+  }
   return inside_by_ray(p);
 }
 

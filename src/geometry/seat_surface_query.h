@@ -101,14 +101,22 @@ class SeatSurface {
                            double offset, double bound_sq, double* nearest_sq,
                            uint32_t hint = kNoTriangle) const;
 
-  // Whether p lies inside the seat's solid; hit is p's closest seat point
-  // or not found. Open: behind the hit's pseudo-normal, and outside when the
-  // hit is on the open rim or there is none. Closed: the same pseudo-normal
-  // test where it is exact (the hit is off the rim and the floor plane is
-  // farther than it, so it is the closest point of the solid's whole
-  // boundary), else the parity of the upward ray's crossings.
+  // Whether p lies inside the seat as the penetration sees it; hit is p's
+  // closest seat point or not found. Open: behind the hit's pseudo-normal,
+  // and outside when the hit is on the open rim or there is none. Closed:
+  // inside the solid (the same pseudo-normal test where it is exact: the hit
+  // is off the rim and the floor plane is farther than it, so it is the
+  // closest point of the solid's whole boundary; else the parity of the
+  // upward ray's crossings), or in the ground under the floor polygon and
+  // behind the hit's pseudo-normal: a body that reaches under a seat whose
+  // floor polygon stands above it is cut by the face over it, the way a host
+  // that measures behind the faces sees it (docs/metrics.md, "Penetration").
   bool inside(const Eigen::Vector3d& p, const SurfaceHit& hit) const;
-  // The ray parity alone (closed surfaces).
+  // inside() for a point with no closest point found within a bound (closed
+  // surfaces; open ones: false): the ray parity, and under the floor polygon
+  // an unbounded closest-point query. hint: a triangle likely to be close.
+  bool inside_unbounded(const Eigen::Vector3d& p, uint32_t hint = kNoTriangle) const;
+  // The ray parity alone (closed surfaces): inside the solid.
   bool inside_by_ray(const Eigen::Vector3d& p) const;
 
  private:

@@ -13,9 +13,10 @@ target_compile_options(seat_internal_support PRIVATE -Wall -Wextra -Werror)
 # geometry, its checks compared with the seat's own triangle test pair by pair;
 # test_triangulated_validity: the exact predicates and the quad test;
 # test_subdivide: the weighted fitting's stencils, fit and guard;
-# test_elastic_bed: the bed's friction on a tilted plane.
+# test_elastic_bed: the bed's friction on a tilted plane; test_penetration: a
+# body under a seat's floor polygon, behind its faces.
 foreach(name test_optimize test_thicken test_triangulated_validity test_subdivide
-             test_elastic_bed)
+             test_elastic_bed test_penetration)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(${name} PRIVATE seat_internal_support ${CMOCKA_LIBRARY})
