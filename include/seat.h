@@ -1126,7 +1126,9 @@ enum {
  *   contact_load_share     the bed's load by body part (SEAT_LOAD_*).
  *   control_*              the same figures of the control mesh before the
  *                          weighted fitting (the optimised grid as the
- *                          metrics measured it), for the comparison.
+ *                          metrics measured it), for the comparison; its
+ *                          max_planarity and max_support_planarity are the
+ *                          struct's last fields.
  */
 typedef struct seat_metrics_s {
   uint32_t struct_size; /* sizeof(seat_metrics_t) */
@@ -1199,7 +1201,9 @@ typedef struct seat_metrics_s {
   double control_contact_peak_pressure_pa;
   double control_contact_sink_m;
   double control_contact_load_share[SEAT_LOAD_GROUP_CAPACITY];
-  double surface_seconds; /* wall time of the weighted fitting, not deterministic */
+  double surface_seconds;               /* wall time of the weighted fitting, not deterministic */
+  double control_max_planarity;         /* max_planarity of the control mesh */
+  double control_max_support_planarity; /* max_support_planarity of the control mesh */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

@@ -250,6 +250,13 @@ static void planarity_is_reported(void** state) {
   assert_true(m.max_support_planarity > 0);
   assert_true(m.max_planarity >= m.max_support_planarity);
   assert_int_equal(m.self_intersecting_triangle_pairs, 0);
+  /* The control mesh's figures are those of the seat without the weighted
+     fitting, whose surface is that grid; its supporting faces are planar. */
+  const seat_metrics_t grid = generate(ctx, SEAT_POSE_UPRIGHT, SEAT_GENERATE_NO_WEIGHTED_FITTING);
+  assert_true(m.control_max_support_planarity > 0);
+  assert_true(m.control_max_support_planarity <= 0.01);
+  assert_true(m.control_max_planarity == grid.max_planarity);
+  assert_true(m.control_max_support_planarity == grid.max_support_planarity);
 }
 
 int main(void) {

@@ -189,7 +189,9 @@ nlohmann::json weighted_fitting_json(const seat_metrics_t& m) {
             {"contact_mean_pressure_kpa", m.control_contact_mean_pressure_pa / kPaPerKpa},
             {"contact_peak_pressure_kpa", m.control_contact_peak_pressure_pa / kPaPerKpa},
             {"contact_sink_mm", m.control_contact_sink_m * kMmPerM},
-            {"contact_load_share", load_share_json(m.control_contact_load_share)}}}};
+            {"contact_load_share", load_share_json(m.control_contact_load_share)},
+            {"max_planarity", m.control_max_planarity},
+            {"max_support_planarity", m.control_max_support_planarity}}}};
 }
 
 nlohmann::json optimize_json(const seat_metrics_t& m) {

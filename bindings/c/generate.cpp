@@ -157,6 +157,8 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   for (int k = 0; k < SEAT_LOAD_GROUP_COUNT; ++k)
     out.control_contact_load_share[k] = c.load_share[k];
   out.surface_seconds = w.seconds;
+  out.control_max_planarity = c.max_planarity;
+  out.control_max_support_planarity = c.max_support_planarity;
 }
 
 }  // namespace

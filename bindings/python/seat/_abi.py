@@ -410,7 +410,9 @@ class seat_metrics_t(Structure):
                 ("control_contact_peak_pressure_pa", c_double),
                 ("control_contact_sink_m", c_double),
                 ("control_contact_load_share", c_double * SEAT_LOAD_GROUP_CAPACITY),
-                ("surface_seconds", c_double)]
+                ("surface_seconds", c_double),
+                ("control_max_planarity", c_double),
+                ("control_max_support_planarity", c_double)]
 
 
 # ---- the printable solid (0.7.0)

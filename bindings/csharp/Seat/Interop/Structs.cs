@@ -295,6 +295,8 @@ namespace Seat.Interop {
     [MarshalAs(UnmanagedType.ByValArray, SizeConst = Abi.SEAT_LOAD_GROUP_CAPACITY)]
     public double[] control_contact_load_share;
     public double surface_seconds;
+    public double control_max_planarity;
+    public double control_max_support_planarity;
   }
 
   // ---- the printable solid (0.7.0)

@@ -610,6 +610,8 @@ abi_structs! {
         pub control_contact_sink_m: f64,
         pub control_contact_load_share: [f64; SEAT_LOAD_GROUP_CAPACITY],
         pub surface_seconds: f64,
+        pub control_max_planarity: f64,
+        pub control_max_support_planarity: f64,
     }
     // 0.7.0: the printable solid
     pub struct seat_solid_params_t {
