@@ -9,14 +9,7 @@
 
 static seat_metrics_t generate_shape(seat_context_t* ctx, int32_t pose, double female,
                                      double stature, double mass, uint32_t flags) {
-  seat_manikin_params_t mp;
-  seat_manikin_params_init(&mp);
-  mp.pose = pose;
-  mp.female = female;
-  mp.stature_m = stature;
-  mp.mass_kg = mass;
-  seat_body_t* body = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+  seat_body_t* body = seat_test_manikin_shape(ctx, pose, female, stature, mass);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
   p.flags = flags;

@@ -128,13 +128,7 @@ static uint64_t host_penetration(const seat_body_t* body, const seat_result_t* r
    lowest point), where a solid-only measure saw nothing. */
 static void chaise_seat_is_clear_as_a_host_sees_it(void** state) {
   seat_context_t* ctx = *state;
-  seat_manikin_params_t mp;
-  seat_manikin_params_init(&mp);
-  mp.pose = SEAT_POSE_CHAISE_LYING_BACK;
-  mp.stature_m = 1.95;
-  mp.mass_kg = 100;
-  seat_body_t* body = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+  seat_body_t* body = seat_test_manikin_shape(ctx, SEAT_POSE_CHAISE_LYING_BACK, 0, 1.95, 100);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
   seat_result_t* r = NULL;

@@ -269,14 +269,8 @@ static void a_held_body_stays_held(void** state) {
   }
   const double shapes[2][3] = {{0, 1.95, 100}, {1, 1.62, 62}};
   for (int k = 0; k < 2; ++k) {
-    seat_manikin_params_t mp;
-    seat_manikin_params_init(&mp);
-    mp.pose = SEAT_POSE_SIDEWAYS;
-    mp.female = shapes[k][0];
-    mp.stature_m = shapes[k][1];
-    mp.mass_kg = shapes[k][2];
-    seat_body_t* body = NULL;
-    expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+    seat_body_t* body =
+        seat_test_manikin_shape(ctx, SEAT_POSE_SIDEWAYS, shapes[k][0], shapes[k][1], shapes[k][2]);
     snprintf(what, sizeof what, "sideways shape %d", k);
     check_hold(ctx, body, what, &held, &refused);
   }
@@ -366,13 +360,8 @@ static void the_planar_solve_flattens_what_the_projection_cannot(void** state) {
     double stature, mass;
   } cases[] = {{SEAT_POSE_RECLINED_110, 1.95, 100}, {SEAT_POSE_RECLINED_120, 1.70, 110}};
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
-    seat_manikin_params_t mp;
-    seat_manikin_params_init(&mp);
-    mp.pose = cases[k].pose;
-    mp.stature_m = cases[k].stature;
-    mp.mass_kg = cases[k].mass;
-    seat_body_t* body = NULL;
-    expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+    seat_body_t* body =
+        seat_test_manikin_shape(ctx, cases[k].pose, 0, cases[k].stature, cases[k].mass);
     grid fitted = generate_fitted(ctx, body);
     grid g = generate(ctx, body, NULL);
     assert_true(fitted.m.max_support_planarity > 0.01);
@@ -479,13 +468,7 @@ static void progress_reports_every_stage_in_order(void** state) {
    metrics follow in order. reclined_110 m1.95/100 takes it. */
 static void planar_solve_keeps_the_stages_in_order(void** state) {
   seat_context_t* ctx = *state;
-  seat_manikin_params_t mp;
-  seat_manikin_params_init(&mp);
-  mp.pose = SEAT_POSE_RECLINED_110;
-  mp.stature_m = 1.95;
-  mp.mass_kg = 100;
-  seat_body_t* body = NULL;
-  expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
+  seat_body_t* body = seat_test_manikin_shape(ctx, SEAT_POSE_RECLINED_110, 0, 1.95, 100);
   report_log log;
   grid g = generate_logged(ctx, body, &log);
   free(g.v);

@@ -42,6 +42,21 @@ static inline seat_body_t* seat_test_manikin(seat_context_t* ctx, int32_t pose) 
   return body;
 }
 
+/* The library's manikin in a pose and a shape (female 0 or 1, standing
+   height in metres, mass in kg). */
+static inline seat_body_t* seat_test_manikin_shape(seat_context_t* ctx, int32_t pose, double female,
+                                                   double stature_m, double mass_kg) {
+  seat_manikin_params_t p;
+  seat_manikin_params_init(&p);
+  p.pose = pose;
+  p.female = female;
+  p.stature_m = stature_m;
+  p.mass_kg = mass_kg;
+  seat_body_t* body = NULL;
+  expect_status(ctx, seat_manikin_create(ctx, &p, &body), SEAT_OK, NULL);
+  return body;
+}
+
 /* The default manikin in millimetres, Y up, facing +Z (a glTF host's axes). */
 static inline seat_body_t* seat_test_manikin_mm(seat_context_t* ctx) {
   seat_manikin_params_t p;
