@@ -65,7 +65,7 @@
 
 /* ---- version (the only place the version is written; both builds parse it) */
 #define SEAT_VERSION_MAJOR 0
-#define SEAT_VERSION_MINOR 7
+#define SEAT_VERSION_MINOR 8
 #define SEAT_VERSION_PATCH 0
 #define SEAT_VERSION_NUMBER \
   (SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH)
@@ -688,8 +688,15 @@ enum {
   SEAT_GENERATE_NO_OPTIMIZE = 64,     /* skip the mesh optimisation: the fitted grid */
   /* 0.7.0: the weighted fitting (docs/subdivide.md) */
   SEAT_GENERATE_NO_WEIGHTED_FITTING = 128, /* skip it: the surface is the control mesh itself */
-  SEAT_GENERATE_GRID_CAGE = 256            /* fit the grid itself (the thesis's variant), not
+  SEAT_GENERATE_GRID_CAGE = 256,           /* fit the grid itself (the thesis's variant), not
                                               the grid refined once */
+  /* 0.8.0 */
+  SEAT_GENERATE_GENERIC_PATCH = 512 /* fit from a generic rectangular patch spanning the body
+                                       instead of the template's control mesh, for the
+                                       thesis's comparison (7.2.4; docs/subdivide.md, "Generic
+                                       patch comparison"): same params, same fit, same guard.
+                                       With SEAT_GENERATE_NO_WEIGHTED_FITTING it has nothing
+                                       to act on: SEAT_ERR_INVALID_ARGUMENT */
 };
 
 /* Template rows, from the floor up (thesis 4.3.1). */
@@ -1128,7 +1135,16 @@ enum {
  *                          weighted fitting (the optimised grid as the
  *                          metrics measured it), for the comparison; its
  *                          max_planarity and max_support_planarity are the
- *                          struct's last fields.
+ *                          0.7.0 fields' last.
+ * Since 0.8.0:
+ *   surface_first_*        the first fit's surface as the guard measured it,
+ *                          before any refit or fallback: its validity bits,
+ *                          self-intersecting triangle pairs, penetrating
+ *                          vertices and deepest cut past the softness (all 0
+ *                          where no fit ran: OFF, SKIPPED_BROKEN, or a
+ *                          solver that failed). A surface the guard refused
+ *                          only for dipping below the floor rectangle has
+ *                          these at 0 and surface_status REFITTED or later.
  */
 typedef struct seat_metrics_s {
   uint32_t struct_size; /* sizeof(seat_metrics_t) */
@@ -1204,6 +1220,11 @@ typedef struct seat_metrics_s {
   double surface_seconds;               /* wall time of the weighted fitting, not deterministic */
   double control_max_planarity;         /* max_planarity of the control mesh */
   double control_max_support_planarity; /* max_support_planarity of the control mesh */
+  /* 0.8.0: the first fit's surface as the guard found it, before any refit */
+  uint32_t surface_first_validity;                         /* SEAT_INVALID_* bits */
+  uint32_t surface_first_self_intersecting_triangle_pairs; /* over both splits of every quad */
+  uint64_t surface_first_penetrating_vertices;             /* past the softness */
+  double surface_first_penetration_m;                      /* the deepest cut past the softness */
 } seat_metrics_t;
 
 SEAT_API seat_status_t seat_result_metrics(const seat_result_t* result, seat_metrics_t* metrics);

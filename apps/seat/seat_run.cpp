@@ -157,6 +157,9 @@ void add_weighted_fitting_options(CLI::App* c, SeatOptions& o) {
       ->check(CLI::Range(1e-6, 1e6));
   c->add_flag("--grid-cage", o.grid_cage,
               "fit the grid itself (the thesis's variant), not the grid refined once");
+  c->add_flag("--generic-patch", o.generic_patch,
+              "fit from a generic rectangular patch spanning the body, not the template's "
+              "control mesh (the thesis's comparison, 7.2.4)");
   c->add_option("--fit-point-weight", o.fit_point_weight, "point-to-point distances (default 1)")
       ->check(CLI::Range(1e-6, 1e6));
   c->add_option("--fit-plane-weight", o.fit_plane_weight,
@@ -189,6 +192,7 @@ seat_generate_params_t generate_params(const SeatOptions& o) {
   if (o.optimize_iterations > 0) p.optimize_iterations = o.optimize_iterations;
   if (o.no_weighted_fitting) p.flags |= SEAT_GENERATE_NO_WEIGHTED_FITTING;
   if (o.grid_cage) p.flags |= SEAT_GENERATE_GRID_CAGE;
+  if (o.generic_patch) p.flags |= SEAT_GENERATE_GENERIC_PATCH;
   if (o.subdivision_levels > 0) p.subdivision_levels = o.subdivision_levels;
   if (o.fit_iterations > 0) p.fit_iterations = o.fit_iterations;
   if (o.fit_smoothing > 0) p.fit_smoothing = o.fit_smoothing;

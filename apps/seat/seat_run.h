@@ -22,7 +22,7 @@ struct SeatOptions {
   double smoothing_factor = 0, data_factor = 0;
   uint32_t optimize_iterations = 0;
   // the weighted fitting (docs/subdivide.md); 0 keeps the library's default
-  bool no_weighted_fitting = false, grid_cage = false;
+  bool no_weighted_fitting = false, grid_cage = false, generic_patch = false;
   uint32_t subdivision_levels = 0, fit_iterations = 0;
   double fit_smoothing = 0, fit_point_weight = 0, fit_plane_weight = 0, fit_penetration_weight = 0,
          fit_pull_weight = 0;
@@ -37,7 +37,7 @@ void add_seat_options(CLI::App* command, SeatOptions& o);
 void add_optimize_options(CLI::App* command, SeatOptions& o);
 
 // Registers --no-weighted-fitting, --subdiv, --fit-iterations, --fit-smoothing,
-// --grid-cage and the fit's term weights.
+// --grid-cage, --generic-patch and the fit's term weights.
 void add_weighted_fitting_options(CLI::App* command, SeatOptions& o);
 
 // The parameters the options ask for (CLI11 has checked the variant's name).

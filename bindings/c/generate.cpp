@@ -159,6 +159,10 @@ void fill_metrics(const GeneratedSeat& g, seat_metrics_t& out) {
   out.surface_seconds = w.seconds;
   out.control_max_planarity = c.max_planarity;
   out.control_max_support_planarity = c.max_support_planarity;
+  out.surface_first_validity = w.first_validity;
+  out.surface_first_self_intersecting_triangle_pairs = w.first_triangle_pairs;
+  out.surface_first_penetrating_vertices = w.first_penetrating_vertices;
+  out.surface_first_penetration_m = w.first_penetration;
 }
 
 }  // namespace

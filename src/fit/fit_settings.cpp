@@ -12,10 +12,11 @@
 namespace seat {
 namespace {
 
-constexpr uint32_t kKnownFlags =
-    SEAT_GENERATE_NO_ARMRESTS | SEAT_GENERATE_NO_BORDER | SEAT_GENERATE_NO_SPECIAL_CASES |
-    SEAT_GENERATE_HEADREST | SEAT_GENERATE_FLOOR_HEIGHT | SEAT_GENERATE_ALLOW_INVALID |
-    SEAT_GENERATE_NO_OPTIMIZE | SEAT_GENERATE_NO_WEIGHTED_FITTING | SEAT_GENERATE_GRID_CAGE;
+constexpr uint32_t kKnownFlags = SEAT_GENERATE_NO_ARMRESTS | SEAT_GENERATE_NO_BORDER |
+                                 SEAT_GENERATE_NO_SPECIAL_CASES | SEAT_GENERATE_HEADREST |
+                                 SEAT_GENERATE_FLOOR_HEIGHT | SEAT_GENERATE_ALLOW_INVALID |
+                                 SEAT_GENERATE_NO_OPTIMIZE | SEAT_GENERATE_NO_WEIGHTED_FITTING |
+                                 SEAT_GENERATE_GRID_CAGE | SEAT_GENERATE_GENERIC_PATCH;
 
 // A length field in body units, 0 = the default in metres; returns metres.
 double resolve_length(const char* field, double value, double default_m, const PosedBody& body) {

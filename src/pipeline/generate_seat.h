@@ -44,13 +44,17 @@ struct OptimizeReport {
   double seconds = 0;
 };
 
-// What became of the weighted fitting (seat_metrics_t's 0.7.0 fields).
+// What became of the weighted fitting (seat_metrics_t's 0.7.0 and 0.8.0 fields).
 struct SurfaceReport {
   uint32_t status = SEAT_SURFACE_OFF;  // SEAT_SURFACE_*
   uint32_t iterations = 0, refits = 0;
   double distance_before = 0, distance_after = 0;  // m, importance-weighted RMS
   SeatMetrics control_metrics;                     // of the control mesh before the fit
   double seconds = 0;
+  // 0.8.0: the first fit's surface as the guard found it (0 where none ran)
+  uint32_t first_validity = 0, first_triangle_pairs = 0;
+  uint64_t first_penetrating_vertices = 0;
+  double first_penetration = 0;  // m past the softness
 };
 
 struct GeneratedSeat {

@@ -203,6 +203,16 @@ void take(SurfaceReport& r, const CageFit& fit, uint32_t round) {
   r.distance_after = fit.distance_after;
 }
 
+// What the guard found on the first fit, before any refit: for the
+// comparison with a generic patch (docs/subdivide.md, "Generic patch
+// comparison").
+void take_first(SurfaceReport& r, const SeatMetrics& m) {
+  r.first_validity = m.validity;
+  r.first_triangle_pairs = m.self_intersecting_triangle_pairs;
+  r.first_penetrating_vertices = m.penetrating_vertices;
+  r.first_penetration = m.penetration;
+}
+
 // The fit and its guard: each surface scored by the judge, whose verdict a
 // refit answers; when no fit stays whole, the cage's own limit surface, and
 // if even that breaks, the control mesh itself. scene: the one the guard
@@ -221,6 +231,7 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
     SmoothSurface surface = fitter.surface(fit.vertices);
     SeatGrid cage = fitter.cage_at(fit.vertices);
     SeatMetrics m = judge.guard(surface, cage, &scene);
+    if (round == 0) take_first(out.smooth, m);
     if (whole(m) && above_floor(surface, fitter.cage().floor_z)) {
       take(out.smooth, fit, round);
       out.grid = std::move(cage);

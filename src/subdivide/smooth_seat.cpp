@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "subdivide/generic_patch.h"
 
 namespace seat {
 namespace {
@@ -48,6 +49,21 @@ SmoothSurface sample_surface(const ControlCage& cage, const SurfaceSampler& samp
   return s;
 }
 
+// The template's cage, or (settings.generic_patch) a generic patch of the
+// same resolution standing on the same floor (docs/subdivide.md, "Generic
+// patch comparison"): its lowest row kGenericFloorClear above the floor so
+// that its limit surface starts above it.
+constexpr double kGenericFloorClear = 0.01;
+
+ControlCage cage_for(const SeatGrid& grid, const FitBody& body, const SubdivideSettings& settings) {
+  ControlCage cage = make_control_cage(grid, settings.refine_cage);
+  if (!settings.generic_patch) return cage;
+  const double floor =
+      std::isfinite(cage.floor_z) ? std::max(cage.floor_z, grid.floor_z) : grid.floor_z;
+  return make_generic_cage(cage.grid.rows, cage.grid.cols, grid, *body.positions, cage.floor_z,
+                           floor + kGenericFloorClear);
+}
+
 }  // namespace
 
 SmoothSurface control_mesh_surface(const SeatGrid& grid) {
@@ -75,7 +91,7 @@ SmoothSurface control_mesh_surface(const SeatGrid& grid) {
 
 SmoothSeatFitter::SmoothSeatFitter(const SeatGrid& grid, const FitBody& body,
                                    const SubdivideSettings& settings)
-    : cage_(make_control_cage(grid, settings.refine_cage)),
+    : cage_(cage_for(grid, body, settings)),
       sampler_(cage_.grid.rows, cage_.grid.cols,
                per_face(settings.levels, cage_.grid.rows != grid.rows)),
       system_(sampler_, cage_.locked),

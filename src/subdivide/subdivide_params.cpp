@@ -26,6 +26,11 @@ SubdivideSettings validate_subdivide_params(const seat_generate_params_t& p,
   SubdivideSettings s;
   s.enabled = (p.flags & SEAT_GENERATE_NO_WEIGHTED_FITTING) == 0;
   s.refine_cage = (p.flags & SEAT_GENERATE_GRID_CAGE) == 0;
+  s.generic_patch = (p.flags & SEAT_GENERATE_GENERIC_PATCH) != 0;
+  if (s.generic_patch && !s.enabled)
+    fail(SEAT_ERR_INVALID_ARGUMENT,
+         "flags: SEAT_GENERATE_GENERIC_PATCH replaces the weighted fitting's control mesh, which "
+         "SEAT_GENERATE_NO_WEIGHTED_FITTING skips: it has nothing to act on");
   s.levels = resolve_count("subdivision_levels", p.subdivision_levels, kDefaultSubdivisionLevels,
                            kMinSubdivisionLevels, kMaxSubdivisionLevels);
   s.iterations = resolve_count("fit_iterations", p.fit_iterations, kDefaultFitIterations, 1,

@@ -30,6 +30,10 @@ struct SubdivideSettings {
   // The control cage: the seat grid refined once (true), or the grid itself,
   // the thesis's variant (false). docs/subdivide.md, "The cage".
   bool refine_cage = true;
+  // Fit from a generic rectangular patch of the cage's resolution instead
+  // of the cage (thesis 7.2.4's comparison; docs/subdivide.md, "Generic
+  // patch comparison").
+  bool generic_patch = false;
   uint32_t iterations = kDefaultFitIterations;
   double smoothing = kDefaultFitSmoothing;
   double point_weight = kDefaultPointWeight;
