@@ -229,7 +229,7 @@ if json_dep.found() and cli11_dep.found() and zlib_dep.found() and assimp_dep.fo
     'apps/seat/seat_glb.cpp', 'apps/seat/seat_stl.cpp',
     'apps/seat/subdivided_body.cpp', 'apps/seat/cmd_bench_cancel.cpp',
     'apps/seat/bounded_lines.cpp', 'apps/seat/option_checks.cpp',
-    'apps/seat/stability.cpp', 'apps/seat/cmd_bench_stability.cpp',
+    'apps/seat/stability.cpp', 'apps/seat/cmd_bench_stability.cpp', 'apps/seat/cmd_bench_generic.cpp',
     dependencies: [seat_dep, json_dep, cli11_dep, zlib_dep, assimp_dep, tinygltf_dep, dependency('eigen3')],
     override_options: ['warning_level=2', 'werror=true'], install: true)
   test('cli', find_program('sh'), args: [files('tests/cli_test.sh'), seat_cli], suite: 'scripts')

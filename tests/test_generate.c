@@ -462,7 +462,10 @@ static void every_params_error_has_its_status_and_message(void** state) {
     assert_null(r);                                                               \
   } while (0)
   REJECT(p.flags = 1u << 10, SEAT_ERR_INVALID_ARGUMENT, "flags 0x400 has bits");
-  REJECT(p.flags = 1u << 9, SEAT_ERR_INVALID_ARGUMENT, "flags 0x200 has bits");
+  REJECT(p.flags = 1u << 11, SEAT_ERR_INVALID_ARGUMENT, "flags 0x800 has bits");
+  /* 0.8.0: the generic patch replaces the control mesh of a fit that is skipped */
+  REJECT(p.flags = SEAT_GENERATE_GENERIC_PATCH | SEAT_GENERATE_NO_WEIGHTED_FITTING,
+         SEAT_ERR_INVALID_ARGUMENT, "SEAT_GENERATE_GENERIC_PATCH replaces");
   /* the weighted fitting's params (0 is each one's default) */
   REJECT(p.subdivision_levels = 5, SEAT_ERR_OUT_OF_RANGE, "subdivision_levels 5 is outside [1, 4]");
   REJECT(p.fit_iterations = 101, SEAT_ERR_OUT_OF_RANGE, "fit_iterations 101 is outside [1, 100]");

@@ -9,7 +9,8 @@ add_executable(seat_cli main.cpp cmd_body.cpp cmd_poses.cpp cmd_bench.cpp fixtur
                cmd_bench_generate.cpp body_set.cpp progress_bar.cpp bench_optimize_report.cpp
                cmd_bench_optimize.cpp atomic_file.cpp colour_scale.cpp glb_writer.cpp
                seat_surface.cpp seat_glb.cpp seat_stl.cpp subdivided_body.cpp cmd_bench_cancel.cpp
-               bounded_lines.cpp option_checks.cpp stability.cpp cmd_bench_stability.cpp)
+               bounded_lines.cpp option_checks.cpp stability.cpp cmd_bench_stability.cpp
+               cmd_bench_generic.cpp)
 set_target_properties(seat_cli PROPERTIES OUTPUT_NAME seat)
 target_link_libraries(seat_cli PRIVATE seat nlohmann_json::nlohmann_json CLI11::CLI11 ZLIB::ZLIB
                       Eigen3::Eigen assimp::assimp TinyGLTF::TinyGLTF)

@@ -17,5 +17,6 @@ void add_bench_generate_command(CLI::App& app);   // cmd_bench_generate.cpp
 void add_bench_optimize_command(CLI::App& app);   // cmd_bench_optimize.cpp
 void add_bench_cancel_command(CLI::App& app);     // cmd_bench_cancel.cpp
 void add_bench_stability_command(CLI::App& app);  // cmd_bench_stability.cpp
+void add_bench_generic_command(CLI::App& app);    // cmd_bench_generic.cpp
 
 }  // namespace seat_app

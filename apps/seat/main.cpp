@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   seat_app::add_bench_optimize_command(app);
   seat_app::add_bench_cancel_command(app);
   seat_app::add_bench_stability_command(app);
+  seat_app::add_bench_generic_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {  // a subcommand's own exit status

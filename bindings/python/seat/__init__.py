@@ -31,7 +31,7 @@ JOINT_DTYPE = struct_dtype(_abi.seat_joint_t)
 
 
 def version():
-    """The loaded library's version string ("0.7.0")."""
+    """The loaded library's version string ("0.8.0")."""
     return lib().seat_version_string().decode()
 
 

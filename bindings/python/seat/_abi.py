@@ -7,7 +7,7 @@ from ctypes import (CFUNCTYPE, POINTER, Structure, c_char_p, c_double, c_int32, 
 
 # ---- version (the header this module was written against)
 SEAT_VERSION_MAJOR = 0
-SEAT_VERSION_MINOR = 7
+SEAT_VERSION_MINOR = 8
 SEAT_VERSION_PATCH = 0
 SEAT_MAX_STRUCT_SIZE = 65536
 SEAT_VERSION_NUMBER = SEAT_VERSION_MAJOR * 10000 + SEAT_VERSION_MINOR * 100 + SEAT_VERSION_PATCH
@@ -253,6 +253,7 @@ SEAT_GENERATE_ALLOW_INVALID = 32
 SEAT_GENERATE_NO_OPTIMIZE = 64
 SEAT_GENERATE_NO_WEIGHTED_FITTING = 128
 SEAT_GENERATE_GRID_CAGE = 256
+SEAT_GENERATE_GENERIC_PATCH = 512  # 0.8.0
 
 SEAT_ROW_FEET = 0
 SEAT_ROW_SHINS = 1
@@ -412,7 +413,12 @@ class seat_metrics_t(Structure):
                 ("control_contact_load_share", c_double * SEAT_LOAD_GROUP_CAPACITY),
                 ("surface_seconds", c_double),
                 ("control_max_planarity", c_double),
-                ("control_max_support_planarity", c_double)]
+                ("control_max_support_planarity", c_double),
+                # 0.8.0: the first fit before any refit
+                ("surface_first_validity", c_uint32),
+                ("surface_first_self_intersecting_triangle_pairs", c_uint32),
+                ("surface_first_penetrating_vertices", c_uint64),
+                ("surface_first_penetration_m", c_double)]
 
 
 # ---- the printable solid (0.7.0)

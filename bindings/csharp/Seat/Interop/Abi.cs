@@ -8,7 +8,7 @@ namespace Seat.Interop {
   public static class Abi {
     // version: the header these declarations were written against
     public const uint SEAT_VERSION_MAJOR = 0;
-    public const uint SEAT_VERSION_MINOR = 7;
+    public const uint SEAT_VERSION_MINOR = 8;
     public const uint SEAT_VERSION_PATCH = 0;
     public const uint SEAT_MAX_STRUCT_SIZE = 65536;
     public const uint SEAT_VERSION_NUMBER =
@@ -142,6 +142,7 @@ namespace Seat.Interop {
     public const uint SEAT_GENERATE_NO_OPTIMIZE = 64;
     public const uint SEAT_GENERATE_NO_WEIGHTED_FITTING = 128;
     public const uint SEAT_GENERATE_GRID_CAGE = 256;
+    public const uint SEAT_GENERATE_GENERIC_PATCH = 512; // 0.8.0
     public const int SEAT_ROW_FEET = 0;
     public const int SEAT_ROW_SHINS = 1;
     public const int SEAT_ROW_THIGHS = 2;

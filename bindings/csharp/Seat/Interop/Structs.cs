@@ -297,6 +297,11 @@ namespace Seat.Interop {
     public double surface_seconds;
     public double control_max_planarity;
     public double control_max_support_planarity;
+    // 0.8.0: the first fit before any refit
+    public uint surface_first_validity;
+    public uint surface_first_self_intersecting_triangle_pairs;
+    public ulong surface_first_penetrating_vertices;
+    public double surface_first_penetration_m;
   }
 
   // ---- the printable solid (0.7.0)

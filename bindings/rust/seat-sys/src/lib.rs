@@ -149,7 +149,7 @@ abi_aliases! {
 abi_consts! {
     // version: the header these declarations were written against
     SEAT_VERSION_MAJOR: u32 = 0;
-    SEAT_VERSION_MINOR: u32 = 7;
+    SEAT_VERSION_MINOR: u32 = 8;
     SEAT_VERSION_PATCH: u32 = 0;
     SEAT_MAX_STRUCT_SIZE: u32 = 65536;
     SEAT_VERSION_NUMBER: u32 =
@@ -283,6 +283,7 @@ abi_consts! {
     SEAT_GENERATE_NO_OPTIMIZE: u32 = 64;
     SEAT_GENERATE_NO_WEIGHTED_FITTING: u32 = 128;
     SEAT_GENERATE_GRID_CAGE: u32 = 256;
+    SEAT_GENERATE_GENERIC_PATCH: u32 = 512; // 0.8.0
     SEAT_ROW_FEET: i32 = 0;
     SEAT_ROW_SHINS: i32 = 1;
     SEAT_ROW_THIGHS: i32 = 2;
@@ -612,6 +613,11 @@ abi_structs! {
         pub surface_seconds: f64,
         pub control_max_planarity: f64,
         pub control_max_support_planarity: f64,
+        // 0.8.0: the first fit before any refit
+        pub surface_first_validity: u32,
+        pub surface_first_self_intersecting_triangle_pairs: u32,
+        pub surface_first_penetrating_vertices: u64,
+        pub surface_first_penetration_m: f64,
     }
     // 0.7.0: the printable solid
     pub struct seat_solid_params_t {

@@ -48,7 +48,7 @@ pub use params::{GenerateParams, ImportanceParams, ManikinParams};
 /// The raw declarations, for every constant (`sys::SEAT_POSE_UPRIGHT`) and struct.
 pub use seat_sys as sys;
 
-/// The loaded library's version ("0.7.0").
+/// The loaded library's version ("0.8.0").
 pub fn version() -> &'static str {
     error::static_str(unsafe { sys::seat_version_string() }).unwrap_or("?")
 }
