@@ -50,7 +50,8 @@ static double wild_length(fuzz_producer* p) {
 /* Mostly the meaningful range of each field, sometimes anything. */
 static void build_params(seat_generate_params_t* gp, fuzz_producer* p) {
   seat_generate_params_init(gp);
-  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 2047) : fuzz_u32(p, 0, 511) & ~8u;
+  /* every known bit (SEAT_GENERATE_GENERIC_PATCH, 512, since 0.8.0), and sometimes unknown ones */
+  gp->flags = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 4095) : fuzz_u32(p, 0, 1023) & ~8u;
   gp->model = fuzz_u32(p, 0, 7) == 0 ? fuzz_u32(p, 0, 3) : fuzz_u32(p, 0, 1);
   if (gp->model == SEAT_MODEL_INITIAL && fuzz_u32(p, 0, 1)) gp->flags |= SEAT_GENERATE_HEADREST;
   gp->ransac_iterations = fuzz_u32(p, 0, 15) == 0 ? fuzz_u32(p, 0, 200000) : fuzz_u32(p, 1, 30);
