@@ -34,10 +34,10 @@ PatchFrame patch_frame(const std::vector<Eigen::Vector3d>& body) {
     x.add(p.x());
     z.add(p.z());
   }
+  // a body with no height has no diagonal for the patch to lean on
+  if (!(z.hi > z.lo)) fail(SEAT_ERR_INVALID_INPUT, "the body has no height for a generic patch");
   PatchFrame f;
-  f.d = Eigen::Vector3d(x.hi - x.lo, 0, z.hi - z.lo);
-  if (!(f.d.norm() > 0)) fail(SEAT_ERR_INVALID_INPUT, "the body has no extent for a generic patch");
-  f.d.normalize();
+  f.d = Eigen::Vector3d(x.hi - x.lo, 0, z.hi - z.lo).normalized();
   f.n = f.d.cross(Eigen::Vector3d::UnitY());
   f.h = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : body) {
