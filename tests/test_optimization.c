@@ -463,6 +463,38 @@ static void progress_reports_every_stage_in_order(void** state) {
   seat_body_destroy(body);
 }
 
+/* ankle_on_knee: the crossed shin's supporting face is 25.6 % out of plane
+   as solved, and a full projection step flattening it folds the border
+   face beside it; pinning that face's corners froze the shin's, and the
+   planar solve's full step was invalid too (1/8 of it kept: 22.8 %). With
+   the projection's steps shortened until they fold nothing
+   (docs/template.md, "Planar supporting faces") the faces end within 1 %,
+   the seat valid, uncut and within a point of the fitted seat's share;
+   the seat handed out (weighted fitting on) reports it as its control
+   mesh's planarity. */
+static void shortened_steps_flatten_the_crossed_shin(void** state) {
+  seat_context_t* ctx = *state;
+  seat_body_t* body = seat_test_manikin(ctx, SEAT_POSE_ANKLE_ON_KNEE);
+  grid fitted = generate_fitted(ctx, body);
+  grid g = generate(ctx, body, NULL);
+  assert_true(fitted.m.max_support_planarity > 0.01);
+  if (!(g.m.max_support_planarity <= 0.01))
+    fail_msg("supporting faces %.2f %% out of plane", 100 * g.m.max_support_planarity);
+  assert_int_equal(g.m.optimize_status, SEAT_OPTIMIZE_APPLIED);
+  assert_int_equal(g.m.validity, 0);
+  assert_int_equal(g.m.penetrating_vertices, 0);
+  assert_true(fitted.m.supported_weight_share - g.m.supported_weight_share <= 0.01);
+  grid smooth;
+  expect_status(ctx, try_generate_with(ctx, body, NULL, 1, &smooth), SEAT_OK, NULL);
+  assert_int_equal(smooth.m.validity, 0);
+  assert_true(smooth.m.control_max_support_planarity <= 0.01);
+  assert_true(smooth.m.contact_held);
+  free(smooth.v);
+  free(fitted.v);
+  free(g.v);
+  seat_body_destroy(body);
+}
+
 /* The planar solve (docs/optimize.md, "Planarity") runs after the first
    solve's bar is full: it holds that bar, and the weighted fitting and the
    metrics follow in order. reclined_110 m1.95/100 takes it. */
@@ -654,6 +686,7 @@ int main(void) {
       cmocka_unit_test(a_held_body_stays_held),
       cmocka_unit_test(data_factor_holds_and_smoothing_factor_smooths),
       cmocka_unit_test(the_planar_solve_flattens_what_the_projection_cannot),
+      cmocka_unit_test(shortened_steps_flatten_the_crossed_shin),
       cmocka_unit_test(same_input_same_bytes),
       cmocka_unit_test(progress_reports_every_stage_in_order),
       cmocka_unit_test(planar_solve_keeps_the_stages_in_order),

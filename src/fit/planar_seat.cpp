@@ -42,12 +42,19 @@ std::vector<double> contact_costs(const PosedBody& body, const SeatGrid& grid, d
 }
 
 void planarize_seat(const PosedBody& body, SeatGrid& grid, bool border, double contact_cost,
-                    const Progress& progress) {
+                    const Progress& progress, PlanarMove move) {
   const std::vector<uint8_t> floor = border ? outer_ring(grid) : std::vector<uint8_t>();
   const std::vector<uint8_t>* pinned = border ? &floor : nullptr;
   const std::vector<double> costs = contact_costs(body, grid, contact_cost, progress);
+  // The normals are the grid's as it comes: its fitted planes, which the
+  // projection does not move, and the corners of a face with none.
+  const std::vector<Eigen::Vector3d> normals =
+      move == PlanarMove::kAlongNormals ? support_normals(grid) : std::vector<Eigen::Vector3d>();
+  PlanarizeOptions options;
+  options.shorten_steps = move != PlanarMove::kFree;
+  options.directions = move == PlanarMove::kAlongNormals ? &normals : nullptr;
   for (int round = 0; round < kPlanarRounds; ++round) {
-    planarize_support_faces(grid, pinned, &costs);
+    planarize_support_faces(grid, pinned, &costs, options);
     const std::vector<Eigen::Vector3d> planar = grid.vertices;
     make_faces_convex(grid, pinned);
     if (grid.vertices == planar) return;

@@ -21,7 +21,13 @@ namespace {
 // room. A face nearer planar is left alone; one farther is moved onto the
 // target, not onto 0, which moves the seat less from the body. Each step
 // is exact to first order, so a few do; the loop stops a little over.
+// Shortened steps (project_step) each go a part of the way: they have a
+// larger budget.
 constexpr uint32_t kMaxIterations = 12;
+constexpr uint32_t kMaxShortenedIterations = 40;
+// How often a step that breaks the grid is halved before it is taken
+// whole (1/16 of it is the shortest tried).
+constexpr uint32_t kStepHalvings = 4;
 constexpr double kTarget = 0.005;
 constexpr double kDone = 0.0055;
 // A face the projection moved onto the target stays there to the last
@@ -98,13 +104,19 @@ std::vector<Gap> support_gaps(const SeatGrid& g, const std::vector<uint8_t>& fix
 // One step of the weighted problem min sum cost_v |dv_v|^2:
 // dv = C^-1 J^T lambda with (J C^-1 J^T) lambda = -gap, J the gaps'
 // gradients at the corners that may move, C the corners' costs.
-void project_once(SeatGrid& g, const std::vector<uint8_t>& fixed, const std::vector<double>& cost) {
+void project_once(SeatGrid& g, const std::vector<uint8_t>& fixed, const std::vector<double>& cost,
+                  const std::vector<Eigen::Vector3d>* directions) {
   const std::vector<Gap> gaps = support_gaps(g, fixed);
   const size_t n = gaps.size();
   if (n == 0) return;
+  // A corner held to its direction u moves by t u, which changes the gap
+  // by sign (n . u) t: its column is the gap's gradient projected on u.
   auto column = [&](size_t i, int a) -> Eigen::Vector3d {
-    return fixed[gaps[i].corners[a]] != 0 ? Eigen::Vector3d::Zero()
-                                          : Eigen::Vector3d(kSign[a] * gaps[i].normal);
+    const uint32_t v = gaps[i].corners[a];
+    if (fixed[v] != 0) return Eigen::Vector3d::Zero();
+    if (directions == nullptr) return kSign[a] * gaps[i].normal;
+    const Eigen::Vector3d& u = (*directions)[v];
+    return kSign[a] * u.dot(gaps[i].normal) * u;
   };
   Eigen::MatrixXd normal = Eigen::MatrixXd::Identity(n, n) * kRegularisation;
   Eigen::VectorXd rhs(n);
@@ -167,12 +179,52 @@ bool pin_broken_corners(const SeatGrid& g, const std::vector<Eigen::Vector3d>& s
   return pinned;
 }
 
+// True when g has a vertex below the lowest height that was not in
+// before, or a face non-convex that was convex in before.
+bool step_breaks(const SeatGrid& g, const std::vector<Eigen::Vector3d>& before,
+                 const std::vector<uint8_t>& was_convex, double lowest) {
+  for (size_t v = 0; v < before.size(); ++v)
+    if (g.vertices[v].z() < std::min(lowest, before[v].z())) return true;
+  const std::vector<uint8_t> convex = convex_faces(g);
+  for (size_t f = 0; f < convex.size(); ++f)
+    if (was_convex[f] != 0 && convex[f] == 0) return true;
+  return false;
+}
+
+// A step of the projection, shortened (halved, up to kStepHalvings times)
+// until it breaks nothing: a twisted face's full first-order step can fold
+// a neighbour it needs not fold, which pinned that neighbour's corners and
+// froze the face (docs/template.md, "Planar supporting faces"). Where even
+// the shortest step breaks a face, the full step is taken and the pin
+// rounds pin what it broke.
+void project_step(SeatGrid& g, const std::vector<uint8_t>& fixed, const std::vector<double>& cost,
+                  const PlanarizeOptions& options, double lowest) {
+  if (!options.shorten_steps) {
+    project_once(g, fixed, cost, options.directions);
+    return;
+  }
+  const std::vector<Eigen::Vector3d> before = g.vertices;
+  const std::vector<uint8_t> was_convex = convex_faces(g);
+  project_once(g, fixed, cost, options.directions);
+  if (!step_breaks(g, before, was_convex, lowest)) return;
+  const std::vector<Eigen::Vector3d> full = g.vertices;
+  double t = 1.0;
+  for (uint32_t halving = 0; halving < kStepHalvings; ++halving) {
+    t *= 0.5;
+    for (size_t v = 0; v < before.size(); ++v)
+      g.vertices[v] = before[v] + t * (full[v] - before[v]);
+    if (!step_breaks(g, before, was_convex, lowest)) return;
+  }
+  g.vertices = full;
+}
+
 void project(SeatGrid& g, const std::vector<uint8_t>& fixed, const std::vector<double>& cost,
-             PlanarizeReport& report) {
+             const PlanarizeOptions& options, double lowest, PlanarizeReport& report) {
+  const uint32_t budget = options.shorten_steps ? kMaxShortenedIterations : kMaxIterations;
   report.iterations = 0;
   report.after = worst_planarity(g);
-  while (report.after > kDone && report.iterations < kMaxIterations) {
-    project_once(g, fixed, cost);
+  while (report.after > kDone && report.iterations < budget) {
+    project_step(g, fixed, cost, options, lowest);
     ++report.iterations;
     report.after = worst_planarity(g);
   }
@@ -180,8 +232,28 @@ void project(SeatGrid& g, const std::vector<uint8_t>& fixed, const std::vector<d
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> support_normals(const SeatGrid& g) {
+  std::vector<Eigen::Vector3d> sum(g.vertices.size(), Eigen::Vector3d::Zero());
+  for (uint32_t r = 0; r < g.rows; ++r) {
+    for (uint32_t c = 0; c < g.cols; ++c) {
+      const GridFace& f = g.face(r, c);
+      if (f.kind != SEAT_FACE_SUPPORT) continue;
+      const std::array<uint32_t, 4> q = g.quad(r, c);
+      const auto& v = g.vertices;
+      const Eigen::Vector3d normal =
+          f.plane >= 0 ? g.planes[f.plane].normal
+                       : Eigen::Vector3d((v[q[2]] - v[q[0]]).cross(v[q[3]] - v[q[1]]));
+      if (!(normal.norm() > 0)) continue;
+      for (uint32_t k : q) sum[k] += normal.normalized();
+    }
+  }
+  for (Eigen::Vector3d& u : sum) u = u.norm() > 0 ? Eigen::Vector3d(u.normalized()) : u;
+  return sum;
+}
+
 PlanarizeReport planarize_support_faces(SeatGrid& g, const std::vector<uint8_t>* pinned,
-                                        const std::vector<double>* costs) {
+                                        const std::vector<double>* costs,
+                                        const PlanarizeOptions& options) {
   PlanarizeReport report;
   report.before = worst_planarity(g);
   std::vector<uint8_t> fixed =
@@ -192,7 +264,7 @@ PlanarizeReport planarize_support_faces(SeatGrid& g, const std::vector<uint8_t>*
   const std::vector<Eigen::Vector3d> start = g.vertices;
   const std::vector<uint8_t> was_convex = convex_faces(g);
   for (uint32_t round = 0; round < kPinRounds; ++round) {
-    project(g, fixed, cost, report);
+    project(g, fixed, cost, options, lowest, report);
     if (!pin_broken_corners(g, start, lowest, was_convex, fixed)) break;
     g.vertices = start;
     report.after = report.before;

@@ -253,14 +253,14 @@ void smooth_seat_stage(const PosedBody& body, const ImportanceMap& map, const Se
 // costing contact_cost more to move, the cuts that left cleared and the
 // faces projected again; true when it is not broken.
 bool planar_candidate(const PosedBody& body, const std::vector<double>& softness, bool border,
-                      double contact_cost, const Progress& progress, SeatJudge& judge,
-                      SeatGrid& planar, SeatMetrics& m) {
+                      double contact_cost, PlanarMove move, const Progress& progress,
+                      SeatJudge& judge, SeatGrid& planar, SeatMetrics& m) {
   const std::vector<uint8_t> floor = border ? outer_ring(planar) : std::vector<uint8_t>();
-  planarize_seat(body, planar, border, contact_cost, progress);
+  planarize_seat(body, planar, border, contact_cost, progress, move);
   m = judge.score(planar);
   if (m.penetrating_vertices > 0 && m.validity == 0 &&
       clear_cuts(body, softness, planar, border ? &floor : nullptr, progress, &m.face_cuts)) {
-    planarize_seat(body, planar, border, contact_cost, progress);
+    planarize_seat(body, planar, border, contact_cost, progress, move);
     m = judge.score(planar);
   }
   return !seat_is_broken(m);
@@ -391,16 +391,19 @@ void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map, con
 namespace {
 
 // The first planar candidate of grid that is sound and keeps what the seat
-// as it stands (out) achieved, into out; false where none does. Its reports
-// (cancel points) are the optimisation's, its bar full: the weighted fitting
-// and the metrics follow.
+// as it stands (out) achieved, into out; false where none does. Moved other
+// than freely, a candidate counts only with its supporting faces within
+// 1 %. Its reports (cancel points) are the optimisation's, its bar full:
+// the weighted fitting and the metrics follow.
 bool project_planar(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
-                    const SeatGrid& grid, GeneratedSeat& out, SeatMetrics& m) {
+                    const SeatGrid& grid, GeneratedSeat& out, SeatMetrics& m,
+                    PlanarMove move = PlanarMove::kFree) {
   for (size_t k = 0; k < kContactCosts.size(); ++k) {
     progress.report(SEAT_STAGE_OPTIMIZE, 1.0);
     SeatGrid planar = grid;
-    if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], progress,
-                         judge, planar, m) &&
+    if (planar_candidate(judge.body(), s.metrics.softness, s.fit.border, kContactCosts[k], move,
+                         progress, judge, planar, m) &&
+        (move == PlanarMove::kFree || m.max_support_planarity <= kMaxSupportPlanarity) &&
         keeps_achievement(out.metrics, out.optimize.supported_weight_share_before, m)) {
       out.grid = std::move(planar);
       return true;
@@ -440,13 +443,28 @@ void planar_solve(const SeatSettings& s, SeatJudge& judge, const Progress& progr
 // step (docs/template.md, "Planar supporting faces"): the first candidate
 // that is sound and keeps what the seat achieved is the seat; where none
 // does, or none is within 1 %, the planar solve is tried; where that does
-// not hold either, the seat stays as it is.
+// not hold either, the seat as solved is projected again with shortened
+// steps, then along the supporting normals, and the first candidate within
+// 1 % that keeps what the solved seat achieved is the seat. Where none is,
+// the seat stays as it is.
 void planar_stage(const SeatSettings& s, SeatJudge& judge, const Progress& progress,
                   const GeneratedSeat& fitted, GeneratedSeat& out) {
   if (!s.fit.optimize || seat_is_broken(out.metrics)) return;
+  const SeatGrid solved_grid = out.grid;
+  const SeatMetrics solved_metrics = out.metrics;
   SeatMetrics m;
   if (project_planar(s, judge, progress, out.grid, out, m)) out.metrics = std::move(m);
   planar_solve(s, judge, progress, fitted, out);
+  for (PlanarMove move : {PlanarMove::kShortSteps, PlanarMove::kAlongNormals}) {
+    if (out.metrics.max_support_planarity <= kMaxSupportPlanarity) return;
+    GeneratedSeat solved = out;
+    solved.grid = solved_grid;
+    solved.metrics = solved_metrics;
+    if (project_planar(s, judge, progress, solved_grid, solved, m, move)) {
+      out.grid = std::move(solved.grid);
+      out.metrics = std::move(m);
+    }
+  }
 }
 
 }  // namespace seat
