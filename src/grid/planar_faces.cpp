@@ -129,11 +129,25 @@ void project_once(SeatGrid& g, const std::vector<uint8_t>& fixed, const std::vec
             normal(i, j) += column(i, a).dot(column(j, b)) / cost[gaps[i].corners[a]];
   }
   const Eigen::VectorXd lambda = normal.ldlt().solve(rhs);
+  if (directions == nullptr) {
+    for (size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 4; ++a) {
+        const uint32_t v = gaps[i].corners[a];
+        g.vertices[v] += lambda[i] / cost[v] * column(i, a);
+      }
+    return;
+  }
+  // Summed as each corner's distance along its line, then moved: a gap no
+  // line can close has a huge multiplier, and its cancelling terms summed
+  // as vectors left the line by micrometres.
+  std::vector<double> along(g.vertices.size(), 0.0);
   for (size_t i = 0; i < n; ++i)
     for (int a = 0; a < 4; ++a) {
       const uint32_t v = gaps[i].corners[a];
-      g.vertices[v] += lambda[i] / cost[v] * column(i, a);
+      if (fixed[v] == 0)
+        along[v] += lambda[i] / cost[v] * kSign[a] * (*directions)[v].dot(gaps[i].normal);
     }
+  for (size_t v = 0; v < along.size(); ++v) g.vertices[v] += along[v] * (*directions)[v];
 }
 
 // The lowest height a free vertex may take: the floor, and with a ground

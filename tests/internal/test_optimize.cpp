@@ -19,6 +19,7 @@
 
 #include "core/error.h"
 #include "grid/grid_validity.h"
+#include "grid/planar_faces.h"
 #include "optimize/grid_problem.h"
 #include "optimize/refine_grid.h"
 #include "pose_seats.h"
@@ -239,6 +240,46 @@ void test_planarity_term_flattens_support_faces(void**) {
                 p.name.c_str(), before, after);
     assert_true(after <= before);
   }
+}
+
+// The largest part of any vertex's move off its allowed line (zero: held).
+double largest_move_off_line(const SeatGrid& from, const SeatGrid& to,
+                             const std::vector<Eigen::Vector3d>& lines) {
+  double worst = 0;
+  for (size_t v = 0; v < from.vertices.size(); ++v) {
+    const Eigen::Vector3d d = to.vertices[v] - from.vertices[v];
+    worst = std::max(worst, (d - lines[v].dot(d) * lines[v]).norm());
+  }
+  return worst;
+}
+
+// Along the supporting normals (docs/template.md, "Planar supporting
+// faces"), the projection moves each corner only along the mean fitted
+// normal of the supporting faces at it, and nothing else; the free
+// projection of the same library seats moves corners off those lines, so
+// the directions are what holds them. It never leaves the worst face less
+// planar (on ankle_on_knee and sideways its pin rounds keep it as it was).
+void test_projection_along_normals_keeps_to_them(void**) {
+  double free_off = 0;
+  for (const auto& p : *g_seats) {
+    const SeatGrid& start = p.seat.grid;
+    const std::vector<uint8_t> ring = seat::outer_ring(start);
+    const std::vector<Eigen::Vector3d> normals = seat::support_normals(start);
+    seat::PlanarizeOptions along;
+    along.directions = &normals;
+    along.shorten_steps = true;
+    SeatGrid directed = start, plain = start;
+    const seat::PlanarizeReport a = seat::planarize_support_faces(directed, &ring, nullptr, along);
+    const seat::PlanarizeReport f = seat::planarize_support_faces(plain, &ring);
+    std::printf("%-28s planarity %.4f -> %.4f along the normals, %.4f free\n", p.name.c_str(),
+                a.before, a.after, f.after);
+    if (!(largest_move_off_line(start, directed, normals) <= 1e-12))
+      fail_msg("%s: a vertex left its normal by %g m", p.name.c_str(),
+               largest_move_off_line(start, directed, normals));
+    assert_true(a.after <= a.before);
+    free_off = std::max(free_off, largest_move_off_line(start, plain, normals));
+  }
+  assert_true(free_off > 1e-4);
 }
 
 void test_huge_data_factor_keeps_vertices(void**) {
@@ -485,6 +526,7 @@ int main() {
       cmocka_unit_test(test_settings_errors),
       cmocka_unit_test(test_constraints_hold_and_valid_stays_valid),
       cmocka_unit_test(test_planarity_term_flattens_support_faces),
+      cmocka_unit_test(test_projection_along_normals_keeps_to_them),
       cmocka_unit_test(test_huge_data_factor_keeps_vertices),
       cmocka_unit_test(test_raising_smoothing_lowers_visual_error),
       cmocka_unit_test(test_same_input_same_bytes),
