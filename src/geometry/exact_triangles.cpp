@@ -80,11 +80,6 @@ bool segment_meets_triangle(const Vector3d& s, const Vector3d& t, const Vector3d
   return !((o1 > 0 || o2 > 0 || o3 > 0) && (o1 < 0 || o2 < 0 || o3 < 0));
 }
 
-bool segment_meets_triangle(const Vector3d& s, const Vector3d& t, const Vector3d& a,
-                            const Vector3d& b, const Vector3d& c) {
-  return segment_meets_triangle(s, t, a, b, c, orient3d(a, b, c, s), orient3d(a, b, c, t));
-}
-
 // Sharing no vertex. Crossing planes meet where an edge of one triangle
 // meets the other (their common segment ends on edges).
 bool disjoint_triangles_meet(const std::array<Vector3d, 3>& p, const std::array<Vector3d, 3>& q) {
@@ -98,9 +93,12 @@ bool disjoint_triangles_meet(const std::array<Vector3d, 3>& p, const std::array<
     const auto pr = projection(p[0], p[1], p[2]);
     return coplanar_triangles_meet({pr(p[0]), pr(p[1]), pr(p[2])}, {pr(q[0]), pr(q[1]), pr(q[2])});
   }
+  // Each edge's ends' sides are the signs above.
+  const int d[3] = {d0, d1, d2}, e[3] = {e0, e1, e2};
   for (int i = 0; i < 3; ++i) {
-    if (segment_meets_triangle(p[i], p[(i + 1) % 3], q[0], q[1], q[2])) return true;
-    if (segment_meets_triangle(q[i], q[(i + 1) % 3], p[0], p[1], p[2])) return true;
+    const int j = (i + 1) % 3;
+    if (segment_meets_triangle(p[i], p[j], q[0], q[1], q[2], d[i], d[j])) return true;
+    if (segment_meets_triangle(q[i], q[j], p[0], p[1], p[2], e[i], e[j])) return true;
   }
   return false;
 }
@@ -132,12 +130,22 @@ bool coplanar_fans_overlap(const Vector3d& v3, const Vector3d& a3, const Vector3
 }
 
 // The sides of (v, a, b) that c and d lie on serve both the coplanar test
-// and the segment cd's.
+// and the segment cd's, and the sides of (v, c, d) that a and b lie on the
+// segment ab's. Where c and d lie strictly on one side of the plane of
+// (v, a, b), all of (v, c, d) but v does, so it can meet (v, a, b), which
+// lies in that plane, only at v: neither segment test can succeed (ab is
+// in the plane and misses v; cd is off it). The same holds the other way
+// round; on a smooth surface most fans are decided so, by two or four
+// signs instead of up to ten.
 bool fans_meet(const Vector3d& v, const Vector3d& a, const Vector3d& b, const Vector3d& c,
                const Vector3d& d) {
   const int oc = orient3d(v, a, b, c), od = orient3d(v, a, b, d);
   if (oc == 0 && od == 0) return coplanar_fans_overlap(v, a, b, c, d);
-  return segment_meets_triangle(a, b, v, c, d) || segment_meets_triangle(c, d, v, a, b, oc, od);
+  if (oc == od) return false;
+  const int oa = orient3d(v, c, d, a), ob = orient3d(v, c, d, b);
+  if (oa == ob && oa != 0) return false;
+  return segment_meets_triangle(a, b, v, c, d, oa, ob) ||
+         segment_meets_triangle(c, d, v, a, b, oc, od);
 }
 
 // (u, w, a) and (u, w, b) folded flat onto the same side of uw.
