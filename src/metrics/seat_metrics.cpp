@@ -297,11 +297,15 @@ int32_t load_group_of(const PosedBody& body, size_t v) {
 // The metrics in the order of docs/metrics.md: validity, total support and
 // the share of body weight, penetration, the elastic bed.
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings, const Progress& progress) {
+                          const MetricsSettings& settings, const Progress& progress,
+                          const GridValidity* validity) {
   check_grid(grid);
   check_vertex_inputs(body, map, settings);
   SeatMetrics m;
-  record_validity(check_grid_validity(grid, settings.min_edge_length, &progress), m);
+  record_validity(validity != nullptr
+                      ? *validity
+                      : check_grid_validity(grid, settings.min_edge_length, &progress),
+                  m);
   const SurfaceScene scene(grid, body, progress);
   measure_into(body, map, grid, grid, settings, progress, false, scene, m);
   m.grid_contact_pressure = m.surface_contact_pressure;

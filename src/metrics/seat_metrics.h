@@ -12,6 +12,7 @@
 #include "body/posed_body.h"
 #include "core/progress.h"
 #include "geometry/body_proximity.h"
+#include "grid/grid_validity.h"
 #include "grid/seat_grid.h"
 #include "grid/smooth_surface.h"
 #include "importance/importance_map.h"
@@ -73,8 +74,11 @@ struct SeatMetrics {
 // The seat grid, with its validity as seat.h defines it and its faces
 // outside the grid. progress:
 // cancel points in the passes over the body (docs/cancel.md).
+// validity (optional): the grid's, checked at settings.min_edge_length
+// already (the optimisation checks the grid it hands back).
 SeatMetrics evaluate_seat(const PosedBody& body, const ImportanceMap& map, const SeatGrid& grid,
-                          const MetricsSettings& settings, const Progress& progress);
+                          const MetricsSettings& settings, const Progress& progress,
+                          const GridValidity* validity = nullptr);
 
 // The smooth surface (docs/subdivide.md), measured by the same code as the
 // grid, with the surface's stricter validity; control: the control mesh,

@@ -220,6 +220,7 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
     out.visual_error_after = out.visual_error_before;
     out.validity_after = out.validity_before;
     out.violations = constraint_violations(grid, s, validity_before);
+    out.grid_validity = validity_before;
     return out;
   };
   if (s.progress && !s.progress(0.0)) return keep_input(OptimizeOutcome::kCancelled);
@@ -258,6 +259,7 @@ OptimizeResult refine_grid(const SeatGrid& grid, const OptimizeSettings& s) {
   out.validity_after = validity_after.validity;
   out.violations = constraint_violations(out.grid, s, validity_after);
   out.violations.base_lift = lift;
+  out.grid_validity = std::move(validity_after);
   return out;
 }
 

@@ -42,6 +42,9 @@ struct OptimizeResult {
   // would have given the grid a validity flag (SEAT_INVALID_*) it did not have.
   double kept_share = 1.0;
   uint32_t validity_before = 0, validity_after = 0;  // SEAT_INVALID_* bits
+  // grid's validity at the settings' min_edge_length, in full: the metrics
+  // of the grid need not check it again.
+  GridValidity grid_validity;
   ConstraintViolations violations;
 };
 

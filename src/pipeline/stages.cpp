@@ -155,7 +155,7 @@ void optimize_seat(const OptimizeSettings& settings, const Progress& progress, S
     r.violations = constraint_violations(out.grid, settings);
     return;
   }
-  SeatMetrics m = judge.score(solved.grid);
+  SeatMetrics m = judge.score(solved.grid, &solved.grid_validity);
   r.status = judge_optimized(out.metrics, m);
   if (r.status != SEAT_OPTIMIZE_APPLIED) {
     r.violations = constraint_violations(out.grid, settings);
@@ -285,9 +285,9 @@ SeatMetrics SeatJudge::guard(const SmoothSurface& surface, const SeatGrid& contr
   return m;
 }
 
-SeatMetrics SeatJudge::score(const SeatGrid& grid) {
+SeatMetrics SeatJudge::score(const SeatGrid& grid, const GridValidity* validity) {
   const auto start = std::chrono::steady_clock::now();
-  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_, progress_);
+  SeatMetrics m = evaluate_seat(body_, map_, grid, settings_, progress_, validity);
   seconds_ += seconds_since(start);
   return m;
 }
@@ -422,7 +422,7 @@ void planar_solve(const SeatSettings& s, SeatJudge& judge, const Progress& progr
   flat.planarity = kPlanarSolveFactor;
   OptimizeResult solved = solve_grid(fitted.grid, flat, progress, false, out.optimize);
   if (solved.outcome == OptimizeOutcome::kSolverFailed) return;
-  SeatMetrics m = judge.score(solved.grid);
+  SeatMetrics m = judge.score(solved.grid, &solved.grid_validity);
   if (judge_optimized(fitted.metrics, m) != SEAT_OPTIMIZE_APPLIED) return;
   GeneratedSeat planar = out;
   SeatMetrics pm;

@@ -21,7 +21,8 @@ class SeatJudge {
   SeatJudge(const PosedBody& body, const ImportanceMap& map, const MetricsSettings& settings,
             const Progress& progress)
       : body_(body), map_(map), settings_(settings), progress_(progress) {}
-  SeatMetrics score(const SeatGrid& grid);
+  // validity (optional): the grid's, as the optimisation checked it.
+  SeatMetrics score(const SeatGrid& grid, const GridValidity* validity = nullptr);
   // The smooth surface; control: its control mesh (its faces outside the
   // grid); guarded (optional): guard()'s metrics of the same surface.
   // scene (optional): the one guard() measured the same surface on.
