@@ -359,6 +359,52 @@ static void same_seed_same_bytes_and_seeds_agree(void** state) {
   assert_true(differs); /* the seed is used */
 }
 
+/* The surface's vertices, 3 doubles each; *n their doubles. */
+static double* surface_vertices(seat_context_t* ctx, const seat_body_t* body,
+                                const seat_generate_params_t* params, uint64_t* n) {
+  seat_result_t* r = NULL;
+  expect_status(ctx, seat_generate(ctx, body, NULL, params, &r), SEAT_OK, NULL);
+  assert_int_equal(seat_result_copy_surface_vertices(r, NULL, 0, n), SEAT_OK);
+  double* v = malloc(sizeof(double) * *n);
+  assert_int_equal(seat_result_copy_surface_vertices(r, v, *n, n), SEAT_OK);
+  seat_result_destroy(r);
+  return v;
+}
+
+/* A context keeps the weighted fitting's topology work between calls
+   (docs/speed.md, "The context's fit cache"): after seats of another pose
+   and of another cage topology on it, a seat has the bytes a fresh context
+   gives. */
+static void a_reused_context_gives_a_fresh_contexts_bytes(void** state) {
+  seat_context_t* ctx = *state;
+  seat_context_t* fresh = NULL;
+  assert_int_equal(seat_context_create(NULL, &fresh), SEAT_OK);
+  seat_body_t* upright = manikin(fresh, SEAT_POSE_UPRIGHT, 0, 0, 0, 0);
+  seat_body_t* slouched = manikin(ctx, SEAT_POSE_SLOUCHED, 0, 0, 0, 0);
+  uint64_t n = 0, m = 0;
+  double* want = surface_vertices(fresh, upright, NULL, &n);
+  seat_generate_params_t grid_cage;
+  seat_generate_params_init(&grid_cage);
+  grid_cage.flags |= SEAT_GENERATE_GRID_CAGE;
+  for (int round = 0; round < 2; ++round) {
+    double* other = surface_vertices(ctx, slouched, round == 0 ? NULL : &grid_cage, &m);
+    free(other);
+    double* got = surface_vertices(ctx, upright, NULL, &m);
+    assert_int_equal(m, n);
+    assert_memory_equal(got, want, sizeof(double) * n);
+    free(got);
+  }
+  /* and again with nothing between: the kept topology's second use */
+  double* again = surface_vertices(ctx, upright, NULL, &m);
+  assert_int_equal(m, n);
+  assert_memory_equal(again, want, sizeof(double) * n);
+  free(again);
+  free(want);
+  seat_body_destroy(upright);
+  seat_body_destroy(slouched);
+  seat_context_destroy(fresh);
+}
+
 static void millimetres_and_y_up_give_the_same_seat(void** state) {
   seat_context_t* ctx = *state;
   seat_manikin_params_t mp;
@@ -676,6 +722,7 @@ int main(void) {
       cmocka_unit_test(special_cases_can_be_switched_off),
       cmocka_unit_test(impossible_poses_say_why),
       cmocka_unit_test(same_seed_same_bytes_and_seeds_agree),
+      cmocka_unit_test(a_reused_context_gives_a_fresh_contexts_bytes),
       cmocka_unit_test(millimetres_and_y_up_give_the_same_seat),
       cmocka_unit_test(importance_must_come_from_the_body),
       cmocka_unit_test(copy_outs_check_their_buffers),

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bindings/c/body_handle.h"
+#include "bindings/c/context.h"
 #include "bindings/c/copy_out.h"
 #include "bindings/c/guard.h"
 #include "bindings/c/importance_handle.h"
@@ -215,7 +216,11 @@ SEAT_API seat_status_t seat_generate(seat_context_t* ctx, const seat_body_t* bod
         fail(SEAT_ERR_INVALID_ARGUMENT, "seat_generate_params_t.reserved_0_5 is not zero");
       }
     }
-    const SeatSettings settings = seat_settings(p, body->body, importance == nullptr);
+    SeatSettings settings = seat_settings(p, body->body, importance == nullptr);
+    if (ctx != nullptr) {
+      if (ctx->fit_cache == nullptr) ctx->fit_cache = std::make_unique<FitCache>();
+      settings.subdivide.cache = ctx->fit_cache.get();
+    }
     const ImportanceMap* given = host_map(body, importance);
     const Progress progress = capi::start_progress(ctx);
     auto made = std::make_unique<seat_result_t>();

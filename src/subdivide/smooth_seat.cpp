@@ -92,9 +92,10 @@ SmoothSurface control_mesh_surface(const SeatGrid& grid) {
 SmoothSeatFitter::SmoothSeatFitter(const SeatGrid& grid, const FitBody& body,
                                    const SubdivideSettings& settings)
     : cage_(cage_for(grid, body, settings)),
-      sampler_(cage_.grid.rows, cage_.grid.cols,
-               per_face(settings.levels, cage_.grid.rows != grid.rows)),
-      system_(sampler_, cage_.locked),
+      sampler_((settings.cache != nullptr ? *settings.cache : own_cache_)
+                   .sampler(cage_.grid.rows, cage_.grid.cols,
+                            per_face(settings.levels, cage_.grid.rows != grid.rows))),
+      system_((settings.cache != nullptr ? *settings.cache : own_cache_).system(cage_.locked)),
       body_(body),
       settings_(settings) {
   scales_.smoothing.assign(cage_.grid.vertices.size(), 1.0);

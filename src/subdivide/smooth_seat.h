@@ -13,6 +13,7 @@
 #include "grid/smooth_surface.h"
 #include "seat.h"
 #include "subdivide/control_cage.h"
+#include "subdivide/fit_cache.h"
 #include "subdivide/subdivide_settings.h"
 #include "subdivide/surface_sampler.h"
 #include "subdivide/weighted_fit.h"
@@ -22,7 +23,8 @@ namespace seat {
 class SmoothSeatFitter {
  public:
   // The cage of `grid` (settings.refine_cage) and the stencils of its
-  // surface at settings.levels subdivision steps from the grid.
+  // surface at settings.levels subdivision steps from the grid, taken from
+  // settings.cache where it holds this topology's.
   SmoothSeatFitter(const SeatGrid& grid, const FitBody& body, const SubdivideSettings& settings);
 
   const ControlCage& cage() const { return cage_; }
@@ -45,8 +47,9 @@ class SmoothSeatFitter {
   void raise_floor();
 
   ControlCage cage_;
-  SurfaceSampler sampler_;
-  CageSystem system_;
+  FitCache own_cache_;  // when the settings bring none
+  const SurfaceSampler& sampler_;
+  CageSystem& system_;
   std::vector<Eigen::Vector3d> last_;  // the last fit's cage
   bool restart_ = false;               // the next refit starts from the cage
   FitBody body_;

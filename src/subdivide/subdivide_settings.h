@@ -12,6 +12,8 @@
 
 namespace seat {
 
+class FitCache;
+
 constexpr uint32_t kDefaultSubdivisionLevels = 2;  // thesis 6.3.1 "subdiv"
 constexpr uint32_t kMinSubdivisionLevels = 1, kMaxSubdivisionLevels = 4;
 constexpr uint32_t kDefaultFitIterations = 8;  // closest-point updates
@@ -49,6 +51,9 @@ struct SubdivideSettings {
   // Optional: cancel points inside an iteration (the body's vertices, a
   // chunk at a time; docs/cancel.md). Throws SEAT_ERR_CANCELLED.
   const Progress* cancel = nullptr;
+  // Optional: the calling context's cache of what the cage's topology alone
+  // decides (subdivide/fit_cache.h); without it each fit builds its own.
+  FitCache* cache = nullptr;
 };
 
 // Throws SEAT_ERR_OUT_OF_RANGE (or SEAT_ERR_NOT_FINITE) naming the field.
