@@ -386,8 +386,8 @@ static void a_reused_context_gives_a_fresh_contexts_bytes(void** state) {
   seat_generate_params_t grid_cage;
   seat_generate_params_init(&grid_cage);
   grid_cage.flags |= SEAT_GENERATE_GRID_CAGE;
-  for (int round = 0; round < 2; ++round) {
-    double* other = surface_vertices(ctx, slouched, round == 0 ? NULL : &grid_cage, &m);
+  for (int pass = 0; pass < 2; ++pass) {
+    double* other = surface_vertices(ctx, slouched, pass == 0 ? NULL : &grid_cage, &m);
     free(other);
     double* got = surface_vertices(ctx, upright, NULL, &m);
     assert_int_equal(m, n);
