@@ -6,7 +6,8 @@ seated, and prints one line a body (fit step, whether the library's elastic bed 
 peak and weight share, the worst supporting face's planarity, the supported share) and a
 summary: held bodies, the median peak of the seats the template gave, the rescued seats over
 it, the supporting faces within 1 % (of the smooth surface handed out, and of its control mesh:
-the seat before the weighted fitting, `generate --no-weighted-fitting`), and the weighted
+the seat before the weighted fitting, as the same run reports it; a run with
+`--no-weighted-fitting` may take another ladder step, docs/template.md), and the weighted
 fitting's targets (docs/subdivide.md: sink, mean and peak pressure, the load on the feet and on
 the seat pan and back). With --tools (the folder of seat_check.py and bed_check.py) each seat is
 also written and judged by both independent checks.
@@ -60,17 +61,11 @@ def judge(body, a):
            'valid': v['valid'], 'sink': m['contact_sink_mm'],
            'mean': m['contact_mean_pressure_kpa'], 'feet': load['feet'],
            'pan_back': load['seat_pan'] + load['back'],
-           'control_planarity': control_planarity(body, a),
+           'control_planarity': d['weighted_fitting']['control_mesh']['max_support_planarity'],
            'surface': d['weighted_fitting']['status']}
     if a.tools:
         row.update(independent_checks(a, tag))
     return row
-
-
-def control_planarity(body, a):
-    r = subprocess.run([a.seat, 'generate', '--json', '--no-weighted-fitting', '-o', '']
-                       + generate_args(body, a.data), capture_output=True, text=True)
-    return json.loads(r.stdout)['validity']['max_support_planarity']
 
 
 def independent_checks(a, tag):

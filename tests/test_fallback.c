@@ -31,10 +31,11 @@ typedef struct {
   double direction[3];
 } aimed_bone_t;
 
-/* The upright manikin with some bones aimed, seated with the defaults; a
-   negative floor_height puts the floor that far below its lowest point. */
-static seat_metrics_t generate_aimed(seat_context_t* ctx, const aimed_bone_t* bones, size_t count,
-                                     double floor_height) {
+/* The upright manikin with some bones aimed, seated with the defaults and
+   flags; a negative floor_height puts the floor that far below its lowest
+   point. */
+static seat_metrics_t generate_aimed_flags(seat_context_t* ctx, const aimed_bone_t* bones,
+                                           size_t count, double floor_height, uint32_t flags) {
   double directions[SEAT_ROLE_COUNT][3];
   memset(directions, 0, sizeof directions);
   for (size_t i = 0; i < count; ++i) memcpy(directions[bones[i].role], bones[i].direction, 24);
@@ -48,6 +49,7 @@ static seat_metrics_t generate_aimed(seat_context_t* ctx, const aimed_bone_t* bo
   expect_status(ctx, seat_manikin_create(ctx, &mp, &body), SEAT_OK, NULL);
   seat_generate_params_t p;
   seat_generate_params_init(&p);
+  p.flags = flags;
   if (floor_height < 0) {
     p.flags |= SEAT_GENERATE_FLOOR_HEIGHT;
     p.floor_height = floor_height;
@@ -61,6 +63,11 @@ static seat_metrics_t generate_aimed(seat_context_t* ctx, const aimed_bone_t* bo
   seat_result_destroy(r);
   seat_body_destroy(body);
   return m;
+}
+
+static seat_metrics_t generate_aimed(seat_context_t* ctx, const aimed_bone_t* bones, size_t count,
+                                     double floor_height) {
+  return generate_aimed_flags(ctx, bones, count, floor_height, 0);
 }
 
 static void check_step(const seat_metrics_t* m, int32_t step) {
@@ -130,16 +137,25 @@ static void no_armrests_step(void** state) {
 
 /* The second step: the left knee out to the side (the thigh 24 degrees
    from forward, the shin down). The template's own row under each leg cut
-   62.5 mm into the left thigh; one plane under both legs clears it. */
+   62.5 mm into the left thigh; one plane under both legs clears it (seen
+   without the optimisation, whose planar stage comes after the ladder).
+   Optimised, the merged seat's control mesh keeps a supporting face 8.8 %
+   out of plane, so the ladder goes on, and the narrowed outer columns give
+   a seat within 1 % (docs/template.md, "The fallback ladder"). */
 static void merged_legs_step(void** state) {
   const aimed_bone_t bones[] = {{SEAT_ROLE_THIGH_L, {-0.9, -0.4, 0}},
                                 {SEAT_ROLE_SHIN_L, {-0.3, 0, -1}}};
-  const seat_metrics_t m = generate_aimed(*state, bones, 2, 0);
+  const seat_metrics_t m = generate_aimed_flags(*state, bones, 2, 0, SEAT_GENERATE_NO_OPTIMIZE);
   check_valid(&m);
   check_step(&m, SEAT_FIT_STEP_MERGED_LEGS);
   const uint32_t merged =
       SEAT_STRUCTURE_MERGED_FEET | SEAT_STRUCTURE_MERGED_SHINS | SEAT_STRUCTURE_MERGED_THIGHS;
   assert_int_equal(m.structure & merged, merged);
+  const seat_metrics_t planar = generate_aimed(*state, bones, 2, 0);
+  check_valid(&planar);
+  check_step(&planar, SEAT_FIT_STEP_NARROW_OUTER);
+  assert_int_equal(planar.structure & merged, merged);
+  assert_true(planar.control_max_support_planarity <= 0.01);
 }
 
 /* The third step: legs stretched out in front, rising 6 degrees, the feet
@@ -252,6 +268,55 @@ static void planarity_is_reported(void** state) {
   assert_true(m.control_max_support_planarity == grid.max_support_planarity);
 }
 
+/* The stages in the order they run (seat.h): their rank, to check a call's
+   reports never go back. */
+static int stage_rank(int32_t stage) {
+  static const int kRank[] = {0, 1, 2, 4, 3}; /* importance fit optimize metrics weighted_fit */
+  return stage >= 0 && stage < 5 ? kRank[stage] : -1;
+}
+
+typedef struct {
+  int32_t last_stage;
+  double last_fraction;
+  int backwards; /* reports that went back a stage, or lower within one */
+} stage_watch_t;
+
+static int32_t watch_order(void* user, int32_t stage, double fraction) {
+  stage_watch_t* w = user;
+  if (w->last_stage >= 0) {
+    const int back = stage_rank(stage) < stage_rank(w->last_stage);
+    const int lower = stage == w->last_stage && fraction < w->last_fraction;
+    if (back || lower) ++w->backwards;
+  }
+  w->last_stage = stage;
+  w->last_fraction = fraction;
+  return 0;
+}
+
+/* A seat whose supporting faces the planar stage cannot make planar within
+   1 % is broken for a host that triangulates it: the ladder goes on as for
+   a broken seat (docs/template.md, "The fallback ladder"). ankle_on_knee
+   in the f1.50/48 shape: the template's control mesh keeps the crossed
+   shin's face 25 % out of plane; merged legs give one plane under both
+   shins, made planar, valid, held by the bed, its peak within the rescued
+   seats' bound; the repeated stages' reports keep the stages in order. */
+static void non_planar_seat_climbs_the_ladder(void** state) {
+  seat_context_t* ctx = *state;
+  stage_watch_t watch = {-1, 0, 0};
+  assert_int_equal(seat_context_set_progress(ctx, watch_order, &watch), SEAT_OK);
+  const seat_metrics_t m = generate_shape(ctx, SEAT_POSE_ANKLE_ON_KNEE, 1, 1.50, 48, 0);
+  assert_int_equal(seat_context_set_progress(ctx, NULL, NULL), SEAT_OK);
+  assert_int_equal(watch.backwards, 0);
+  assert_int_equal(m.fit_step, SEAT_FIT_STEP_MERGED_LEGS);
+  assert_true(m.control_max_support_planarity <= 0.01);
+  assert_int_equal(m.control_validity, 0);
+  assert_int_equal(m.validity, 0);
+  assert_int_equal(m.penetrating_vertices, 0);
+  assert_int_equal(m.self_intersecting_triangle_pairs, 0);
+  assert_int_equal(m.contact_held, 1);
+  assert_true(m.contact_peak_pressure_pa <= 1.5 * 6660.0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(names_are_static_and_total),
@@ -265,6 +330,7 @@ int main(void) {
       cmocka_unit_test(kneeling_seat),
       cmocka_unit_test(standing_is_refused_for_no_seat_contact),
       cmocka_unit_test(planarity_is_reported),
+      cmocka_unit_test(non_planar_seat_climbs_the_ladder),
   };
   return cmocka_run_group_tests(tests, seat_test_setup_ctx, seat_test_teardown_ctx);
 }

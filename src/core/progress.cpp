@@ -23,6 +23,10 @@ const char* stage_name(int32_t stage) noexcept {
 }
 
 bool Progress::keep_going(int32_t stage, double fraction) const noexcept {
+  if (held_stage_ >= 0) {
+    stage = held_stage_;
+    fraction = held_fraction_;
+  }
   if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
     stopped_stage_ = stage;
     by_callback_ = false;

@@ -30,6 +30,17 @@ class Progress {
   bool keep_going(int32_t stage, double fraction) const noexcept;
   [[noreturn]] void throw_cancelled() const;
 
+  // The same host and cancel request, every report read as (stage,
+  // fraction): for work that repeats earlier stages after later ones ran,
+  // so the host still sees the stages in order and each fraction never
+  // falls (seat.h), while every report stays a cancel point.
+  Progress held_at(int32_t stage, double fraction) const {
+    Progress held = *this;
+    held.held_stage_ = stage;
+    held.held_fraction_ = fraction;
+    return held;
+  }
+
   // A cancel point inside a long loop (docs/cancel.md): one relaxed atomic
   // load, never a call of the host's callback, so it may run every few
   // microseconds; throws SEAT_ERR_CANCELLED, naming the stage last reported,
@@ -54,6 +65,8 @@ class Progress {
   mutable int32_t stopped_stage_ = -1;
   mutable int32_t last_stage_ = -1;
   mutable double last_fraction_ = 0;
+  int32_t held_stage_ = -1;  // held_at's stage; -1: reports as they come
+  double held_fraction_ = 0;
 };
 
 // The same for a stage that holds an optional Progress (its index or

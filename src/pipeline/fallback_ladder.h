@@ -28,6 +28,20 @@ void climb_fallback_ladder(const PosedBody& body, const ImportanceMap& map,
                            const SeatSettings& settings, const SeatGrid& fitted, SeatJudge& judge,
                            const Progress& progress, GeneratedSeat& out);
 
+// out holds the finished seat (its surface scored) and control its control
+// mesh, as optimised and made planar. Where a supporting face of that mesh
+// is still over 1 %, the seat a host triangulates is broken too
+// (docs/template.md, "The fallback ladder"): the ladder is climbed on from
+// out's step, each valid step's seat finished as the template's was, and
+// the first whose control mesh has its supporting faces within 1 %, which
+// keeps the bed's hold and whose peak pressure stays within the rescued
+// seats' bound replaces out; out stays as it is when none does. Its
+// reports are held at the metrics stage's start.
+void climb_for_planar_faces(const PosedBody& body, const ImportanceMap& map,
+                            const SeatSettings& settings, const SeatGrid& fitted,
+                            const SeatGrid& control, SeatJudge& judge, const Progress& progress,
+                            GeneratedSeat& out);
+
 // seat_fit_step_name: "template", "no_armrests", ...; "unknown" otherwise.
 const char* fit_step_name(int32_t step) noexcept;
 

@@ -39,7 +39,9 @@ GeneratedSeat generate_seat(const PosedBody& body, const ImportanceMap* host_map
   optimize_stage(s, judge, progress, out);             // chapter 5
   planar_stage(s, judge, progress, fitted_seat, out);  // docs/template.md, planar faces
   // 3.2, 6.2.6: once, on the seat the ladder kept, optimised and made planar
+  const SeatGrid control = out.grid;
   weighted_fitting_stage(body, map, s, judge, progress, out);
+  climb_for_planar_faces(body, map, s, fitted, control, judge, progress, out);  // docs/template.md
   progress.report(SEAT_STAGE_METRICS, 1.0);  // 7.1.1: the last surface's score is the seat's
   out.metrics_seconds = judge.seconds();
   return out;

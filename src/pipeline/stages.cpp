@@ -71,9 +71,6 @@ constexpr double kMaxShareLoss = 0.01;
 // the plain least change; the first seat that is sound is kept.
 constexpr std::array<double, 3> kContactCosts = {99.0, 9.0, 0.0};
 
-// The supporting faces' planarity the seat must keep (docs/metrics.md).
-constexpr double kMaxSupportPlanarity = 0.01;
-
 // A planar seat keeps what the seat it came from achieved: the supported
 // share within a point, of that seat and of the fitted seat the
 // optimisation started from (the optimised seat may already have spent

@@ -89,4 +89,7 @@ void weighted_fitting_stage(const PosedBody& body, const ImportanceMap& map,
 void planar_stage(const SeatSettings& settings, SeatJudge& judge, const Progress& progress,
                   const GeneratedSeat& fitted, GeneratedSeat& out);
 
+// The supporting faces' planarity the seat must keep (docs/metrics.md).
+constexpr double kMaxSupportPlanarity = 0.01;
+
 }  // namespace seat
