@@ -984,7 +984,12 @@ enum {
    that gave the seat (docs/template.md, "The fallback ladder"). When the
    seat the template builds is broken, each step changes the construction
    the way a designer would, on top of the steps before it, and the first
-   valid seat is kept. */
+   valid seat is kept. Since 0.8.0 a seat whose control mesh keeps a
+   supporting face over 1 % out of plane (control_max_support_planarity)
+   counts as broken too: the ladder goes on from its step, and the first
+   step whose seat is valid, within 1 %, still held by the elastic bed and
+   within the rescued seats' peak pressure is kept (the seat stays as it
+   was where none is). */
 enum {
   SEAT_FIT_STEP_TEMPLATE = 0,     /* the template as built: no rescue */
   SEAT_FIT_STEP_NO_ARMRESTS = 1,  /* the armrests dropped */

@@ -99,9 +99,9 @@ uint32_t non_planar_rows(const SeatGrid& g, bool border) {
 
 // The peak pressure a seat the ladder gives for planar faces may reach when
 // it is above the peak of the seat it replaces: 1.5 times the 6.66 kPa
-// measured on office chairs (docs/references.md), the bound the issue's
-// rescued seats keep against the median seat, which one generation cannot
-// know (docs/template.md, "The fallback ladder").
+// measured on office chairs (docs/references.md): the bound a rescued seat
+// keeps against the median seat of the sitting set, which one generation
+// cannot know (docs/template.md, "Every real frame", "The fallback ladder").
 constexpr double kRescuedPeakBound = 1.5 * 6660.0;  // Pa
 
 // A step's seat replaces a seat with a supporting face over 1 % only when
