@@ -13,26 +13,33 @@ namespace {
 
 constexpr uint32_t kArmrestBits = SEAT_STRUCTURE_ARMREST_LEFT | SEAT_STRUCTURE_ARMREST_RIGHT;
 
-// The template rows (SEAT_ROW_*) whose faces, or the ring faces beside
-// them, are cut or intersect: the rows the last step rebuilds on the
-// skeleton's planes. Every row when none can be told (a non-convex face).
-uint32_t offending_rows(const GeneratedSeat& seat, bool border) {
-  const SeatGrid& g = seat.grid;
-  const SeatMetrics& m = seat.metrics;
+// The template rows (SEAT_ROW_*) of the grid faces r, c for which
+// offends(f, r, c) holds (f = r * cols + c), a ring face counting for the
+// row beside it; every row when no face does.
+template <class Offends>
+uint32_t template_rows_where(const SeatGrid& g, bool border, Offends offends) {
   const uint32_t fitted = std::max<uint32_t>(g.fitted_rows, 1);
   const int offset = border ? static_cast<int>(g.rows - fitted) / 2 : 0;
   uint32_t rows = 0;
   for (uint32_t r = 0; r < g.rows; ++r) {
     for (uint32_t c = 0; c < g.cols; ++c) {
-      const size_t f = size_t{r} * g.cols + c;
-      const bool cut = f < m.face_cuts.per_face.size() && m.face_cuts.per_face[f] > 0;
-      const bool crossed = f < m.intersecting_faces.size() && m.intersecting_faces[f] != 0;
-      if (!cut && !crossed) continue;
+      if (!offends(size_t{r} * g.cols + c, r, c)) continue;
       const int row = std::clamp(static_cast<int>(r) - offset, 0, static_cast<int>(fitted) - 1);
       rows |= 1u << row;
     }
   }
   return rows != 0 ? rows : (1u << fitted) - 1;
+}
+
+// The template rows whose faces, or the ring faces beside them, are cut or
+// intersect: the rows the last step rebuilds on the skeleton's planes.
+// Every row when none can be told (a non-convex face).
+uint32_t offending_rows(const GeneratedSeat& seat, bool border) {
+  const SeatMetrics& m = seat.metrics;
+  return template_rows_where(seat.grid, border, [&m](size_t f, uint32_t, uint32_t) {
+    const bool cut = f < m.face_cuts.per_face.size() && m.face_cuts.per_face[f] > 0;
+    return cut || (f < m.intersecting_faces.size() && m.intersecting_faces[f] != 0);
+  });
 }
 
 // What the armrests of the template's seat became once a step dropped them.
@@ -76,25 +83,16 @@ StepUse add_step(uint32_t step, const PosedBody& body, const SeatSettings& s, bo
   return StepUse::kTry;
 }
 
-// The template rows (SEAT_ROW_*) with a supporting face over the planarity
-// the seat must keep: the rows the last step rebuilds when the ladder is
-// climbed for planar faces. Every row when none is found.
+// The template rows with a supporting face over the planarity the seat
+// must keep: the rows the last step rebuilds when the ladder is climbed for
+// planar faces. Every row when none is found.
 uint32_t non_planar_rows(const SeatGrid& g, bool border) {
-  const uint32_t fitted = std::max<uint32_t>(g.fitted_rows, 1);
-  const int offset = border ? static_cast<int>(g.rows - fitted) / 2 : 0;
-  uint32_t rows = 0;
-  for (uint32_t r = 0; r < g.rows; ++r) {
-    for (uint32_t c = 0; c < g.cols; ++c) {
-      if (g.face(r, c).kind != SEAT_FACE_SUPPORT) continue;
-      const std::array<uint32_t, 4> q = g.quad(r, c);
-      const double p =
-          quad_planarity(g.vertices[q[0]], g.vertices[q[1]], g.vertices[q[2]], g.vertices[q[3]]);
-      if (p <= kMaxSupportPlanarity) continue;
-      const int row = std::clamp(static_cast<int>(r) - offset, 0, static_cast<int>(fitted) - 1);
-      rows |= 1u << row;
-    }
-  }
-  return rows != 0 ? rows : (1u << fitted) - 1;
+  return template_rows_where(g, border, [&g](size_t, uint32_t r, uint32_t c) {
+    if (g.face(r, c).kind != SEAT_FACE_SUPPORT) return false;
+    const std::array<uint32_t, 4> q = g.quad(r, c);
+    return quad_planarity(g.vertices[q[0]], g.vertices[q[1]], g.vertices[q[2]], g.vertices[q[3]]) >
+           kMaxSupportPlanarity;
+  });
 }
 
 // The peak pressure a seat the ladder gives for planar faces may reach when
